@@ -1,0 +1,78 @@
+# gr-tools: build, tests, man pages and the studies (pipelines/*.mk).
+# `make demo` is the main job, `make test` runs the tests; both install the
+# Debian packages they need first (`make deps`).
+
+CXX ?= g++
+CXXFLAGS ?= -O2 -g
+override CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -MMD -MP
+override CPPFLAGS += -Ilib -I/usr/include/hdf5/serial -I/usr/include/eigen3
+LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lboost_program_options -lgsl -lgslcblas -lfftw3 -lm
+
+DEBIAN_PACKAGES = g++ make libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev \
+  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools
+
+TOOLS = gr-pack gr-load
+BINS = $(TOOLS:%=bin/%)
+LIB_OBJ = $(patsubst lib/%.cpp,build/lib/%.o,$(wildcard lib/*.cpp))
+PROBE = build/tests/gr-probe
+DEPS_OK = build/.deps-ok
+
+.PHONY: all deps test man check-man demo clean
+.DELETE_ON_ERROR:
+
+all: $(BINS)
+
+# Installs what is missing (as root, on Debian); quick when nothing is.
+deps:
+	@missing=""; \
+	for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make deps: installing$$missing"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null; \
+	fi
+	@mkdir -p build && touch $(DEPS_OK)
+
+$(DEPS_OK):
+	@$(MAKE) --no-print-directory deps
+
+build/lib/%.o: lib/%.cpp | $(DEPS_OK)
+	@mkdir -p $(@D)
+	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
+
+build/tools/%.o: tools/%.cpp | $(DEPS_OK)
+	@mkdir -p $(@D)
+	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
+
+build/tests/%.o: tests/%.cpp | $(DEPS_OK)
+	@mkdir -p $(@D)
+	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
+
+build/libgr.a: $(LIB_OBJ)
+	$(AR) rcs $@ $^
+
+bin/%: build/tools/%.o build/libgr.a
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $^ $(LDLIBS) -o $@
+
+$(PROBE): build/tests/probe.o build/libgr.a
+	$(CXX) $(CXXFLAGS) $^ $(LDLIBS) -o $@
+
+test: $(BINS) $(PROBE)
+	bats --tap tests
+
+# The man pages of section 1 are generated from the option tables; a test
+# fails when the committed ones differ from what the tools print.
+man: $(BINS)
+	@for t in $(TOOLS); do bin/$$t --man > man/$$t.1; done
+
+demo: $(BINS)
+	@mkdir -p out/demo
+	bin/gr-pack -n 700 -o out/demo/packed.h5 --report out/demo/packed.tsv
+	bin/gr-load -p 0.005 out/demo/packed.h5 -o out/demo/loaded.h5 --report out/demo/loaded.tsv
+
+clean:
+	rm -rf build bin
+
+-include $(LIB_OBJ:.o=.d) $(TOOLS:%=build/tools/%.d) build/tests/probe.d

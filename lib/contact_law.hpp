@@ -1,0 +1,41 @@
+// The contact law of the paper (DESIGN.md 1) as one stateless kernel, used
+// for grain-grain pairs and, with the image grain, for walls.
+#pragma once
+#include <cmath>
+
+namespace gr {
+
+struct ContactLaw {
+  double g;        // Hertz constant
+  double gamma_n;  // normal damping
+  double gamma_s;  // tangential damping
+};
+
+struct ContactForce {
+  double fx, fy;  // force on grain i
+  double ft;      // its component along t_hat = (-n_y, n_x); the torque on each grain is -radius * ft
+  double fn_elastic;
+};
+
+// Grain i at R_i, j at R_j; (rx, ry) = R_i - R_j, r its length, delta the
+// overlap, meff the reduced mass, (vx, vy) = v_i - v_j, and spin_arm =
+// R_i w_i + R_j w_j (0 for the centre-velocity reading).
+//   F^el = g delta^(3/2) n_hat
+//   F^n  = -gamma_n meff (r_ij . v_ij) n_hat        (r_ij not a unit vector)
+//   F^t  = -gamma_s meff (t_ij . v_c)  t_hat        v_c: surface velocity at the contact
+inline ContactForce hertz_contact(const ContactLaw& law, double rx, double ry, double r, double delta, double meff,
+                                  double vx, double vy, double spin_arm) {
+  const double inv_r = 1.0 / r;
+  const double nx = rx * inv_r, ny = ry * inv_r;
+  const double vn = nx * vx + ny * vy;
+  const double vt = nx * vy - ny * vx - spin_arm;
+  const double fel = law.g * delta * std::sqrt(delta);
+  const double fn = fel - law.gamma_n * meff * r * vn;
+  const double ft = -law.gamma_s * meff * r * vt;
+  return {fn * nx - ft * ny, fn * ny + ft * nx, ft, fel};
+}
+
+// Elastic energy stored in a contact of overlap delta: the integral of g delta^(3/2).
+inline double hertz_energy(double g, double delta) { return 0.4 * g * delta * delta * std::sqrt(delta); }
+
+}  // namespace gr

@@ -1,0 +1,126 @@
+#include "diagnostics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "forces.hpp"
+#include "neighbours.hpp"
+
+namespace gr {
+
+namespace {
+
+// Area fraction by rasterising the disks on a fine grid over the window.
+double window_area_fraction(const State& s, double x0, double x1, double y0, double y1) {
+  const double h = 0.025;
+  if (x1 - x0 < 4 * h || y1 - y0 < 4 * h) return std::nan("");
+  const int nx = static_cast<int>((x1 - x0) / h), ny = static_cast<int>((y1 - y0) / h);
+  std::vector<unsigned char> covered(static_cast<size_t>(nx) * ny, 0);
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double r = 0.5 * s.diameter[i];
+    const int ia = std::max(0, static_cast<int>((s.x[i] - r - x0) / h));
+    const int ib = std::min(nx - 1, static_cast<int>((s.x[i] + r - x0) / h) + 1);
+    const int ja = std::max(0, static_cast<int>((s.y[i] - r - y0) / h));
+    const int jb = std::min(ny - 1, static_cast<int>((s.y[i] + r - y0) / h) + 1);
+    for (int j = ja; j <= jb; ++j)
+      for (int k = ia; k <= ib; ++k) {
+        const double px = x0 + (k + 0.5) * h - s.x[i], py = y0 + (j + 0.5) * h - s.y[i];
+        if (px * px + py * py < r * r) covered[static_cast<size_t>(j) * nx + k] = 1;
+      }
+  }
+  size_t count = 0;
+  for (unsigned char c : covered) count += c;
+  return static_cast<double>(count) / static_cast<double>(covered.size());
+}
+
+}  // namespace
+
+PackingSummary summarise(const State& s) {
+  PackingSummary m;
+  const size_t n = s.size();
+  Neighbours nl(0.0);
+  nl.build(s, true);
+  Forces f;
+  ForceField(s, ForceConfig::of(s).conservative()).compute(s, nl, f);
+
+  std::vector<int> z(n, 0), all(n, 0);
+  for (size_t k = 0; k < nl.pair_i.size(); ++k) {
+    const int i = nl.pair_i[k], j = nl.pair_j[k];
+    const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], reach = 0.5 * (s.diameter[i] + s.diameter[j]);
+    if (dx * dx + dy * dy < reach * reach) {
+      ++z[i];
+      ++z[j];
+    }
+  }
+  all = z;
+  for (int i : nl.near_left) all[i] += s.x[i] - s.walls.left < 0.5 * s.diameter[i];
+  for (int i : nl.near_right) all[i] += s.walls.right - s.x[i] < 0.5 * s.diameter[i];
+  for (int i : nl.near_bottom) all[i] += s.y[i] - s.walls.bottom < 0.5 * s.diameter[i];
+  for (int i : nl.near_top) {
+    const bool touching = s.piston.y - s.y[i] < 0.5 * s.diameter[i];
+    all[i] += touching;
+    m.top_grains += touching;
+  }
+
+  double area = 0, dmax = 0, zsum = 0, zback = 0, mass = 0, residual2 = 0, ke = 0;
+  for (size_t i = 0; i < n; ++i) {
+    area += M_PI * 0.25 * s.diameter[i] * s.diameter[i];
+    dmax = std::max(dmax, s.diameter[i]);
+    mass += s.mass[i];
+    zsum += z[i];
+    if (all[i] < 2) m.rattlers += 1;
+    else zback += z[i];
+    residual2 = std::max(residual2, f.fx[i] * f.fx[i] + f.fy[i] * f.fy[i]);
+    ke += 0.5 * (s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]) + s.inertia[i] * s.spin[i] * s.spin[i]);
+  }
+  m.n = static_cast<double>(n);
+  m.width = s.walls.right - s.walls.left;
+  m.height = s.piston.y - s.walls.bottom;
+  m.area_fraction = area / (m.width * m.height);
+  const double inset = 2 * dmax;
+  m.bulk_area_fraction = window_area_fraction(s, s.walls.left + inset, s.walls.right - inset,
+                                              s.walls.bottom + inset, s.piston.y - inset);
+  m.max_overlap = f.max_overlap;
+  m.mean_contact_force = f.mean_contact_force();
+  m.max_residual = std::sqrt(residual2);
+  m.mean_z = zsum / m.n;
+  m.mean_z_backbone = m.n > m.rattlers ? zback / (m.n - m.rattlers) : 0.0;
+  m.piston_force = f.on_top.y;
+  m.bottom_force = -f.on_bottom.y;
+  m.left_force = -f.on_left.x;
+  m.right_force = f.on_right.x;
+  m.weight = -mass * s.model.gravity_y;
+  m.static_load = s.piston.static_load;
+  m.kinetic_energy = ke;
+  return m;
+}
+
+Table summary_table(const PackingSummary& m) {
+  Table t;
+  t.columns = {"n",          "width",         "height",       "area_fraction", "bulk_area_fraction",
+               "max_overlap", "mean_contact_force", "max_residual", "mean_z",   "rattlers",
+               "mean_z_backbone", "top_grains", "piston_force", "bottom_force", "left_force",
+               "right_force", "weight",       "static_load",  "kinetic_energy"};
+  t.rows.push_back({m.n, m.width, m.height, m.area_fraction, m.bulk_area_fraction, m.max_overlap,
+                    m.mean_contact_force, m.max_residual, m.mean_z, m.rattlers, m.mean_z_backbone, m.top_grains,
+                    m.piston_force, m.bottom_force, m.left_force, m.right_force, m.weight, m.static_load,
+                    m.kinetic_energy});
+  return t;
+}
+
+std::string summary_line(const PackingSummary& m) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%.0f grains in %.2f x %.2f, area fraction %.4f (bulk %.4f), <Z> %.3f (%.0f rattlers, "
+                "backbone %.3f), %.0f on the piston; p %.4g, piston force %.6g, bottom %.6g, weight %.4g; "
+                "max overlap %.3g, max residual %.2g of mean contact force %.3g",
+                m.n, m.width, m.height, m.area_fraction, m.bulk_area_fraction, m.mean_z, m.rattlers,
+                m.mean_z_backbone, m.top_grains, m.static_load, m.piston_force, m.bottom_force, m.weight,
+                m.max_overlap, m.mean_contact_force > 0 ? m.max_residual / m.mean_contact_force : 0.0,
+                m.mean_contact_force);
+  return buf;
+}
+
+}  // namespace gr

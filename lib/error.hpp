@@ -1,0 +1,39 @@
+// Errors carry the exit code a tool ends with; the tool wrapper prints them as
+// one line "tool: subject: message" (DESIGN.md 3).
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace gr {
+
+enum ExitCode : int {
+  exit_ok = 0,
+  exit_data = 1,        // unreadable or invalid input, unwritable output
+  exit_usage = 2,       // bad command line
+  exit_simulation = 3,  // the run itself failed: no convergence, instability
+};
+
+class Error : public std::runtime_error {
+ public:
+  Error(ExitCode code, std::string subject, const std::string& message)
+      : std::runtime_error(message), code_(code), subject_(std::move(subject)) {}
+  ExitCode code() const { return code_; }
+  // The file or option the message is about; empty when there is none.
+  const std::string& subject() const { return subject_; }
+
+ private:
+  ExitCode code_;
+  std::string subject_;
+};
+
+inline Error usage_error(const std::string& subject, const std::string& message) {
+  return Error(exit_usage, subject, message);
+}
+inline Error data_error(const std::string& subject, const std::string& message) {
+  return Error(exit_data, subject, message);
+}
+inline Error simulation_error(const std::string& message) {
+  return Error(exit_simulation, "", message);
+}
+
+}  // namespace gr

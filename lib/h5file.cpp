@@ -1,0 +1,232 @@
+#include "h5file.hpp"
+
+#include <hdf5_hl.h>
+
+#include <cstring>
+
+#include "error.hpp"
+
+namespace gr {
+
+namespace {
+
+// The library prints its own error stack by default; our errors say it once.
+void silence_hdf5() {
+  static bool done = false;
+  if (!done) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    done = true;
+  }
+}
+
+std::string object_name(hid_t loc, const std::string& name) {
+  char buf[512];
+  ssize_t n = H5Iget_name(loc, buf, sizeof buf);
+  std::string base = n > 0 ? std::string(buf, static_cast<size_t>(n)) : "";
+  if (base == "/") base.clear();
+  return base + "/" + name;
+}
+
+// Dataset and attribute creation without timestamps, so that the same run
+// writes the same bytes.
+H5Id dataset_properties() {
+  H5Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(dcpl.get(), false);
+  return dcpl;
+}
+
+}  // namespace
+
+H5Id& H5Id::operator=(H5Id&& o) noexcept {
+  if (this != &o) {
+    if (id_ >= 0 && closer_) closer_(id_);
+    id_ = o.id_;
+    closer_ = o.closer_;
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+H5Id::~H5Id() {
+  if (id_ >= 0 && closer_) closer_(id_);
+}
+
+H5File H5File::create() {
+  silence_hdf5();
+  H5Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_core(fapl.get(), 1 << 20, false);
+  H5Id fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  H5Pset_obj_track_times(fcpl.get(), false);
+  H5File f;
+  f.file_ = H5Id(H5Fcreate("gr-tools-memory.h5", H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
+  if (!f.file_.valid()) throw std::runtime_error("cannot create an in-memory HDF5 file");
+  return f;
+}
+
+H5File H5File::open_image(const std::string& bytes, const std::string& source) {
+  silence_hdf5();
+  static const char signature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
+  if (bytes.empty()) throw data_error(source, "empty input, expected an HDF5 file");
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), signature, 8) != 0)
+    throw data_error(source, "not an HDF5 file");
+  H5File f;
+  f.bytes_ = bytes;
+  f.source_ = source;
+  unsigned flags = H5LT_FILE_IMAGE_DONT_COPY | H5LT_FILE_IMAGE_DONT_RELEASE;
+  hid_t id = H5LTopen_file_image(f.bytes_.data(), f.bytes_.size(), flags);
+  if (id < 0) throw data_error(source, "HDF5 file is truncated or damaged");
+  f.file_ = H5Id(id, H5Fclose);
+  return f;
+}
+
+std::string H5File::image() const {
+  H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
+  ssize_t size = H5Fget_file_image(file_.get(), nullptr, 0);
+  if (size < 0) throw std::runtime_error("cannot take the HDF5 file image");
+  std::string bytes(static_cast<size_t>(size), '\0');
+  H5Fget_file_image(file_.get(), bytes.data(), bytes.size());
+  return bytes;
+}
+
+namespace h5 {
+
+bool exists(hid_t loc, const std::string& path) {
+  // Check each component: H5Lexists fails on a missing intermediate group.
+  size_t pos = 0;
+  while (true) {
+    size_t next = path.find('/', pos);
+    std::string prefix = path.substr(0, next);
+    if (!prefix.empty() && H5Lexists(loc, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (next == std::string::npos) return true;
+    pos = next + 1;
+  }
+}
+
+H5Id create_group(hid_t loc, const std::string& name) {
+  H5Id gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  H5Pset_obj_track_times(gcpl.get(), false);
+  H5Id g(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
+  if (!g.valid()) throw std::runtime_error("cannot create group " + name);
+  return g;
+}
+
+H5Id open_group(hid_t loc, const std::string& name, const std::string& source) {
+  if (!exists(loc, name)) throw data_error(source, "missing group " + object_name(loc, name));
+  H5Id g(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose);
+  if (!g.valid()) throw data_error(source, object_name(loc, name) + " is not a group");
+  return g;
+}
+
+void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols) {
+  hsize_t dims[2] = {rows, cols};
+  H5Id space(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose);
+  H5Id dcpl = dataset_properties();
+  H5Id set(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+           H5Dclose);
+  if (!set.valid() || (rows > 0 && H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
+    throw std::runtime_error("cannot write dataset " + name);
+}
+
+namespace {
+H5Id open_dataset(hid_t loc, const std::string& name, const std::string& source, std::vector<hsize_t>& dims) {
+  if (!exists(loc, name)) throw data_error(source, "missing dataset " + object_name(loc, name));
+  H5Id set(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!set.valid()) throw data_error(source, object_name(loc, name) + " is not a dataset");
+  H5Id space(H5Dget_space(set.get()), H5Sclose);
+  int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 1 || rank > 2) throw data_error(source, object_name(loc, name) + " has rank " + std::to_string(rank));
+  dims.assign(static_cast<size_t>(rank), 0);
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  return set;
+}
+}  // namespace
+
+size_t length(hid_t loc, const std::string& name, const std::string& source) {
+  std::vector<hsize_t> dims;
+  open_dataset(loc, name, source, dims);
+  return static_cast<size_t>(dims[0]);
+}
+
+std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t rows, size_t cols,
+                                 const std::string& source) {
+  std::vector<hsize_t> dims;
+  H5Id set = open_dataset(loc, name, source, dims);
+  bool shape_ok = cols == 0 ? (dims.size() == 1 && dims[0] == rows)
+                            : (dims.size() == 2 && dims[0] == rows && dims[1] == cols);
+  if (!shape_ok)
+    throw data_error(source, object_name(loc, name) + " should be " + std::to_string(rows) +
+                                 (cols ? " x " + std::to_string(cols) : std::string(" long")));
+  std::vector<double> out(rows * (cols ? cols : 1));
+  if (!out.empty() && H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    throw data_error(source, "cannot read " + object_name(loc, name) + " (truncated or damaged file?)");
+  return out;
+}
+
+void write_attr(hid_t loc, const std::string& name, double value) { write_attr(loc, name, std::vector<double>{value}); }
+
+void write_attr(hid_t loc, const std::string& name, const std::vector<double>& values) {
+  hsize_t n = values.size();
+  H5Id space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose);
+  H5Id attr(H5Acreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, values.data()) < 0)
+    throw std::runtime_error("cannot write attribute " + name);
+}
+
+void write_attr(hid_t loc, const std::string& name, const std::string& value) {
+  H5Id type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), value.empty() ? 1 : value.size());
+  H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+  H5Id space(H5Screate(H5S_SCALAR), H5Sclose);
+  H5Id attr(H5Acreate2(loc, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  std::string padded = value.empty() ? std::string(1, '\0') : value;
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), padded.data()) < 0)
+    throw std::runtime_error("cannot write attribute " + name);
+}
+
+bool has_attr(hid_t loc, const std::string& name) { return H5Aexists(loc, name.c_str()) > 0; }
+
+namespace {
+H5Id open_attr(hid_t loc, const std::string& name, const std::string& source) {
+  if (!has_attr(loc, name)) throw data_error(source, "missing attribute " + name + " on " + object_name(loc, ""));
+  return H5Id(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose);
+}
+}  // namespace
+
+std::vector<double> read_attr_doubles(hid_t loc, const std::string& name, size_t count, const std::string& source) {
+  H5Id attr = open_attr(loc, name, source);
+  H5Id space(H5Aget_space(attr.get()), H5Sclose);
+  H5Id type(H5Aget_type(attr.get()), H5Tclose);
+  hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (H5Tget_class(type.get()) != H5T_FLOAT || n != static_cast<hssize_t>(count))
+    throw data_error(source, "attribute " + name + " should be " + std::to_string(count) + " number(s)");
+  std::vector<double> out(count);
+  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, out.data()) < 0) throw data_error(source, "cannot read attribute " + name);
+  return out;
+}
+
+double read_attr_double(hid_t loc, const std::string& name, const std::string& source) {
+  return read_attr_doubles(loc, name, 1, source)[0];
+}
+
+std::string read_attr_string(hid_t loc, const std::string& name, const std::string& source) {
+  H5Id attr = open_attr(loc, name, source);
+  H5Id type(H5Aget_type(attr.get()), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_STRING) throw data_error(source, "attribute " + name + " is not a string");
+  if (H5Tis_variable_str(type.get()) > 0) {
+    char* s = nullptr;
+    H5Id mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.get(), H5T_VARIABLE);
+    if (H5Aread(attr.get(), mem.get(), &s) < 0) throw data_error(source, "cannot read attribute " + name);
+    std::string out = s ? s : "";
+    H5free_memory(s);
+    return out;
+  }
+  size_t size = H5Tget_size(type.get());
+  std::string out(size, '\0');
+  if (H5Aread(attr.get(), type.get(), out.data()) < 0) throw data_error(source, "cannot read attribute " + name);
+  out.resize(std::strlen(out.c_str()));
+  return out;
+}
+
+}  // namespace h5
+}  // namespace gr

@@ -1,0 +1,72 @@
+// HDF5 files held in memory (file images), so that the same code reads and
+// writes files and pipes (DESIGN.md 3). Read errors name the source.
+#pragma once
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+namespace gr {
+
+// Owns one HDF5 identifier and closes it with the matching H5?close.
+class H5Id {
+ public:
+  H5Id() = default;
+  H5Id(hid_t id, herr_t (*closer)(hid_t)) : id_(id), closer_(closer) {}
+  H5Id(const H5Id&) = delete;
+  H5Id& operator=(const H5Id&) = delete;
+  H5Id(H5Id&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
+  H5Id& operator=(H5Id&& o) noexcept;
+  ~H5Id();
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*closer_)(hid_t) = nullptr;
+};
+
+class H5File {
+ public:
+  // An empty in-memory file, for writing.
+  static H5File create();
+  // Opens a file image read-only; source names it in errors.
+  static H5File open_image(const std::string& bytes, const std::string& source);
+  // The bytes of the file, ready to be written out.
+  std::string image() const;
+  hid_t id() const { return file_.get(); }
+  const std::string& source() const { return source_; }
+
+ private:
+  H5Id file_;
+  std::string bytes_;  // kept alive: the library reads the image in place
+  std::string source_;
+};
+
+// Reading and writing inside a file or group; every read throws data_error
+// naming source and path when the object is missing or has the wrong shape.
+namespace h5 {
+
+bool exists(hid_t loc, const std::string& path);
+H5Id create_group(hid_t loc, const std::string& name);
+H5Id open_group(hid_t loc, const std::string& name, const std::string& source);
+
+// rows x cols doubles, row-major; cols == 0 writes a 1-D dataset of rows.
+void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols);
+// Reads a dataset, which must be 1-D of length rows (cols == 0) or rows x cols.
+std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t rows, size_t cols,
+                                 const std::string& source);
+// The first dimension of a dataset.
+size_t length(hid_t loc, const std::string& name, const std::string& source);
+
+void write_attr(hid_t loc, const std::string& name, double value);
+void write_attr(hid_t loc, const std::string& name, const std::vector<double>& values);
+void write_attr(hid_t loc, const std::string& name, const std::string& value);
+double read_attr_double(hid_t loc, const std::string& name, const std::string& source);
+std::vector<double> read_attr_doubles(hid_t loc, const std::string& name, size_t count,
+                                      const std::string& source);
+std::string read_attr_string(hid_t loc, const std::string& name, const std::string& source);
+bool has_attr(hid_t loc, const std::string& name);
+
+}  // namespace h5
+}  // namespace gr

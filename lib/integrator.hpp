@@ -1,0 +1,71 @@
+// Velocity Verlet for the grains (translation and spin) and the piston.
+// Velocity-dependent forces are evaluated with the half-step velocities, as
+// LAMMPS' fix nve/sphere does; the scheme is symplectic when they vanish.
+#pragma once
+#include <cmath>
+
+#include "forces.hpp"
+#include "neighbours.hpp"
+#include "state.hpp"
+
+namespace gr {
+
+// The load on the piston (DESIGN.md 1): -p y_hat + A sin(omega t) alpha_hat.
+struct PistonLoad {
+  double p = 0.0;
+  double amplitude = 0.0;
+  double omega = 0.0;
+  bool shear = false;  // alpha = x when true, y otherwise
+
+  double fx(double t) const { return shear ? amplitude * std::sin(omega * t) : 0.0; }
+  double fy(double t) const { return -p + (shear ? 0.0 : amplitude * std::sin(omega * t)); }
+};
+
+// Which piston coordinates move; a held coordinate keeps its velocity at 0.
+struct PistonFreedom {
+  bool y = false;
+  bool x = false;
+};
+
+class Integrator {
+ public:
+  Integrator(State& s, const ForceConfig& config, const PistonLoad& load, PistonFreedom freedom,
+             double skin = default_skin);
+  void step();
+  void run(long steps) {
+    for (long k = 0; k < steps; ++k) step();
+  }
+  const Forces& forces() const { return forces_; }
+  const Neighbours& neighbours() const { return nl_; }
+  // Net force on the piston: load plus grains.
+  double piston_fx() const { return piston_fx_; }
+  double piston_fy() const { return piston_fy_; }
+
+  double kinetic_energy() const;
+  // Kinetic + elastic + gravitational energy, plus p * piston_y when the
+  // piston is free in y (the work of the static load).
+  double total_energy() const;
+
+ private:
+  void evaluate();
+  State& s_;
+  ForceField field_;
+  Neighbours nl_;
+  Forces forces_;
+  PistonLoad load_;
+  PistonFreedom freedom_;
+  double piston_fx_ = 0.0, piston_fy_ = 0.0;
+};
+
+// The time step from the stiffest contact: a fortieth of the period of two
+// small grains joined by the Hertz tangent stiffness 1.5 g delta^(1/2), delta
+// the largest of the current overlaps and min_overlap.
+double stable_dt(const State& s, double min_overlap);
+
+}  // namespace gr
+
+namespace gr {
+// Throws simulation_error, naming the time, when a value is not finite or a
+// grain has left the box (a run that became unstable).
+void check_bounded(const State& s, bool left_wall);
+}  // namespace gr

@@ -1,0 +1,71 @@
+#include "model_options.hpp"
+
+#include <iostream>
+
+#include "byte_stream.hpp"
+#include "error.hpp"
+#include "tsv.hpp"
+
+namespace gr {
+
+std::vector<OptionSpec> model_options() {
+  return {
+      {"hertz-g", 0, OptionKind::real, "10", "G", "Hertz constant g of the normal force g delta^(3/2).",
+       Bound::positive},
+      {"gamma-n", 0, OptionKind::real, "0.1", "GAMMA", "Normal damping gamma_n.", Bound::non_negative},
+      {"gamma-s", 0, OptionKind::real, "0.1", "GAMMA", "Tangential damping gamma_s.", Bound::non_negative},
+      {"tangential", 0, OptionKind::text, "surface", "surface|centre",
+       "Relative velocity seen by the tangential damping: 'surface', the velocity of the two surfaces at "
+       "the contact point, spins included (DESIGN.md); 'centre', the velocity of the centres, the paper's "
+       "literal reading, which leaves spins undriven.",
+       Bound::none},
+  };
+}
+
+Model model_from(const Args& args) {
+  Model m;
+  m.hertz_g = args.real("hertz-g");
+  m.gamma_n = args.real("gamma-n");
+  m.gamma_s = args.real("gamma-s");
+  try {
+    m.tangential = tangential_from_string(args.text("tangential"));
+  } catch (const std::invalid_argument& e) {
+    throw usage_error("--tangential", e.what());
+  }
+  return m;
+}
+
+OptionSpec report_option() {
+  return {"report", 0, OptionKind::text, "", "FILE",
+          "Also write the summary of the packing as a one-row TSV to FILE (columns in the SUMMARY section).",
+          Bound::none};
+}
+
+void report_summary(const ToolSpec& tool, const Args& args, const State& s) {
+  const PackingSummary m = summarise(s);
+  if (!args.flag("quiet")) std::cerr << tool.name << ": " << summary_line(m) << "\n";
+  if (args.has("report")) write_atomic(args.text("report"), format_tsv(summary_table(m)), false);
+}
+
+}  // namespace gr
+
+namespace gr {
+
+ManSection summary_section() {
+  return {"Summary",
+          {"After writing its state the tool prints one summary line on standard error (not with --quiet). "
+           "With --report FILE the same numbers go to FILE as a TSV with the columns: n (grains); width, "
+           "height (box, wall to wall and bottom to piston); area_fraction (grain area over box area); "
+           "bulk_area_fraction (the same inside the box inset by two large diameters from every wall, "
+           "measured on a grid of spacing 0.025); max_overlap (largest overlap of a contact; for a wall the "
+           "overlap of the grain-image pair, twice the penetration); mean_contact_force (mean g delta^1.5 "
+           "over grain-grain contacts); max_residual (largest net conservative force on a grain); mean_z "
+           "(grain-grain contacts per grain, rattlers included); rattlers (grains with fewer than 2 "
+           "contacts, walls counted); mean_z_backbone (mean grain-grain contacts of the other grains); "
+           "top_grains (grains touching the piston); piston_force (force of the grains on the piston, +y); "
+           "bottom_force (on the bottom wall, -y); left_force, right_force (outward, on the side walls); "
+           "weight (of all grains, -y); static_load (p); kinetic_energy.",
+           "All forces are conservative contact forces of the stored positions: velocities do not enter."}};
+}
+
+}  // namespace gr

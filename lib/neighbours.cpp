@@ -1,0 +1,101 @@
+#include "neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gr {
+
+bool Neighbours::update(const State& s, bool left_wall) {
+  bool stale = x0_.size() != s.size() || left_wall != left_wall_;
+  if (!stale) {
+    double max2 = 0.0;
+    for (size_t i = 0; i < s.size(); ++i) {
+      const double dx = s.x[i] - x0_[i], dy = s.y[i] - y0_[i];
+      max2 = std::max(max2, dx * dx + dy * dy);
+    }
+    const double grain = std::sqrt(max2);
+    const double piston = std::fabs(s.piston.y - piston0_);
+    // A pair closes by at most twice the largest displacement; a grain and
+    // the piston by the sum of theirs.
+    stale = grain + std::max(grain, piston) > skin_;
+  }
+  if (stale) build(s, left_wall);
+  return stale;
+}
+
+void Neighbours::build(const State& s, bool left_wall) {
+  const size_t n = s.size();
+  ++builds_;
+  left_wall_ = left_wall;
+  x0_ = s.x;
+  y0_ = s.y;
+  piston0_ = s.piston.y;
+  pair_i.clear();
+  pair_j.clear();
+  near_left.clear();
+  near_right.clear();
+  near_bottom.clear();
+  near_top.clear();
+  if (n == 0) return;
+
+  double dmax = 0.0, xmin = s.x[0], xmax = s.x[0], ymin = s.y[0], ymax = s.y[0];
+  for (size_t i = 0; i < n; ++i) {
+    dmax = std::max(dmax, s.diameter[i]);
+    xmin = std::min(xmin, s.x[i]);
+    xmax = std::max(xmax, s.x[i]);
+    ymin = std::min(ymin, s.y[i]);
+    ymax = std::max(ymax, s.y[i]);
+  }
+  // Cells at least one contact range wide; coarser if grains are spread so
+  // thin that the grid would dwarf N.
+  double cell = dmax + skin_;
+  const double limit = 4.0 * static_cast<double>(n) + 16.0;
+  while (((xmax - xmin) / cell + 1.0) * ((ymax - ymin) / cell + 1.0) > limit) cell *= 1.5;
+  const int nx = static_cast<int>((xmax - xmin) / cell) + 1;
+  const int ny = static_cast<int>((ymax - ymin) / cell) + 1;
+  cell_head_.assign(static_cast<size_t>(nx) * ny, -1);
+  cell_next_.assign(n, -1);
+  auto cell_of = [&](size_t i, int& cx, int& cy) {
+    cx = std::min(nx - 1, static_cast<int>((s.x[i] - xmin) / cell));
+    cy = std::min(ny - 1, static_cast<int>((s.y[i] - ymin) / cell));
+  };
+  for (size_t i = 0; i < n; ++i) {
+    int cx, cy;
+    cell_of(i, cx, cy);
+    const size_t c = static_cast<size_t>(cy) * nx + cx;
+    cell_next_[i] = cell_head_[c];
+    cell_head_[c] = static_cast<int>(i);
+  }
+
+  auto consider = [&](int i, int j) {
+    const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
+    const double reach = 0.5 * (s.diameter[i] + s.diameter[j]) + skin_;
+    if (dx * dx + dy * dy < reach * reach) {
+      pair_i.push_back(std::min(i, j));
+      pair_j.push_back(std::max(i, j));
+    }
+  };
+  // Half stencil: each pair of cells is visited once.
+  static const int stencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  for (int cy = 0; cy < ny; ++cy)
+    for (int cx = 0; cx < nx; ++cx)
+      for (int i = cell_head_[static_cast<size_t>(cy) * nx + cx]; i >= 0; i = cell_next_[i]) {
+        for (int j = cell_next_[i]; j >= 0; j = cell_next_[j]) consider(i, j);
+        for (const auto& d : stencil) {
+          const int ox = cx + d[0], oy = cy + d[1];
+          if (ox < 0 || ox >= nx || oy >= ny) continue;
+          for (int j = cell_head_[static_cast<size_t>(oy) * nx + ox]; j >= 0; j = cell_next_[j]) consider(i, j);
+        }
+      }
+
+  for (size_t i = 0; i < n; ++i) {
+    const double r = 0.5 * s.diameter[i] + skin_;
+    const int id = static_cast<int>(i);
+    if (left_wall && s.x[i] - s.walls.left < r) near_left.push_back(id);
+    if (s.walls.right - s.x[i] < r) near_right.push_back(id);
+    if (s.y[i] - s.walls.bottom < r) near_bottom.push_back(id);
+    if (s.piston.y - s.y[i] < r) near_top.push_back(id);
+  }
+}
+
+}  // namespace gr

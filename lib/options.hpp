@@ -1,0 +1,79 @@
+// One table of options per tool: it drives parsing, --help and the man page,
+// so that the three cannot drift apart (STYLE.md, ripgrep's model).
+#pragma once
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gr {
+
+enum class OptionKind { real, integer, text, flag };
+enum class Bound { none, positive, non_negative };
+
+struct OptionSpec {
+  std::string name;           // long name, without dashes
+  char short_name = 0;        // 0: none
+  OptionKind kind = OptionKind::real;
+  std::string default_value;  // as text; empty: unset unless given
+  std::string metavar;        // shown in help, e.g. "P"
+  std::string doc;            // one paragraph
+  Bound bound = Bound::none;
+};
+
+struct ManSection {
+  std::string title;
+  std::vector<std::string> paragraphs;
+};
+
+struct ToolSpec {
+  std::string name;      // e.g. "gr-load"
+  std::string purpose;   // one line, the NAME section
+  std::string synopsis;  // after the name, e.g. "[options] [STATE]"
+  std::vector<std::string> description;
+  std::vector<OptionSpec> options;
+  int max_inputs = 1;  // positional file arguments allowed (-1: any number)
+  std::vector<ManSection> sections;  // extra sections after OPTIONS
+  std::vector<std::pair<std::string, std::string>> examples;  // command, what it does
+  std::vector<std::string> see_also;
+};
+
+// Options every tool shares; defined here once.
+OptionSpec output_option(const std::string& what);
+OptionSpec quiet_option();
+
+class Args {
+ public:
+  double real(const std::string& name) const;
+  long integer(const std::string& name) const;
+  const std::string& text(const std::string& name) const;
+  bool flag(const std::string& name) const;
+  bool given(const std::string& name) const;  // on the command line
+  bool has(const std::string& name) const;    // given or defaulted
+  const std::vector<std::string>& inputs() const { return inputs_; }
+  // The input argument, "-" for standard input when none was given.
+  std::string input() const { return inputs_.empty() ? "-" : inputs_.front(); }
+  const std::string& command_line() const { return command_line_; }
+  // Every option with a value, "name=value" separated by spaces.
+  std::string effective() const;
+  bool exit_now() const { return exit_now_; }  // --help, --man or --version was served
+
+ private:
+  friend Args parse_args(const ToolSpec&, int, char**);
+  const OptionSpec& spec_of(const std::string& name, OptionKind kind) const;
+  const ToolSpec* tool_ = nullptr;
+  std::map<std::string, std::string> values_;
+  std::map<std::string, bool> given_;
+  std::vector<std::string> inputs_;
+  std::string command_line_;
+  bool exit_now_ = false;
+};
+
+// Parses argv against the table. Serves --help, --man and --version on stdout
+// (exit_now() is then true). Throws usage_error for anything wrong.
+Args parse_args(const ToolSpec& tool, int argc, char** argv);
+
+std::string render_help(const ToolSpec& tool);
+std::string render_man(const ToolSpec& tool);
+
+}  // namespace gr

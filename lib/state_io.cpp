@@ -1,0 +1,171 @@
+#include "state_io.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "byte_stream.hpp"
+#include "error.hpp"
+#include "h5file.hpp"
+
+namespace gr {
+
+namespace {
+
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l + "\n";
+  return s;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) lines.push_back(l);
+  return lines;
+}
+
+std::vector<double> interleave(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> out(2 * a.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    out[2 * i] = a[i];
+    out[2 * i + 1] = b[i];
+  }
+  return out;
+}
+
+void deinterleave(const std::vector<double>& in, std::vector<double>& a, std::vector<double>& b) {
+  size_t n = in.size() / 2;
+  a.resize(n);
+  b.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    a[i] = in[2 * i];
+    b[i] = in[2 * i + 1];
+  }
+}
+
+void check_format(hid_t loc, const std::string& source) {
+  if (!h5::has_attr(loc, "format")) throw data_error(source, "no 'format' attribute: not a gr-tools file");
+  std::string format = h5::read_attr_string(loc, "format", source);
+  if (format != state_format)
+    throw data_error(source, "layout '" + format + "' where a " + state_format + " was expected");
+  double version = h5::read_attr_double(loc, "format_version", source);
+  if (version != state_format_version)
+    throw data_error(source, std::string(state_format) + " format_version " + std::to_string(static_cast<int>(version)) +
+                                 " is not supported (this build reads " + std::to_string(state_format_version) + ")");
+}
+
+void check_finite(const std::vector<double>& v, const std::string& what, const std::string& source) {
+  for (double x : v)
+    if (!std::isfinite(x)) throw data_error(source, what + " holds a value that is not finite");
+}
+
+}  // namespace
+
+void write_state(hid_t loc, const State& s) {
+  const size_t n = s.size();
+  h5::write_attr(loc, "format", std::string(state_format));
+  h5::write_attr(loc, "format_version", static_cast<double>(state_format_version));
+  h5::write_attr(loc, "hertz_g", s.model.hertz_g);
+  h5::write_attr(loc, "gamma_n", s.model.gamma_n);
+  h5::write_attr(loc, "gamma_s", s.model.gamma_s);
+  h5::write_attr(loc, "gravity", std::vector<double>{s.model.gravity_x, s.model.gravity_y});
+  h5::write_attr(loc, "tangential_velocity", to_string(s.model.tangential));
+  h5::write_attr(loc, "time", s.time);
+  h5::write_attr(loc, "dt", s.dt);
+  h5::write_attr(loc, "history", join_lines(s.history));
+
+  H5Id grains = h5::create_group(loc, "grains");
+  hid_t g = grains.get();
+  h5::write_doubles(g, "position", interleave(s.x, s.y).data(), n, 2);
+  h5::write_doubles(g, "velocity", interleave(s.vx, s.vy).data(), n, 2);
+  h5::write_doubles(g, "angle", s.angle.data(), n, 0);
+  h5::write_doubles(g, "spin", s.spin.data(), n, 0);
+  h5::write_doubles(g, "diameter", s.diameter.data(), n, 0);
+  h5::write_doubles(g, "mass", s.mass.data(), n, 0);
+  h5::write_doubles(g, "inertia", s.inertia.data(), n, 0);
+
+  H5Id walls = h5::create_group(loc, "walls");
+  hid_t w = walls.get();
+  h5::write_attr(w, "left", s.walls.left);
+  h5::write_attr(w, "right", s.walls.right);
+  h5::write_attr(w, "bottom", s.walls.bottom);
+  h5::write_attr(w, "piston_y", s.piston.y);
+  h5::write_attr(w, "piston_x", s.piston.x);
+  h5::write_attr(w, "piston_vy", s.piston.vy);
+  h5::write_attr(w, "piston_vx", s.piston.vx);
+  h5::write_attr(w, "piston_mass", s.piston.mass);
+  h5::write_attr(w, "static_load", s.piston.static_load);
+}
+
+State read_state(hid_t loc, const std::string& source) {
+  check_format(loc, source);
+  State s;
+  s.model.hertz_g = h5::read_attr_double(loc, "hertz_g", source);
+  s.model.gamma_n = h5::read_attr_double(loc, "gamma_n", source);
+  s.model.gamma_s = h5::read_attr_double(loc, "gamma_s", source);
+  auto gravity = h5::read_attr_doubles(loc, "gravity", 2, source);
+  s.model.gravity_x = gravity[0];
+  s.model.gravity_y = gravity[1];
+  try {
+    s.model.tangential = tangential_from_string(h5::read_attr_string(loc, "tangential_velocity", source));
+  } catch (const std::invalid_argument& e) {
+    throw data_error(source, e.what());
+  }
+  s.time = h5::read_attr_double(loc, "time", source);
+  s.dt = h5::read_attr_double(loc, "dt", source);
+  s.history = split_lines(h5::read_attr_string(loc, "history", source));
+
+  H5Id grains = h5::open_group(loc, "grains", source);
+  hid_t g = grains.get();
+  const size_t n = h5::length(g, "diameter", source);
+  if (n == 0) throw data_error(source, "the state holds no grains");
+  deinterleave(h5::read_doubles(g, "position", n, 2, source), s.x, s.y);
+  deinterleave(h5::read_doubles(g, "velocity", n, 2, source), s.vx, s.vy);
+  s.angle = h5::read_doubles(g, "angle", n, 0, source);
+  s.spin = h5::read_doubles(g, "spin", n, 0, source);
+  s.diameter = h5::read_doubles(g, "diameter", n, 0, source);
+  s.mass = h5::read_doubles(g, "mass", n, 0, source);
+  s.inertia = h5::read_doubles(g, "inertia", n, 0, source);
+  for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.angle, &s.spin}) check_finite(*v, "/grains", source);
+  for (size_t i = 0; i < n; ++i)
+    if (!(s.diameter[i] > 0 && s.mass[i] > 0 && s.inertia[i] > 0))
+      throw data_error(source, "grain " + std::to_string(i) + " has a non-positive diameter, mass or inertia");
+
+  H5Id walls = h5::open_group(loc, "walls", source);
+  hid_t w = walls.get();
+  s.walls.left = h5::read_attr_double(w, "left", source);
+  s.walls.right = h5::read_attr_double(w, "right", source);
+  s.walls.bottom = h5::read_attr_double(w, "bottom", source);
+  s.piston.y = h5::read_attr_double(w, "piston_y", source);
+  s.piston.x = h5::read_attr_double(w, "piston_x", source);
+  s.piston.vy = h5::read_attr_double(w, "piston_vy", source);
+  s.piston.vx = h5::read_attr_double(w, "piston_vx", source);
+  s.piston.mass = h5::read_attr_double(w, "piston_mass", source);
+  s.piston.static_load = h5::read_attr_double(w, "static_load", source);
+  if (!(s.walls.right > s.walls.left && s.piston.y > s.walls.bottom))
+    throw data_error(source, "the box is empty: walls left < right and bottom < piston_y are required");
+  if (!(s.piston.mass > 0)) throw data_error(source, "piston_mass must be positive");
+  return s;
+}
+
+State load_state(const std::string& path) {
+  const std::string source = path == "-" ? "standard input" : path;
+  H5File file = H5File::open_image(read_all(path), source);
+  // A drive record carries the state it ended in at /state.
+  hid_t root = file.id();
+  if (h5::has_attr(root, "format") && h5::read_attr_string(root, "format", source) != state_format &&
+      h5::exists(root, "state")) {
+    H5Id group = h5::open_group(root, "state", source);
+    return read_state(group.get(), source);
+  }
+  return read_state(root, source);
+}
+
+void save_state(const std::string& path, const State& s) {
+  H5File file = H5File::create();
+  write_state(file.id(), s);
+  write_atomic(path, file.image(), true);
+}
+
+}  // namespace gr

@@ -1,0 +1,24 @@
+// The state file (man/gr-state.5): layout "gr-state", version 1. A drive
+// record (gr-record) holds a state at /state, which is read in its place.
+#pragma once
+#include <hdf5.h>
+
+#include <string>
+
+#include "state.hpp"
+
+namespace gr {
+
+inline constexpr const char* state_format = "gr-state";
+inline constexpr int state_format_version = 1;
+
+// Writes the state into a file or group location.
+void write_state(hid_t loc, const State& s);
+// Reads and validates a state at a location; source names it in errors.
+State read_state(hid_t loc, const std::string& source);
+
+// Whole files: path "-" is a pipe.
+State load_state(const std::string& path);
+void save_state(const std::string& path, const State& s);
+
+}  // namespace gr

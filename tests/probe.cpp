@@ -1,0 +1,141 @@
+// gr-probe: runs the engine of lib/ on a state through scenarios that have an
+// analytic or conserved answer, and prints what it measured as TSV. It is a
+// test and benchmark helper, not a user tool.
+//   gr-probe collide STATE DT DURATION   one grain against the bottom wall
+//   gr-probe energy STATE STEPS SEED SPEED [DT_SCALE]   undamped, fixed walls: energy drift
+//   gr-probe steps STATE STEPS           microseconds per step, loaded piston
+//   gr-probe damage STATE OUT WHAT [VALUE]   a broken copy, for the error tests:
+//       WHAT = format (VALUE: the layout name), version (VALUE: a number) or
+//       drop (VALUE: a dataset path to remove)
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include <hdf5_hl.h>
+
+#include "byte_stream.hpp"
+#include "error.hpp"
+#include "h5file.hpp"
+#include "integrator.hpp"
+#include "state_io.hpp"
+
+namespace {
+
+int collide(gr::State s, double dt, double duration) {
+  s.dt = dt;
+  gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{});
+  const double radius = 0.5 * s.diameter[0];
+  const double v_in = s.vy[0];
+  double t_start = NAN, t_end = NAN, f_peak = 0.0;
+  double prev_pen = radius - (s.y[0] - s.walls.bottom), prev_t = s.time;
+  const long steps = static_cast<long>(duration / dt);
+  for (long k = 0; k < steps; ++k) {
+    run.step();
+    const double pen = radius - (s.y[0] - s.walls.bottom);
+    // The penetration is nearly linear in time where it crosses zero (the
+    // force vanishes there), so linear interpolation finds the crossing.
+    if (prev_pen <= 0 && pen > 0) t_start = prev_t + (s.time - prev_t) * (-prev_pen) / (pen - prev_pen);
+    if (prev_pen > 0 && pen <= 0) t_end = prev_t + (s.time - prev_t) * prev_pen / (prev_pen - pen);
+    f_peak = std::max(f_peak, -run.forces().on_bottom.y);
+    prev_pen = pen;
+    prev_t = s.time;
+  }
+  std::printf("# t_contact f_peak v_in v_out restitution\n%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n", t_end - t_start,
+              f_peak, v_in, s.vy[0], -s.vy[0] / v_in);
+  return 0;
+}
+
+int energy(gr::State s, long steps, unsigned long seed, double speed, double dt_scale) {
+  s.model.gamma_n = s.model.gamma_s = 0.0;
+  s.model.gravity_x = s.model.gravity_y = 0.0;
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, seed);
+  for (size_t i = 0; i < s.size(); ++i) {
+    s.vx[i] = gsl_ran_gaussian(rng, speed);
+    s.vy[i] = gsl_ran_gaussian(rng, speed);
+    s.spin[i] = gsl_ran_gaussian(rng, speed) / s.diameter[i];
+  }
+  gsl_rng_free(rng);
+  // The tools' rule for the step: resolve an impact at twice the speed.
+  const double v = 2 * 3 * speed;
+  s.dt = dt_scale * gr::stable_dt(s, std::pow(5 * 0.5 * v * v / (4 * s.model.hertz_g), 0.4));
+  gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{});
+  const double e0 = run.total_energy();
+  const double ke0 = run.kinetic_energy();
+  double max_drift = 0.0;
+  for (long k = 0; k < steps; ++k) {
+    run.step();
+    if (k % 10 == 0) max_drift = std::max(max_drift, std::fabs(run.total_energy() - e0) / e0);
+  }
+  gr::check_bounded(s, true);
+  std::printf("# steps dt e0 kinetic0_fraction max_rel_drift final_rel_drift rebuilds\n");
+  std::printf("%ld\t%.6g\t%.12g\t%.6g\t%.6g\t%.6g\t%ld\n", steps, s.dt, e0, ke0 / e0, max_drift,
+              std::fabs(run.total_energy() - e0) / e0, run.neighbours().builds());
+  return 0;
+}
+
+int time_steps(gr::State s, long steps) {
+  gr::PistonLoad load;
+  load.p = s.piston.static_load;
+  gr::PistonFreedom free;
+  free.y = true;
+  gr::Integrator run(s, gr::ForceConfig::of(s), load, free);
+  run.run(steps / 10);  // warm up
+  const auto t0 = std::chrono::steady_clock::now();
+  run.run(steps);
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  gr::check_bounded(s, true);
+  std::printf("# n steps us_per_step ns_per_grain_step\n%zu\t%ld\t%.4g\t%.4g\n", s.size(), steps, us / steps,
+              1e3 * us / steps / static_cast<double>(s.size()));
+  return 0;
+}
+
+int damage(const std::string& in, const std::string& out, const std::string& what, const std::string& value) {
+  std::string bytes = gr::read_all(in);
+  hid_t file = H5LTopen_file_image(bytes.data(), bytes.size(), H5LT_FILE_IMAGE_OPEN_RW);
+  if (file < 0) throw gr::data_error(in, "cannot open");
+  if (what == "format") {
+    H5Adelete(file, "format");
+    gr::h5::write_attr(file, "format", value);
+  } else if (what == "version") {
+    H5Adelete(file, "format_version");
+    gr::h5::write_attr(file, "format_version", std::atof(value.c_str()));
+  } else if (what == "drop") {
+    if (H5Ldelete(file, value.c_str(), H5P_DEFAULT) < 0) throw gr::data_error(in, "no " + value);
+  } else {
+    throw gr::usage_error(what, "unknown damage");
+  }
+  H5Fflush(file, H5F_SCOPE_GLOBAL);
+  ssize_t size = H5Fget_file_image(file, nullptr, 0);
+  std::string image(static_cast<size_t>(size), '\0');
+  H5Fget_file_image(file, image.data(), image.size());
+  H5Fclose(file);
+  gr::write_atomic(out, image, true);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const std::string what = argc > 2 ? argv[1] : "";
+    if (what == "collide" && argc == 5)
+      return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
+    if (what == "energy" && (argc == 6 || argc == 7))
+      return energy(gr::load_state(argv[2]), std::atol(argv[3]), std::strtoul(argv[4], nullptr, 10),
+                    std::atof(argv[5]), argc == 7 ? std::atof(argv[6]) : 1.0);
+    if (what == "damage" && argc == 6) return damage(argv[2], argv[3], argv[4], argv[5]);
+    if (what == "steps" && argc == 4) return time_steps(gr::load_state(argv[2]), std::atol(argv[3]));
+    std::cerr << "usage: see the comment at the top of tests/probe.cpp\n";
+    return 2;
+  } catch (const gr::Error& e) {
+    std::cerr << "gr-probe: " << e.subject() << ": " << e.what() << "\n";
+    return e.code();
+  }
+}

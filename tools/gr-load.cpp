@@ -1,0 +1,81 @@
+// gr-load: load a packing to a static pressure p, increment by increment.
+#include "byte_stream.hpp"
+#include "error.hpp"
+#include "loading.hpp"
+#include "model_options.hpp"
+#include "state_io.hpp"
+#include "tool.hpp"
+
+namespace {
+
+gr::ToolSpec spec() {
+  using gr::Bound;
+  using gr::OptionKind;
+  gr::ToolSpec t;
+  t.name = "gr-load";
+  t.purpose = "load a granular packing to a static piston force";
+  t.synopsis = "[options] [STATE] [-o STATE]";
+  t.description = {
+      "gr-load reads a state (gr-state(5); a drive record's /state is read as well), releases the piston and "
+      "raises the static load on it in INCREMENTS equal steps to P, bringing the packing to rest after each "
+      "step (DESIGN.md 2, step 2). P is the total downward force on the piston, not a force per grain or per "
+      "length: the paper's p = 0.005 gives 1.92e-4 per grain touching the piston with its 26 such grains.",
+      "The piston moves in y only, under the load and the forces of the grains on it; its x stays fixed. "
+      "Gravity is removed before loading unless --gravity on, and the output state records the gravity that "
+      "applies from then on.",
+      "The output is at rest: all velocities and spins are zero, and its time step dt is chosen afresh from "
+      "the stiffest contact (a fortieth of the period of two small grains joined by the Hertz tangent "
+      "stiffness 1.5 g delta^(1/2) of the largest overlap)."};
+  t.options = {
+      {"pressure", 'p', OptionKind::real, "0.005", "P", "Total static force on the piston.",
+       Bound::non_negative},
+      {"increments", 0, OptionKind::integer, "10", "K", "Number of equal load increments.", Bound::positive},
+      {"gravity", 0, OptionKind::text, "off", "on|off",
+       "Whether the preparation's gravity stays on during loading and in the output.", Bound::none},
+      {"piston-mass", 0, OptionKind::real, "0", "M", "Piston mass; 0 keeps the state's.", Bound::non_negative},
+      {"ftol", 0, OptionKind::real, "1e-4", "TOL",
+       "Settle criterion: at rest when every grain's net force is below TOL times the mean grain-grain contact "
+       "force and the piston's net force below TOL times the current load.",
+       Bound::positive},
+      gr::report_option(),
+      gr::output_option("the loaded state"),
+      gr::quiet_option(),
+  };
+  t.sections = {{"Settle criterion",
+                 {"Each increment is brought to rest by FIRE (Bitzek et al., PRL 97, 170201, 2006) on the "
+                  "conservative forces (contacts, gravity when on, the load on the piston); the damping of the "
+                  "contact law plays no part in a static state. The criterion is the force one of --ftol, "
+                  "checked at every FIRE iteration; velocities are then set to zero. A packing that does not "
+                  "come to rest in 2e6 iterations is an error (exit 3)."}},
+                gr::summary_section()};
+  t.examples = {{"gr-load -p 0.005 packed.h5 -o loaded.h5", "The paper's base pressure."},
+                {"gr-pack -n 100 | gr-load -p 0.01 --report summary.tsv > loaded.h5",
+                 "Through a pipe, with the summary kept as a table."}};
+  t.see_also = {"gr-pack(1)", "gr-state(5)"};
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const gr::ToolSpec tool = spec();
+  return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
+    gr::LoadSettings ls;
+    ls.p = args.real("pressure");
+    ls.increments = args.integer("increments");
+    const std::string gravity = args.text("gravity");
+    if (gravity != "on" && gravity != "off") throw gr::usage_error("--gravity", "must be on or off, got '" + gravity + "'");
+    ls.gravity = gravity == "on";
+    ls.piston_mass = args.real("piston-mass");
+    ls.relax.ftol = args.real("ftol");
+
+    gr::State s = gr::load_state(args.input());
+
+    gr::Progress progress(tool.name, gr::stderr_is_terminal() && !args.flag("quiet"));
+    gr::load(s, ls, progress);
+
+    s.history.push_back(gr::history_line(tool, args));
+    gr::save_state(args.text("output"), s);
+    gr::report_summary(tool, args, s);
+  });
+}

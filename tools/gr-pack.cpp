@@ -1,0 +1,127 @@
+// gr-pack: make an unloaded granular packing by the paper's pouring protocol,
+// or import one from a table.
+#include <cstdio>
+
+#include "byte_stream.hpp"
+#include "error.hpp"
+#include "model_options.hpp"
+#include "packing.hpp"
+#include "state_io.hpp"
+#include "tool.hpp"
+
+namespace {
+
+gr::ToolSpec spec() {
+  using gr::Bound;
+  using gr::OptionKind;
+  gr::ToolSpec t;
+  t.name = "gr-pack";
+  t.purpose = "make an unloaded 2D bidisperse granular packing";
+  t.synopsis = "[options] [-o STATE]";
+  t.max_inputs = 0;
+  t.description = {
+      "gr-pack pours N disks, a mixture of small (diameter 1) and large (diameter RATIO) grains, into a box and "
+      "brings them to rest, following the preparation of Olson Reichhardt et al. (DESIGN.md 2, step 1). The "
+      "result is an unloaded state (gr-state(5)) for gr-load(1).",
+      "The grains start as a granular gas on a jittered lattice, moving at GAS-SPEED in random directions. "
+      "With the left wall open and the piston held at the top, gravity GRAVITY along +x settles them against "
+      "the right wall; a background drag of rate GRAVITY/0.02 (terminal speed 0.02) damps the pour, which "
+      "lasts long enough for the gas to fall and 5 drag times more. FIRE then brings the pile to rest. The "
+      "left wall closes at the packing's edge (x = 0), gravity turns to -y, the packing settles for 5 drag "
+      "times and FIRE brings it to rest again. The state keeps gravity (0, -GRAVITY); gr-load removes it by "
+      "default. The drag and FIRE act only here, never in a measurement.",
+      "The box height is chosen so that the packing's height over width is ASPECT, assuming an area fraction "
+      "of 0.84; the width follows from the pour. With the defaults about 26 grains touch the piston at "
+      "N = 700, as in the paper.",
+      "With --import FILE the protocol is skipped: the grains are read from a TSV with columns x, y and "
+      "diameter (optionally vx, vy and spin), and the box is --box or the tightest box around the grains. "
+      "Gravity is then (0, -GRAVITY)."};
+  t.options = {
+      {"grains", 'n', OptionKind::integer, "700", "N", "Number of grains.", Bound::positive},
+      {"ratio", 0, OptionKind::real, "1.4", "RATIO", "Diameter of the large grains over that of the small.",
+       Bound::positive},
+      {"large-fraction", 0, OptionKind::real, "0.5", "F", "Fraction of large grains (rounded to a whole number).",
+       Bound::non_negative},
+      {"seed", 0, OptionKind::integer, "1", "SEED", "Seed of the random gas (GSL mt19937).", Bound::non_negative},
+      {"aspect", 0, OptionKind::real, "0.57", "H/W", "Height over width of the packed box.", Bound::positive},
+      {"gravity", 0, OptionKind::real, "1e-4", "G_G",
+       "Gravitational acceleration g_g of the preparation; the weight of grain i is m_i g_g.",
+       Bound::non_negative},
+      {"gas-speed", 0, OptionKind::real, "0.01", "V", "Initial speed of the grains in the gas.",
+       Bound::non_negative},
+      {"piston-mass", 0, OptionKind::real, "0", "M",
+       "Piston mass; 0 gives the mass of one layer of grains across the box: width / mean diameter times the "
+       "mean grain mass.",
+       Bound::non_negative},
+      {"ftol", 0, OptionKind::real, "1e-4", "TOL",
+       "At rest when every grain's net force is below TOL times the mean grain-grain contact force.",
+       Bound::positive},
+      {"import", 0, OptionKind::text, "", "FILE", "Read the grains from a TSV instead of pouring them.",
+       Bound::none},
+      {"box", 0, OptionKind::text, "", "L,R,B,T",
+       "With --import: left, right and bottom walls and the piston height.", Bound::none},
+  };
+  for (auto& o : gr::model_options()) t.options.push_back(o);
+  t.options.push_back(gr::report_option());
+  t.options.push_back(gr::output_option("the state"));
+  t.options.push_back(gr::quiet_option());
+  t.sections = {gr::summary_section(),
+                {"Departures",
+                 {"The paper gives no gravity, gas speed or piston mass; the defaults above are ours. The "
+                  "pour uses a background drag and FIRE to come to rest in reasonable time, as DESIGN.md "
+                  "allows for preparation."}}};
+  t.examples = {{"gr-pack -n 700 -o packed.h5", "The paper's packing."},
+                {"gr-pack -n 60 | gr-load -p 0.005 > loaded.h5", "A small packing, loaded, through a pipe."},
+                {"gr-pack --import column.tsv --box 0,1,0,10.2 --gravity 0 -o column.h5",
+                 "An exact configuration from a table."}};
+  t.see_also = {"gr-load(1)", "gr-state(5)"};
+  return t;
+}
+
+gr::ImportBox parse_box(const std::string& text) {
+  gr::ImportBox b;
+  b.given = true;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf%c", &b.left, &b.right, &b.bottom, &b.top, &tail) != 4 ||
+      !(b.right > b.left && b.top > b.bottom))
+    throw gr::usage_error("--box", "expected L,R,B,T with L < R and B < T, got '" + text + "'");
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const gr::ToolSpec tool = spec();
+  return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
+    gr::Model model = gr::model_from(args);
+    gr::State s;
+    if (args.has("import")) {
+      for (const char* o : {"grains", "ratio", "large-fraction", "seed", "aspect", "gas-speed"})
+        if (args.given(o)) throw gr::usage_error("--" + std::string(o), "has no meaning with --import");
+      const std::string path = args.text("import");
+      gr::ImportBox box = args.has("box") ? parse_box(args.text("box")) : gr::ImportBox{};
+      model.gravity_y = -args.real("gravity");
+      s = gr::import_packing(gr::parse_tsv(gr::read_all(path), path), path, box, model, args.real("piston-mass"));
+    } else {
+      if (args.has("box")) throw gr::usage_error("--box", "needs --import");
+      if (args.real("large-fraction") > 1) throw gr::usage_error("--large-fraction", "must be at most 1");
+      if (!(args.real("gravity") > 0)) throw gr::usage_error("--gravity", "pouring needs a positive gravity");
+      gr::PackSettings ps;
+      ps.n = args.integer("grains");
+      ps.size_ratio = args.real("ratio");
+      ps.large_fraction = args.real("large-fraction");
+      ps.seed = static_cast<unsigned long>(args.integer("seed"));
+      ps.aspect = args.real("aspect");
+      ps.gravity = args.real("gravity");
+      ps.gas_speed = args.real("gas-speed");
+      ps.piston_mass = args.real("piston-mass");
+      ps.model = model;
+      ps.relax.ftol = args.real("ftol");
+      gr::Progress progress(tool.name, gr::stderr_is_terminal() && !args.flag("quiet"));
+      s = gr::pour(ps, progress);
+    }
+    s.history.push_back(gr::history_line(tool, args));
+    gr::save_state(args.text("output"), s);
+    gr::report_summary(tool, args, s);
+  });
+}
