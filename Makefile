@@ -50,7 +50,7 @@ build/tests/%.o: tests/%.cpp | $(DEPS_OK)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
 
 build/libgr.a: $(LIB_OBJ)
-	$(AR) rcs $@ $^
+	rm -f $@ && $(AR) rcs $@ $^
 
 bin/%: build/tools/%.o build/libgr.a
 	@mkdir -p $(@D)

@@ -2,16 +2,25 @@
 // that every tool works in a pipe and never leaves a partial output.
 #pragma once
 #include <string>
+#include <vector>
 
 namespace gr {
 
 // Reads all of path ("-": standard input). Refuses an interactive terminal.
 std::string read_all(const std::string& path);
 
-// Writes bytes to path ("-": standard output) under a temporary name in the
-// same directory, then renames it; on failure nothing is left. A binary
-// stream is refused on a terminal.
-void write_atomic(const std::string& path, const std::string& bytes, bool binary);
+struct OutputFile {
+  std::string path;  // "-": standard output
+  std::string bytes;
+  bool binary;       // refused on a terminal
+};
+
+// Writes every file under a temporary name in its directory, then renames
+// them all: on failure none is left, partial or whole.
+void write_outputs(const std::vector<OutputFile>& files);
+inline void write_atomic(const std::string& path, const std::string& bytes, bool binary) {
+  write_outputs({{path, bytes, binary}});
+}
 
 // Whether stderr is a terminal (progress is shown only there).
 bool stderr_is_terminal();

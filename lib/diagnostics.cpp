@@ -91,7 +91,7 @@ PackingSummary summarise(const State& s) {
   m.bottom_force = -f.on_bottom.y;
   m.left_force = -f.on_left.x;
   m.right_force = f.on_right.x;
-  m.weight = -mass * s.model.gravity_y;
+  m.weight = 0.0 - mass * s.model.gravity_y;  // 0, not -0, without gravity
   m.static_load = s.piston.static_load;
   m.kinetic_energy = ke;
   return m;

@@ -162,10 +162,4 @@ State load_state(const std::string& path) {
   return read_state(root, source);
 }
 
-void save_state(const std::string& path, const State& s) {
-  H5File file = H5File::create();
-  write_state(file.id(), s);
-  write_atomic(path, file.image(), true);
-}
-
 }  // namespace gr

@@ -17,8 +17,7 @@ void write_state(hid_t loc, const State& s);
 // Reads and validates a state at a location; source names it in errors.
 State read_state(hid_t loc, const std::string& source);
 
-// Whole files: path "-" is a pipe.
+// A whole file; path "-" is standard input.
 State load_state(const std::string& path);
-void save_state(const std::string& path, const State& s);
 
 }  // namespace gr

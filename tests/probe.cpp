@@ -2,6 +2,7 @@
 // analytic or conserved answer, and prints what it measured as TSV. It is a
 // test and benchmark helper, not a user tool.
 //   gr-probe collide STATE DT DURATION   one grain against the bottom wall
+//   gr-probe run STATE DT DURATION       final positions, velocities and spins
 //   gr-probe energy STATE STEPS SEED SPEED [DT_SCALE]   undamped, fixed walls: energy drift
 //   gr-probe steps STATE STEPS           microseconds per step, loaded piston
 //   gr-probe damage STATE OUT WHAT [VALUE]   a broken copy, for the error tests:
@@ -48,6 +49,17 @@ int collide(gr::State s, double dt, double duration) {
   }
   std::printf("# t_contact f_peak v_in v_out restitution\n%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n", t_end - t_start,
               f_peak, v_in, s.vy[0], -s.vy[0] / v_in);
+  return 0;
+}
+
+int run_for(gr::State s, double dt, double duration) {
+  s.dt = dt;
+  gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{});
+  run.run(static_cast<long>(duration / dt));
+  std::printf("# i x y vx vy spin radius\n");
+  for (size_t i = 0; i < s.size(); ++i)
+    std::printf("%zu\t%.12g\t%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n", i, s.x[i], s.y[i], s.vx[i], s.vy[i], s.spin[i],
+                0.5 * s.diameter[i]);
   return 0;
 }
 
@@ -127,6 +139,7 @@ int main(int argc, char** argv) {
     const std::string what = argc > 2 ? argv[1] : "";
     if (what == "collide" && argc == 5)
       return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
+    if (what == "run" && argc == 5) return run_for(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
     if (what == "energy" && (argc == 6 || argc == 7))
       return energy(gr::load_state(argv[2]), std::atol(argv[3]), std::strtoul(argv[4], nullptr, 10),
                     std::atof(argv[5]), argc == 7 ? std::atof(argv[6]) : 1.0);

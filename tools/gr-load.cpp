@@ -2,7 +2,7 @@
 #include "byte_stream.hpp"
 #include "error.hpp"
 #include "loading.hpp"
-#include "model_options.hpp"
+#include "state_tool.hpp"
 #include "state_io.hpp"
 #include "tool.hpp"
 
@@ -18,7 +18,7 @@ gr::ToolSpec spec() {
   t.description = {
       "gr-load reads a state (gr-state(5); a drive record's /state is read as well), releases the piston and "
       "raises the static load on it in INCREMENTS equal steps to P, bringing the packing to rest after each "
-      "step (DESIGN.md 2, step 2). P is the total downward force on the piston, not a force per grain or per "
+      "step (the paper, section II). P is the total downward force on the piston, not a force per grain or per "
       "length: the paper's p = 0.005 gives 1.92e-4 per grain touching the piston with its 26 such grains.",
       "The piston moves in y only, under the load and the forces of the grains on it; its x stays fixed. "
       "Gravity is removed before loading unless --gravity on, and the output state records the gravity that "
@@ -74,8 +74,6 @@ int main(int argc, char** argv) {
     gr::Progress progress(tool.name, gr::stderr_is_terminal() && !args.flag("quiet"));
     gr::load(s, ls, progress);
 
-    s.history.push_back(gr::history_line(tool, args));
-    gr::save_state(args.text("output"), s);
-    gr::report_summary(tool, args, s);
+    gr::write_state_outputs(tool, args, s);
   });
 }

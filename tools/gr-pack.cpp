@@ -4,7 +4,7 @@
 
 #include "byte_stream.hpp"
 #include "error.hpp"
-#include "model_options.hpp"
+#include "state_tool.hpp"
 #include "packing.hpp"
 #include "state_io.hpp"
 #include "tool.hpp"
@@ -21,7 +21,7 @@ gr::ToolSpec spec() {
   t.max_inputs = 0;
   t.description = {
       "gr-pack pours N disks, a mixture of small (diameter 1) and large (diameter RATIO) grains, into a box and "
-      "brings them to rest, following the preparation of Olson Reichhardt et al. (DESIGN.md 2, step 1). The "
+      "brings them to rest, following the preparation of Olson Reichhardt et al. (the paper), section II. The "
       "result is an unloaded state (gr-state(5)) for gr-load(1).",
       "The grains start as a granular gas on a jittered lattice, moving at GAS-SPEED in random directions. "
       "With the left wall open and the piston held at the top, gravity GRAVITY along +x settles them against "
@@ -68,7 +68,7 @@ gr::ToolSpec spec() {
   t.sections = {gr::summary_section(),
                 {"Departures",
                  {"The paper gives no gravity, gas speed or piston mass; the defaults above are ours. The "
-                  "pour uses a background drag and FIRE to come to rest in reasonable time, as DESIGN.md "
+                  "pour uses a background drag and FIRE to come to rest in reasonable time, as the team design (DESIGN.md) "
                   "allows for preparation."}}};
   t.examples = {{"gr-pack -n 700 -o packed.h5", "The paper's packing."},
                 {"gr-pack -n 60 | gr-load -p 0.005 > loaded.h5", "A small packing, loaded, through a pipe."},
@@ -120,8 +120,6 @@ int main(int argc, char** argv) {
       gr::Progress progress(tool.name, gr::stderr_is_terminal() && !args.flag("quiet"));
       s = gr::pour(ps, progress);
     }
-    s.history.push_back(gr::history_line(tool, args));
-    gr::save_state(args.text("output"), s);
-    gr::report_summary(tool, args, s);
+    gr::write_state_outputs(tool, args, s);
   });
 }

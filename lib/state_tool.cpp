@@ -1,8 +1,10 @@
-#include "model_options.hpp"
+#include "state_tool.hpp"
 
 #include <iostream>
 
 #include "byte_stream.hpp"
+#include "h5file.hpp"
+#include "state_io.hpp"
 #include "error.hpp"
 #include "tsv.hpp"
 
@@ -16,8 +18,8 @@ std::vector<OptionSpec> model_options() {
       {"gamma-s", 0, OptionKind::real, "0.1", "GAMMA", "Tangential damping gamma_s.", Bound::non_negative},
       {"tangential", 0, OptionKind::text, "surface", "surface|centre",
        "Relative velocity seen by the tangential damping: 'surface', the velocity of the two surfaces at "
-       "the contact point, spins included (DESIGN.md); 'centre', the velocity of the centres, the paper's "
-       "literal reading, which leaves spins undriven.",
+       "the contact point, spins included (the standard reading, and the default); 'centre', the velocity of the centres, the paper's "
+       "literal reading: the torques still spin the grains, but the spins do not act back on the forces.",
        Bound::none},
   };
 }
@@ -41,15 +43,16 @@ OptionSpec report_option() {
           Bound::none};
 }
 
-void report_summary(const ToolSpec& tool, const Args& args, const State& s) {
+void write_state_outputs(const ToolSpec& tool, const Args& args, State& s) {
+  s.history.push_back(history_line(tool, args));
+  H5File file = H5File::create();
+  write_state(file.id(), s);
   const PackingSummary m = summarise(s);
+  std::vector<OutputFile> outputs = {{args.text("output"), file.image(), true}};
+  if (args.has("report")) outputs.push_back({args.text("report"), format_tsv(summary_table(m)), false});
+  write_outputs(outputs);
   if (!args.flag("quiet")) std::cerr << tool.name << ": " << summary_line(m) << "\n";
-  if (args.has("report")) write_atomic(args.text("report"), format_tsv(summary_table(m)), false);
 }
-
-}  // namespace gr
-
-namespace gr {
 
 ManSection summary_section() {
   return {"Summary",

@@ -1,0 +1,88 @@
+#!/usr/bin/env bats
+# The engine against analytic mechanics: Hertz impacts on a wall, rolling
+# on a wall, and conservation of energy without damping.
+load helpers
+
+# hertz_wall D V G: one grain of diameter D falling at speed V onto the bottom
+# wall, with Hertz constant G and no damping; writes hit.tsv.
+hertz_wall() {
+  printf '# x y diameter vx vy\n5 %s %s 0 -%s\n' "$(awk -v d="$1" 'BEGIN{print d/2 + 0.05}')" "$1" "$2" > one.tsv
+  gr-pack -q --import one.tsv --box 0,10,0,10 --gravity 0 --gamma-n 0 --gamma-s 0 --hertz-g "$3" -o one.h5
+  gr-probe collide one.h5 "$4" 60 > hit.tsv
+}
+
+# The image pair of DESIGN.md 5: m = m_i/2 = D^2/2, v = 2 V, k = G.
+hertz_expect() {
+  awk -v d="$1" -v v="$2" -v k="$3" 'BEGIN {
+    m = d * d / 2; u = 2 * v
+    printf "%.12g %.12g\n", 3.21807 * (m / k) ^ 0.4 * u ^ -0.2, k * ((5 * m * u * u / (4 * k)) ^ 0.4) ^ 1.5 }'
+}
+
+@test "a small grain hits the wall: Hertz contact time and peak force within 0.5%" {
+  hertz_wall 1 0.01 10 0.002
+  read -r tc fpeak <<< "$(hertz_expect 1 0.01 10)"
+  close_to "$(col hit.tsv t_contact)" "$tc" 0.005
+  close_to "$(col hit.tsv f_peak)" "$fpeak" 0.005
+  close_to "$(col hit.tsv restitution)" 1 1e-6
+}
+
+@test "a large grain hits a stiffer wall faster: Hertz contact time and peak force within 0.5%" {
+  hertz_wall 1.4 0.05 25 0.001
+  read -r tc fpeak <<< "$(hertz_expect 1.4 0.05 25)"
+  close_to "$(col hit.tsv t_contact)" "$tc" 0.005
+  close_to "$(col hit.tsv f_peak)" "$fpeak" 0.005
+}
+
+@test "normal damping: restitution below 1 and falling as gamma_n grows" {
+  printf '# x y diameter vx vy\n5 0.55 1 0 -0.01\n' > one.tsv
+  for g in 0.1 0.3; do
+    gr-pack -q --import one.tsv --box 0,10,0,10 --gravity 0 --gamma-n "$g" -o "g$g.h5"
+    gr-probe collide "g$g.h5" 0.002 60 > "hit$g.tsv"
+  done
+  e1=$(col hit0.1.tsv restitution)
+  e3=$(col hit0.3.tsv restitution)
+  less_than "$e1" 0.999
+  less_than "$e3" "$e1"
+  less_than 0 "$e3"
+}
+
+# A grain sliding on the wall without spin: the tangential damping acts at
+# the contact point, so the angular momentum about it is conserved and the
+# grain ends rolling at v0 / (1 + I/(m R^2)) = 2 v0 / 3.
+@test "surface velocity: a sliding grain ends rolling at 2/3 of its speed" {
+  # Resting depth under gravity 0.01: the image overlap (m g_g / g)^(2/3) = 0.01.
+  printf '# x y diameter vx vy spin\n5 0.495 1 0.01 0 0\n' > slide.tsv
+  gr-pack -q --import slide.tsv --box 0,100,0,10 --gravity 0.01 -o slide.h5
+  gr-probe run slide.h5 0.01 100 > end.tsv
+  close_to "$(col end.tsv vx)" "$(awk 'BEGIN{print 0.01 * 2 / 3}')" 1e-3
+  # Rolling without slip: v = -omega R.
+  close_to "$(col end.tsv spin)" "$(awk 'BEGIN{print -0.01 * 2 / 3 / 0.5}')" 1e-3
+}
+
+# With the centre velocity the damping never sees the spin: the wall stops
+# the grain, and the torque R F spins it to -R m v0 / I without feedback.
+@test "centre velocity (the paper's literal reading): the wall stops the slide, the spin does not act back" {
+  printf '# x y diameter vx vy spin\n5 0.495 1 0.01 0 0\n' > slide.tsv
+  gr-pack -q --import slide.tsv --box 0,100,0,10 --gravity 0.01 --tangential centre -o slide.h5
+  gr-probe run slide.h5 0.01 200 > end.tsv
+  less_than "$(col end.tsv vx)" 1e-6
+  close_to "$(col end.tsv spin)" "$(awk 'BEGIN{print -0.5 * 1 * 0.01 / (1 / 8)}')" 1e-3
+}
+
+@test "no damping, fixed walls: energy of a small packing conserved to 1e-4 over 1e5 steps" {
+  gr-pack -q -n 30 --seed 3 | gr-load -q -p 0.005 > loaded.h5
+  # Random velocities of 0.001 (rms, per component); a fifth of the default
+  # step (a 200th of the stiffest period); the next test checks the order.
+  gr-probe energy loaded.h5 100000 7 0.001 0.2 > e.tsv
+  less_than "$(col e.tsv kinetic0_fraction)" 0.99   # contacts store energy too
+  less_than "$(col e.tsv max_rel_drift)" 1e-4
+}
+
+@test "velocity Verlet is second order: halving dt cuts the energy error about fourfold" {
+  gr-pack -q -n 30 --seed 3 | gr-load -q -p 0.005 > loaded.h5
+  gr-probe energy loaded.h5 40000 7 0.003 1 > e1.tsv
+  gr-probe energy loaded.h5 80000 7 0.003 0.5 > e2.tsv
+  ratio=$(awk -v a="$(col e1.tsv max_rel_drift)" -v b="$(col e2.tsv max_rel_drift)" 'BEGIN{print a / b}')
+  less_than 3 "$ratio"
+  less_than "$ratio" 5.5
+}

@@ -1,0 +1,90 @@
+#!/usr/bin/env bats
+# Bad input: one line naming the tool, the input and the fault; exit 2 for
+# usage, 1 for data; never an output file, partial or temporary.
+load helpers
+
+# fails CODE PATTERN CMD...: CMD exits with CODE and prints one line matching PATTERN.
+fails() {
+  local code=$1 pattern=$2
+  shift 2
+  run "$@"
+  [ "$status" -eq "$code" ] || { echo "exit $status, expected $code: $output" >&2; return 1; }
+  [ "${#lines[@]}" -eq 1 ] || { echo "expected one line, got: $output" >&2; return 1; }
+  [[ "$output" =~ $pattern ]] || { echo "message '$output' does not match '$pattern'" >&2; return 1; }
+}
+
+@test "bad options: N <= 0, p < 0, unknown, repeated, non-numeric; exit 2, no output" {
+  fails 2 '^gr-pack: --grains: must be positive, got 0$' gr-pack -n 0 -o out.h5
+  fails 2 '^gr-pack: --grains: must be positive' gr-pack -n -3 -o out.h5
+  gr-pack -q -n 20 -o in.h5
+  fails 2 '^gr-load: --pressure: must not be negative, got -1$' gr-load -p -1 in.h5 -o out.h5
+  fails 2 '^gr-load: --pressure: must not be negative' gr-load --pressure=-0.5 in.h5 -o out.h5
+  fails 2 "^gr-load: unrecognised option '--presure'" gr-load --presure 1 in.h5 -o out.h5
+  fails 2 "^gr-load: option '--pressure' cannot be specified more than once" gr-load -p 1 -p 2 in.h5 -o out.h5
+  fails 2 "^gr-load: --pressure: 'abc' is not a number$" gr-load -p abc in.h5 -o out.h5
+  fails 2 "^gr-pack: --grains: '1.5' is not an integer$" gr-pack -n 1.5 -o out.h5
+  fails 2 "^gr-load: --gravity: must be on or off" gr-load --gravity maybe in.h5 -o out.h5
+  fails 2 "^gr-load: takes at most 1 input file" gr-load in.h5 in.h5 -o out.h5
+  fails 2 "^gr-pack: --seed: has no meaning with --import" gr-pack --import x.tsv --seed 3 -o out.h5
+  only_files in.h5
+}
+
+@test "an input that is not HDF5, empty, truncated: exit 1, no output" {
+  gr-pack -q -n 20 -o good.h5
+  echo "hello" > text.h5
+  : > empty.h5
+  head -c 2000 good.h5 > cut.h5
+  fails 1 '^gr-load: text.h5: not an HDF5 file$' gr-load text.h5 -o out.h5
+  fails 1 '^gr-load: empty.h5: empty input' gr-load empty.h5 -o out.h5
+  fails 1 '^gr-load: cut.h5: HDF5 file is truncated or damaged$' gr-load cut.h5 -o out.h5
+  fails 1 '^gr-load: standard input: not an HDF5 file$' gr-load -o out.h5 < text.h5
+  fails 1 '^gr-load: missing.h5: No such file or directory$' gr-load missing.h5 -o out.h5
+  only_files good.h5 text.h5 empty.h5 cut.h5
+}
+
+@test "another layout, another version, a missing dataset or group: exit 1, no output" {
+  gr-pack -q -n 20 -o good.h5
+  gr-probe damage good.h5 other.h5 format gr-record
+  gr-probe damage good.h5 future.h5 version 2
+  gr-probe damage good.h5 nomass.h5 drop /grains/mass
+  gr-probe damage good.h5 nowalls.h5 drop /walls
+  fails 1 "^gr-load: other.h5: layout 'gr-record' where a gr-state was expected$" gr-load other.h5 -o out.h5
+  fails 1 '^gr-load: future.h5: gr-state format_version 2 is not supported' gr-load future.h5 -o out.h5
+  fails 1 '^gr-load: nomass.h5: missing dataset /grains/mass$' gr-load nomass.h5 -o out.h5
+  fails 1 '^gr-load: nowalls.h5: missing group /walls$' gr-load nowalls.h5 -o out.h5
+  [ ! -e out.h5 ]
+}
+
+@test "an unwritable output: exit 1, the input untouched, nothing left behind" {
+  gr-pack -q -n 20 -o good.h5
+  mkdir locked && chmod 555 locked
+  fails 1 '^gr-load: /nonexistent/out.h5: cannot create' gr-load good.h5 -o /nonexistent/out.h5
+  if [ "$(id -u)" -ne 0 ]; then
+    fails 1 '^gr-load: locked/out.h5: cannot create' gr-load good.h5 -o locked/out.h5
+  fi
+  fails 1 '^gr-pack: /nonexistent/r.tsv: cannot create' gr-pack -q -n 20 --report /nonexistent/r.tsv -o p.h5
+  [ -z "$(ls -A locked)" ]
+  only_files good.h5 locked
+}
+
+@test "a bad import table: missing column, non-number, grain outside the box" {
+  printf '# x y\n1 1\n' > nodiam.tsv
+  printf '# x y diameter\n1 1 one\n' > word.tsv
+  printf '# x y diameter\n9 1 1\n' > outside.tsv
+  fails 1 "^gr-pack: nodiam.tsv: no column 'diameter'" gr-pack --import nodiam.tsv -o out.h5
+  fails 1 "^gr-pack: word.tsv: line 2: 'one' is not a number$" gr-pack --import word.tsv -o out.h5
+  fails 1 "^gr-pack: outside.tsv: grain 0 has its centre outside the box$" gr-pack --import outside.tsv --box 0,5,0,5 -o out.h5
+  fails 2 "^gr-pack: --box: expected L,R,B,T" gr-pack --import outside.tsv --box 0,5,0 -o out.h5
+  [ ! -e out.h5 ]
+}
+
+@test "HDF5 is not written to a terminal, and a terminal is not read as input" {
+  command -v script >/dev/null || skip "script(1) not installed"
+  gr-pack -q -n 20 -o good.h5
+  run script -qec "$ROOT/bin/gr-load -q good.h5" /dev/null
+  [ "$status" -eq 2 ]
+  [[ "$output" =~ "refusing to write HDF5 to a terminal" ]]
+  run script -qec "$ROOT/bin/gr-load -q -o out.h5" /dev/null
+  [ "$status" -eq 2 ]
+  [[ "$output" =~ "no input file given and standard input is a terminal" ]]
+}

@@ -1,0 +1,40 @@
+# Shared by the bats files: each test runs the real tools in a fresh
+# temporary directory (GMT's model), with the built tools first on PATH.
+ROOT="$(cd "$(dirname "${BATS_TEST_FILENAME}")/.." && pwd)"
+PATH="$ROOT/bin:$ROOT/build/tests:$PATH"
+load '/usr/lib/bats/bats-support/load'
+load '/usr/lib/bats/bats-assert/load'
+
+setup() {
+  cd "$BATS_TEST_TMPDIR" || return 1
+}
+
+# col FILE NAME [ROW]: the value in column NAME of a gr-tools TSV (row 1 by default).
+col() {
+  awk -v name="$2" -v row="${3:-1}" '
+    NR == 1 { for (i = 2; i <= NF; i++) if ($i == name) c = i - 1; next }
+    NR == row + 1 { if (!c) { print "no column " name > "/dev/stderr"; exit 1 } print $c; exit }
+  ' "$1"
+}
+
+# close_to A B REL: |A - B| <= REL * |B|, with the numbers shown on failure.
+close_to() {
+  awk -v a="$1" -v b="$2" -v rel="$3" 'BEGIN {
+    d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b
+    if (d <= rel * m) exit 0
+    printf "expected %s within %s (relative) of %s; off by %.3g relative\n", a, rel, b, (m > 0 ? d / m : d) > "/dev/stderr"
+    exit 1 }'
+}
+
+# less_than A B: A < B numerically.
+less_than() {
+  awk -v a="$1" -v b="$2" 'BEGIN { if (a + 0 < b + 0) exit 0; printf "expected %s < %s\n", a, b > "/dev/stderr"; exit 1 }'
+}
+
+# no_output_left: nothing but the listed files in the directory (no partial or temporary output).
+only_files() {
+  local have want
+  have=$(ls -A | sort | tr '\n' ' ')
+  want=$(printf '%s\n' "$@" | sort | tr '\n' ' ')
+  [ "$have" = "$want" ] || { echo "files here: $have; expected: $want" >&2; return 1; }
+}
