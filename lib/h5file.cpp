@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "byte_stream.hpp"
 #include "error.hpp"
 
 namespace gr {
@@ -79,6 +80,15 @@ H5File H5File::open_image(const std::string& bytes, const std::string& source) {
   return f;
 }
 
+H5File H5File::read(const std::string& path) {
+  return open_image(read_all(path), path == "-" ? "standard input" : path);
+}
+
+std::string H5File::format() const {
+  if (!h5::has_attr(id(), "format")) throw data_error(source_, "no 'format' attribute: not a gr-tools file");
+  return h5::read_attr_string(id(), "format", source_);
+}
+
 std::string H5File::image() const {
   H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
   ssize_t size = H5Fget_file_image(file_.get(), nullptr, 0);
@@ -125,6 +135,26 @@ void write_doubles(hid_t loc, const std::string& name, const double* data, size_
            H5Dclose);
   if (!set.valid() || (rows > 0 && H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
     throw std::runtime_error("cannot write dataset " + name);
+}
+
+void write_pairs(hid_t loc, const std::string& name, const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> out(2 * a.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    out[2 * i] = a[i];
+    out[2 * i + 1] = b[i];
+  }
+  write_doubles(loc, name, out.data(), a.size(), 2);
+}
+
+void read_pairs(hid_t loc, const std::string& name, size_t rows, const std::string& source, std::vector<double>& a,
+                std::vector<double>& b) {
+  const std::vector<double> in = read_doubles(loc, name, rows, 2, source);
+  a.resize(rows);
+  b.resize(rows);
+  for (size_t i = 0; i < rows; ++i) {
+    a[i] = in[2 * i];
+    b[i] = in[2 * i + 1];
+  }
 }
 
 namespace {
@@ -226,6 +256,34 @@ std::string read_attr_string(hid_t loc, const std::string& name, const std::stri
   if (H5Aread(attr.get(), type.get(), out.data()) < 0) throw data_error(source, "cannot read attribute " + name);
   out.resize(std::strlen(out.c_str()));
   return out;
+}
+
+void check_layout(hid_t loc, const std::string& format, int version, const std::string& source) {
+  if (!has_attr(loc, "format")) throw data_error(source, "no 'format' attribute: not a gr-tools file");
+  const std::string found = read_attr_string(loc, "format", source);
+  if (found != format) throw data_error(source, "layout '" + found + "' where a " + format + " was expected");
+  const double v = read_attr_double(loc, "format_version", source);
+  if (v != version)
+    throw data_error(source, format + " format_version " + std::to_string(static_cast<int>(v)) +
+                                 " is not supported (this build reads " + std::to_string(version) + ")");
+}
+
+void write_lines(hid_t loc, const std::string& name, const std::vector<std::string>& lines) {
+  std::string text;
+  for (const auto& l : lines) text += l + "\n";
+  write_attr(loc, name, text);
+}
+
+std::vector<std::string> read_lines(hid_t loc, const std::string& name, const std::string& source) {
+  std::vector<std::string> lines;
+  const std::string text = read_attr_string(loc, name, source);
+  for (size_t a = 0; a < text.size();) {
+    size_t b = text.find('\n', a);
+    if (b == std::string::npos) b = text.size();
+    if (b > a) lines.push_back(text.substr(a, b - a));
+    a = b + 1;
+  }
+  return lines;
 }
 
 }  // namespace h5

@@ -32,6 +32,10 @@ class H5File {
   static H5File create();
   // Opens a file image read-only; source names it in errors.
   static H5File open_image(const std::string& bytes, const std::string& source);
+  // Reads a whole file ("-": standard input) and opens it.
+  static H5File read(const std::string& path);
+  // The root's 'format' attribute; data_error when there is none.
+  std::string format() const;
   // The bytes of the file, ready to be written out.
   std::string image() const;
   hid_t id() const { return file_.get(); }
@@ -56,6 +60,10 @@ void write_doubles(hid_t loc, const std::string& name, const double* data, size_
 // Reads a dataset, which must be 1-D of length rows (cols == 0) or rows x cols.
 std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t rows, size_t cols,
                                  const std::string& source);
+// Two columns of equal length as one n x 2 dataset, and back.
+void write_pairs(hid_t loc, const std::string& name, const std::vector<double>& a, const std::vector<double>& b);
+void read_pairs(hid_t loc, const std::string& name, size_t rows, const std::string& source, std::vector<double>& a,
+                std::vector<double>& b);
 // The first dimension of a dataset.
 size_t length(hid_t loc, const std::string& name, const std::string& source);
 
@@ -67,6 +75,11 @@ std::vector<double> read_attr_doubles(hid_t loc, const std::string& name, size_t
                                       const std::string& source);
 std::string read_attr_string(hid_t loc, const std::string& name, const std::string& source);
 bool has_attr(hid_t loc, const std::string& name);
+// Checks the 'format' and 'format_version' attributes of a location.
+void check_layout(hid_t loc, const std::string& format, int version, const std::string& source);
+// A list of lines as one text attribute, newline-terminated.
+void write_lines(hid_t loc, const std::string& name, const std::vector<std::string>& lines);
+std::vector<std::string> read_lines(hid_t loc, const std::string& name, const std::string& source);
 
 }  // namespace h5
 }  // namespace gr

@@ -10,15 +10,18 @@
 
 namespace gr {
 
-// The load on the piston (DESIGN.md 1): -p y_hat + A sin(omega t) alpha_hat.
+// The load on the piston (DESIGN.md 1): -p y_hat + F sin(omega (t - t0)) alpha_hat,
+// F the force amplitude, t0 the start of the drive.
 struct PistonLoad {
   double p = 0.0;
   double amplitude = 0.0;
   double omega = 0.0;
+  double t0 = 0.0;
   bool shear = false;  // alpha = x when true, y otherwise
 
-  double fx(double t) const { return shear ? amplitude * std::sin(omega * t) : 0.0; }
-  double fy(double t) const { return -p + (shear ? 0.0 : amplitude * std::sin(omega * t)); }
+  double drive(double t) const { return amplitude * std::sin(omega * (t - t0)); }
+  double fx(double t) const { return shear ? drive(t) : 0.0; }
+  double fy(double t) const { return -p + (shear ? 0.0 : drive(t)); }
 };
 
 // Which piston coordinates move; a held coordinate keeps its velocity at 0.

@@ -1,59 +1,13 @@
 #include "state_io.hpp"
 
 #include <cmath>
-#include <sstream>
 
-#include "byte_stream.hpp"
 #include "error.hpp"
 #include "h5file.hpp"
 
 namespace gr {
 
 namespace {
-
-std::string join_lines(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const auto& l : lines) s += l + "\n";
-  return s;
-}
-
-std::vector<std::string> split_lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);)
-    if (!l.empty()) lines.push_back(l);
-  return lines;
-}
-
-std::vector<double> interleave(const std::vector<double>& a, const std::vector<double>& b) {
-  std::vector<double> out(2 * a.size());
-  for (size_t i = 0; i < a.size(); ++i) {
-    out[2 * i] = a[i];
-    out[2 * i + 1] = b[i];
-  }
-  return out;
-}
-
-void deinterleave(const std::vector<double>& in, std::vector<double>& a, std::vector<double>& b) {
-  size_t n = in.size() / 2;
-  a.resize(n);
-  b.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    a[i] = in[2 * i];
-    b[i] = in[2 * i + 1];
-  }
-}
-
-void check_format(hid_t loc, const std::string& source) {
-  if (!h5::has_attr(loc, "format")) throw data_error(source, "no 'format' attribute: not a gr-tools file");
-  std::string format = h5::read_attr_string(loc, "format", source);
-  if (format != state_format)
-    throw data_error(source, "layout '" + format + "' where a " + state_format + " was expected");
-  double version = h5::read_attr_double(loc, "format_version", source);
-  if (version != state_format_version)
-    throw data_error(source, std::string(state_format) + " format_version " + std::to_string(static_cast<int>(version)) +
-                                 " is not supported (this build reads " + std::to_string(state_format_version) + ")");
-}
 
 void check_finite(const std::vector<double>& v, const std::string& what, const std::string& source) {
   for (double x : v)
@@ -73,12 +27,12 @@ void write_state(hid_t loc, const State& s) {
   h5::write_attr(loc, "tangential_velocity", to_string(s.model.tangential));
   h5::write_attr(loc, "time", s.time);
   h5::write_attr(loc, "dt", s.dt);
-  h5::write_attr(loc, "history", join_lines(s.history));
+  h5::write_lines(loc, "history", s.history);
 
   H5Id grains = h5::create_group(loc, "grains");
   hid_t g = grains.get();
-  h5::write_doubles(g, "position", interleave(s.x, s.y).data(), n, 2);
-  h5::write_doubles(g, "velocity", interleave(s.vx, s.vy).data(), n, 2);
+  h5::write_pairs(g, "position", s.x, s.y);
+  h5::write_pairs(g, "velocity", s.vx, s.vy);
   h5::write_doubles(g, "angle", s.angle.data(), n, 0);
   h5::write_doubles(g, "spin", s.spin.data(), n, 0);
   h5::write_doubles(g, "diameter", s.diameter.data(), n, 0);
@@ -99,7 +53,7 @@ void write_state(hid_t loc, const State& s) {
 }
 
 State read_state(hid_t loc, const std::string& source) {
-  check_format(loc, source);
+  h5::check_layout(loc, state_format, state_format_version, source);
   State s;
   s.model.hertz_g = h5::read_attr_double(loc, "hertz_g", source);
   s.model.gamma_n = h5::read_attr_double(loc, "gamma_n", source);
@@ -114,14 +68,14 @@ State read_state(hid_t loc, const std::string& source) {
   }
   s.time = h5::read_attr_double(loc, "time", source);
   s.dt = h5::read_attr_double(loc, "dt", source);
-  s.history = split_lines(h5::read_attr_string(loc, "history", source));
+  s.history = h5::read_lines(loc, "history", source);
 
   H5Id grains = h5::open_group(loc, "grains", source);
   hid_t g = grains.get();
   const size_t n = h5::length(g, "diameter", source);
   if (n == 0) throw data_error(source, "the state holds no grains");
-  deinterleave(h5::read_doubles(g, "position", n, 2, source), s.x, s.y);
-  deinterleave(h5::read_doubles(g, "velocity", n, 2, source), s.vx, s.vy);
+  h5::read_pairs(g, "position", n, source, s.x, s.y);
+  h5::read_pairs(g, "velocity", n, source, s.vx, s.vy);
   s.angle = h5::read_doubles(g, "angle", n, 0, source);
   s.spin = h5::read_doubles(g, "spin", n, 0, source);
   s.diameter = h5::read_doubles(g, "diameter", n, 0, source);
@@ -149,17 +103,16 @@ State read_state(hid_t loc, const std::string& source) {
   return s;
 }
 
-State load_state(const std::string& path) {
-  const std::string source = path == "-" ? "standard input" : path;
-  H5File file = H5File::open_image(read_all(path), source);
+State state_of(const H5File& file) {
   // A drive record carries the state it ended in at /state.
   hid_t root = file.id();
-  if (h5::has_attr(root, "format") && h5::read_attr_string(root, "format", source) != state_format &&
-      h5::exists(root, "state")) {
-    H5Id group = h5::open_group(root, "state", source);
-    return read_state(group.get(), source);
+  if (file.format() != state_format && h5::exists(root, "state")) {
+    H5Id group = h5::open_group(root, "state", file.source());
+    return read_state(group.get(), file.source());
   }
-  return read_state(root, source);
+  return read_state(root, file.source());
 }
+
+State load_state(const std::string& path) { return state_of(H5File::read(path)); }
 
 }  // namespace gr

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "h5file.hpp"
 #include "state.hpp"
 
 namespace gr {
@@ -17,6 +18,8 @@ void write_state(hid_t loc, const State& s);
 // Reads and validates a state at a location; source names it in errors.
 State read_state(hid_t loc, const std::string& source);
 
+// The state of a file: its root, or /state of a drive record.
+State state_of(const H5File& file);
 // A whole file; path "-" is standard input.
 State load_state(const std::string& path);
 

@@ -1,0 +1,163 @@
+#include "fit.hpp"
+
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_fit.h>
+#include <gsl/gsl_multifit_nlinear.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "error.hpp"
+
+namespace gr {
+
+double lorentzian(const PeakFit& f, double x) {
+  const double u = 2 * (x - f.omega0) / f.width;
+  return f.baseline + f.height / (1 + u * u);
+}
+
+namespace {
+
+struct Points {
+  const double* x;
+  const double* y;
+  size_t n;
+};
+
+// Parameters: omega0, width, height, baseline.
+int residuals(const gsl_vector* p, void* data, gsl_vector* r) {
+  const Points* d = static_cast<const Points*>(data);
+  PeakFit f;
+  f.omega0 = gsl_vector_get(p, 0);
+  f.width = gsl_vector_get(p, 1);
+  f.height = gsl_vector_get(p, 2);
+  f.baseline = gsl_vector_get(p, 3);
+  for (size_t i = 0; i < d->n; ++i) gsl_vector_set(r, i, lorentzian(f, d->x[i]) - d->y[i]);
+  return GSL_SUCCESS;
+}
+
+int jacobian(const gsl_vector* p, void* data, gsl_matrix* j) {
+  const Points* d = static_cast<const Points*>(data);
+  const double w0 = gsl_vector_get(p, 0), w = gsl_vector_get(p, 1), h = gsl_vector_get(p, 2);
+  for (size_t i = 0; i < d->n; ++i) {
+    const double u = 2 * (d->x[i] - w0) / w;
+    const double den = 1 + u * u;
+    const double dh = 1 / den;                  // d/d height
+    const double du = -2 * h * u / (den * den);  // d/du
+    gsl_matrix_set(j, i, 0, du * (-2 / w));
+    gsl_matrix_set(j, i, 1, du * (-u / w));
+    gsl_matrix_set(j, i, 2, dh);
+    gsl_matrix_set(j, i, 3, 1.0);
+  }
+  return GSL_SUCCESS;
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, const std::string& source) {
+  const size_t n = x.size();
+  if (n < 5) throw data_error(source, "no peak resolved: " + std::to_string(n) + " points, at least 5 are needed");
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) throw data_error(source, "a value is not finite");
+  for (size_t i = 1; i < n; ++i)
+    if (!(x[i] > x[i - 1])) throw data_error(source, "the x column must rise strictly");
+  const size_t top = static_cast<size_t>(std::max_element(y.begin(), y.end()) - y.begin());
+  if (top == 0 || top == n - 1)
+    throw data_error(source, "the maximum is at the edge of the sweep (x = " + number(x[top]) +
+                                 "): extend the sweep past the peak");
+  const double low = *std::min_element(y.begin(), y.end());
+  const double level = low + 0.25 * (y[top] - low);
+  size_t a = top, b = top;
+  while (a > 0 && y[a - 1] >= level) --a;
+  while (b + 1 < n && y[b + 1] >= level) ++b;
+  if (a > 0) --a;
+  if (b + 1 < n) ++b;
+  while (b - a + 1 < 5) {  // widen to the 5 points a 4-parameter fit needs at the least
+    if (a > 0) --a;
+    if (b - a + 1 < 5 && b + 1 < n) ++b;
+  }
+  const size_t m = b - a + 1;
+  Points pts{x.data() + a, y.data() + a, m};
+
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = residuals;
+  fdf.df = jacobian;
+  fdf.fvv = nullptr;
+  fdf.n = m;
+  fdf.p = 4;
+  fdf.params = &pts;
+  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
+  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, m, 4);
+  // Start: the maximum, the span above half height, the lowest value.
+  double half_lo = x[top], half_hi = x[top];
+  for (size_t i = top; i > a && y[i - 1] >= low + 0.5 * (y[top] - low); --i) half_lo = x[i - 1];
+  for (size_t i = top; i < b && y[i + 1] >= low + 0.5 * (y[top] - low); ++i) half_hi = x[i + 1];
+  const double spacing = 0.5 * (x[top + 1] - x[top - 1]);
+  double start[4] = {x[top], std::max(half_hi - half_lo, spacing), y[top] - low, low};
+  gsl_vector_view p0 = gsl_vector_view_array(start, 4);
+  gsl_multifit_nlinear_init(&p0.vector, &fdf, w);
+  int info = 0;
+  const int status = gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 1e-10, nullptr, nullptr, &info, w);
+
+  PeakFit f;
+  const gsl_vector* p = gsl_multifit_nlinear_position(w);
+  f.omega0 = gsl_vector_get(p, 0);
+  f.width = std::fabs(gsl_vector_get(p, 1));
+  f.height = gsl_vector_get(p, 2);
+  f.baseline = gsl_vector_get(p, 3);
+  f.lo = x[a];
+  f.hi = x[b];
+  f.points = m;
+  gsl_matrix* covar = gsl_matrix_alloc(4, 4);
+  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
+  double chi2 = 0;
+  gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &chi2);
+  // Errors from the scatter about the fit (the data carry no error bars).
+  const double scale = m > 4 ? chi2 / static_cast<double>(m - 4) : 0.0;
+  f.omega0_err = std::sqrt(scale * gsl_matrix_get(covar, 0, 0));
+  f.width_err = std::sqrt(scale * gsl_matrix_get(covar, 1, 1));
+  const double cov01 = scale * gsl_matrix_get(covar, 0, 1);
+  gsl_matrix_free(covar);
+  gsl_multifit_nlinear_free(w);
+
+  if (status != GSL_SUCCESS || !(f.height > 0) || !(f.width > 0) || !std::isfinite(f.omega0) ||
+      f.omega0 < f.lo || f.omega0 > f.hi)
+    throw data_error(source, "no resonance peak resolved around x = " + number(x[top]) +
+                                 " (the fit did not settle inside the window " + number(f.lo) + " to " +
+                                 number(f.hi) + ")");
+  f.q = f.omega0 / f.width;
+  const double r0 = f.omega0_err / f.omega0, rw = f.width_err / f.width;
+  f.q_err = f.q * std::sqrt(std::max(0.0, r0 * r0 + rw * rw - 2 * cov01 / (f.omega0 * f.width)));
+  return f;
+}
+
+PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y, const std::string& source) {
+  const size_t n = x.size();
+  if (n < 3) throw data_error(source, "a power law needs at least 3 points, got " + std::to_string(n));
+  std::vector<double> lx(n), ly(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (!(x[i] > 0) || !(y[i] > 0) || !std::isfinite(x[i]) || !std::isfinite(y[i]))
+      throw data_error(source, "a power law needs positive values; row " + std::to_string(i + 1) + " has x = " +
+                                   number(x[i]) + ", y = " + number(y[i]));
+    lx[i] = std::log(x[i]);
+    ly[i] = std::log(y[i]);
+  }
+  double c0, c1, cov00, cov01, cov11, sumsq;
+  gsl_fit_linear(lx.data(), 1, ly.data(), 1, n, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  PowerLawFit f;
+  f.beta = c1;
+  f.beta_err = std::sqrt(cov11);
+  f.c = std::exp(c0);
+  f.c_err = f.c * std::sqrt(cov00);
+  f.points = n;
+  return f;
+}
+
+}  // namespace gr

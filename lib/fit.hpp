@@ -1,0 +1,35 @@
+// Fits of the measurements: the resonance peak of eta(omega) and power laws
+// omega_0 ~ p^beta (GSL).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace gr {
+
+// eta(omega) = baseline + height / (1 + (2 (omega - omega0) / width)^2):
+// a Lorentzian, width its full width at half height, Q = omega0 / width.
+struct PeakFit {
+  double omega0 = 0, omega0_err = 0;
+  double width = 0, width_err = 0;
+  double q = 0, q_err = 0;
+  double height = 0, baseline = 0;
+  double lo = 0, hi = 0;  // the window fitted
+  size_t points = 0;
+};
+double lorentzian(const PeakFit& f, double x);
+
+// Fits around the maximum of y(x) (x rising): the contiguous points above a
+// quarter of the peak's height over the lowest value, and one more on each
+// side. Throws data_error naming source when the maximum is at an edge or no
+// peak is resolved.
+PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, const std::string& source);
+
+// y = c x^beta by least squares on log y against log x.
+struct PowerLawFit {
+  double beta = 0, beta_err = 0;
+  double c = 0, c_err = 0;
+  size_t points = 0;
+};
+PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y, const std::string& source);
+
+}  // namespace gr

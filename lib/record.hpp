@@ -1,0 +1,49 @@
+// The drive record (man/gr-record.5): layout "gr-record", version 1. Per
+// frequency the sampled wall forces, piston position and contact number,
+// and per grain the mean position and largest displacement; the state the
+// sweep ended in at /state.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "h5file.hpp"
+#include "state.hpp"
+
+namespace gr {
+
+inline constexpr const char* record_format = "gr-record";
+inline constexpr int record_format_version = 1;
+
+struct FrequencyRecord {
+  double omega = 0;
+  double dt = 0;
+  long steps_per_sample = 0;
+  double start_time = 0;  // time at the start of the first measured sample
+  // One entry per sample: the mean over the sample's interval for forces and
+  // contact numbers, the value at its end for the piston.
+  std::vector<double> time;  // middle of each interval
+  std::vector<double> top_x, top_y, bottom_x, bottom_y;  // forces of the grains on the walls
+  std::vector<double> piston_x, piston_y;
+  std::vector<double> contacts;  // mean grain-grain contacts per grain, <Z_c>
+  // Per grain, over the measured cycles (DESIGN.md 2.6).
+  std::vector<double> mean_x, mean_y, max_displacement;
+};
+
+struct DriveRecord {
+  std::string mode = "compress";  // or "shear"
+  double amplitude = 0;           // A, as given
+  double drive_force = 0;         // the force amplitude on the piston, A/10
+  long transient = 20, cycles = 50, samples_per_cycle = 64;
+  bool independent = false;
+  bool complete = false;  // false while the sweep runs (or if it was interrupted)
+  std::vector<FrequencyRecord> sweep;
+  State state;  // where the sweep ended (or the input state, with --independent)
+  std::vector<std::string> history;
+};
+
+std::string record_image(const DriveRecord& r);
+// Reads a record; a state file is refused with a message that says so.
+DriveRecord record_of(const H5File& file);
+DriveRecord load_record(const std::string& path);
+
+}  // namespace gr

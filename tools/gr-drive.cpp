@@ -1,0 +1,112 @@
+// gr-drive: sweep a sinusoidal piston drive across frequencies and record
+// the wall forces (the paper's measurement).
+#include <cstdio>
+#include <stdexcept>
+
+#include "byte_stream.hpp"
+#include "drive.hpp"
+#include "error.hpp"
+#include "record.hpp"
+#include "state_io.hpp"
+#include "tool.hpp"
+
+namespace {
+
+gr::ToolSpec spec() {
+  using gr::Bound;
+  using gr::OptionKind;
+  gr::ToolSpec t;
+  t.name = "gr-drive";
+  t.purpose = "drive a loaded packing at a sweep of frequencies and record the wall forces";
+  t.synopsis = "--omega LIST [options] [STATE] [-o RECORD]";
+  t.description = {
+      "gr-drive reads a loaded state (gr-state(5), or the /state of a drive record to continue from it) and adds "
+      "a sinusoidal force to the static load on the piston, F(t) = (A/10) sin(omega t), along y (compress) or x "
+      "(shear). At each frequency it runs TRANSIENT cycles, discarded, then records CYCLES cycles: the forces "
+      "the grains exert on the top wall f_t and on the bottom wall f_b (both components), the piston position "
+      "and the mean grain-grain contact number, SAMPLES times per cycle; and per grain its mean position and "
+      "its largest displacement from it, delta r_i = max_t |r_i(t) - r_i(0)|. The output is a drive record "
+      "(gr-record(5)) for gr-spectrum(1), gr-contacts(1) and gr-softspots(1).",
+      "The frequencies are swept in the order given (give them rising, as the paper does); each starts from "
+      "the state the previous one left, the drive phase starting at zero. With --independent every frequency "
+      "starts from the input state instead, so a sweep can be split across processes and the records merged "
+      "by gr-spectrum.",
+      "The amplitude convention: the drive force on the piston is A/10. The paper says that p = 0.005 puts "
+      "1.92e-4 on each grain touching the piston (so 26 such grains and p the total force) and that A = 0.030 "
+      "puts 1.15e-4 on each; the two agree only if the total drive force is A/10, and that is what this tool "
+      "applies. The paper's amplitudes can be given as they are.",
+      "Each sample is the mean of the wall forces and contact numbers over its interval (a box-car that keeps "
+      "contact rattling above the sampling rate from aliasing; it scales the drive line of f_t and f_b alike), "
+      "the piston position at its end. The step is the largest below --dt (default: the state's) that fits a "
+      "whole number of times in a sample, so the measured window holds whole cycles exactly.",
+      "The piston moves in y (and in x when shearing) under the static load, the drive and the grains. "
+      "Gravity is the state's (gr-load removes it by default). With -o FILE the record is rewritten after "
+      "each frequency, marked incomplete until the sweep ends, so an interrupted run keeps what it finished. "
+      "A run that becomes unstable (a value not finite, a grain out of the box) stops with a message naming "
+      "the frequency and time (exit 3)."};
+  t.options = {
+      {"omega", 0, OptionKind::text, "", "LIST",
+       "Angular drive frequencies: w1,w2,... or START:STOP:COUNT (evenly spaced) or START:STOP:COUNT:log. "
+       "Required.",
+       Bound::none},
+      {"amplitude", 'A', OptionKind::real, "0.025", "A", "Drive amplitude A; the force on the piston is A/10.",
+       Bound::non_negative},
+      {"mode", 0, OptionKind::text, "compress", "compress|shear", "Drive along y (compress) or x (shear).",
+       Bound::none},
+      {"transient", 0, OptionKind::integer, "20", "CYCLES", "Cycles discarded at each frequency.",
+       Bound::non_negative},
+      {"cycles", 0, OptionKind::integer, "50", "CYCLES", "Cycles recorded at each frequency.", Bound::positive},
+      {"samples", 0, OptionKind::integer, "64", "N",
+       "Samples per cycle; the drive line is bin CYCLES of a spectrum of CYCLES x N samples.", Bound::positive},
+      {"independent", 0, OptionKind::flag, "", "", "Start every frequency from the input state.", Bound::none},
+      {"dt", 0, OptionKind::real, "0", "DT", "Largest time step; 0 takes the state's (see gr-load(1)).",
+       Bound::non_negative},
+      gr::output_option("the drive record"),
+      gr::quiet_option(),
+  };
+  t.sections = {{"Memory",
+                 {"Positions are kept for every sample of the frequency being measured, as single-precision "
+                  "offsets: 8 bytes x N x CYCLES x SAMPLES (18 MB for N = 700 and the defaults)."}}};
+  t.examples = {{"gr-drive -A 0.025 --omega 0.02:0.08:25 loaded.h5 -o sweep.h5", "A compressional sweep."},
+                {"gr-pack -n 60 | gr-load | gr-drive --omega 0.05:0.2:16 | gr-spectrum | gr-fit --peak",
+                 "The whole measurement through pipes."}};
+  t.see_also = {"gr-load(1)", "gr-spectrum(1)", "gr-contacts(1)", "gr-record(5)"};
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const gr::ToolSpec tool = spec();
+  return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
+    gr::DriveSettings ds;
+    if (!args.has("omega")) throw gr::usage_error("--omega", "is required: give the frequencies to sweep");
+    try {
+      ds.omegas = gr::parse_frequencies(args.text("omega"));
+    } catch (const std::invalid_argument& e) {
+      throw gr::usage_error("--omega", e.what());
+    }
+    const std::string mode = args.text("mode");
+    if (mode != "compress" && mode != "shear") throw gr::usage_error("--mode", "must be compress or shear, got '" + mode + "'");
+    ds.shear = mode == "shear";
+    ds.amplitude = args.real("amplitude");
+    ds.transient = args.integer("transient");
+    ds.cycles = args.integer("cycles");
+    ds.samples = args.integer("samples");
+    ds.independent = args.flag("independent");
+    ds.dt = args.real("dt");
+    const std::string output = args.text("output");
+
+    gr::State loaded = gr::load_state(args.input());
+    loaded.history.push_back(gr::history_line(tool, args));
+
+    gr::Progress progress(tool.name, gr::stderr_is_terminal() && !args.flag("quiet"));
+    // A file output is rewritten after each frequency: an interruption keeps what was done.
+    auto checkpoint = [&](const gr::DriveRecord& partial) {
+      if (output != "-") gr::write_atomic(output, gr::record_image(partial), true);
+    };
+    gr::DriveRecord record = gr::sweep(loaded, ds, progress, checkpoint);
+
+    gr::write_atomic(output, gr::record_image(record), true);
+  });
+}

@@ -1,0 +1,88 @@
+// gr-spectrum: power spectra of the recorded wall forces and the
+// transmission eta = S_b / S_t at the drive frequency, per frequency.
+#include <algorithm>
+#include <iostream>
+
+#include "byte_stream.hpp"
+#include "error.hpp"
+#include "record.hpp"
+#include "spectrum.hpp"
+#include "tool.hpp"
+#include "tsv.hpp"
+
+namespace {
+
+gr::ToolSpec spec() {
+  using gr::Bound;
+  using gr::OptionKind;
+  gr::ToolSpec t;
+  t.name = "gr-spectrum";
+  t.purpose = "transmission eta(omega) from the power spectra of drive records";
+  t.synopsis = "[options] [RECORD...] [-o TABLE]";
+  t.max_inputs = -1;
+  t.description = {
+      "gr-spectrum reads one or more drive records (gr-record(5); none or - reads standard input) and computes "
+      "the power spectra S(nu) of the forces of the grains on the top wall, f_t, and on the bottom wall, f_b, "
+      "over the measured cycles of each frequency (FFTW, no window: the record holds whole cycles, so the "
+      "drive line falls in one bin, bin CYCLES, and does not leak). It writes one row per frequency, sorted "
+      "by omega: eta = S_b(nu_d) / S_t(nu_d) at the drive frequency nu_d = omega / 2 pi, both powers, and "
+      "the phase of f_b relative to f_t there.",
+      "The component is y for a compressional record and x for a shear one, unless --component says "
+      "otherwise. S(nu_k) = 2 |X_k|^2 / n^2 for n samples: a sine of amplitude a has power a^2 / 2 in its "
+      "bin (the DC and Nyquist bins carry |X_k|^2 / n^2).",
+      "Output columns: omega (angular, radians per time unit), nu (cycles per time unit), eta, S_t, S_b, "
+      "phase (radians, in (-pi, pi]), amplitude (A of the record), p (its static load). With --full the "
+      "whole spectra instead: omega, nu, S_t, S_b, one row per bin and frequency."};
+  t.options = {
+      {"component", 0, OptionKind::text, "auto", "auto|x|y",
+       "Force component analysed; auto: y when compressing, x when shearing.", Bound::none},
+      {"full", 0, OptionKind::flag, "", "", "Write whole spectra rather than the drive line.", Bound::none},
+      gr::output_option("the table"),
+      gr::quiet_option(),
+  };
+  t.examples = {{"gr-spectrum sweep.h5 > eta.tsv", "eta(omega) of one sweep."},
+                {"gr-spectrum part1.h5 part2.h5 -o eta.tsv", "A sweep split with gr-drive --independent."}};
+  t.see_also = {"gr-drive(1)", "gr-fit(1)", "gr-record(5)"};
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const gr::ToolSpec tool = spec();
+  return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
+    const std::string component = args.text("component");
+    if (component != "auto" && component != "x" && component != "y")
+      throw gr::usage_error("--component", "must be auto, x or y, got '" + component + "'");
+    const bool full = args.flag("full");
+    std::vector<std::string> inputs = args.inputs();
+    if (inputs.empty()) inputs.push_back("-");
+
+    gr::Table table;
+    table.columns = full ? std::vector<std::string>{"omega", "nu", "S_t", "S_b"}
+                         : std::vector<std::string>{"omega", "nu", "eta", "S_t", "S_b", "phase", "amplitude", "p"};
+    for (const auto& path : inputs) {
+      const gr::DriveRecord r = gr::load_record(path);
+      if (!r.complete && !args.flag("quiet"))
+        std::cerr << tool.name << ": " << path << ": incomplete record (an interrupted sweep), "
+                  << r.sweep.size() << " frequencies\n";
+      const int c = component == "x" ? 0 : component == "y" ? 1 : (r.mode == "shear" ? 0 : 1);
+      for (const auto& f : r.sweep) {
+        if (full) {
+          const double interval = 2 * M_PI / f.omega / static_cast<double>(r.samples_per_cycle);
+          const gr::Spectrum top = gr::power_spectrum(c == 0 ? f.top_x : f.top_y, interval);
+          const gr::Spectrum bottom = gr::power_spectrum(c == 0 ? f.bottom_x : f.bottom_y, interval);
+          for (size_t k = 0; k < top.nu.size(); ++k)
+            table.rows.push_back({f.omega, top.nu[k], top.power[k], bottom.power[k]});
+        } else {
+          const gr::Transmission t = gr::transmission(r, f, c);
+          table.rows.push_back({t.omega, t.nu, t.eta, t.s_top, t.s_bottom, t.phase, r.amplitude,
+                                r.state.piston.static_load});
+        }
+      }
+    }
+    std::stable_sort(table.rows.begin(), table.rows.end(),
+                     [](const std::vector<double>& a, const std::vector<double>& b) { return a[0] < b[0]; });
+    gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
+  });
+}
