@@ -37,6 +37,32 @@ double window_area_fraction(const State& s, double x0, double x1, double y0, dou
 
 }  // namespace
 
+ContactCounts count_contacts(const State& s) {
+  const size_t n = s.size();
+  Neighbours nl(0.0);
+  nl.build(s, true);
+  ContactCounts c;
+  c.grains.assign(n, 0);
+  c.walls.assign(n, 0);
+  for (size_t k = 0; k < nl.pair_i.size(); ++k) {
+    const int i = nl.pair_i[k], j = nl.pair_j[k];
+    const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], reach = 0.5 * (s.diameter[i] + s.diameter[j]);
+    if (dx * dx + dy * dy < reach * reach) {
+      ++c.grains[i];
+      ++c.grains[j];
+    }
+  }
+  for (int i : nl.near_left) c.walls[i] += s.x[i] - s.walls.left < 0.5 * s.diameter[i];
+  for (int i : nl.near_right) c.walls[i] += s.walls.right - s.x[i] < 0.5 * s.diameter[i];
+  for (int i : nl.near_bottom) c.walls[i] += s.y[i] - s.walls.bottom < 0.5 * s.diameter[i];
+  for (int i : nl.near_top) {
+    const bool touching = s.piston.y - s.y[i] < 0.5 * s.diameter[i];
+    c.walls[i] += touching;
+    c.top += touching;
+  }
+  return c;
+}
+
 PackingSummary summarise(const State& s) {
   PackingSummary m;
   const size_t n = s.size();
@@ -45,33 +71,17 @@ PackingSummary summarise(const State& s) {
   Forces f;
   ForceField(s, ForceConfig::of(s).conservative()).compute(s, nl, f);
 
-  std::vector<int> z(n, 0), all(n, 0);
-  for (size_t k = 0; k < nl.pair_i.size(); ++k) {
-    const int i = nl.pair_i[k], j = nl.pair_j[k];
-    const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], reach = 0.5 * (s.diameter[i] + s.diameter[j]);
-    if (dx * dx + dy * dy < reach * reach) {
-      ++z[i];
-      ++z[j];
-    }
-  }
-  all = z;
-  for (int i : nl.near_left) all[i] += s.x[i] - s.walls.left < 0.5 * s.diameter[i];
-  for (int i : nl.near_right) all[i] += s.walls.right - s.x[i] < 0.5 * s.diameter[i];
-  for (int i : nl.near_bottom) all[i] += s.y[i] - s.walls.bottom < 0.5 * s.diameter[i];
-  for (int i : nl.near_top) {
-    const bool touching = s.piston.y - s.y[i] < 0.5 * s.diameter[i];
-    all[i] += touching;
-    m.top_grains += touching;
-  }
+  const ContactCounts cc = count_contacts(s);
+  m.top_grains = static_cast<double>(cc.top);
 
   double area = 0, dmax = 0, zsum = 0, zback = 0, mass = 0, residual2 = 0, ke = 0;
   for (size_t i = 0; i < n; ++i) {
     area += M_PI * 0.25 * s.diameter[i] * s.diameter[i];
     dmax = std::max(dmax, s.diameter[i]);
     mass += s.mass[i];
-    zsum += z[i];
-    if (all[i] < 2) m.rattlers += 1;
-    else zback += z[i];
+    zsum += cc.grains[i];
+    if (cc.rattler(i)) m.rattlers += 1;
+    else zback += cc.grains[i];
     residual2 = std::max(residual2, f.fx[i] * f.fx[i] + f.fy[i] * f.fy[i]);
     ke += 0.5 * (s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]) + s.inertia[i] * s.spin[i] * s.spin[i]);
   }

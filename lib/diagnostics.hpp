@@ -2,6 +2,7 @@
 // overlaps, area fraction, contact numbers and rattlers.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "state.hpp"
 #include "tsv.hpp"
@@ -27,6 +28,15 @@ struct PackingSummary {
   double static_load = 0;            // p
   double kinetic_energy = 0;
 };
+
+// Contacts of each grain in a state: with other grains, and with walls.
+struct ContactCounts {
+  std::vector<int> grains, walls;
+  long top = 0;  // grains touching the piston
+  // Fewer than 2 contacts of any kind: a rattler, a zero mode of the packing.
+  bool rattler(size_t i) const { return grains[i] + walls[i] < 2; }
+};
+ContactCounts count_contacts(const State& s);
 
 PackingSummary summarise(const State& s);
 Table summary_table(const PackingSummary& m);

@@ -20,7 +20,9 @@ FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progres
   const double dt_max = ds.dt > 0 ? ds.dt : s.dt;
   // A whole number of steps per sample and of samples per cycle, so that the
   // measured window holds whole cycles exactly.
-  const long sps = std::max(1L, static_cast<long>(std::ceil(period / (ds.samples * dt_max) - 1e-9)));
+  const long sps = ds.steps_per_sample > 0
+                       ? ds.steps_per_sample
+                       : std::max(1L, static_cast<long>(std::ceil(period / (ds.samples * dt_max) - 1e-9)));
   s.dt = period / static_cast<double>(ds.samples * sps);
 
   PistonLoad load;

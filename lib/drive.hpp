@@ -24,6 +24,7 @@ struct DriveSettings {
   long transient = 20, cycles = 50, samples = 64;
   bool independent = false;  // every frequency from the input state
   double dt = 0.0;           // largest step; 0: the state's
+  long steps_per_sample = 0; // > 0: exactly this many steps per sample, overriding dt
 };
 
 // Called after each frequency with the record so far (for checkpoints).

@@ -5,6 +5,9 @@
 //   gr-probe run STATE DT DURATION       final positions, velocities and spins
 //   gr-probe energy STATE STEPS SEED SPEED [DT_SCALE]   undamped, fixed walls: energy drift
 //   gr-probe steps STATE STEPS           microseconds per step, loaded piston
+//   gr-probe tones STATE OUT OMEGA AT PT AB PB   a drive record of known sinusoids:
+//       f_t = 0.005 + AT sin(w t + PT) + 0.3 AT sin(2 w t) + 0.1 AT cos(5 w t),
+//       f_b = 0.004 + AB sin(w t + PB) + 0.2 AB sin(3 w t), 50 cycles x 64 samples
 //   gr-probe damage STATE OUT WHAT [VALUE]   a broken copy, for the error tests:
 //       WHAT = format (VALUE: the layout name), version (VALUE: a number) or
 //       drop (VALUE: a dataset path to remove)
@@ -24,6 +27,7 @@
 #include "error.hpp"
 #include "h5file.hpp"
 #include "integrator.hpp"
+#include "record.hpp"
 #include "state_io.hpp"
 
 namespace {
@@ -108,6 +112,35 @@ int time_steps(gr::State s, long steps) {
   return 0;
 }
 
+int tones(const std::string& in, const std::string& out, double w, double at, double pt, double ab, double pb) {
+  gr::DriveRecord r;
+  r.state = gr::load_state(in);
+  r.complete = true;
+  gr::FrequencyRecord f;
+  f.omega = w;
+  f.steps_per_sample = 1;
+  const size_t ns = static_cast<size_t>(r.cycles * r.samples_per_cycle);
+  f.dt = 2 * M_PI / w / static_cast<double>(r.samples_per_cycle);
+  for (size_t j = 0; j < ns; ++j) {
+    const double t = (static_cast<double>(j) + 0.5) * f.dt;
+    f.time.push_back(t);
+    f.top_x.push_back(0.0);
+    f.bottom_x.push_back(0.0);
+    f.top_y.push_back(0.005 + at * std::sin(w * t + pt) + 0.3 * at * std::sin(2 * w * t) + 0.1 * at * std::cos(5 * w * t));
+    f.bottom_y.push_back(0.004 + ab * std::sin(w * t + pb) + 0.2 * ab * std::sin(3 * w * t));
+    f.piston_x.push_back(0.0);
+    f.piston_y.push_back(0.0);
+    f.contacts.push_back(4.0);
+  }
+  const size_t n = r.state.size();
+  f.mean_x = r.state.x;
+  f.mean_y = r.state.y;
+  f.max_displacement.assign(n, 0.0);
+  r.sweep.push_back(f);
+  gr::write_atomic(out, gr::record_image(r), true);
+  return 0;
+}
+
 int damage(const std::string& in, const std::string& out, const std::string& what, const std::string& value) {
   std::string bytes = gr::read_all(in);
   hid_t file = H5LTopen_file_image(bytes.data(), bytes.size(), H5LT_FILE_IMAGE_OPEN_RW);
@@ -143,6 +176,9 @@ int main(int argc, char** argv) {
     if (what == "energy" && (argc == 6 || argc == 7))
       return energy(gr::load_state(argv[2]), std::atol(argv[3]), std::strtoul(argv[4], nullptr, 10),
                     std::atof(argv[5]), argc == 7 ? std::atof(argv[6]) : 1.0);
+    if (what == "tones" && argc == 9)
+      return tones(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]),
+                   std::atof(argv[8]));
     if (what == "damage" && argc == 6) return damage(argv[2], argv[3], argv[4], argv[5]);
     if (what == "steps" && argc == 4) return time_steps(gr::load_state(argv[2]), std::atol(argv[3]));
     std::cerr << "usage: see the comment at the top of tests/probe.cpp\n";

@@ -61,6 +61,10 @@ gr::ToolSpec spec() {
       {"independent", 0, OptionKind::flag, "", "", "Start every frequency from the input state.", Bound::none},
       {"dt", 0, OptionKind::real, "0", "DT", "Largest time step; 0 takes the state's (see gr-load(1)).",
        Bound::non_negative},
+      {"steps-per-sample", 0, OptionKind::integer, "0", "K",
+       "Exactly K steps per sample (the step is then 2 pi / (omega SAMPLES K)), instead of the largest step "
+       "below DT: K and 2K halve the step exactly, for convergence checks. 0: from DT.",
+       Bound::non_negative},
       gr::output_option("the drive record"),
       gr::quiet_option(),
   };
@@ -95,6 +99,7 @@ int main(int argc, char** argv) {
     ds.samples = args.integer("samples");
     ds.independent = args.flag("independent");
     ds.dt = args.real("dt");
+    ds.steps_per_sample = args.integer("steps-per-sample");
     const std::string output = args.text("output");
 
     gr::State loaded = gr::load_state(args.input());

@@ -1,0 +1,191 @@
+#!/usr/bin/env bats
+# The frequency sweep: spectra, fits, an analytic chain resonance, time-step
+# convergence, softening, pipes and errors.
+load helpers
+
+@test "gr-spectrum: known sinusoids give their power ratio and phase at the drive bin, and nothing leaks" {
+  gr-pack -q -n 10 -o s.h5
+  # f_t: 0.002 sin(wt + 0.3) plus DC and harmonics; f_b: 0.005 sin(wt + 1.1) plus DC and a harmonic.
+  gr-probe tones s.h5 tones.h5 0.1 0.002 0.3 0.005 1.1
+  gr-spectrum tones.h5 > eta.tsv
+  close_to "$(col eta.tsv eta)" 6.25 1e-9                 # (0.005 / 0.002)^2
+  close_to "$(col eta.tsv phase)" 0.8 1e-9
+  close_to "$(col eta.tsv S_t)" 2e-6 1e-9                 # a^2 / 2
+  close_to "$(col eta.tsv nu)" "$(awk 'BEGIN{printf "%.15g", 0.1 / (8 * atan2(1, 1))}')" 1e-11
+  # The bins next to the drive line (bin 50 of 3200 samples) hold only round-off.
+  gr-spectrum --full tones.h5 > full.tsv
+  awk 'NR > 1 { k = NR - 2; if (k == 49 || k == 51) { if ($3 > 1e-20 * 2e-6 * 1e6 || $4 > 1e-14) exit 1; n++ } }
+       END { exit n == 2 ? 0 : 1 }' full.tsv
+}
+
+# A Lorentzian of known centre and width, sampled with 2% noise (awk's rand, fixed seed).
+lorentz_table() {
+  awk -v seed="$1" 'BEGIN { srand(seed); print "# omega eta"
+    for (w = 0.05; w <= 0.15001; w += 0.004) {
+      u = 2 * (w - 0.0937) / 0.018; e = 0.8 + 12 / (1 + u * u)
+      printf "%.6f\t%.8g\n", w, e * (1 + 0.02 * (2 * rand() - 1)) } }'
+}
+
+@test "gr-fit --peak recovers omega_0 and the width of a noisy resonance within their standard errors" {
+  for seed in 1 2 3; do
+    lorentz_table "$seed" > peak.tsv
+    gr-fit --peak peak.tsv > fit.tsv
+    w0=$(col fit.tsv omega0); e0=$(col fit.tsv omega0_err)
+    w=$(col fit.tsv width); ew=$(col fit.tsv width_err)
+    # Within two standard errors, and the errors are meaningful (neither zero nor huge).
+    awk -v a="$w0" -v e="$e0" 'BEGIN { d = a - 0.0937; if (d < 0) d = -d; exit !(d < 2 * e && e > 0 && e < 0.002) }'
+    awk -v a="$w" -v e="$ew" 'BEGIN { d = a - 0.018; if (d < 0) d = -d; exit !(d < 2 * e && e > 0 && e < 0.004) }'
+    close_to "$(col fit.tsv Q)" "$(awk 'BEGIN{print 0.0937 / 0.018}')" 0.1
+  done
+}
+
+@test "gr-fit --power-law recovers a known exponent; labels travel with the fit" {
+  awk 'BEGIN { srand(7); print "# p omega0 amplitude"
+    for (p = 0.005; p < 0.0145; p += 0.001) printf "%.4f\t%.8g\t0.025\n", p, 2.5 * p ^ 0.35 * (1 + 0.01 * (2 * rand() - 1)) }' > w.tsv
+  gr-fit --power-law --x p --y omega0 w.tsv > fit.tsv
+  b=$(col fit.tsv beta); e=$(col fit.tsv beta_err)
+  awk -v b="$b" -v e="$e" 'BEGIN { d = b - 0.35; if (d < 0) d = -d; exit !(d < 3 * e && e > 0 && e < 0.02) }'
+  close_to "$(col fit.tsv c)" 2.5 0.05
+  [ "$(col fit.tsv amplitude)" = 0.025 ]
+}
+
+# The linearised Hertz chain: contacts of stiffness k = 1.5 g^(2/3) f^(1/3),
+# the wall image twice that, masses m. eta = |f_b / f_t|^2 diverges where the
+# force on the piston vanishes: the mode of the chain with a force-free top.
+# The first zero of the top grain's force balance, by the transfer recurrence.
+chain_mode() {
+  awk -v n="$1" -v m="$2" -v f="$3" 'BEGIN { g = 10; k = 1.5 * g ^ (2/3) * f ^ (1/3); kw = 2 * k; prev = 0
+    for (w = 0.001; w < 5; w += 0.00001) {
+      u0 = 0; u1 = 1; kb = kw
+      for (i = 1; i < n; i++) { u2 = u1 + (kb * (u1 - u0) - m * w * w * u1) / k; u0 = u1; u1 = u2; kb = k }
+      r = -m * w * w * u1 + (n > 1 ? k * (u1 - u0) : kw * u1)
+      if (prev != 0 && r * prev < 0) { printf "%.6f\n", w; exit } prev = r } }'
+}
+
+# chain N D: N grains of diameter D stacked between the bottom wall and the piston.
+chain() {
+  awk -v n="$1" -v d="$2" 'BEGIN { print "# x y diameter"; for (i = 0; i < n; i++) print d, d / 2 + i * d, d }' > chain.tsv
+  gr-pack -q --import chain.tsv --box 0,"$(awk -v d="$2" 'BEGIN{print 2 * d}')",0,"$(awk -v n="$1" -v d="$2" 'BEGIN{print n * d}')" --gravity 0 -o chain.h5
+}
+
+@test "a chain of 5 small grains resonates where the linearised Hertz chain predicts, within 1%" {
+  chain 5 1
+  gr-load -q -p 0.005 chain.h5 > loaded.h5
+  w=$(chain_mode 5 1 0.005)
+  gr-drive -q -A 0.0002 --omega "$(awk -v w="$w" 'BEGIN{print 0.9 * w ":" 1.1 * w ":21"}')" loaded.h5 |
+    gr-spectrum | gr-fit --peak > fit.tsv
+  close_to "$(col fit.tsv omega0)" "$w" 0.01
+}
+
+@test "a chain of 3 large grains under a larger load: the prediction holds, within 1%" {
+  chain 3 1.4
+  gr-load -q -p 0.02 chain.h5 > loaded.h5
+  w=$(chain_mode 3 1.96 0.02)
+  gr-drive -q -A 0.0008 --omega "$(awk -v w="$w" 'BEGIN{print 0.9 * w ":" 1.1 * w ":21"}')" loaded.h5 |
+    gr-spectrum | gr-fit --peak > fit.tsv
+  close_to "$(col fit.tsv omega0)" "$w" 0.01
+}
+
+# Gravity stays on here: without it, free rattlers make eta depend on any
+# perturbation at the per-cent level (see gr-drive(1), NOISE), which would
+# hide the integration error this test measures.
+@test "time step: eta at dt and dt/2 differs by less than 1% at three frequencies around the peak" {
+  gr-pack -q -n 40 --seed 2 | gr-load -q -p 0.02 --gravity on > s.h5
+  gr-drive -q -A 0.001 --omega 0.1:0.4:16 s.h5 | gr-spectrum > coarse.tsv
+  peak=$(awk 'NR > 1 && $3 > m { m = $3; w = $1 } END { print w }' coarse.tsv)
+  list=$(awk -v w="$peak" 'BEGIN { printf "%.5f,%.5f,%.5f", 0.92 * w, w, 1.08 * w }')
+  # K steps per sample is what the state's dt gives at the peak; 2K halves the step exactly.
+  dt=$(h5dump -a /dt s.h5 | awk '/\(0\)/ { print $2 }')
+  k=$(awk -v w="$peak" -v dt="$dt" 'BEGIN { k = 8 * atan2(1, 1) / w / 64 / dt; print (k == int(k) ? k : int(k) + 1) }')
+  gr-drive -q --independent --transient 40 --steps-per-sample "$k" -A 0.001 --omega "$list" s.h5 | gr-spectrum > a.tsv
+  gr-drive -q --independent --transient 40 --steps-per-sample $((2 * k)) -A 0.001 --omega "$list" s.h5 | gr-spectrum > b.tsv
+  for row in 1 2 3; do close_to "$(col a.tsv eta "$row")" "$(col b.tsv eta "$row")" 0.01; done
+}
+
+@test "softening: omega_0 rises with p and falls with A, by margins well beyond the fit errors" {
+  gr-pack -q -n 150 --seed 2 -o packed.h5
+  sweep() { gr-load -q -p "$1" packed.h5 | gr-drive -q -A "$2" --omega 0.03:0.3:28 | gr-spectrum | gr-fit --peak > "$3"; }
+  sweep 0.005 0.005 base.tsv
+  sweep 0.02 0.005 hard.tsv
+  sweep 0.005 0.04 soft.tsv
+  awk -v a="$(col base.tsv omega0)" -v ea="$(col base.tsv omega0_err)" \
+      -v b="$(col hard.tsv omega0)" -v eb="$(col hard.tsv omega0_err)" \
+      -v c="$(col soft.tsv omega0)" -v ec="$(col soft.tsv omega0_err)" 'BEGIN {
+    printf "omega0: base %g +- %g, p x4 %g +- %g, A x8 %g +- %g\n", a, ea, b, eb, c, ec > "/dev/stderr"
+    up = b - a; down = a - c
+    exit !(up > 3 * sqrt(ea * ea + eb * eb) && down > 3 * sqrt(ea * ea + ec * ec) && up > 0.1 * a && down > 0.05 * a) }'
+}
+
+@test "gr-pack -n 60 | gr-load -p 0.005 | gr-drive ... | gr-spectrum | gr-fit --peak works through pipes" {
+  gr-pack -n 60 -q | gr-load -p 0.005 -q | gr-drive -q -A 0.01 --omega 0.03:0.2:18 | gr-spectrum | gr-fit --peak > fit.tsv
+  less_than 0.03 "$(col fit.tsv omega0)"
+  less_than "$(col fit.tsv omega0)" 0.2
+}
+
+@test "a drive record's /state is driven again, continuing in time; --independent starts each frequency afresh" {
+  gr-pack -q -n 30 | gr-load -q > s.h5
+  gr-drive -q -A 0.01 --omega 0.1,0.12 s.h5 -o first.h5
+  gr-drive -q -A 0.01 --omega 0.14 first.h5 -o second.h5
+  t1=$(h5dump -a /state/time first.h5 | awk '/\(0\)/ { print $2 }')
+  t2=$(h5dump -a /state/time second.h5 | awk '/\(0\)/ { print $2 }')
+  less_than "$t1" "$t2"
+  h5dump -a /state/history second.h5 | grep -q 'gr-drive -q -A 0.01 --omega 0.14 first.h5'
+  # With --independent the second frequency does not depend on the first.
+  gr-drive -q --independent -A 0.01 --omega 0.1,0.12 s.h5 | gr-spectrum > both.tsv
+  gr-drive -q -A 0.01 --omega 0.12 s.h5 | gr-spectrum > alone.tsv
+  [ "$(col both.tsv eta 2)" = "$(col alone.tsv eta)" ]
+  gr-drive -q -A 0.01 --omega 0.1,0.12 s.h5 | gr-spectrum > chained.tsv
+  [ "$(col chained.tsv eta 2)" != "$(col alone.tsv eta)" ]
+}
+
+@test "gr-contacts: exact contact numbers and rattlers of an imported configuration; <Z_c> of a record" {
+  # Three grains touching in a row, pressed into the floor (overlaps 0.01), one far away.
+  printf '# x y diameter\n1 0.49 1\n1.99 0.49 1\n2.98 0.49 1\n8 3 1\n' > g.tsv
+  gr-pack -q --import g.tsv --box 0,10,0,5 --gravity 0 -o s.h5
+  gr-contacts s.h5 > z.tsv
+  [ "$(cut -f5 z.tsv | tail -n +2 | tr '\n' ' ')" = "1 2 1 0 " ]       # grain-grain
+  [ "$(cut -f6 z.tsv | tail -n +2 | tr '\n' ' ')" = "1 1 1 0 " ]       # walls: the floor
+  [ "$(cut -f7 z.tsv | tail -n +2 | tr '\n' ' ')" = "0 0 0 1 " ]       # rattler: fewer than 2 contacts
+  # A loaded packing at a tiny amplitude keeps the contacts of its state.
+  gr-pack -q -n 60 --seed 3 | gr-load -q -p 0.02 --gravity on > l.h5
+  z0=$(gr-contacts -q l.h5 | awk 'NR > 1 { s += $5; n++ } END { print s / n }')
+  gr-drive -q -A 0.0001 --omega 0.1 l.h5 | gr-contacts > zr.tsv
+  close_to "$(col zr.tsv z_mean)" "$z0" 0.01
+}
+
+@test "bad inputs: no frequencies, omega <= 0, A < 0, a state for a record, a missing column; clear errors, no output" {
+  gr-pack -q -n 20 | gr-load -q > s.h5
+  run gr-drive s.h5 -o r.h5
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--omega: is required" ]]
+  run gr-drive --omega "" s.h5 -o r.h5
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--omega" ]]
+  run gr-drive --omega 0.1,0,0.2 s.h5 -o r.h5
+  [ "$status" -eq 2 ] && [[ "$output" =~ "frequencies must be positive, got 0" ]]
+  run gr-drive --omega -0.1:0.2:3 s.h5 -o r.h5
+  [ "$status" -eq 2 ] && [[ "$output" =~ "must be positive" ]]
+  run gr-drive --omega 0.1:0.2:0 s.h5 -o r.h5
+  [ "$status" -eq 2 ] && [[ "$output" =~ "count must be a positive integer" ]]
+  run gr-drive -A -0.01 --omega 0.1 s.h5 -o r.h5
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--amplitude: must not be negative" ]]
+  run gr-drive --mode twist --omega 0.1 s.h5 -o r.h5
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--mode: must be compress or shear" ]]
+  run gr-spectrum s.h5 -o e.tsv
+  [ "$status" -eq 1 ] && [[ "$output" =~ "gr-spectrum: s.h5: a state, where a drive record was expected" ]]
+  printf '# omega S_t\n0.1 1\n0.2 2\n' > t.tsv
+  run gr-fit --peak t.tsv -o f.tsv
+  [ "$status" -eq 1 ] && [[ "$output" =~ "gr-fit: t.tsv: no column 'eta' (columns: omega, S_t)" ]]
+  printf '# omega eta\n0.1 1\n0.2 2\n0.3 3\n0.4 4\n0.5 5\n0.6 6\n' > edge.tsv
+  run gr-fit --peak edge.tsv -o f.tsv
+  [ "$status" -eq 1 ] && [[ "$output" =~ "maximum is at the edge of the sweep" ]]
+  run gr-fit --peak --power-law edge.tsv
+  [ "$status" -eq 2 ]
+  only_files s.h5 t.tsv edge.tsv
+}
+
+@test "an unstable run stops with the frequency and time, and leaves no garbage" {
+  gr-pack -q -n 20 | gr-load -q > s.h5
+  run gr-drive -A 0.02 --omega 0.05 --steps-per-sample 1 --samples 8 s.h5 -o r.h5
+  [ "$status" -eq 3 ]
+  [[ "$output" =~ ^gr-drive:\ at\ omega\ =\ 0.05:\ unstable\ run:\ grain\ [0-9]+\ .*\ at\ t\ =\  ]]
+  [ ! -e r.h5 ]
+}
