@@ -68,12 +68,9 @@ test: $(BINS) $(PROBE)
 man: $(BINS)
 	@for t in $(TOOLS); do bin/$$t --man > man/$$t.1; done
 
-demo: $(BINS)
-	@mkdir -p out/demo
-	bin/gr-pack -n 700 -o out/demo/packed.h5 --report out/demo/packed.tsv
-	bin/gr-load -p 0.005 out/demo/packed.h5 -o out/demo/loaded.h5 --report out/demo/loaded.tsv
-
 clean:
 	rm -rf build bin
+
+include pipelines/*.mk
 
 -include $(LIB_OBJ:.o=.d) $(TOOLS:%=build/tools/%.d) build/tests/probe.d

@@ -13,7 +13,7 @@
 namespace gr {
 
 double lorentzian(const PeakFit& f, double x) {
-  const double u = 2 * (x - f.omega0) / f.width;
+  const double u = (x - f.omega0) / (x < f.omega0 ? f.half_left : f.half_right);
   return f.baseline + f.height / (1 + u * u);
 }
 
@@ -25,30 +25,39 @@ struct Points {
   size_t n;
 };
 
-// Parameters: omega0, width, height, baseline.
+enum { P_OMEGA0, P_LEFT, P_RIGHT, P_HEIGHT, P_BASELINE, P_COUNT };
+
+PeakFit from_parameters(const gsl_vector* p) {
+  PeakFit f;
+  f.omega0 = gsl_vector_get(p, P_OMEGA0);
+  f.half_left = gsl_vector_get(p, P_LEFT);
+  f.half_right = gsl_vector_get(p, P_RIGHT);
+  f.height = gsl_vector_get(p, P_HEIGHT);
+  f.baseline = gsl_vector_get(p, P_BASELINE);
+  return f;
+}
+
 int residuals(const gsl_vector* p, void* data, gsl_vector* r) {
   const Points* d = static_cast<const Points*>(data);
-  PeakFit f;
-  f.omega0 = gsl_vector_get(p, 0);
-  f.width = gsl_vector_get(p, 1);
-  f.height = gsl_vector_get(p, 2);
-  f.baseline = gsl_vector_get(p, 3);
+  const PeakFit f = from_parameters(p);
   for (size_t i = 0; i < d->n; ++i) gsl_vector_set(r, i, lorentzian(f, d->x[i]) - d->y[i]);
   return GSL_SUCCESS;
 }
 
 int jacobian(const gsl_vector* p, void* data, gsl_matrix* j) {
   const Points* d = static_cast<const Points*>(data);
-  const double w0 = gsl_vector_get(p, 0), w = gsl_vector_get(p, 1), h = gsl_vector_get(p, 2);
+  const PeakFit f = from_parameters(p);
   for (size_t i = 0; i < d->n; ++i) {
-    const double u = 2 * (d->x[i] - w0) / w;
+    const bool left = d->x[i] < f.omega0;
+    const double half = left ? f.half_left : f.half_right;
+    const double u = (d->x[i] - f.omega0) / half;
     const double den = 1 + u * u;
-    const double dh = 1 / den;                  // d/d height
-    const double du = -2 * h * u / (den * den);  // d/du
-    gsl_matrix_set(j, i, 0, du * (-2 / w));
-    gsl_matrix_set(j, i, 1, du * (-u / w));
-    gsl_matrix_set(j, i, 2, dh);
-    gsl_matrix_set(j, i, 3, 1.0);
+    const double du = -2 * f.height * u / (den * den);  // d model / d u
+    gsl_matrix_set(j, i, P_OMEGA0, -du / half);
+    gsl_matrix_set(j, i, P_LEFT, left ? -du * u / half : 0.0);
+    gsl_matrix_set(j, i, P_RIGHT, left ? 0.0 : -du * u / half);
+    gsl_matrix_set(j, i, P_HEIGHT, 1 / den);
+    gsl_matrix_set(j, i, P_BASELINE, 1.0);
   }
   return GSL_SUCCESS;
 }
@@ -63,7 +72,7 @@ std::string number(double v) {
 
 PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, const std::string& source) {
   const size_t n = x.size();
-  if (n < 5) throw data_error(source, "no peak resolved: " + std::to_string(n) + " points, at least 5 are needed");
+  if (n < 6) throw data_error(source, "no peak resolved: " + std::to_string(n) + " points, at least 6 are needed");
   for (size_t i = 0; i < n; ++i)
     if (!std::isfinite(x[i]) || !std::isfinite(y[i])) throw data_error(source, "a value is not finite");
   for (size_t i = 1; i < n; ++i)
@@ -79,9 +88,9 @@ PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, con
   while (b + 1 < n && y[b + 1] >= level) ++b;
   if (a > 0) --a;
   if (b + 1 < n) ++b;
-  while (b - a + 1 < 5) {  // widen to the 5 points a 4-parameter fit needs at the least
+  while (b - a + 1 < 6) {  // the 5 parameters need 6 points at the least
     if (a > 0) --a;
-    if (b - a + 1 < 5 && b + 1 < n) ++b;
+    if (b - a + 1 < 6 && b + 1 < n) ++b;
   }
   const size_t m = b - a + 1;
   Points pts{x.data() + a, y.data() + a, m};
@@ -91,39 +100,40 @@ PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, con
   fdf.df = jacobian;
   fdf.fvv = nullptr;
   fdf.n = m;
-  fdf.p = 4;
+  fdf.p = P_COUNT;
   fdf.params = &pts;
   gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
-  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, m, 4);
-  // Start: the maximum, the span above half height, the lowest value.
+  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, m, P_COUNT);
+  // Start: the maximum, the half widths at half height, the lowest value.
+  const double half_level = low + 0.5 * (y[top] - low);
   double half_lo = x[top], half_hi = x[top];
-  for (size_t i = top; i > a && y[i - 1] >= low + 0.5 * (y[top] - low); --i) half_lo = x[i - 1];
-  for (size_t i = top; i < b && y[i + 1] >= low + 0.5 * (y[top] - low); ++i) half_hi = x[i + 1];
+  for (size_t i = top; i > a && y[i - 1] >= half_level; --i) half_lo = x[i - 1];
+  for (size_t i = top; i < b && y[i + 1] >= half_level; ++i) half_hi = x[i + 1];
   const double spacing = 0.5 * (x[top + 1] - x[top - 1]);
-  double start[4] = {x[top], std::max(half_hi - half_lo, spacing), y[top] - low, low};
-  gsl_vector_view p0 = gsl_vector_view_array(start, 4);
+  double start[P_COUNT] = {x[top], std::max(x[top] - half_lo, 0.5 * spacing), std::max(half_hi - x[top], 0.5 * spacing),
+                           y[top] - low, low};
+  gsl_vector_view p0 = gsl_vector_view_array(start, P_COUNT);
   gsl_multifit_nlinear_init(&p0.vector, &fdf, w);
   int info = 0;
-  const int status = gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 1e-10, nullptr, nullptr, &info, w);
+  const int status = gsl_multifit_nlinear_driver(500, 1e-10, 1e-10, 1e-10, nullptr, nullptr, &info, w);
 
-  PeakFit f;
-  const gsl_vector* p = gsl_multifit_nlinear_position(w);
-  f.omega0 = gsl_vector_get(p, 0);
-  f.width = std::fabs(gsl_vector_get(p, 1));
-  f.height = gsl_vector_get(p, 2);
-  f.baseline = gsl_vector_get(p, 3);
+  PeakFit f = from_parameters(gsl_multifit_nlinear_position(w));
+  f.half_left = std::fabs(f.half_left);
+  f.half_right = std::fabs(f.half_right);
+  f.width = f.half_left + f.half_right;
   f.lo = x[a];
   f.hi = x[b];
   f.points = m;
-  gsl_matrix* covar = gsl_matrix_alloc(4, 4);
+  gsl_matrix* covar = gsl_matrix_alloc(P_COUNT, P_COUNT);
   gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
   double chi2 = 0;
   gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &chi2);
   // Errors from the scatter about the fit (the data carry no error bars).
-  const double scale = m > 4 ? chi2 / static_cast<double>(m - 4) : 0.0;
-  f.omega0_err = std::sqrt(scale * gsl_matrix_get(covar, 0, 0));
-  f.width_err = std::sqrt(scale * gsl_matrix_get(covar, 1, 1));
-  const double cov01 = scale * gsl_matrix_get(covar, 0, 1);
+  const double scale = m > P_COUNT ? chi2 / static_cast<double>(m - P_COUNT) : 0.0;
+  auto cov = [&](int i, int k) { return scale * gsl_matrix_get(covar, i, k); };
+  f.omega0_err = std::sqrt(cov(P_OMEGA0, P_OMEGA0));
+  f.width_err = std::sqrt(std::max(0.0, cov(P_LEFT, P_LEFT) + cov(P_RIGHT, P_RIGHT) + 2 * cov(P_LEFT, P_RIGHT)));
+  const double cov_w0 = cov(P_OMEGA0, P_LEFT) + cov(P_OMEGA0, P_RIGHT);
   gsl_matrix_free(covar);
   gsl_multifit_nlinear_free(w);
 
@@ -134,7 +144,7 @@ PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, con
                                  number(f.hi) + ")");
   f.q = f.omega0 / f.width;
   const double r0 = f.omega0_err / f.omega0, rw = f.width_err / f.width;
-  f.q_err = f.q * std::sqrt(std::max(0.0, r0 * r0 + rw * rw - 2 * cov01 / (f.omega0 * f.width)));
+  f.q_err = f.q * std::sqrt(std::max(0.0, r0 * r0 + rw * rw - 2 * cov_w0 / (f.omega0 * f.width)));
   return f;
 }
 

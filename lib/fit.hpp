@@ -6,11 +6,15 @@
 
 namespace gr {
 
-// eta(omega) = baseline + height / (1 + (2 (omega - omega0) / width)^2):
-// a Lorentzian, width its full width at half height, Q = omega0 / width.
+// eta(omega) = baseline + height / (1 + u^2), u = (omega - omega0) / h_left
+// below omega0 and (omega - omega0) / h_right above: a split Lorentzian, whose
+// two half widths let a lopsided peak (the jump of a softening resonance
+// swept upward) keep its maximum at omega0. width = h_left + h_right is the
+// full width at half height; Q = omega0 / width.
 struct PeakFit {
   double omega0 = 0, omega0_err = 0;
   double width = 0, width_err = 0;
+  double half_left = 0, half_right = 0;
   double q = 0, q_err = 0;
   double height = 0, baseline = 0;
   double lo = 0, hi = 0;  // the window fitted
@@ -19,8 +23,8 @@ struct PeakFit {
 double lorentzian(const PeakFit& f, double x);
 
 // Fits around the maximum of y(x) (x rising): the contiguous points above a
-// quarter of the peak's height over the lowest value, and one more on each
-// side. Throws data_error naming source when the maximum is at an edge or no
+// quarter of the peak's height over the lowest value, one more on each side,
+// and at least 6 in all. Throws data_error naming source when the maximum is at an edge or no
 // peak is resolved.
 PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, const std::string& source);
 

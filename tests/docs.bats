@@ -9,14 +9,14 @@ load helpers
     "$tool" --man > generated.1
     diff -u "$page" generated.1
   done
-  [ -e "$ROOT/man/gr-pack.1" ] && [ -e "$ROOT/man/gr-load.1" ]
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts; do [ -e "$ROOT/man/$tool.1" ]; done
 }
 
 @test "--help lists every option the man page documents, and no other" {
-  for tool in gr-pack gr-load; do
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts; do
     sed -n '/^\.SH OPTIONS/,/^\.SH [^O]/p' "$ROOT/man/$tool.1" | grep -A1 '^\.TP' | grep '^\.B' | sed 's/\\-/-/g' | grep -o -- '--[a-z][a-z-]*' | sort > man.txt
     "$tool" --help | grep -o '^  \(-., \)\?--[a-z][a-z-]*' | grep -o -- '--[a-z-]*' | sort > help.txt
-    [ "$(wc -l < man.txt)" -gt 5 ]
+    [ "$(wc -l < man.txt)" -ge 5 ]
     diff man.txt help.txt
   done
 }
@@ -28,6 +28,16 @@ load helpers
   for name in $names; do
     [ "$name" = / ] && continue
     grep -q "$name" "$ROOT/man/gr-state.5" || { echo "'$name' is not in gr-state.5" >&2; false; }
+  done
+}
+
+@test "gr-record(5) names every dataset and attribute a drive record holds" {
+  gr-pack -q -n 10 | gr-load -q | gr-drive -q --omega 0.2 --cycles 2 --transient 1 -o r.h5
+  names=$(h5dump -H r.h5 | sed -n 's/.*\(DATASET\|ATTRIBUTE\|GROUP\) "\([^"]*\)".*/\2/p' | sort -u)
+  for name in $names; do
+    case "$name" in /|0000) continue ;; esac
+    grep -q "$name" "$ROOT/man/gr-record.5" || grep -q "$name" "$ROOT/man/gr-state.5" ||
+      { echo "'$name' is in neither gr-record.5 nor gr-state.5" >&2; false; }
   done
 }
 

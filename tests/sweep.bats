@@ -18,25 +18,29 @@ load helpers
        END { exit n == 2 ? 0 : 1 }' full.tsv
 }
 
-# A Lorentzian of known centre and width, sampled with 2% noise (awk's rand, fixed seed).
+# A Lorentzian of known centre 0.0937 and width 0.018 on a baseline, sampled
+# with uniform noise of +-0.2 (awk's rand, seeded).
 lorentz_table() {
   awk -v seed="$1" 'BEGIN { srand(seed); print "# omega eta"
     for (w = 0.05; w <= 0.15001; w += 0.004) {
-      u = 2 * (w - 0.0937) / 0.018; e = 0.8 + 12 / (1 + u * u)
-      printf "%.6f\t%.8g\n", w, e * (1 + 0.02 * (2 * rand() - 1)) } }'
+      u = 2 * (w - 0.0937) / 0.018
+      printf "%.6f\t%.8g\n", w, 0.8 + 12 / (1 + u * u) + 0.2 * (2 * rand() - 1) } }'
 }
 
-@test "gr-fit --peak recovers omega_0 and the width of a noisy resonance within their standard errors" {
-  for seed in 1 2 3; do
+# The standard errors are tested as what they claim to be: over 40 noisy
+# resonances the truth lies within one error about 68% of the time and within
+# two about 95% (a t distribution with 5 degrees of freedom: 64% and 90%).
+@test "gr-fit --peak recovers omega_0 and the width of noisy resonances within their standard errors" {
+  for seed in $(seq 1 40); do
     lorentz_table "$seed" > peak.tsv
-    gr-fit --peak peak.tsv > fit.tsv
-    w0=$(col fit.tsv omega0); e0=$(col fit.tsv omega0_err)
-    w=$(col fit.tsv width); ew=$(col fit.tsv width_err)
-    # Within two standard errors, and the errors are meaningful (neither zero nor huge).
-    awk -v a="$w0" -v e="$e0" 'BEGIN { d = a - 0.0937; if (d < 0) d = -d; exit !(d < 2 * e && e > 0 && e < 0.002) }'
-    awk -v a="$w" -v e="$ew" 'BEGIN { d = a - 0.018; if (d < 0) d = -d; exit !(d < 2 * e && e > 0 && e < 0.004) }'
-    close_to "$(col fit.tsv Q)" "$(awk 'BEGIN{print 0.0937 / 0.018}')" 0.1
-  done
+    gr-fit --peak peak.tsv | awk 'NR == 2 { print $1, $2, $3, $4, $5 }'
+  done > fits.txt
+  awk '{ d0 = $1 - 0.0937; dw = $3 - 0.018; if (d0 < 0) d0 = -d0; if (dw < 0) dw = -dw
+         one0 += d0 < $2; two0 += d0 < 2 * $2; onew += dw < $4; twow += dw < 2 * $4; far += d0 > 0.002
+         q += $5; n++ }
+       END { printf "omega0 within 1, 2 errors: %.2f %.2f; width: %.2f %.2f; mean Q %.3f\n", one0/n, two0/n, onew/n, twow/n, q/n > "/dev/stderr"
+             exit !(n == 40 && far == 0 && one0/n > 0.5 && one0/n < 0.85 && two0/n >= 0.85 &&
+                    onew/n > 0.5 && onew/n < 0.85 && twow/n >= 0.85 && q/n > 0.95 * 0.0937/0.018 && q/n < 1.05 * 0.0937/0.018) }' fits.txt
 }
 
 @test "gr-fit --power-law recovers a known exponent; labels travel with the fit" {

@@ -21,13 +21,16 @@ gr::ToolSpec spec() {
       "gr-fit reads TSV tables (none or - reads standard input; several are joined, and must name the same "
       "columns) and picks two columns by name.",
       "With --peak it finds the resonance of Y (default eta) against X (default omega): around the largest "
-      "Y it takes the contiguous points above a quarter of the peak's height over the lowest Y, and one point "
-      "more on each side (at least 5), and fits by nonlinear least squares (GSL, trust region) the "
-      "Lorentzian Y = baseline + height / (1 + (2 (X - omega0) / width)^2). It writes omega0, width (the "
-      "full width at half height), Q = omega0 / width, each with its standard error (from the scatter of the "
-      "points about the fit), the height and baseline, the window lo..hi and the number of points. A "
-      "maximum at the first or last point, or a fit that does not settle inside the window, is an error: "
-      "the sweep does not resolve a peak.",
+      "Y it takes the contiguous points above a quarter of the peak's height over the lowest Y, one point "
+      "more on each side, and at least 6 in all, and fits by nonlinear least squares (GSL, trust region) a "
+      "split Lorentzian, Y = baseline + height / (1 + u^2) with u = (X - omega0) / h_left below omega0 and "
+      "(X - omega0) / h_right above it. The two half widths let a lopsided peak, such as the jump of a "
+      "softening resonance swept upward, keep its maximum at omega0; for a symmetric peak they agree. It "
+      "writes omega0, width = h_left + h_right (the full width at half height), Q = omega0 / width, each "
+      "with its standard error (from the scatter of the points about the fit), the two half widths, the "
+      "height and baseline, the window lo..hi and the number of points. A maximum at the first or last "
+      "point, or a fit that does not settle inside the window, is an error: the sweep does not resolve a "
+      "peak.",
       "With --power-law it fits Y = c X^beta by linear least squares on log Y against log X and writes beta "
       "and c with their standard errors and the number of points.",
       "Every input column other than X and Y whose value is the same in all rows (say amplitude or p in a "
@@ -88,9 +91,10 @@ int main(int argc, char** argv) {
     std::vector<gr::OutputFile> files;
     if (peak) {
       const gr::PeakFit f = gr::fit_peak(x, y, source);
-      out.columns = {"omega0", "omega0_err", "width", "width_err", "Q", "Q_err", "height", "baseline", "lo", "hi", "points"};
-      out.rows.push_back({f.omega0, f.omega0_err, f.width, f.width_err, f.q, f.q_err, f.height, f.baseline, f.lo,
-                          f.hi, static_cast<double>(f.points)});
+      out.columns = {"omega0", "omega0_err", "width", "width_err", "Q",    "Q_err", "half_left",
+                     "half_right", "height", "baseline", "lo", "hi", "points"};
+      out.rows.push_back({f.omega0, f.omega0_err, f.width, f.width_err, f.q, f.q_err, f.half_left, f.half_right,
+                          f.height, f.baseline, f.lo, f.hi, static_cast<double>(f.points)});
       if (args.has("curve")) {
         gr::Table curve;
         curve.columns = {xname, yname};

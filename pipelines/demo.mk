@@ -1,0 +1,37 @@
+# The demo (the README's main job): pack, load, sweep one compressional
+# amplitude across the resonance, fit the peak, draw eta(omega).
+# Every simulation runs through $(RUN) (empty by default: a batch scheduler's
+# launcher goes there). Override DEMO_* to change the study.
+
+DEMO_DIR   ?= out/demo
+DEMO_N     ?= 700
+DEMO_SEED  ?= 1
+DEMO_P     ?= 0.005
+DEMO_A     ?= 0.025
+DEMO_OMEGA ?= 0.010:0.040:31
+RUN        ?=
+
+$(DEMO_DIR)/packed.h5: bin/gr-pack
+	@mkdir -p $(@D)
+	$(RUN) bin/gr-pack -n $(DEMO_N) --seed $(DEMO_SEED) --report $(DEMO_DIR)/packed.tsv -o $@
+
+$(DEMO_DIR)/loaded.h5: $(DEMO_DIR)/packed.h5 bin/gr-load
+	$(RUN) bin/gr-load -p $(DEMO_P) --report $(DEMO_DIR)/loaded.tsv $< -o $@
+
+$(DEMO_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 bin/gr-drive
+	$(RUN) bin/gr-drive -A $(DEMO_A) --omega $(DEMO_OMEGA) $< -o $@
+
+$(DEMO_DIR)/eta.tsv: $(DEMO_DIR)/sweep.h5 bin/gr-spectrum
+	bin/gr-spectrum $< -o $@
+
+$(DEMO_DIR)/contacts.tsv: $(DEMO_DIR)/sweep.h5 bin/gr-contacts
+	bin/gr-contacts $< -o $@
+
+$(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv bin/gr-fit
+	bin/gr-fit --peak $< --curve $(DEMO_DIR)/curve.tsv -o $@
+
+$(DEMO_DIR)/eta.png: pipelines/demo.gp $(DEMO_DIR)/eta.tsv $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv
+	gnuplot -e "dir='$(DEMO_DIR)'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'" pipelines/demo.gp
+
+demo: $(DEMO_DIR)/eta.png
+	@awk 'NR == 2 { printf "omega_0 = %.5g +- %.2g (Q = %.3g) at p = $(DEMO_P), A = $(DEMO_A), N = $(DEMO_N); figure: $(DEMO_DIR)/eta.png\n", $$1, $$2, $$5 }' $(DEMO_DIR)/peak.tsv
