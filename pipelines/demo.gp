@@ -12,7 +12,7 @@ set ytics nomirror
 set y2tics
 set arrow from omega0, graph 0 to omega0, graph 1 nohead dt 2 lc rgb "gray40"
 set label sprintf("{/Symbol w}_0 = %.4f ± %.1g", omega0, err) at omega0, graph 0.95 offset 1,0
-set key bottom right
+set key at graph 0.98, graph 0.62 right
 plot dir.'/eta.tsv' using 1:3 with points pt 7 ps 1.2 lc rgb "#1f77b4" title "{/Symbol h} (gr-spectrum)", \
-     dir.'/curve.tsv' using 1:2 with lines lw 2 lc rgb "#d62728" title "Lorentzian fit (gr-fit --peak)", \
+     dir.'/curve.tsv' using 1:2 with lines lw 2 lc rgb "#d62728" title "split Lorentzian fit (gr-fit --peak)", \
      dir.'/contacts.tsv' using 1:2 axes x1y2 with linespoints pt 6 lc rgb "#2ca02c" title "<Z_c> (gr-contacts)"

@@ -42,8 +42,8 @@ gr::ToolSpec spec() {
       {"x", 0, OptionKind::text, "", "NAME", "Column of X; default omega with --peak.", Bound::none},
       {"y", 0, OptionKind::text, "", "NAME", "Column of Y; default eta with --peak.", Bound::none},
       {"curve", 0, OptionKind::text, "", "FILE",
-       "With --peak, also write the fitted curve (columns X and Y, 200 points over the input's X range) to "
-       "FILE, for plotting.",
+       "With --peak, also write the fitted curve (columns X and Y, 200 points over the fitted window lo..hi) "
+       "to FILE, for plotting.",
        Bound::none},
       gr::output_option("the fitted parameters"),
   };
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
         gr::Table curve;
         curve.columns = {xname, yname};
         for (int k = 0; k < 200; ++k) {
-          const double u = x.front() + (x.back() - x.front()) * k / 199.0;
+          const double u = f.lo + (f.hi - f.lo) * k / 199.0;
           curve.rows.push_back({u, gr::lorentzian(f, u)});
         }
         files.push_back({args.text("curve"), gr::format_tsv(curve), false});
