@@ -68,9 +68,21 @@ gr::ToolSpec spec() {
       gr::output_option("the drive record"),
       gr::quiet_option(),
   };
-  t.sections = {{"Memory",
+  t.sections = {{"Noise",
+                 {"Without gravity (gr-load's default) a packing keeps its rattlers: grains with no or only "
+                  "force-free contacts, which the drive knocks about. Their collisions make eta sensitive to any "
+                  "small change of the run, the time step included: in a 40-grain packing at p = 0.02 and "
+                  "A = 0.001, eta near the peak moved by 1 to 3% between K, 2K, 4K and 8K steps per sample, "
+                  "with no trend. With gravity kept on (gr-load --gravity on) the same sweep converges: 0.1% "
+                  "between K and 2K. Read eta of a small packing without gravity as carrying a few per cent of "
+                  "such noise; tests/sweep.bats checks time-step convergence with gravity on."}},
+                {"Memory",
                  {"Positions are kept for every sample of the frequency being measured, as single-precision "
-                  "offsets: 8 bytes x N x CYCLES x SAMPLES (18 MB for N = 700 and the defaults)."}}};
+                  "offsets: 8 bytes x N x CYCLES x SAMPLES (18 MB for N = 700 and the defaults)."}},
+                {"Departures",
+                 {"The paper does not say whether gravity stays on while driving; we follow gr-load(1), which "
+                  "removes it by default so that p alone loads the packing. The A/10 convention is ours, chosen "
+                  "so that the paper's stated per-grain forces hold for both p and A."}}};
   t.examples = {{"gr-drive -A 0.025 --omega 0.02:0.08:25 loaded.h5 -o sweep.h5", "A compressional sweep."},
                 {"gr-pack -n 60 | gr-load | gr-drive --omega 0.05:0.2:16 | gr-spectrum | gr-fit --peak",
                  "The whole measurement through pipes."}};
