@@ -11,7 +11,7 @@ LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lboost_program_options -lgsl -lgslcblas
 DEBIAN_PACKAGES = g++ make libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev \
   libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools
 
-TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts
+TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots
 BINS = $(TOOLS:%=bin/%)
 LIB_OBJ = $(patsubst lib/%.cpp,build/lib/%.o,$(wildcard lib/*.cpp))
 PROBE = build/tests/gr-probe

@@ -9,11 +9,11 @@ load helpers
     "$tool" --man > generated.1
     diff -u "$page" generated.1
   done
-  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts; do [ -e "$ROOT/man/$tool.1" ]; done
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do [ -e "$ROOT/man/$tool.1" ]; done
 }
 
 @test "--help lists every option the man page documents, and no other" {
-  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts; do
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do
     sed -n '/^\.SH OPTIONS/,/^\.SH [^O]/p' "$ROOT/man/$tool.1" | grep -A1 '^\.TP' | grep '^\.B' | sed 's/\\-/-/g' | grep -o -- '--[a-z][a-z-]*' | sort > man.txt
     "$tool" --help | grep -o '^  \(-., \)\?--[a-z][a-z-]*' | grep -o -- '--[a-z-]*' | sort > help.txt
     [ "$(wc -l < man.txt)" -ge 5 ]

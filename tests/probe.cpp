@@ -8,6 +8,8 @@
 //   gr-probe tones STATE OUT OMEGA AT PT AB PB   a drive record of known sinusoids:
 //       f_t = 0.005 + AT sin(w t + PT) + 0.3 AT sin(2 w t) + 0.1 AT cos(5 w t),
 //       f_b = 0.004 + AB sin(w t + PB) + 0.2 AB sin(3 w t), 50 cycles x 64 samples
+//   gr-probe bumps STATE OUT X1 Y1 X2 Y2   a one-frequency record whose delta r_i
+//       are two Gaussian bumps (width 2, heights 1 and 0.7) on 0.01, at the grains
 //   gr-probe damage STATE OUT WHAT [VALUE]   a broken copy, for the error tests:
 //       WHAT = format (VALUE: the layout name), version (VALUE: a number) or
 //       drop (VALUE: a dataset path to remove)
@@ -141,6 +143,29 @@ int tones(const std::string& in, const std::string& out, double w, double at, do
   return 0;
 }
 
+int bumps(const std::string& in, const std::string& out, double x1, double y1, double x2, double y2) {
+  gr::DriveRecord r;
+  r.state = gr::load_state(in);
+  r.complete = true;
+  gr::FrequencyRecord f;
+  f.omega = 0.1;
+  f.steps_per_sample = 1;
+  f.dt = 2 * M_PI / f.omega / static_cast<double>(r.samples_per_cycle);
+  const size_t ns = static_cast<size_t>(r.cycles * r.samples_per_cycle);
+  for (auto* v : {&f.time, &f.top_x, &f.top_y, &f.bottom_x, &f.bottom_y, &f.piston_x, &f.piston_y, &f.contacts})
+    v->assign(ns, 1.0);
+  f.mean_x = r.state.x;
+  f.mean_y = r.state.y;
+  for (size_t i = 0; i < r.state.size(); ++i) {
+    const double a = std::pow(r.state.x[i] - x1, 2) + std::pow(r.state.y[i] - y1, 2);
+    const double b = std::pow(r.state.x[i] - x2, 2) + std::pow(r.state.y[i] - y2, 2);
+    f.max_displacement.push_back(0.01 + std::exp(-a / 8) + 0.7 * std::exp(-b / 8));
+  }
+  r.sweep.push_back(f);
+  gr::write_atomic(out, gr::record_image(r), true);
+  return 0;
+}
+
 int damage(const std::string& in, const std::string& out, const std::string& what, const std::string& value) {
   std::string bytes = gr::read_all(in);
   hid_t file = H5LTopen_file_image(bytes.data(), bytes.size(), H5LT_FILE_IMAGE_OPEN_RW);
@@ -179,6 +204,8 @@ int main(int argc, char** argv) {
     if (what == "tones" && argc == 9)
       return tones(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]),
                    std::atof(argv[8]));
+    if (what == "bumps" && argc == 8)
+      return bumps(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]));
     if (what == "damage" && argc == 6) return damage(argv[2], argv[3], argv[4], argv[5]);
     if (what == "steps" && argc == 4) return time_steps(gr::load_state(argv[2]), std::atol(argv[3]));
     std::cerr << "usage: see the comment at the top of tests/probe.cpp\n";

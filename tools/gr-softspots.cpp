@@ -1,0 +1,123 @@
+// gr-softspots: the map of the grains' largest displacements at one drive
+// frequency, and its soft spots (local maxima).
+#include <cmath>
+#include <cstdio>
+
+#include "byte_stream.hpp"
+#include "error.hpp"
+#include "record.hpp"
+#include "softspots.hpp"
+#include "spectrum.hpp"
+#include "tool.hpp"
+#include "tsv.hpp"
+
+namespace {
+
+gr::ToolSpec spec() {
+  using gr::Bound;
+  using gr::OptionKind;
+  gr::ToolSpec t;
+  t.name = "gr-softspots";
+  t.purpose = "map the grains' largest displacements at one frequency and find the soft spots";
+  t.synopsis = "[--index K | --omega W | --peak FIT] [options] [RECORD] [-o SPOTS]";
+  t.description = {
+      "gr-softspots reads a drive record (gr-record(5)) and picks one of its frequencies: by --index, the one "
+      "nearest --omega, the one nearest the omega0 of a gr-fit(1) table given by --peak, or by default the "
+      "one with the largest eta. For each grain the record holds delta r_i = max_t |r_i(t) - r_i(0)| over "
+      "the measured cycles, r_i(0) its mean position.",
+      "The map is a Gaussian kernel average of delta r_i on a regular grid of spacing GRID over the box: "
+      "m(x) = sum_i w_i delta r_i / sum_i w_i with w_i = exp(-|x - r_i(0)|^2 / 2 KERNEL^2), grains farther "
+      "than 3 KERNEL left out. The soft spots are the grid nodes higher than their 8 neighbours and above "
+      "the threshold: --threshold, or by default the map's mean plus SIGMAS standard deviations.",
+      "The output lists the spots, highest first: x y delta_r omega amplitude p. Their number goes to "
+      "standard error. --map writes the map as x y delta_r, one block per grid row separated by blank lines "
+      "(gnuplot's pm3d and contour read it as is)."};
+  t.options = {
+      {"index", 0, OptionKind::integer, "", "K", "The K-th frequency of the record (0 the first).",
+       Bound::non_negative},
+      {"omega", 0, OptionKind::real, "", "W", "The recorded frequency nearest W.", Bound::positive},
+      {"peak", 0, OptionKind::text, "", "FILE", "The recorded frequency nearest omega0 of a gr-fit --peak table.",
+       Bound::none},
+      {"grid", 0, OptionKind::real, "0.5", "H", "Spacing of the map's grid.", Bound::positive},
+      {"kernel", 0, OptionKind::real, "1", "SIGMA", "Width of the Gaussian kernel.", Bound::positive},
+      {"sigmas", 0, OptionKind::real, "1.5", "K", "Default threshold: mean + K standard deviations of the map.",
+       Bound::non_negative},
+      {"threshold", 0, OptionKind::real, "", "T", "Absolute threshold for a soft spot, instead.",
+       Bound::non_negative},
+      {"map", 0, OptionKind::text, "", "FILE", "Also write the map to FILE.", Bound::none},
+      gr::output_option("the soft spots"),
+      gr::quiet_option(),
+  };
+  t.examples = {{"gr-softspots --peak peak.tsv --map map.tsv sweep.h5 > spots.tsv",
+                 "Soft spots at the resonance, and the map to draw."}};
+  t.see_also = {"gr-drive(1)", "gr-fit(1)", "gr-record(5)"};
+  return t;
+}
+
+size_t nearest(const gr::DriveRecord& r, double omega) {
+  size_t best = 0;
+  for (size_t k = 1; k < r.sweep.size(); ++k)
+    if (std::fabs(r.sweep[k].omega - omega) < std::fabs(r.sweep[best].omega - omega)) best = k;
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const gr::ToolSpec tool = spec();
+  return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
+    const int choices = args.has("index") + args.has("omega") + args.has("peak");
+    if (choices > 1) throw gr::usage_error("", "give at most one of --index, --omega and --peak");
+    double wanted = 0;
+    if (args.has("peak")) {
+      const std::string path = args.text("peak");
+      const gr::Table fit = gr::parse_tsv(gr::read_all(path), path);
+      if (fit.rows.empty()) throw gr::data_error(path, "no rows");
+      wanted = fit.rows[0][fit.column("omega0", path)];
+    }
+
+    const gr::DriveRecord r = gr::load_record(args.input());
+    const std::string source = args.input() == "-" ? "standard input" : args.input();
+    if (r.sweep.empty()) throw gr::data_error(source, "the record holds no frequency");
+
+    size_t k = 0;
+    if (args.has("index")) {
+      k = static_cast<size_t>(args.integer("index"));
+      if (k >= r.sweep.size())
+        throw gr::usage_error("--index", "the record has " + std::to_string(r.sweep.size()) + " frequencies");
+    } else if (args.has("omega") || args.has("peak")) {
+      k = nearest(r, args.has("omega") ? args.real("omega") : wanted);
+    } else {
+      const int c = r.mode == "shear" ? 0 : 1;
+      for (size_t j = 1; j < r.sweep.size(); ++j)
+        if (gr::transmission(r, r.sweep[j], c).eta > gr::transmission(r, r.sweep[k], c).eta) k = j;
+    }
+    const gr::FrequencyRecord& f = r.sweep[k];
+
+    const gr::DisplacementMap map = gr::displacement_map(r.state, f, args.real("grid"), args.real("kernel"));
+    const double threshold = args.has("threshold") ? args.real("threshold") : gr::map_threshold(map, args.real("sigmas"));
+    const std::vector<gr::SoftSpot> spots = gr::soft_spots(map, threshold);
+
+    gr::Table out;
+    out.columns = {"x", "y", "delta_r", "omega", "amplitude", "p"};
+    for (const auto& s : spots) out.rows.push_back({s.x, s.y, s.value, f.omega, r.amplitude, r.state.piston.static_load});
+    std::vector<gr::OutputFile> files = {{args.text("output"), gr::format_tsv(out), false}};
+    if (args.has("map")) {
+      std::string text = "# x y delta_r\n";
+      char buf[96];
+      for (int j = 0; j < map.ny; ++j) {
+        for (int i = 0; i < map.nx; ++i) {
+          std::snprintf(buf, sizeof buf, "%.6g\t%.6g\t%.8g\n", map.x0 + i * map.spacing, map.y0 + j * map.spacing,
+                        map.at(i, j));
+          text += buf;
+        }
+        text += "\n";
+      }
+      files.push_back({args.text("map"), text, false});
+    }
+    gr::write_outputs(files);
+    if (!args.flag("quiet"))
+      std::fprintf(stderr, "%s: omega = %.6g (frequency %zu of %zu): %zu soft spots above %.4g (map %d x %d)\n",
+                   tool.name.c_str(), f.omega, k, r.sweep.size(), spots.size(), threshold, map.nx, map.ny);
+  });
+}
