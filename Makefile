@@ -19,6 +19,9 @@ DEPS_OK = build/.deps-ok
 
 .PHONY: all deps test man check-man demo clean
 .DELETE_ON_ERROR:
+# A pipe in a recipe fails when any of its commands does.
+SHELL = /bin/bash
+.SHELLFLAGS = -o pipefail -c
 .SECONDARY:
 
 all: $(BINS)
@@ -71,6 +74,8 @@ man: $(BINS)
 clean:
 	rm -rf build bin
 
-include pipelines/*.mk
+# Presets and the shared data flow first, then the studies.
+include pipelines/presets.mk pipelines/study.mk
+include $(filter-out pipelines/presets.mk pipelines/study.mk,$(wildcard pipelines/*.mk))
 
 -include $(LIB_OBJ:.o=.d) $(TOOLS:%=build/tools/%.d) build/tests/probe.d

@@ -1,0 +1,40 @@
+#!/usr/bin/env bats
+# The figure pipelines at PRESET=tiny, end to end, in a fresh directory: the
+# figure as PNG and PDF, and its TSVs with the right columns and finite values.
+load helpers
+
+@test "make figure2 PRESET=tiny: PNG, PDF and TSVs with named columns and finite values" {
+  make -s -C "$ROOT" figure2 PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" -j2 > make.log 2>&1 || { cat make.log; false; }
+  dir="$BATS_TEST_TMPDIR/out/figure2"
+  [ "$(head -c 8 "$dir/figure2.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]
+  [ "$(head -c 5 "$dir/figure2.pdf")" = "%PDF-" ]
+  # Every eta table of a sweep: its columns, one row per frequency, finite.
+  n=0
+  for f in "$dir"/eta-*.tsv; do
+    [ "$(head -1 "$f")" = "# omega nu eta S_t S_b phase amplitude p" ]
+    [ "$(wc -l < "$f")" -eq 11 ]
+    awk 'NR > 1 { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }' "$f"
+    n=$((n + 1))
+  done
+  [ "$n" -eq 10 ]    # 3 p x 2 A and 2 p x 3 A, sharing (0.005, 0.005) and (0.020, 0.005)
+  # The tables of omega_0 and the power-law fits: columns by name, finite numbers.
+  for f in "$dir"/omega0-vs-*.tsv; do
+    head -1 "$f" | grep -q '^# omega0 omega0_err .* amplitude p$'
+    awk 'NR > 1 { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }' "$f"
+  done
+  for f in "$dir"/fit-*.tsv; do head -1 "$f" | grep -q '^# beta beta_err'; done
+  # The history of a sweep names the commands that made it.
+  h5dump -a /history "$dir/sweep-0.005-0.025.h5" | grep -q 'gr-drive 0.1.0: bin/gr-drive -q --mode compress -A 0.025'
+}
+
+@test "examples/smooth-eta inserted between gr-spectrum and gr-fit by FILTER_ETA smooths the eta tables" {
+  make -s -C "$ROOT" "$BATS_TEST_TMPDIR/out/figure2/eta-0.005-0.025.tsv" PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" \
+    FILTER_ETA="$ROOT/examples/smooth-eta" > make.log 2>&1 || { cat make.log; false; }
+  dir="$BATS_TEST_TMPDIR/out/figure2"
+  gr-spectrum -q "$dir/sweep-0.005-0.025.h5" > raw.tsv
+  # Row 5 of the smoothed table is the mean of rows 4 to 6 of the raw one; row 1 is untouched.
+  want=$(awk 'NR >= 5 && NR <= 7 { s += $3 } END { printf "%.12g", s / 3 }' raw.tsv)
+  close_to "$(col "$dir/eta-0.005-0.025.tsv" eta 5)" "$want" 1e-9
+  [ "$(col "$dir/eta-0.005-0.025.tsv" eta 1)" = "$(col raw.tsv eta 1)" ]
+  [ "$(col "$dir/eta-0.005-0.025.tsv" omega 5)" = "$(col raw.tsv omega 5)" ]
+}
