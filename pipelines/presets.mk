@@ -1,4 +1,5 @@
-# Scales of the studies. PRESET=paper is the paper's (N = 700, the lists of
+# Scales of the studies. The reference frequencies (OMEGA_REF_figureN, near
+# omega_0 at P_REF_figureN and small A) were read off single sweeps. PRESET=paper is the paper's (N = 700, the lists of
 # its captions); quick shows the same trends in minutes; tiny runs every
 # figure end to end in CI. A preset sets the packing size, the reference
 # frequency (near omega_0 at p = 0.005, small A) and the number of
@@ -7,34 +8,75 @@ PRESET ?= quick
 
 ifeq ($(PRESET),paper)
   STUDY_N      = 700
-  OMEGA_REF    = 0.02
+  OMEGA_REF_figure2 = 0.02
   OMEGA_COUNT  = 36
-  FIG2_P       = 0.0050 0.0055 0.0060 0.0065 0.0070 0.0075 0.0080 0.0090 0.0100 0.0110 0.0120 0.0130 0.0140
-  FIG2_P_AMPS  = 0.015 0.020 0.025 0.030
-  FIG2_A       = 0.010 0.012 0.014 0.015 0.016 0.018 0.020 0.022 0.024 0.025 0.026 0.028 0.030 0.032 0.034 0.036 0.038 0.040
-  FIG2_A_PRESS = 0.005 0.007 0.009 0.011
+  figure2_P       = 0.0050 0.0055 0.0060 0.0065 0.0070 0.0075 0.0080 0.0090 0.0100 0.0110 0.0120 0.0130 0.0140
+  figure2_P_AMPS  = 0.015 0.020 0.025 0.030
+  figure2_A       = 0.010 0.012 0.014 0.015 0.016 0.018 0.020 0.022 0.024 0.025 0.026 0.028 0.030 0.032 0.034 0.036 0.038 0.040
+  figure2_A_PRESS = 0.005 0.007 0.009 0.011
+  # omega_0 of the shear mode at N = 700 not yet measured: 0.15 at N = 150, scaled by the height.
+  OMEGA_REF_figure4 = 0.07
+  figure4_P       = 0.3 0.4 0.5 0.6 0.7 0.8
+  figure4_P_AMPS  = 3.0 5.0 7.0 10.0
+  figure4_A       = 1.0 1.5 2.0 2.5 3.0 3.5 4.0 4.5 5.0 5.5 6.0 6.5 7.0 7.5 8.0 8.5 9.0 9.5 10.0
+  figure4_A_PRESS = 0.3 0.4 0.5 0.6 0.7 0.8
+  figure5_P = 0.002 0.003 0.004 0.005 0.006 0.008 0.010 0.012 0.014
+  figure6_A = 0.010 0.015 0.020 0.025 0.030
+  figure6_P = 0.005 0.007 0.009 0.011
+  figure7_A = 0.010 0.020 0.025 0.030
 else ifeq ($(PRESET),quick)
   STUDY_N      = 150
-  OMEGA_REF    = 0.065
+  OMEGA_REF_figure2 = 0.065
   OMEGA_COUNT  = 24
-  FIG2_P       = 0.005 0.007 0.010 0.014 0.020 0.028
-  FIG2_P_AMPS  = 0.005 0.015 0.025
-  FIG2_A       = 0.005 0.010 0.015 0.020 0.030 0.040
-  FIG2_A_PRESS = 0.005 0.010 0.020
+  figure2_P       = 0.005 0.007 0.010 0.014 0.020 0.028
+  figure2_P_AMPS  = 0.005 0.015 0.025
+  figure2_A       = 0.005 0.010 0.015 0.020 0.030 0.040
+  figure2_A_PRESS = 0.005 0.010 0.020
+  OMEGA_REF_figure4 = 0.15
+  figure4_P       = 0.3 0.4 0.5 0.6 0.8
+  figure4_P_AMPS  = 3.0 7.0
+  figure4_A       = 1.0 2.0 3.0 5.0 7.0 10.0
+  figure4_A_PRESS = 0.3 0.5 0.8
+  figure5_P = 0.002 0.005 0.010 0.020
+  figure6_A = 0.010 0.020 0.030
+  figure6_P = 0.005 0.010
+  figure7_A = 0.010 0.020 0.030
 else ifeq ($(PRESET),tiny)
   STUDY_N      = 40
-  OMEGA_REF    = 0.15
+  OMEGA_REF_figure2 = 0.15
   OMEGA_COUNT  = 10
-  FIG2_P       = 0.005 0.010 0.020
-  FIG2_P_AMPS  = 0.005 0.025
-  FIG2_A       = 0.005 0.020 0.040
-  FIG2_A_PRESS = 0.005 0.020
+  figure2_P       = 0.005 0.010 0.020
+  figure2_P_AMPS  = 0.005 0.025
+  figure2_A       = 0.005 0.020 0.040
+  figure2_A_PRESS = 0.005 0.020
+  OMEGA_REF_figure4 = 0.25
+  figure4_P       = 0.3 0.5 0.8
+  figure4_P_AMPS  = 3.0
+  figure4_A       = 1.0 3.0 10.0
+  figure4_A_PRESS = 0.5
+  figure5_P = 0.005 0.020
+  figure6_A = 0.010 0.030
+  figure6_P = 0.005
+  figure7_A = 0.010 0.030
 else
   $(error PRESET must be paper, quick or tiny, not '$(PRESET)')
 endif
 
 # Panels (a) and (c) of figure 2 show eta(omega) at one A (0.025, as the
-# paper) and one p (0.005).
-FIG2_PANEL_A = 0.025
-FIG2_PANEL_C = 0.005
+# paper) and one p (0.005); of figure 4 at A = 2 and p = 0.5.
+figure2_PANEL_A = 0.025
+figure2_PANEL_C = 0.005
+figure4_PANEL_A = 2.0
+figure4_PANEL_C = 0.5
+P_REF_figure2 = 0.005
+P_REF_figure4 = 0.5
+# Figures 5 to 7 drive compressionally, about the frequencies of figure 2.
+OMEGA_REF_figure5 = $(OMEGA_REF_figure2)
+OMEGA_REF_figure6 = $(OMEGA_REF_figure2)
+OMEGA_REF_figure7 = $(OMEGA_REF_figure2)
+P_REF_figure5 = 0.005
+P_REF_figure6 = 0.005
+P_REF_figure7 = 0.005
+figure6_PANEL = 0.005
+figure7_PANEL = 0.005
 STUDY_SEED  ?= 1

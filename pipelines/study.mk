@@ -15,8 +15,9 @@ FILTER_ETA ?= cat
 
 p_of = $(word 1,$(subst -, ,$1))
 a_of = $(word 2,$(subst -, ,$1))
-# The sweep for load p: OMEGA_REF (p / 0.005)^(1/3), from 0.35 to 2.2 times it.
-omega_grid = $(shell awk -v p=$1 -v w=$(OMEGA_REF) -v n=$(OMEGA_COUNT) 'BEGIN { s = w * (p / 0.005) ^ (1 / 3); printf "%.6g:%.6g:%d", 0.35 * s, 2.2 * s, n }')
+# The sweep of figure $2 at load p = $1: around OMEGA_REF_$2 (p / P_REF_$2)^(1/3),
+# from 0.35 to 2.2 times it, OMEGA_COUNT frequencies.
+omega_grid = $(shell awk -v p=$1 -v p0=$(P_REF_$2) -v w=$(OMEGA_REF_$2) -v n=$(OMEGA_COUNT) 'BEGIN { s = w * (p / p0) ^ (1 / 3); printf "%.6g:%.6g:%d", 0.35 * s, 2.2 * s, n }')
 # sweeps FIGURE, P-LIST, A-LIST: the file stems of every pair.
 pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
 
@@ -37,7 +38,7 @@ $(STUDY)/$1/loaded-%.h5: $(STUDY)/$1/packed.h5 bin/gr-load
 	$$(RUN) bin/gr-load -q -p $$* $$< -o $$@
 
 $(STUDY)/$1/sweep-%.h5: $(STUDY)/$1/loaded-$$$$(call p_of,$$$$*).h5 bin/gr-drive
-	$$(RUN) bin/gr-drive -q --mode $2 -A $$(call a_of,$$*) --omega $$(call omega_grid,$$(call p_of,$$*)) $$< -o $$@
+	$$(RUN) bin/gr-drive -q --mode $2 -A $$(call a_of,$$*) --omega $$(call omega_grid,$$(call p_of,$$*),$1) $$< -o $$@
 
 $(STUDY)/$1/eta-%.tsv: $(STUDY)/$1/sweep-%.h5 bin/gr-spectrum
 	bin/gr-spectrum -q $$< | $$(FILTER_ETA) > $$@
@@ -53,3 +54,37 @@ $(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv bin/gr-fit
 	    echo "$$(call a_of,$$*)	$$(call p_of,$$*)"; } > $$@; }
 endef
 
+
+# A figure of the paper's four panels (figures 2 and 4): $1 the figure, $2 the
+# mode, $3 its title. Lists from the preset: $1_P (loads of panels a, b),
+# $1_P_AMPS (amplitudes of b), $1_A (amplitudes of c, d), $1_A_PRESS (loads
+# of d), $1_PANEL_A (the A of a), $1_PANEL_C (the p of c).
+define powerlaw_figure
+$(eval $(call study_rules,$1,$2))
+$1_DIR = $(STUDY)/$1
+$1_SWEEPS = $$(sort $$(call pairs,,$$($1_P),$$($1_P_AMPS) $$($1_PANEL_A)) $$(call pairs,,$$($1_A_PRESS) $$($1_PANEL_C),$$($1_A)))
+
+$$($1_DIR)/omega0-vs-p-%.tsv: $$$$(foreach p,$$$$($1_P),$$($1_DIR)/peak-$$$$p-$$$$*.tsv)
+	$$(call join_peaks,$$^)
+$$($1_DIR)/omega0-vs-a-%.tsv: $$$$(foreach a,$$$$($1_A),$$($1_DIR)/peak-$$$$*-$$$$a.tsv)
+	$$(call join_peaks,$$^)
+$$($1_DIR)/fit-p-%.tsv: $$($1_DIR)/omega0-vs-p-%.tsv bin/gr-fit
+	bin/gr-fit --power-law --x p --y omega0 $$< -o $$@ || printf '# beta beta_err\nnan\tnan\n' > $$@
+$$($1_DIR)/fit-a-%.tsv: $$($1_DIR)/omega0-vs-a-%.tsv bin/gr-fit
+	bin/gr-fit --power-law --x amplitude --y omega0 $$< -o $$@ || printf '# beta beta_err\nnan\tnan\n' > $$@
+
+$1_DATA = $$(foreach s,$$($1_SWEEPS),$$($1_DIR)/eta-$$s.tsv) \
+          $$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv) \
+          $$(foreach p,$$($1_A_PRESS),$$($1_DIR)/fit-a-$$p.tsv)
+
+$$($1_DIR)/$1.png $$($1_DIR)/$1.pdf &: $$($1_DATA) pipelines/powerlaw.gp
+	gnuplot -e "dir='$$($1_DIR)'; name='$1'; heading='$3'; plist='$$($1_P)'; pamps='$$($1_P_AMPS)'; \
+	  alist='$$($1_A)'; apress='$$($1_A_PRESS)'; panel_a='$$($1_PANEL_A)'; panel_c='$$($1_PANEL_C)'; \
+	  preset='$(PRESET)'; n='$(STUDY_N)'" pipelines/powerlaw.gp
+
+$1: $$($1_DIR)/$1.png $$($1_DIR)/$1.pdf
+	@echo "$1 ($(PRESET)): $$($1_DIR)/$1.png, $$($1_DIR)/$1.pdf"
+	@for f in $$($1_DIR)/fit-p-*.tsv; do awk -v f="$$$$f" 'NR == 2 { printf "  %s: omega_0 ~ p^%.3f +- %.3f\n", f, $$$$1, $$$$2 }' $$$$f; done
+	@for f in $$($1_DIR)/fit-a-*.tsv; do awk -v f="$$$$f" 'NR == 2 { printf "  %s: omega_0 ~ A^%.3f +- %.3f\n", f, $$$$1, $$$$2 }' $$$$f; done
+.PHONY: $1
+endef

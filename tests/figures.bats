@@ -27,6 +27,33 @@ load helpers
   h5dump -a /history "$dir/sweep-0.005-0.025.h5" | grep -q 'gr-drive 0.1.0: bin/gr-drive -q --mode compress -A 0.025'
 }
 
+# finite_table FILE HEADER-PATTERN: the header matches and every field is a finite number.
+finite_table() {
+  head -1 "$1" | grep -q -- "$2" || { echo "$1: header $(head -1 "$1")" >&2; return 1; }
+  [ "$(wc -l < "$1")" -ge 2 ] || { echo "$1: no rows" >&2; return 1; }
+  awk 'NR > 1 && NF { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) { print FILENAME ": " $0 > "/dev/stderr"; exit 1 } }' "$1"
+}
+
+is_png_pdf() {
+  [ "$(head -c 8 "$1.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] && [ "$(head -c 5 "$1.pdf")" = "%PDF-" ]
+}
+
+@test "make figure4 figure5 figure6 figure7 PRESET=tiny: each figure and its tables" {
+  make -s -C "$ROOT" figure4 figure5 figure6 figure7 PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" -j2 > make.log 2>&1 || { cat make.log; false; }
+  out="$BATS_TEST_TMPDIR/out"
+  for k in 4 5 6 7; do is_png_pdf "$out/figure$k/figure$k"; done
+  # Shear: the drive and the analysis along x.
+  h5dump -a /mode "$out/figure4/sweep-0.5-3.0.h5" | grep -q '"shear"'
+  for f in "$out"/figure4/eta-*.tsv; do finite_table "$f" '^# omega nu eta S_t S_b phase amplitude p$'; done
+  finite_table "$out/figure5/delta-omega0.tsv" '^# p omega0_low omega0_low_err omega0_high omega0_high_err delta delta_err$'
+  finite_table "$out/figure6/zc-vs-a-0.005.tsv" '^# amplitude p omega0 z_c$'
+  for f in "$out"/figure6/contacts-*.tsv; do finite_table "$f" '^# omega z_mean z_min z_max amplitude p$'; done
+  finite_table "$out/figure7/spot-count.tsv" '^# amplitude p spots$'
+  finite_table "$out/figure7/map-0.005-0.030.tsv" '^# x y delta_r$'
+  # Each map row block spans the box; the spots lie on the map.
+  [ "$(awk 'NR > 1 && NF' "$out/figure7/map-0.005-0.030.tsv" | wc -l)" -gt 100 ]
+}
+
 @test "examples/smooth-eta inserted between gr-spectrum and gr-fit by FILTER_ETA smooths the eta tables" {
   make -s -C "$ROOT" "$BATS_TEST_TMPDIR/out/figure2/eta-0.005-0.025.tsv" PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" \
     FILTER_ETA="$ROOT/examples/smooth-eta" > make.log 2>&1 || { cat make.log; false; }

@@ -1,5 +1,6 @@
-# Figure 2 of the paper from the TSVs of pipelines/figure2.mk. Called with
-# dir, plist, pamps, alist, apress, panel_a, panel_c, preset and n set.
+# The four panels of figures 2 and 4 from the TSVs of pipelines/study.mk
+# (powerlaw_figure). Called with dir, name, heading, plist, pamps, alist,
+# apress, panel_a, panel_c, preset and n set.
 beta(f) = real(system("awk 'NR==2{print $1}' ".f))
 berr(f) = real(system("awk 'NR==2{print $2}' ".f))
 coef(f) = real(system("awk 'NR==2{print $3}' ".f))
@@ -20,11 +21,11 @@ set xlabel "{/Symbol w}"
 set key outside right font ",9"
 do for [term_name in "pngcairo pdfcairo"] {
   if (term_name eq "pngcairo") {
-    set terminal pngcairo size 1400,1000 font ",11"; set output dir."/figure2.png"
+    set terminal pngcairo size 1400,1000 font ",11"; set output dir."/".name.".png"
   } else {
-    set terminal pdfcairo size 14in,10in font ",11"; set output dir."/figure2.pdf"
+    set terminal pdfcairo size 14in,10in font ",11"; set output dir."/".name.".pdf"
   }
-  set multiplot layout 2,2 title sprintf("Compressional driving (preset %s, N = %s)", preset, n)
+  set multiplot layout 2,2 title sprintf("%s (preset %s, N = %s)", heading, preset, n)
   unset logscale
   set xlabel "{/Symbol w}"; set ylabel "{/Symbol h}"
   set title sprintf("(a) {/Symbol h} vs {/Symbol w}, A = %s, p from %s to %s", panel_a, word(plist, 1), word(plist, words(plist)))

@@ -1,0 +1,24 @@
+# Figure 6 of the paper: (a) eta(omega) and (b) <Z_c>(omega) at p = 0.005
+# for several A; (c) <Z_c> at omega_0 against A for several p.
+$(eval $(call study_rules,figure6,compress))
+figure6_DIR = $(STUDY)/figure6
+
+# <Z_c> at the recorded frequency nearest omega_0, for every A at load p.
+$(figure6_DIR)/zc-vs-a-%.tsv: $$(foreach a,$$(figure6_A),$(figure6_DIR)/peak-$$*-$$a.tsv $(figure6_DIR)/contacts-$$*-$$a.tsv)
+	{ echo "# amplitude p omega0 z_c"; \
+	  for a in $(figure6_A); do \
+	    w=$$(awk 'NR == 2 { print $$1 }' $(figure6_DIR)/peak-$*-$$a.tsv); [ "$$w" = nan ] && continue; \
+	    awk -v w=$$w -v a=$$a -v p=$* 'NR > 1 { d = $$1 - w; if (d < 0) d = -d; if (!n++ || d < best) { best = d; z = $$2 } } \
+	      END { printf "%s\t%s\t%s\t%s\n", a, p, w, z }' $(figure6_DIR)/contacts-$*-$$a.tsv; \
+	  done; } > $@
+
+figure6_DATA = $(foreach a,$(figure6_A),$(figure6_DIR)/eta-$(figure6_PANEL)-$a.tsv $(figure6_DIR)/contacts-$(figure6_PANEL)-$a.tsv) \
+               $(foreach p,$(figure6_P),$(figure6_DIR)/zc-vs-a-$p.tsv)
+
+$(figure6_DIR)/figure6.png $(figure6_DIR)/figure6.pdf &: $(figure6_DATA) pipelines/figure6.gp
+	gnuplot -e "dir='$(figure6_DIR)'; alist='$(figure6_A)'; plist='$(figure6_P)'; panel='$(figure6_PANEL)'; preset='$(PRESET)'; n='$(STUDY_N)'" pipelines/figure6.gp
+
+figure6: $(figure6_DIR)/figure6.png $(figure6_DIR)/figure6.pdf
+	@echo "figure6 ($(PRESET)): $(figure6_DIR)/figure6.png"
+	@for p in $(figure6_P); do awk -v p=$$p 'NR > 1 { s = s sprintf(" A=%s:%.3f", $$1, $$4) } END { print "  <Z_c(omega_0)> at p = " p ":" s }' $(figure6_DIR)/zc-vs-a-$$p.tsv; done
+.PHONY: figure6

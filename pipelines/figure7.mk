@@ -1,0 +1,21 @@
+# Figure 7 of the paper: maps of the grains' largest displacements at omega_0,
+# p = 0.005, for several A, with the soft spots (gr-softspots).
+$(eval $(call study_rules,figure7,compress))
+figure7_DIR = $(STUDY)/figure7
+
+$(figure7_DIR)/spots-%.tsv $(figure7_DIR)/map-%.tsv &: $(figure7_DIR)/sweep-%.h5 $(figure7_DIR)/peak-%.tsv bin/gr-softspots
+	if [ "$$(awk 'NR == 2 { print $$1 }' $(figure7_DIR)/peak-$*.tsv)" = nan ]; then sel=; else sel="--peak $(figure7_DIR)/peak-$*.tsv"; fi; \
+	bin/gr-softspots -q $$sel --map $(figure7_DIR)/map-$*.tsv $< -o $(figure7_DIR)/spots-$*.tsv
+
+# The number of soft spots against A.
+$(figure7_DIR)/spot-count.tsv: $(foreach a,$(figure7_A),$(figure7_DIR)/spots-$(figure7_PANEL)-$a.tsv)
+	{ echo "# amplitude p spots"; for a in $(figure7_A); do \
+	  echo "$$a	$(figure7_PANEL)	$$(($$(wc -l < $(figure7_DIR)/spots-$(figure7_PANEL)-$$a.tsv) - 1))"; done; } > $@
+
+$(figure7_DIR)/figure7.png $(figure7_DIR)/figure7.pdf &: $(figure7_DIR)/spot-count.tsv pipelines/figure7.gp
+	gnuplot -e "dir='$(figure7_DIR)'; alist='$(figure7_A)'; panel='$(figure7_PANEL)'; preset='$(PRESET)'; n='$(STUDY_N)'" pipelines/figure7.gp
+
+figure7: $(figure7_DIR)/figure7.png $(figure7_DIR)/figure7.pdf
+	@echo "figure7 ($(PRESET)): $(figure7_DIR)/figure7.png"
+	@awk 'NR > 1 { printf "  A = %s: %d soft spots\n", $$1, $$3 }' $(figure7_DIR)/spot-count.tsv
+.PHONY: figure7
