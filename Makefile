@@ -17,7 +17,7 @@ LIB_OBJ = $(patsubst lib/%.cpp,build/lib/%.o,$(wildcard lib/*.cpp))
 PROBE = build/tests/gr-probe
 DEPS_OK = build/.deps-ok
 
-.PHONY: all deps test man check-man demo clean
+.PHONY: all deps test man demo clean
 .DELETE_ON_ERROR:
 # A pipe in a recipe fails when any of its commands does.
 SHELL = /bin/bash

@@ -31,12 +31,11 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
     field.compute(s, nl, f);
     const double fp = piston_free ? f.on_top.y - load : 0.0;
 
-    double max2 = 0.0, power = fp * s.piston.vy, v2 = s.piston.vy * s.piston.vy, f2 = fp * fp;
+    double max2 = 0.0, power = fp * s.piston.vy, f2 = fp * fp;
     for (size_t i = 0; i < n; ++i) {
       const double g2 = f.fx[i] * f.fx[i] + f.fy[i] * f.fy[i];
       max2 = std::max(max2, g2);
       power += f.fx[i] * s.vx[i] + f.fy[i] * s.vy[i];
-      v2 += s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i];
       f2 += g2;
     }
     result.iterations = it;
@@ -67,7 +66,6 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
       }
       s.piston.y -= 0.5 * dt * s.piston.vy;
       s.piston.vy = 0.0;
-      v2 = 0.0;
     }
 
     // Semi-implicit Euler, then FIRE's mixing of v towards F.

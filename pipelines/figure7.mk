@@ -1,11 +1,13 @@
 # Figure 7 of the paper: maps of the grains' largest displacements at omega_0,
-# p = 0.005, for several A, with the soft spots (gr-softspots).
+# p = 0.005, for several A, with the soft spots (gr-softspots). One absolute
+# threshold for every A (figure7_THRESHOLD), so that the counts compare: a
+# threshold relative to each map would rise with the map.
 $(eval $(call study_rules,figure7,compress))
 figure7_DIR = $(STUDY)/figure7
 
 $(figure7_DIR)/spots-%.tsv $(figure7_DIR)/map-%.tsv &: $(figure7_DIR)/sweep-%.h5 $(figure7_DIR)/peak-%.tsv bin/gr-softspots
 	if [ "$$(awk 'NR == 2 { print $$1 }' $(figure7_DIR)/peak-$*.tsv)" = nan ]; then sel=; else sel="--peak $(figure7_DIR)/peak-$*.tsv"; fi; \
-	bin/gr-softspots -q $$sel --map $(figure7_DIR)/map-$*.tsv $< -o $(figure7_DIR)/spots-$*.tsv
+	bin/gr-softspots -q $$sel --threshold $(figure7_THRESHOLD) --map $(figure7_DIR)/map-$*.tsv $< -o $(figure7_DIR)/spots-$*.tsv
 
 # The number of soft spots against A.
 $(figure7_DIR)/spot-count.tsv: $(foreach a,$(figure7_A),$(figure7_DIR)/spots-$(figure7_PANEL)-$a.tsv)

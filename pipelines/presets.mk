@@ -79,4 +79,7 @@ P_REF_figure6 = 0.005
 P_REF_figure7 = 0.005
 figure6_PANEL = 0.005
 figure7_PANEL = 0.005
+# Soft spots: map maxima above this delta r (a0); the quick maps' median is
+# about 0.02 at A = 0.030.
+figure7_THRESHOLD ?= 0.02
 STUDY_SEED  ?= 1
