@@ -1,5 +1,6 @@
 #include "tsv.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,11 @@ bool Table::has_column(const std::string& name) const {
   for (const auto& c : columns)
     if (c == name) return true;
   return false;
+}
+
+void Table::sort_by(size_t c) {
+  std::stable_sort(rows.begin(), rows.end(),
+                   [c](const std::vector<double>& a, const std::vector<double>& b) { return a[c] < b[c]; });
 }
 
 std::string format_tsv(const Table& t) {

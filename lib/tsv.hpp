@@ -13,6 +13,8 @@ struct Table {
   // Index of a column; throws data_error naming source when absent.
   size_t column(const std::string& name, const std::string& source) const;
   bool has_column(const std::string& name) const;
+  // Orders the rows by one column, keeping the order of equal values.
+  void sort_by(size_t column);
 };
 
 std::string format_tsv(const Table& t);

@@ -66,28 +66,27 @@ chain_mode() {
       if (prev != 0 && r * prev < 0) { printf "%.6f\n", w; exit } prev = r } }'
 }
 
-# chain N D: N grains of diameter D stacked between the bottom wall and the piston.
-chain() {
-  awk -v n="$1" -v d="$2" 'BEGIN { print "# x y diameter"; for (i = 0; i < n; i++) print d, d / 2 + i * d, d }' > chain.tsv
-  gr-pack -q --import chain.tsv --box 0,"$(awk -v d="$2" 'BEGIN{print 2 * d}')",0,"$(awk -v n="$1" -v d="$2" 'BEGIN{print n * d}')" --gravity 0 -o chain.h5
+# chain_resonance N D P A: N grains of diameter D stacked between the bottom
+# wall and the piston, loaded to P, swept at amplitude A over +-10% of the
+# predicted mode; the fitted omega_0 must lie within 1% of the prediction.
+chain_resonance() {
+  local n=$1 d=$2 p=$3 a=$4 w
+  awk -v n="$n" -v d="$d" 'BEGIN { print "# x y diameter"; for (i = 0; i < n; i++) print d, d / 2 + i * d, d }' > chain.tsv
+  gr-pack -q --import chain.tsv --box "0,$(awk -v d="$d" 'BEGIN{print 2 * d}'),0,$(awk -v n="$n" -v d="$d" 'BEGIN{print n * d}')" \
+    --gravity 0 -o chain.h5
+  gr-load -q -p "$p" chain.h5 > loaded.h5
+  w=$(chain_mode "$n" "$(awk -v d="$d" 'BEGIN{print d * d}')" "$p")
+  gr-drive -q -A "$a" --omega "$(awk -v w="$w" 'BEGIN{print 0.9 * w ":" 1.1 * w ":21"}')" loaded.h5 |
+    gr-spectrum | gr-fit --peak > fit.tsv
+  close_to "$(col fit.tsv omega0)" "$w" 0.01
 }
 
 @test "a chain of 5 small grains resonates where the linearised Hertz chain predicts, within 1%" {
-  chain 5 1
-  gr-load -q -p 0.005 chain.h5 > loaded.h5
-  w=$(chain_mode 5 1 0.005)
-  gr-drive -q -A 0.0002 --omega "$(awk -v w="$w" 'BEGIN{print 0.9 * w ":" 1.1 * w ":21"}')" loaded.h5 |
-    gr-spectrum | gr-fit --peak > fit.tsv
-  close_to "$(col fit.tsv omega0)" "$w" 0.01
+  chain_resonance 5 1 0.005 0.0002
 }
 
 @test "a chain of 3 large grains under a larger load: the prediction holds, within 1%" {
-  chain 3 1.4
-  gr-load -q -p 0.02 chain.h5 > loaded.h5
-  w=$(chain_mode 3 1.96 0.02)
-  gr-drive -q -A 0.0008 --omega "$(awk -v w="$w" 'BEGIN{print 0.9 * w ":" 1.1 * w ":21"}')" loaded.h5 |
-    gr-spectrum | gr-fit --peak > fit.tsv
-  close_to "$(col fit.tsv omega0)" "$w" 0.01
+  chain_resonance 3 1.4 0.02 0.0008
 }
 
 # Gravity stays on here: without it, free rattlers make eta depend on any

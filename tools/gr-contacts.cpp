@@ -86,9 +86,7 @@ int main(int argc, char** argv) {
         per_frequency(gr::record_of(file), table);
       }
     }
-    if (table.columns.front() == "omega")
-      std::stable_sort(table.rows.begin(), table.rows.end(),
-                       [](const std::vector<double>& a, const std::vector<double>& b) { return a[0] < b[0]; });
+    if (table.columns.front() == "omega") table.sort_by(0);
     gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
   });
 }

@@ -1,6 +1,5 @@
 // gr-spectrum: power spectra of the recorded wall forces and the
 // transmission eta = S_b / S_t at the drive frequency, per frequency.
-#include <algorithm>
 #include <iostream>
 
 #include "byte_stream.hpp"
@@ -81,8 +80,7 @@ int main(int argc, char** argv) {
         }
       }
     }
-    std::stable_sort(table.rows.begin(), table.rows.end(),
-                     [](const std::vector<double>& a, const std::vector<double>& b) { return a[0] < b[0]; });
+    table.sort_by(0);
     gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
   });
 }
