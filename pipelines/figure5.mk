@@ -14,10 +14,6 @@ $(figure5_DIR)/delta-omega0.tsv: $$(foreach p,$$(figure5_P),$(figure5_DIR)/peak-
 	      printf "%s\t%s\t%s\t%s\t%s\t%.8g\t%.3g\n", p, $$1, $$2, $$(n + 1), $$(n + 2), $$1 - $$(n + 1), sqrt($$2 * $$2 + $$(n + 2) * $$(n + 2)) }'; \
 	  done; } > $@
 
-$(figure5_DIR)/figure5.png $(figure5_DIR)/figure5.pdf &: $(figure5_DIR)/delta-omega0.tsv pipelines/figure5.gp
-	gnuplot -e "dir='$(figure5_DIR)'; preset='$(PRESET)'; n='$(STUDY_N)'" pipelines/figure5.gp
-
-figure5: $(figure5_DIR)/figure5.png $(figure5_DIR)/figure5.pdf
-	@echo "figure5 ($(PRESET)): $(figure5_DIR)/figure5.png"
+$(eval $(call draw_figure,figure5,figure5,$(figure5_DIR)/delta-omega0.tsv,))
+figure5::
 	@awk 'NR > 1 { printf "  p = %s: Delta omega_0 = %.4g +- %.2g\n", $$1, $$6, $$7 }' $(figure5_DIR)/delta-omega0.tsv
-.PHONY: figure5

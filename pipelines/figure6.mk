@@ -15,10 +15,6 @@ $(figure6_DIR)/zc-vs-a-%.tsv: $$(foreach a,$$(figure6_A),$(figure6_DIR)/peak-$$*
 figure6_DATA = $(foreach a,$(figure6_A),$(figure6_DIR)/eta-$(figure6_PANEL)-$a.tsv $(figure6_DIR)/contacts-$(figure6_PANEL)-$a.tsv) \
                $(foreach p,$(figure6_P),$(figure6_DIR)/zc-vs-a-$p.tsv)
 
-$(figure6_DIR)/figure6.png $(figure6_DIR)/figure6.pdf &: $(figure6_DATA) pipelines/figure6.gp
-	gnuplot -e "dir='$(figure6_DIR)'; alist='$(figure6_A)'; plist='$(figure6_P)'; panel='$(figure6_PANEL)'; preset='$(PRESET)'; n='$(STUDY_N)'" pipelines/figure6.gp
-
-figure6: $(figure6_DIR)/figure6.png $(figure6_DIR)/figure6.pdf
-	@echo "figure6 ($(PRESET)): $(figure6_DIR)/figure6.png"
+$(eval $(call draw_figure,figure6,figure6,$(figure6_DATA),alist='$(figure6_A)'; plist='$(figure6_P)'; panel='$(figure6_PANEL)'))
+figure6::
 	@for p in $(figure6_P); do awk -v p=$$p 'NR > 1 { s = s sprintf(" A=%s:%.3f", $$1, $$4) } END { print "  <Z_c(omega_0)> at p = " p ":" s }' $(figure6_DIR)/zc-vs-a-$$p.tsv; done
-.PHONY: figure6

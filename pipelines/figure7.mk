@@ -14,10 +14,6 @@ $(figure7_DIR)/spot-count.tsv: $(foreach a,$(figure7_A),$(figure7_DIR)/spots-$(f
 	{ echo "# amplitude p spots"; for a in $(figure7_A); do \
 	  echo "$$a	$(figure7_PANEL)	$$(($$(wc -l < $(figure7_DIR)/spots-$(figure7_PANEL)-$$a.tsv) - 1))"; done; } > $@
 
-$(figure7_DIR)/figure7.png $(figure7_DIR)/figure7.pdf &: $(figure7_DIR)/spot-count.tsv pipelines/figure7.gp
-	gnuplot -e "dir='$(figure7_DIR)'; alist='$(figure7_A)'; panel='$(figure7_PANEL)'; preset='$(PRESET)'; n='$(STUDY_N)'" pipelines/figure7.gp
-
-figure7: $(figure7_DIR)/figure7.png $(figure7_DIR)/figure7.pdf
-	@echo "figure7 ($(PRESET)): $(figure7_DIR)/figure7.png"
+$(eval $(call draw_figure,figure7,figure7,$(figure7_DIR)/spot-count.tsv,alist='$(figure7_A)'; panel='$(figure7_PANEL)'))
+figure7::
 	@awk 'NR > 1 { printf "  A = %s: %d soft spots\n", $$1, $$3 }' $(figure7_DIR)/spot-count.tsv
-.PHONY: figure7

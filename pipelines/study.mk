@@ -55,6 +55,17 @@ $(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv bin/gr-fit
 endef
 
 
+# Figure $1 (PNG and PDF) drawn by pipelines/$2.gp from the data $3; gnuplot
+# gets dir, name, preset and n, and the assignments $4. `make $1` draws it and
+# prints where; a figure adds its summary with a `$1::` rule of its own.
+define draw_figure
+$(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 pipelines/$2.gp
+	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; preset='$(PRESET)'; n='$(STUDY_N)'; $4" pipelines/$2.gp
+$1:: $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf
+	@echo "$1 ($(PRESET)): $(STUDY)/$1/$1.png, $(STUDY)/$1/$1.pdf"
+.PHONY: $1
+endef
+
 # A figure of the paper's four panels (figures 2 and 4): $1 the figure, $2 the
 # mode, $3 its title. Lists from the preset: $1_P (loads of panels a, b),
 # $1_P_AMPS (amplitudes of b), $1_A (amplitudes of c, d), $1_A_PRESS (loads
@@ -77,14 +88,9 @@ $1_DATA = $$(foreach s,$$($1_SWEEPS),$$($1_DIR)/eta-$$s.tsv) \
           $$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv) \
           $$(foreach p,$$($1_A_PRESS),$$($1_DIR)/fit-a-$$p.tsv)
 
-$$($1_DIR)/$1.png $$($1_DIR)/$1.pdf &: $$($1_DATA) pipelines/powerlaw.gp
-	gnuplot -e "dir='$$($1_DIR)'; name='$1'; heading='$3'; plist='$$($1_P)'; pamps='$$($1_P_AMPS)'; \
-	  alist='$$($1_A)'; apress='$$($1_A_PRESS)'; panel_a='$$($1_PANEL_A)'; panel_c='$$($1_PANEL_C)'; \
-	  preset='$(PRESET)'; n='$(STUDY_N)'" pipelines/powerlaw.gp
-
-$1: $$($1_DIR)/$1.png $$($1_DIR)/$1.pdf
-	@echo "$1 ($(PRESET)): $$($1_DIR)/$1.png, $$($1_DIR)/$1.pdf"
+$$(eval $$(call draw_figure,$1,powerlaw,$$($1_DATA),heading='$3'; plist='$$($1_P)'; pamps='$$($1_P_AMPS)'; \
+  alist='$$($1_A)'; apress='$$($1_A_PRESS)'; panel_a='$$($1_PANEL_A)'; panel_c='$$($1_PANEL_C)'))
+$1::
 	@for f in $$($1_DIR)/fit-p-*.tsv; do awk -v f="$$$$f" 'NR == 2 { printf "  %s: omega_0 ~ p^%.3f +- %.3f\n", f, $$$$1, $$$$2 }' $$$$f; done
 	@for f in $$($1_DIR)/fit-a-*.tsv; do awk -v f="$$$$f" 'NR == 2 { printf "  %s: omega_0 ~ A^%.3f +- %.3f\n", f, $$$$1, $$$$2 }' $$$$f; done
-.PHONY: $1
 endef
