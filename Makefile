@@ -4,7 +4,11 @@
 
 CXX ?= g++
 CXXFLAGS ?= -O2 -g
-override CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -MMD -MP
+# -fno-math-errno lets sqrt be one instruction; -fopenmp splits the per-step
+# loops of large packings over threads (lib/parallel.hpp). No -ffast-math, no
+# -march: the numbers must not depend on the machine or the thread count (hot
+# loops get an AVX2 clone, chosen at run time, with the same IEEE results).
+override CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -MMD -MP -fno-math-errno -fopenmp
 override CPPFLAGS += -Ilib -I/usr/include/hdf5/serial -I/usr/include/eigen3
 LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lboost_program_options -lgsl -lgslcblas -lfftw3 -lm
 
@@ -44,6 +48,11 @@ $(DEPS_OK):
 build/lib/%.o: lib/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
+
+# The per-step loops: -O3 runs the loop vectoriser, and -fno-trapping-math
+# lets it treat a compare as data (neither changes a result).
+HOT_OBJ = build/lib/forces.o build/lib/integrator.o
+$(HOT_OBJ): override CXXFLAGS += -O3 -fno-trapping-math
 
 build/tools/%.o: tools/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)

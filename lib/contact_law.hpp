@@ -23,7 +23,7 @@ struct ContactForce {
 //   F^el = g delta^(3/2) n_hat
 //   F^n  = -gamma_n meff (r_ij . v_ij) n_hat        (r_ij not a unit vector)
 //   F^t  = -gamma_s meff (t_ij . v_c)  t_hat        v_c: surface velocity at the contact
-inline ContactForce hertz_contact(const ContactLaw& law, double rx, double ry, double r, double delta, double meff,
+inline ContactForce hertz_contact(ContactLaw law, double rx, double ry, double r, double delta, double meff,
                                   double vx, double vy, double spin_arm) {
   const double inv_r = 1.0 / r;
   const double nx = rx * inv_r, ny = ry * inv_r;

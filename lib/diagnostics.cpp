@@ -92,7 +92,7 @@ PackingSummary summarise(const State& s) {
   const double inset = 2 * dmax;
   m.bulk_area_fraction = window_area_fraction(s, s.walls.left + inset, s.walls.right - inset,
                                               s.walls.bottom + inset, s.piston.y - inset);
-  m.max_overlap = f.max_overlap;
+  m.max_overlap = f.max_overlap();
   m.mean_contact_force = f.mean_contact_force();
   m.max_residual = std::sqrt(residual2);
   m.mean_z = zsum / m.n;

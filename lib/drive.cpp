@@ -17,7 +17,9 @@ struct Span {
 
 FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progress& progress, Span span) {
   const double period = 2 * M_PI / omega;
-  const double dt_max = ds.dt > 0 ? ds.dt : s.dt;
+  // From the stiffest contact of the state as it is now: a sweep that goes on
+  // from frequency to frequency may have stiffened.
+  const double dt_max = ds.dt > 0 ? ds.dt : drive_dt(s);
   // A whole number of steps per sample and of samples per cycle, so that the
   // measured window holds whole cycles exactly.
   const long sps = ds.steps_per_sample > 0

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "parallel.hpp"
+
 namespace gr {
 
 ForceConfig ForceConfig::of(const State& s) {
@@ -47,67 +49,186 @@ inline void wall_contact(const ContactLaw& law, bool surface, const State& s, do
   out.torque[i] -= radius * c.ft;
   on_wall.x -= c.fx;
   on_wall.y -= c.fy;
-  out.max_overlap = std::max(out.max_overlap, delta);
-  // Moving the grain by dd changes the image overlap by 2 dd: half the pair energy.
-  out.elastic_energy += 0.5 * hertz_energy(law.g, delta);
+  out.wall_overlap = std::max(out.wall_overlap, delta);
+}
+
+// Calls visit(i, d, radius) for each grain near a wall, d the distance of its
+// centre from the wall; the same walk serves forces and energies.
+template <class Visit>
+void for_each_wall(const State& s, const Neighbours& nl, const double* rad, Visit visit) {
+  for (int i : nl.near_left) visit(0, i, s.x[i] - s.walls.left, rad[i]);
+  for (int i : nl.near_right) visit(1, i, s.walls.right - s.x[i], rad[i]);
+  for (int i : nl.near_bottom) visit(2, i, s.y[i] - s.walls.bottom, rad[i]);
+  for (int i : nl.near_top) visit(3, i, s.piston.y - s.y[i], rad[i]);
+}
+
+// Each pair's separation, relative velocity and spin arm R_i w_i + R_j w_j
+// (wr = R w of each grain), into contiguous arrays.
+__attribute__((target_clones("avx2", "default"))) void gather_pairs(
+    size_t pairs, const int* __restrict pi, const int* __restrict pj, const double* __restrict x,
+    const double* __restrict y, const double* __restrict vx, const double* __restrict vy,
+    const double* __restrict wr, double* __restrict rx, double* __restrict ry, double* __restrict dvx,
+    double* __restrict dvy, double* __restrict arm) {
+  for (size_t k = 0; k < pairs; ++k) {
+    const int i = pi[k], j = pj[k];
+    rx[k] = x[i] - x[j];
+    ry[k] = y[i] - y[j];
+    dvx[k] = vx[i] - vx[j];
+    dvy[k] = vy[i] - vy[j];
+    arm[k] = wr[i] + wr[j];
+  }
+}
+
+// The contact law over contiguous pair arrays, with no branch and no
+// indirection, so that the compiler vectorises it (restrict parameters: GCC
+// ignores restrict on locals). The two square roots and the division bound
+// the cost, and go two or four at a time.
+__attribute__((target_clones("avx2", "default"))) void apply_law(size_t pairs, ContactLaw law, const double* __restrict rx, const double* __restrict ry,
+               const double* __restrict dvx, const double* __restrict dvy, const double* __restrict arm,
+               const double* __restrict reach, const double* __restrict meff, double* __restrict fx,
+               double* __restrict fy, double* __restrict ft, double* __restrict overlap) {
+  for (size_t k = 0; k < pairs; ++k) {
+    const double r = std::sqrt(rx[k] * rx[k] + ry[k] * ry[k]);
+    const double gap = reach[k] - r;
+    // A factor, not a select: GCC vectorises this form.
+    const double touching = gap > 0.0 ? 1.0 : 0.0;
+    const double delta = gap * touching;
+    const ContactForce c = hertz_contact(law, rx[k], ry[k], r, delta, meff[k], dvx[k], dvy[k], arm[k]);
+    fx[k] = c.fx * touching;
+    fy[k] = c.fy * touching;
+    ft[k] = c.ft * touching;
+    overlap[k] = delta;
+  }
+}
+
+// Each grain's force and torque: the external forces (mass m, velocity v),
+// then its pairs in pair order (start: its first entry, one past the grains').
+void sum_pairs(size_t grains, const int* __restrict start, const int* __restrict entries,
+               const double* __restrict sign, const double* __restrict pfx, const double* __restrict pfy,
+               const double* __restrict pft, const double* __restrict rad, const double* __restrict m,
+               const double* __restrict vx, const double* __restrict vy, double gx, double gy, double drag,
+               double* __restrict fx, double* __restrict fy, double* __restrict torque) {
+  for (size_t i = 0; i < grains; ++i) {
+    double sx = m[i] * (gx - drag * vx[i]);
+    double sy = m[i] * (gy - drag * vy[i]);
+    double st = 0.0;
+    for (int e = start[i]; e < start[i + 1]; ++e) {
+      const int k = entries[e];
+      sx += sign[e] * pfx[k];
+      sy += sign[e] * pfy[k];
+      st -= rad[i] * pft[k];
+    }
+    fx[i] = sx;
+    fy[i] = sy;
+    torque[i] = st;
+  }
 }
 
 }  // namespace
 
 void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) const {
   const size_t n = s.size();
+  const size_t pairs = nl.pair_i.size();
   out.fx.resize(n);
   out.fy.resize(n);
   out.torque.resize(n);
-  const double gx = config_.gravity_x, gy = config_.gravity_y, drag = config_.drag;
-  for (size_t i = 0; i < n; ++i) {
-    out.fx[i] = s.mass[i] * (gx - drag * s.vx[i]);
-    out.fy[i] = s.mass[i] * (gy - drag * s.vy[i]);
-    out.torque[i] = 0.0;
-  }
+  out.pair_fx.resize(pairs);
+  out.pair_fy.resize(pairs);
+  out.pair_ft.resize(pairs);
+  out.pair_delta.resize(pairs);
+  for (auto* v : {&out.pair_rx, &out.pair_ry, &out.pair_vx, &out.pair_vy}) v->resize(pairs);
+  out.pair_arm.resize(pairs + n);
+  out.wall_overlap = 0.0;
+  out.hertz_g = config_.law.g;
   out.on_left = out.on_right = out.on_bottom = out.on_top = WallForce{};
-  out.elastic_sum = 0.0;
-  out.contacts = 0;
-  out.max_overlap = 0.0;
-  out.elastic_energy = 0.0;
 
+  // Pass 1, over the listed pairs, in two loops: gather each pair's
+  // separation and relative velocity into contiguous arrays, then apply the
+  // contact law to them (vectorised).
   const ContactLaw law = config_.law;
-  const bool surface = config_.surface_velocity;
+  const double surface = config_.surface_velocity ? 1.0 : 0.0;
+  const double* x = s.x.data();
+  const double* y = s.y.data();
+  const double* vx = s.vx.data();
+  const double* vy = s.vy.data();
+  const double* spin = s.spin.data();
   const double* rad = radius_.data();
-  const size_t pairs = nl.pair_i.size();
-  for (size_t k = 0; k < pairs; ++k) {
+  const int* pi = nl.pair_i.data();
+  const int* pj = nl.pair_j.data();
+  double* rx = out.pair_rx.data();
+  double* ry = out.pair_ry.data();
+  double* dvx = out.pair_vx.data();
+  double* dvy = out.pair_vy.data();
+  double* arm = out.pair_arm.data();
+  double* wr = out.pair_arm.data() + pairs;  // each grain's R w, after the pairs'
+  const double* pfx = out.pair_fx.data();
+  const double* pfy = out.pair_fy.data();
+  const double* pft = out.pair_ft.data();
+  const double* pdelta = out.pair_delta.data();
+  const double gx = config_.gravity_x, gy = config_.gravity_y, drag = config_.drag;
+  const int* start = nl.grain_start.data();
+  const int* entries = nl.grain_pairs.data();
+  const double* sign = nl.grain_sign.data();
+  const bool parallel = n >= config_.parallel_min;
+  split_work(parallel, n, [&](size_t lo, size_t count) {
+    for (size_t i = lo; i < lo + count; ++i) wr[i] = surface * rad[i] * spin[i];
+  });
+  long contacts = 0;
+  split_work(parallel, pairs, [&](size_t lo, size_t count) {
+    gather_pairs(count, pi + lo, pj + lo, x, y, vx, vy, wr, rx + lo, ry + lo, dvx + lo, dvy + lo, arm + lo);
+    apply_law(count, law, rx + lo, ry + lo, dvx + lo, dvy + lo, arm + lo, nl.pair_reach.data() + lo,
+              nl.pair_meff.data() + lo, out.pair_fx.data() + lo, out.pair_fy.data() + lo, out.pair_ft.data() + lo,
+              out.pair_delta.data() + lo);
+    long touching = 0;
+    for (size_t k = lo; k < lo + count; ++k) touching += pdelta[k] > 0.0;
+#pragma omp atomic
+    contacts += touching;
+  });
+  out.contacts = contacts;
+
+  // Pass 2, over the grains: the external forces, then each grain's pairs in
+  // pair order.
+  split_work(parallel, n, [&](size_t lo, size_t count) {
+    sum_pairs(count, start + lo, entries, sign, pfx, pfy, pft, rad + lo, s.mass.data() + lo, vx + lo, vy + lo, gx,
+              gy, drag, out.fx.data() + lo, out.fy.data() + lo, out.torque.data() + lo);
+  });
+
+  const bool surf = config_.surface_velocity;
+  WallForce* on[4] = {&out.on_left, &out.on_right, &out.on_bottom, &out.on_top};
+  const double normal[4][2] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
+  for_each_wall(s, nl, rad, [&](int w, int i, double d, double radius) {
+    const bool top = w == 3;
+    wall_contact(law, surf, s, radius, i, d, normal[w][0], normal[w][1], top ? s.piston.vx : 0.0,
+                 top ? s.piston.vy : 0.0, out, *on[w]);
+  });
+}
+
+double Forces::max_overlap() const {
+  double m = wall_overlap;
+  for (double d : pair_delta) m = std::max(m, d);
+  return m;
+}
+
+double Forces::mean_contact_force() const {
+  double sum = 0.0;
+  for (double d : pair_delta) sum += hertz_g * d * std::sqrt(d);
+  return contacts ? sum / static_cast<double>(contacts) : 0.0;
+}
+
+double ForceField::elastic_energy(const State& s, const Neighbours& nl) const {
+  const double g = config_.law.g;
+  double e = 0.0;
+  for (size_t k = 0; k < nl.pair_i.size(); ++k) {
     const int i = nl.pair_i[k], j = nl.pair_j[k];
     const double rx = s.x[i] - s.x[j], ry = s.y[i] - s.y[j];
-    const double reach = rad[i] + rad[j];
-    const double r2 = rx * rx + ry * ry;
-    if (r2 >= reach * reach) continue;
-    const double r = std::sqrt(r2);
-    const double delta = reach - r;
-    const double meff = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
-    const double spin_arm = surface ? rad[i] * s.spin[i] + rad[j] * s.spin[j] : 0.0;
-    const ContactForce c =
-        hertz_contact(law, rx, ry, r, delta, meff, s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], spin_arm);
-    out.fx[i] += c.fx;
-    out.fy[i] += c.fy;
-    out.fx[j] -= c.fx;
-    out.fy[j] -= c.fy;
-    out.torque[i] -= rad[i] * c.ft;
-    out.torque[j] -= rad[j] * c.ft;
-    out.elastic_sum += c.fn_elastic;
-    out.contacts += 1;
-    out.max_overlap = std::max(out.max_overlap, delta);
-    out.elastic_energy += hertz_energy(law.g, delta);
+    const double r = std::sqrt(rx * rx + ry * ry);
+    if (r < nl.pair_reach[k]) e += hertz_energy(g, nl.pair_reach[k] - r);
   }
-
-  for (int i : nl.near_left)
-    wall_contact(law, surface, s, rad[i], i, s.x[i] - s.walls.left, 1.0, 0.0, 0.0, 0.0, out, out.on_left);
-  for (int i : nl.near_right)
-    wall_contact(law, surface, s, rad[i], i, s.walls.right - s.x[i], -1.0, 0.0, 0.0, 0.0, out, out.on_right);
-  for (int i : nl.near_bottom)
-    wall_contact(law, surface, s, rad[i], i, s.y[i] - s.walls.bottom, 0.0, 1.0, 0.0, 0.0, out, out.on_bottom);
-  for (int i : nl.near_top)
-    wall_contact(law, surface, s, rad[i], i, s.piston.y - s.y[i], 0.0, -1.0, s.piston.vx, s.piston.vy, out,
-                 out.on_top);
+  // Moving a grain by dd changes its image overlap by 2 dd: half the pair energy.
+  for_each_wall(s, nl, radius_.data(), [&](int, int, double d, double radius) {
+    if (d < radius) e += 0.5 * hertz_energy(g, 2.0 * (radius - d));
+  });
+  return e;
 }
 
 }  // namespace gr

@@ -16,6 +16,10 @@ struct ForceConfig {
   double gravity_x = 0.0, gravity_y = 0.0;
   double drag = 0.0;       // background drag rate: force -drag * m * v (preparation only)
   bool left_wall = true;   // false while the packing is poured (DESIGN.md 2, step 1)
+  // Grains from which the per-step loops run on OpenMP threads: below it
+  // forking and the barriers cost more than they save (bench/scaling: 2 threads
+  // ran 0.71x at 10^4 grains, 1.49x at 10^5 on this 2-core VM). Same results either way.
+  size_t parallel_min = 50000;
 
   // The model stored in the state, walls closed, no drag.
   static ForceConfig of(const State& s);
@@ -30,18 +34,26 @@ struct WallForce {
 struct Forces {
   std::vector<double> fx, fy, torque;
   WallForce on_left, on_right, on_bottom, on_top;  // force by the grains on each wall
-  double elastic_sum = 0.0;  // sum of g delta^1.5 over grain-grain contacts
-  long contacts = 0;         // grain-grain contacts
-  double max_overlap = 0.0;  // largest overlap of a pair or grain-image pair
-  double elastic_energy = 0.0;
+  long contacts = 0;  // grain-grain contacts
+  // Force on grain i of each listed pair, its tangential component, and the
+  // overlap (all 0 when apart).
+  std::vector<double> pair_fx, pair_fy, pair_ft, pair_delta;
+  // Scratch of the evaluation: each pair's R_i - R_j, v_i - v_j and spin arm.
+  std::vector<double> pair_rx, pair_ry, pair_vx, pair_vy, pair_arm;
+  double wall_overlap = 0.0;  // largest grain-image overlap
+  double hertz_g = 0.0;
 
-  double mean_contact_force() const { return contacts ? elastic_sum / static_cast<double>(contacts) : 0.0; }
+  // Summaries the dynamics does not need, computed when asked.
+  double max_overlap() const;  // of a pair or grain-image pair
+  double mean_contact_force() const;  // mean g delta^1.5 over grain-grain contacts
 };
 
 class ForceField {
  public:
   ForceField(const State& s, const ForceConfig& config);
   void compute(const State& s, const Neighbours& nl, Forces& out) const;
+  // Elastic energy of the contacts (not needed by the dynamics, so apart).
+  double elastic_energy(const State& s, const Neighbours& nl) const;
   const ForceConfig& config() const { return config_; }
 
  private:

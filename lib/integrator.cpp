@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "error.hpp"
+#include "parallel.hpp"
 
 namespace gr {
 
@@ -13,6 +14,12 @@ Integrator::Integrator(State& s, const ForceConfig& config, const PistonLoad& lo
     : s_(s), field_(s, config), nl_(skin), load_(load), freedom_(freedom) {
   if (!freedom_.x) s_.piston.vx = 0.0;
   if (!freedom_.y) s_.piston.vy = 0.0;
+  // Multiplying by inverses, not dividing, keeps the divider out of the
+  // per-grain loops.
+  for (size_t i = 0; i < s_.size(); ++i) {
+    inv_mass_.push_back(1.0 / s_.mass[i]);
+    inv_inertia_.push_back(1.0 / s_.inertia[i]);
+  }
   nl_.build(s_, config.left_wall);
   evaluate();
 }
@@ -23,25 +30,49 @@ void Integrator::evaluate() {
   piston_fy_ = load_.fy(s_.time) + forces_.on_top.y;
 }
 
-void Integrator::step() {
-  const double dt = s_.dt, h = 0.5 * dt;
-  const size_t n = s_.size();
-  double* x = s_.x.data();
-  double* y = s_.y.data();
-  double* vx = s_.vx.data();
-  double* vy = s_.vy.data();
-  double* angle = s_.angle.data();
-  double* spin = s_.spin.data();
-  const double* m = s_.mass.data();
-  const double* inertia = s_.inertia.data();
+namespace {
+
+// Half a kick: v += (dt/2) F / m, w += (dt/2) T / I.
+void kick(size_t n, double h, const double* __restrict fx, const double* __restrict fy,
+          const double* __restrict tq, const double* __restrict inv_m, const double* __restrict inv_i,
+          double* __restrict vx, double* __restrict vy, double* __restrict spin) {
+#pragma omp simd
   for (size_t i = 0; i < n; ++i) {
-    vx[i] += h * forces_.fx[i] / m[i];
-    vy[i] += h * forces_.fy[i] / m[i];
-    spin[i] += h * forces_.torque[i] / inertia[i];
+    vx[i] += h * fx[i] * inv_m[i];
+    vy[i] += h * fy[i] * inv_m[i];
+    spin[i] += h * tq[i] * inv_i[i];
+  }
+}
+
+// A drift by dt at the (kicked) velocities.
+void drift(size_t n, double dt, const double* __restrict vx, const double* __restrict vy,
+           const double* __restrict spin, double* __restrict x, double* __restrict y, double* __restrict angle) {
+#pragma omp simd
+  for (size_t i = 0; i < n; ++i) {
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
     angle[i] += dt * spin[i];
   }
+}
+
+}  // namespace
+
+void Integrator::step() {
+  const double dt = s_.dt, h = 0.5 * dt;
+  const size_t n = s_.size();
+  const bool parallel = n >= field_.config().parallel_min;
+  auto kick_all = [&] {
+    split_work(parallel, n, [&](size_t lo, size_t count) {
+      kick(count, h, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo,
+           inv_mass_.data() + lo, inv_inertia_.data() + lo, s_.vx.data() + lo, s_.vy.data() + lo,
+           s_.spin.data() + lo);
+    });
+  };
+  kick_all();
+  split_work(parallel, n, [&](size_t lo, size_t count) {
+    drift(count, dt, s_.vx.data() + lo, s_.vy.data() + lo, s_.spin.data() + lo, s_.x.data() + lo,
+          s_.y.data() + lo, s_.angle.data() + lo);
+  });
   Piston& p = s_.piston;
   if (freedom_.x) {
     p.vx += h * piston_fx_ / p.mass;
@@ -54,11 +85,7 @@ void Integrator::step() {
   s_.time += dt;
   nl_.update(s_, field_.config().left_wall);
   evaluate();
-  for (size_t i = 0; i < n; ++i) {
-    vx[i] += h * forces_.fx[i] / m[i];
-    vy[i] += h * forces_.fy[i] / m[i];
-    spin[i] += h * forces_.torque[i] / inertia[i];
-  }
+  kick_all();
   if (freedom_.x) p.vx += h * piston_fx_ / p.mass;
   if (freedom_.y) p.vy += h * piston_fy_ / p.mass;
 }
@@ -72,24 +99,27 @@ double Integrator::kinetic_energy() const {
 
 double Integrator::total_energy() const {
   const ForceConfig& c = field_.config();
-  double e = kinetic_energy() + forces_.elastic_energy;
+  double e = kinetic_energy() + field_.elastic_energy(s_, nl_);
   for (size_t i = 0; i < s_.size(); ++i) e -= s_.mass[i] * (c.gravity_x * s_.x[i] + c.gravity_y * s_.y[i]);
   if (freedom_.y) e += load_.p * s_.piston.y;
   return e;
 }
 
-double stable_dt(const State& s, double min_overlap) {
+double contact_period(const State& s, double min_overlap) {
   Neighbours nl(0.0);
   nl.build(s, true);
   Forces f;
   ForceField(s, ForceConfig::of(s).conservative()).compute(s, nl, f);
   // The floor keeps the step finite for a state with no contact at all.
-  const double delta = std::max({f.max_overlap, min_overlap, 1e-6});
+  const double delta = std::max({f.max_overlap(), min_overlap, 1e-6});
   const double m_small = *std::min_element(s.mass.begin(), s.mass.end());
   const double stiffness = 1.5 * s.model.hertz_g * std::sqrt(delta);
-  const double period = 2.0 * M_PI * std::sqrt(0.5 * m_small / stiffness);
-  return period / 40.0;
+  return 2.0 * M_PI * std::sqrt(0.5 * m_small / stiffness);
 }
+
+double stable_dt(const State& s, double min_overlap) { return contact_period(s, min_overlap) / 40.0; }
+
+double drive_dt(const State& s) { return contact_period(s, 0.0) / drive_steps_per_period; }
 
 }  // namespace gr
 

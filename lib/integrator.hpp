@@ -3,6 +3,7 @@
 // LAMMPS' fix nve/sphere does; the scheme is symplectic when they vanish.
 #pragma once
 #include <cmath>
+#include <vector>
 
 #include "forces.hpp"
 #include "neighbours.hpp"
@@ -57,13 +58,27 @@ class Integrator {
   Forces forces_;
   PistonLoad load_;
   PistonFreedom freedom_;
+  std::vector<double> inv_mass_, inv_inertia_;
   double piston_fx_ = 0.0, piston_fy_ = 0.0;
 };
 
-// The time step from the stiffest contact: a fortieth of the period of two
-// small grains joined by the Hertz tangent stiffness 1.5 g delta^(1/2), delta
-// the largest of the current overlaps and min_overlap.
+// The period T of the stiffest contact: two small grains joined by the Hertz
+// tangent stiffness 1.5 g delta^(1/2), delta the largest of the current
+// overlaps and min_overlap.
+double contact_period(const State& s, double min_overlap);
+
+// The step of the preparation (pour, FIRE, loading): T/40, which conserves
+// the energy of an undamped packing to ~1e-3 (tests/engine.bats).
 double stable_dt(const State& s, double min_overlap);
+
+// The drive's default step, T/10 of the state being driven. bench/timestep
+// (N = 700, p = 0.005, gravity on, three frequencies around the peak): eta at
+// T/X and T/2X differ by 0.46%, 0.29%, 0.22%, 0.14% for X = 5, 8, 10, 15 at
+// A = 0.025; all pass the 1% rule of DESIGN.md 1, and X = 10 is the largest
+// that also keeps a factor 3 below velocity Verlet's limit T/pi, since driven
+// overlaps exceed the loaded ones.
+inline constexpr double drive_steps_per_period = 10.0;
+double drive_dt(const State& s);
 
 }  // namespace gr
 

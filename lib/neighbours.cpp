@@ -88,6 +88,29 @@ void Neighbours::build(const State& s, bool left_wall) {
         }
       }
 
+  const size_t pairs = pair_i.size();
+  pair_reach.resize(pairs);
+  pair_meff.resize(pairs);
+  grain_start.assign(n + 1, 0);
+  for (size_t k = 0; k < pairs; ++k) {
+    const int i = pair_i[k], j = pair_j[k];
+    pair_reach[k] = 0.5 * s.diameter[i] + 0.5 * s.diameter[j];
+    pair_meff[k] = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
+    ++grain_start[i + 1];
+    ++grain_start[j + 1];
+  }
+  for (size_t i = 0; i < n; ++i) grain_start[i + 1] += grain_start[i];
+  grain_pairs.resize(2 * pairs);
+  grain_sign.resize(2 * pairs);
+  std::vector<int>& fill = cell_next_;  // reused as the fill cursor of each grain
+  std::copy(grain_start.begin(), grain_start.end() - 1, fill.begin());
+  for (size_t k = 0; k < pairs; ++k) {
+    const int ei = fill[pair_i[k]]++, ej = fill[pair_j[k]]++;
+    grain_pairs[ei] = grain_pairs[ej] = static_cast<int>(k);
+    grain_sign[ei] = 1.0;
+    grain_sign[ej] = -1.0;
+  }
+
   for (size_t i = 0; i < n; ++i) {
     const double r = 0.5 * s.diameter[i] + skin_;
     const int id = static_cast<int>(i);

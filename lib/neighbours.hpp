@@ -17,7 +17,16 @@ class Neighbours {
   void build(const State& s, bool left_wall);
   long builds() const { return builds_; }
 
+  // The listed pairs, i < j, in the order the cells were visited, with
+  // their constants: contact distance R_i + R_j and reduced mass.
   std::vector<int> pair_i, pair_j;
+  std::vector<double> pair_reach, pair_meff;
+  // For each grain, the pairs it is in, in increasing pair order: entries
+  // grain_pairs[grain_start[i] .. grain_start[i+1]), with grain_sign +1 where
+  // the grain is the pair's i, -1 where it is j. Each grain sums its own
+  // forces in a fixed order whatever the number of threads, without a branch.
+  std::vector<int> grain_start, grain_pairs;
+  std::vector<double> grain_sign;
   std::vector<int> near_left, near_right, near_bottom, near_top;
 
  private:

@@ -86,3 +86,21 @@ hertz_expect() {
   less_than 3 "$ratio"
   less_than "$ratio" 5.5
 }
+
+@test "threads change nothing: serial, 1-thread and 2-thread force passes agree bit for bit" {
+  gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 > loaded.h5
+  # Moved and moving grains, so that every term of the law is non-zero.
+  gr-probe forces loaded.h5 7 1e-3 1e-3 > serial.tsv
+  OMP_NUM_THREADS=1 gr-probe forces loaded.h5 7 1e-3 1e-3 0 > one.tsv
+  OMP_NUM_THREADS=2 gr-probe forces loaded.h5 7 1e-3 1e-3 0 > two.tsv
+  run awk '!/^#/ && ($9 != 0 || $10 != 0) { n++ } END { print n }' serial.tsv
+  less_than 40 "$output"
+  cmp serial.tsv one.tsv
+  cmp serial.tsv two.tsv
+  # and over a run: positions after 2000 steps
+  OMP_NUM_THREADS=1 gr-probe run loaded.h5 0.05 100 0 > run1.tsv
+  OMP_NUM_THREADS=2 gr-probe run loaded.h5 0.05 100 0 > run2.tsv
+  gr-probe run loaded.h5 0.05 100 > run0.tsv
+  cmp run0.tsv run1.tsv
+  cmp run0.tsv run2.tsv
+}

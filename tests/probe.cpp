@@ -2,9 +2,14 @@
 // analytic or conserved answer, and prints what it measured as TSV. It is a
 // test and benchmark helper, not a user tool.
 //   gr-probe collide STATE DT DURATION   one grain against the bottom wall
-//   gr-probe run STATE DT DURATION       final positions, velocities and spins
+//   gr-probe run STATE DT DURATION [PARALLEL_MIN]   final positions, velocities
+//       and spins (threads from PARALLEL_MIN grains up; default the tools')
 //   gr-probe energy STATE STEPS SEED SPEED [DT_SCALE]   undamped, fixed walls: energy drift
-//   gr-probe steps STATE STEPS           microseconds per step, loaded piston
+//   gr-probe steps STATE STEPS [OMEGA A]   microseconds per step, loaded piston
+//       (driven at OMEGA with amplitude A, the tools' A/10 convention, if given)
+//   gr-probe forces STATE SEED SHIFT SPEED [PARALLEL_MIN]   one force evaluation,
+//       per grain, after moving the grains by Gaussian steps of scale SHIFT and
+//       setting Gaussian velocities and spins of scale SPEED (0: none)
 //   gr-probe tones STATE OUT OMEGA AT PT AB PB   a drive record of known sinusoids:
 //       f_t = 0.005 + AT sin(w t + PT) + 0.3 AT sin(2 w t) + 0.1 AT cos(5 w t),
 //       f_b = 0.004 + AB sin(w t + PB) + 0.2 AB sin(3 w t), 50 cycles x 64 samples
@@ -26,6 +31,7 @@
 #include <hdf5_hl.h>
 
 #include "byte_stream.hpp"
+#include "drive.hpp"
 #include "error.hpp"
 #include "h5file.hpp"
 #include "integrator.hpp"
@@ -58,9 +64,11 @@ int collide(gr::State s, double dt, double duration) {
   return 0;
 }
 
-int run_for(gr::State s, double dt, double duration) {
+int run_for(gr::State s, double dt, double duration, long parallel_min) {
   s.dt = dt;
-  gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{});
+  gr::ForceConfig config = gr::ForceConfig::of(s);
+  if (parallel_min >= 0) config.parallel_min = static_cast<size_t>(parallel_min);
+  gr::Integrator run(s, config, gr::PistonLoad{}, gr::PistonFreedom{});
   run.run(static_cast<long>(duration / dt));
   std::printf("# i x y vx vy spin radius\n");
   for (size_t i = 0; i < s.size(); ++i)
@@ -98,9 +106,12 @@ int energy(gr::State s, long steps, unsigned long seed, double speed, double dt_
   return 0;
 }
 
-int time_steps(gr::State s, long steps) {
+int time_steps(gr::State s, long steps, double omega, double amplitude) {
   gr::PistonLoad load;
   load.p = s.piston.static_load;
+  load.omega = omega;
+  load.amplitude = gr::drive_force_per_amplitude * amplitude;
+  load.t0 = s.time;
   gr::PistonFreedom free;
   free.y = true;
   gr::Integrator run(s, gr::ForceConfig::of(s), load, free);
@@ -109,8 +120,36 @@ int time_steps(gr::State s, long steps) {
   run.run(steps);
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   gr::check_bounded(s, true);
-  std::printf("# n steps us_per_step ns_per_grain_step\n%zu\t%ld\t%.4g\t%.4g\n", s.size(), steps, us / steps,
-              1e3 * us / steps / static_cast<double>(s.size()));
+  std::printf("# n steps us_per_step ns_per_grain_step listed_pairs contacts rebuilds\n%zu\t%ld\t%.4g\t%.4g\t%zu\t%ld\t%ld\n",
+              s.size(), steps, us / steps, 1e3 * us / steps / static_cast<double>(s.size()),
+              run.neighbours().pair_i.size(), run.forces().contacts, run.neighbours().builds());
+  return 0;
+}
+
+int forces(gr::State s, unsigned long seed, double shift, double speed, long parallel_min) {
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, seed);
+  for (size_t i = 0; i < s.size(); ++i) {
+    s.x[i] += shift * gsl_ran_gaussian(rng, 1.0);
+    s.y[i] += shift * gsl_ran_gaussian(rng, 1.0);
+    s.vx[i] = speed * gsl_ran_gaussian(rng, 1.0);
+    s.vy[i] = speed * gsl_ran_gaussian(rng, 1.0);
+    s.spin[i] = speed * gsl_ran_gaussian(rng, 1.0) / s.diameter[i];
+  }
+  gsl_rng_free(rng);
+  gr::Neighbours nl(gr::default_skin);
+  nl.build(s, true);
+  gr::Forces f;
+  gr::ForceConfig config = gr::ForceConfig::of(s);
+  if (parallel_min >= 0) config.parallel_min = static_cast<size_t>(parallel_min);
+  gr::ForceField(s, config).compute(s, nl, f);
+  std::printf("# walls left right bottom piston dt g gamma_n gamma_s\n# %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+              s.walls.left, s.walls.right, s.walls.bottom, s.piston.y, s.dt, s.model.hertz_g, s.model.gamma_n,
+              s.model.gamma_s);
+  std::printf("# i x y vx vy spin diameter mass fx fy torque\n");
+  for (size_t i = 0; i < s.size(); ++i)
+    std::printf("%zu\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", i, s.x[i], s.y[i],
+                s.vx[i], s.vy[i], s.spin[i], s.diameter[i], s.mass[i], f.fx[i], f.fy[i], f.torque[i]);
   return 0;
 }
 
@@ -197,7 +236,8 @@ int main(int argc, char** argv) {
     const std::string what = argc > 2 ? argv[1] : "";
     if (what == "collide" && argc == 5)
       return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
-    if (what == "run" && argc == 5) return run_for(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
+    if (what == "run" && (argc == 5 || argc == 6))
+      return run_for(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]), argc == 6 ? std::atol(argv[5]) : -1);
     if (what == "energy" && (argc == 6 || argc == 7))
       return energy(gr::load_state(argv[2]), std::atol(argv[3]), std::strtoul(argv[4], nullptr, 10),
                     std::atof(argv[5]), argc == 7 ? std::atof(argv[6]) : 1.0);
@@ -207,7 +247,12 @@ int main(int argc, char** argv) {
     if (what == "bumps" && argc == 8)
       return bumps(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]));
     if (what == "damage" && argc == 6) return damage(argv[2], argv[3], argv[4], argv[5]);
-    if (what == "steps" && argc == 4) return time_steps(gr::load_state(argv[2]), std::atol(argv[3]));
+    if (what == "steps" && (argc == 4 || argc == 6))
+      return time_steps(gr::load_state(argv[2]), std::atol(argv[3]), argc == 6 ? std::atof(argv[4]) : 0.0,
+                        argc == 6 ? std::atof(argv[5]) : 0.0);
+    if (what == "forces" && (argc == 6 || argc == 7))
+      return forces(gr::load_state(argv[2]), std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]),
+                    std::atof(argv[5]), argc == 7 ? std::atol(argv[6]) : -1);
     std::cerr << "usage: see the comment at the top of tests/probe.cpp\n";
     return 2;
   } catch (const gr::Error& e) {

@@ -92,17 +92,18 @@ chain_resonance() {
 # Gravity stays on here: without it, free rattlers make eta depend on any
 # perturbation at the per-cent level (see gr-drive(1), NOISE), which would
 # hide the integration error this test measures.
-@test "time step: eta at dt and dt/2 differs by less than 1% at three frequencies around the peak" {
+@test "time step: eta at the default dt and dt/2 differs by less than 1% at three frequencies around the peak" {
   gr-pack -q -n 40 --seed 2 | gr-load -q -p 0.02 --gravity on > s.h5
   gr-drive -q -A 0.001 --omega 0.1:0.4:16 s.h5 | gr-spectrum > coarse.tsv
   peak=$(awk 'NR > 1 && $3 > m { m = $3; w = $1 } END { print w }' coarse.tsv)
-  list=$(awk -v w="$peak" 'BEGIN { printf "%.5f,%.5f,%.5f", 0.92 * w, w, 1.08 * w }')
-  # K steps per sample is what the state's dt gives at the peak; 2K halves the step exactly.
-  dt=$(h5dump -a /dt s.h5 | awk '/\(0\)/ { print $2 }')
-  k=$(awk -v w="$peak" -v dt="$dt" 'BEGIN { k = 8 * atan2(1, 1) / w / 64 / dt; print (k == int(k) ? k : int(k) + 1) }')
-  gr-drive -q --independent --transient 40 --steps-per-sample "$k" -A 0.001 --omega "$list" s.h5 | gr-spectrum > a.tsv
-  gr-drive -q --independent --transient 40 --steps-per-sample $((2 * k)) -A 0.001 --omega "$list" s.h5 | gr-spectrum > b.tsv
-  for row in 1 2 3; do close_to "$(col a.tsv eta "$row")" "$(col b.tsv eta "$row")" 0.01; done
+  for f in 0.92 1 1.08; do
+    w=$(awk -v w="$peak" -v f="$f" 'BEGIN { printf "%.5f", f * w }')
+    # The default step gives K steps per sample; 2K halves it exactly.
+    gr-drive -q --transient 40 -A 0.001 --omega "$w" s.h5 -o a.h5
+    k=$(h5dump -a /sweep/0000/steps_per_sample a.h5 | awk '/\(0\)/ { print $2 }')
+    gr-drive -q --transient 40 --steps-per-sample $((2 * k)) -A 0.001 --omega "$w" s.h5 -o b.h5
+    close_to "$(gr-spectrum a.h5 | col /dev/stdin eta)" "$(gr-spectrum b.h5 | col /dev/stdin eta)" 0.01
+  done
 }
 
 @test "softening: omega_0 rises with p and falls with A, by margins well beyond the fit errors" {
@@ -196,7 +197,7 @@ chain_resonance() {
 @test "an interrupted sweep keeps the frequencies it finished, marked incomplete" {
   gr-pack -q -n 30 | gr-load -q > s.h5
   # The first frequency takes milliseconds, the second far longer than the timeout.
-  run timeout -s INT 3 gr-drive -q --omega 0.5,0.0005 s.h5 -o part.h5
+  run timeout -s INT 3 gr-drive -q --omega 0.5,0.00002 s.h5 -o part.h5
   [ "$status" -ne 0 ]
   run gr-spectrum part.h5 -o eta.tsv
   assert_success

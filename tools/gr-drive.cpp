@@ -59,7 +59,8 @@ gr::ToolSpec spec() {
       {"samples", 0, OptionKind::integer, "64", "N",
        "Samples per cycle; the drive line is bin CYCLES of a spectrum of CYCLES x N samples.", Bound::positive},
       {"independent", 0, OptionKind::flag, "", "", "Start every frequency from the input state.", Bound::none},
-      {"dt", 0, OptionKind::real, "0", "DT", "Largest time step; 0 takes the state's (see gr-load(1)).",
+      {"dt", 0, OptionKind::real, "0", "DT", "Largest time step; 0: a tenth of the period of the stiffest contact at the start of each frequency "
+       "(see TIME STEP).",
        Bound::non_negative},
       {"steps-per-sample", 0, OptionKind::integer, "0", "K",
        "Exactly K steps per sample (the step is then 2 pi / (omega SAMPLES K)), instead of the largest step "
@@ -79,6 +80,21 @@ gr::ToolSpec spec() {
                 {"Memory",
                  {"Positions are kept for every sample of the frequency being measured, as single-precision "
                   "offsets: 8 bytes x N x CYCLES x SAMPLES (18 MB for N = 700 and the defaults)."}},
+                {"Time step",
+                 {"By default the step is T/10, T the period of two small grains joined by the Hertz tangent "
+                  "stiffness of the largest overlap of the state being driven (gr-load(1) prepares with T/40). "
+                  "DESIGN.md asks that eta(omega) change by less than 1% when the step is halved. bench/timestep "
+                  "(N = 700, p = 0.005, A = 0.025, gravity on, three frequencies around the peak) measured "
+                  "0.46%, 0.29%, 0.22%, 0.14% and 0.07% for T/5, T/8, T/10, T/15 and T/40 against half the "
+                  "step; T/10 is the largest that passes while staying a factor 3 below the stability limit "
+                  "T/pi of velocity Verlet, as driven overlaps exceed the loaded ones. Without gravity the same "
+                  "comparison moves by 0.5-1.7% at any step, T/40 included (see NOISE)."}},
+                {"Threads",
+                 {"Packings of 50000 grains or more split each time step over OpenMP threads (OMP_NUM_THREADS; "
+                  "by default one per core). Each grain's force is summed in the same order whatever the number "
+                  "of threads, so the record is the same bit for bit. Smaller packings run on one thread: on two "
+                  "cores, two threads were slower at 10^4 grains (bench/scaling), and `make -j` already runs "
+                  "sweeps side by side."}},
                 {"Departures",
                  {"The paper does not say whether gravity stays on while driving; we follow gr-load(1), which "
                   "removes it by default so that p alone loads the packing. The A/10 convention is ours, chosen "

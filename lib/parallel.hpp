@@ -1,0 +1,29 @@
+// Splitting a loop over OpenMP threads without changing its numbers: each
+// thread takes one contiguous block, and every element is computed from the
+// inputs alone, so the results are the same for any thread count.
+#pragma once
+#include <cstddef>
+
+#include <omp.h>
+
+namespace gr {
+
+// Calls body(first, count) once over all of [0, total) when !parallel, else
+// once per thread over that thread's block. Serial calls stay out of any
+// OpenMP region, where the compiler would no longer keep pointers in registers.
+template <class Body>
+void split_work(bool parallel, size_t total, const Body& body) {
+  if (!parallel) {
+    body(size_t{0}, total);
+    return;
+  }
+#pragma omp parallel
+  {
+    const size_t threads = static_cast<size_t>(omp_get_num_threads());
+    const size_t t = static_cast<size_t>(omp_get_thread_num());
+    const size_t lo = total * t / threads, hi = total * (t + 1) / threads;
+    body(lo, hi - lo);
+  }
+}
+
+}  // namespace gr
