@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "error.hpp"
 
 namespace gr {
 
@@ -45,6 +48,16 @@ void Neighbours::build(const State& s, bool left_wall) {
     xmax = std::max(xmax, s.x[i]);
     ymin = std::min(ymin, s.y[i]);
     ymax = std::max(ymax, s.y[i]);
+  }
+  // A blown-up run reaches here between the integrator's checks; say so
+  // rather than build a grid from NaN.
+  bool finite = true;
+  for (size_t i = 0; i < n; ++i) finite = finite && std::isfinite(s.x[i] + s.y[i]);
+  if (!finite) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "unstable run: a grain position is not finite at t = %.6g (dt = %.3g); try a smaller --dt",
+                  s.time, s.dt);
+    throw simulation_error(buf);
   }
   // Cells at least one contact range wide; coarser if grains are spread so
   // thin that the grid would dwarf N.
