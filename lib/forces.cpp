@@ -102,9 +102,11 @@ __attribute__((target_clones("avx2", "default"))) void apply_law(size_t pairs, C
 }
 
 // Each grain's force and torque: the external forces (mass m, velocity v),
-// then its pairs in pair order (start: its first entry, one past the grains').
-void sum_pairs(size_t grains, const int* __restrict start, const int* __restrict entries,
-               const double* __restrict sign, const double* __restrict pfx, const double* __restrict pfy,
+// then its pairs as first grain (a contiguous range from first[i]), then as
+// second (through jpairs from jstart[i]); first and jstart point at the
+// block's grains and run one past them.
+void sum_pairs(size_t grains, const int* __restrict first, const int* __restrict jstart,
+               const int* __restrict jpairs, const double* __restrict pfx, const double* __restrict pfy,
                const double* __restrict pft, const double* __restrict rad, const double* __restrict m,
                const double* __restrict vx, const double* __restrict vy, double gx, double gy, double drag,
                double* __restrict fx, double* __restrict fy, double* __restrict torque) {
@@ -112,16 +114,29 @@ void sum_pairs(size_t grains, const int* __restrict start, const int* __restrict
     double sx = m[i] * (gx - drag * vx[i]);
     double sy = m[i] * (gy - drag * vy[i]);
     double st = 0.0;
-    for (int e = start[i]; e < start[i + 1]; ++e) {
-      const int k = entries[e];
-      sx += sign[e] * pfx[k];
-      sy += sign[e] * pfy[k];
-      st -= rad[i] * pft[k];
+    for (int k = first[i]; k < first[i + 1]; ++k) {
+      sx += pfx[k];
+      sy += pfy[k];
+      st += pft[k];
+    }
+    for (int e = jstart[i]; e < jstart[i + 1]; ++e) {
+      const int k = jpairs[e];
+      sx -= pfx[k];
+      sy -= pfy[k];
+      st += pft[k];
     }
     fx[i] = sx;
     fy[i] = sy;
-    torque[i] = st;
+    torque[i] = -rad[i] * st;
   }
+}
+
+// The number of positive entries (a max-free integer count: vectorises).
+__attribute__((target_clones("avx2", "default"))) long count_positive(size_t count, const double* __restrict v) {
+  long positive = 0;
+#pragma omp simd reduction(+ : positive)
+  for (size_t k = 0; k < count; ++k) positive += v[k] > 0.0 ? 1 : 0;
+  return positive;
 }
 
 }  // namespace
@@ -136,8 +151,6 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
   out.pair_fy.resize(pairs);
   out.pair_ft.resize(pairs);
   out.pair_delta.resize(pairs);
-  for (auto* v : {&out.pair_rx, &out.pair_ry, &out.pair_vx, &out.pair_vy}) v->resize(pairs);
-  out.pair_arm.resize(pairs + n);
   out.wall_overlap = 0.0;
   out.hertz_g = config_.law.g;
   out.on_left = out.on_right = out.on_bottom = out.on_top = WallForce{};
@@ -155,32 +168,30 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
   const double* rad = radius_.data();
   const int* pi = nl.pair_i.data();
   const int* pj = nl.pair_j.data();
-  double* rx = out.pair_rx.data();
-  double* ry = out.pair_ry.data();
-  double* dvx = out.pair_vx.data();
-  double* dvy = out.pair_vy.data();
-  double* arm = out.pair_arm.data();
-  double* wr = out.pair_arm.data() + pairs;  // each grain's R w, after the pairs'
+  out.surface_speed.resize(n);
+  double* wr = out.surface_speed.data();
   const double* pfx = out.pair_fx.data();
   const double* pfy = out.pair_fy.data();
   const double* pft = out.pair_ft.data();
   const double* pdelta = out.pair_delta.data();
   const double gx = config_.gravity_x, gy = config_.gravity_y, drag = config_.drag;
-  const int* start = nl.grain_start.data();
-  const int* entries = nl.grain_pairs.data();
-  const double* sign = nl.grain_sign.data();
   const bool parallel = n >= config_.parallel_min;
   split_work(parallel, n, [&](size_t lo, size_t count) {
     for (size_t i = lo; i < lo + count; ++i) wr[i] = surface * rad[i] * spin[i];
   });
   long contacts = 0;
   split_work(parallel, pairs, [&](size_t lo, size_t count) {
-    gather_pairs(count, pi + lo, pj + lo, x, y, vx, vy, wr, rx + lo, ry + lo, dvx + lo, dvy + lo, arm + lo);
-    apply_law(count, law, rx + lo, ry + lo, dvx + lo, dvy + lo, arm + lo, nl.pair_reach.data() + lo,
-              nl.pair_meff.data() + lo, out.pair_fx.data() + lo, out.pair_fy.data() + lo, out.pair_ft.data() + lo,
-              out.pair_delta.data() + lo);
-    long touching = 0;
-    for (size_t k = lo; k < lo + count; ++k) touching += pdelta[k] > 0.0;
+    // In chunks whose gathered data stay in the L1 cache between the two
+    // loops: at 10^5 grains whole-list scratch arrays went to memory and back.
+    constexpr size_t chunk = 256;
+    double rx[chunk], ry[chunk], dvx[chunk], dvy[chunk], arm[chunk];
+    for (size_t a = lo; a < lo + count; a += chunk) {
+      const size_t m = std::min(chunk, lo + count - a);
+      gather_pairs(m, pi + a, pj + a, x, y, vx, vy, wr, rx, ry, dvx, dvy, arm);
+      apply_law(m, law, rx, ry, dvx, dvy, arm, nl.pair_reach.data() + a, nl.pair_meff.data() + a,
+                out.pair_fx.data() + a, out.pair_fy.data() + a, out.pair_ft.data() + a, out.pair_delta.data() + a);
+    }
+    const long touching = count_positive(count, pdelta + lo);
 #pragma omp atomic
     contacts += touching;
   });
@@ -189,7 +200,7 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
   // Pass 2, over the grains: the external forces, then each grain's pairs in
   // pair order.
   split_work(parallel, n, [&](size_t lo, size_t count) {
-    sum_pairs(count, start + lo, entries, sign, pfx, pfy, pft, rad + lo, s.mass.data() + lo, vx + lo, vy + lo, gx,
+    sum_pairs(count, nl.first_pair.data() + lo, nl.j_start.data() + lo, nl.j_pairs.data(), pfx, pfy, pft, rad + lo, s.mass.data() + lo, vx + lo, vy + lo, gx,
               gy, drag, out.fx.data() + lo, out.fy.data() + lo, out.torque.data() + lo);
   });
 

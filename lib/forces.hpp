@@ -17,9 +17,9 @@ struct ForceConfig {
   double drag = 0.0;       // background drag rate: force -drag * m * v (preparation only)
   bool left_wall = true;   // false while the packing is poured (DESIGN.md 2, step 1)
   // Grains from which the per-step loops run on OpenMP threads: below it
-  // forking and the barriers cost more than they save (bench/scaling: 2 threads
-  // ran 0.71x at 10^4 grains, 1.49x at 10^5 on this 2-core VM). Same results either way.
-  size_t parallel_min = 50000;
+  // forking and the barriers cost more than they save (bench/scaling, 2 threads
+  // on this 2-core VM: 1.27x at 10^4 grains, 2.0x at 10^5). Same results either way.
+  size_t parallel_min = 10000;
 
   // The model stored in the state, walls closed, no drag.
   static ForceConfig of(const State& s);
@@ -38,8 +38,7 @@ struct Forces {
   // Force on grain i of each listed pair, its tangential component, and the
   // overlap (all 0 when apart).
   std::vector<double> pair_fx, pair_fy, pair_ft, pair_delta;
-  // Scratch of the evaluation: each pair's R_i - R_j, v_i - v_j and spin arm.
-  std::vector<double> pair_rx, pair_ry, pair_vx, pair_vy, pair_arm;
+  std::vector<double> surface_speed;  // R w of each grain: scratch of the evaluation
   double wall_overlap = 0.0;  // largest grain-image overlap
   double hertz_g = 0.0;
 

@@ -32,21 +32,20 @@ void Integrator::evaluate() {
 
 namespace {
 
-// Half a kick: v += (dt/2) F / m, w += (dt/2) T / I.
-void kick(size_t n, double h, const double* __restrict fx, const double* __restrict fy,
-          const double* __restrict tq, const double* __restrict inv_m, const double* __restrict inv_i,
-          double* __restrict vx, double* __restrict vy, double* __restrict spin) {
+// Half a kick: v += (dt/2) F / m, w += (dt/2) T / I; then, if dt > 0, a drift
+// by dt at the kicked velocities.
+__attribute__((target_clones("avx2", "default"))) void kick_drift(
+    size_t n, double h, double dt, const double* __restrict fx, const double* __restrict fy,
+    const double* __restrict tq, const double* __restrict inv_m, const double* __restrict inv_i,
+    double* __restrict vx, double* __restrict vy, double* __restrict spin, double* __restrict x,
+    double* __restrict y, double* __restrict angle) {
 #pragma omp simd
   for (size_t i = 0; i < n; ++i) {
     vx[i] += h * fx[i] * inv_m[i];
     vy[i] += h * fy[i] * inv_m[i];
     spin[i] += h * tq[i] * inv_i[i];
   }
-}
-
-// A drift by dt at the (kicked) velocities.
-void drift(size_t n, double dt, const double* __restrict vx, const double* __restrict vy,
-           const double* __restrict spin, double* __restrict x, double* __restrict y, double* __restrict angle) {
+  if (dt == 0.0) return;
 #pragma omp simd
   for (size_t i = 0; i < n; ++i) {
     x[i] += dt * vx[i];
@@ -61,18 +60,14 @@ void Integrator::step() {
   const double dt = s_.dt, h = 0.5 * dt;
   const size_t n = s_.size();
   const bool parallel = n >= field_.config().parallel_min;
-  auto kick_all = [&] {
+  auto kick = [&](double drift) {
     split_work(parallel, n, [&](size_t lo, size_t count) {
-      kick(count, h, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo,
-           inv_mass_.data() + lo, inv_inertia_.data() + lo, s_.vx.data() + lo, s_.vy.data() + lo,
-           s_.spin.data() + lo);
+      kick_drift(count, h, drift, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo,
+                 inv_mass_.data() + lo, inv_inertia_.data() + lo, s_.vx.data() + lo, s_.vy.data() + lo,
+                 s_.spin.data() + lo, s_.x.data() + lo, s_.y.data() + lo, s_.angle.data() + lo);
     });
   };
-  kick_all();
-  split_work(parallel, n, [&](size_t lo, size_t count) {
-    drift(count, dt, s_.vx.data() + lo, s_.vy.data() + lo, s_.spin.data() + lo, s_.x.data() + lo,
-          s_.y.data() + lo, s_.angle.data() + lo);
-  });
+  kick(dt);
   Piston& p = s_.piston;
   if (freedom_.x) {
     p.vx += h * piston_fx_ / p.mass;
@@ -83,9 +78,9 @@ void Integrator::step() {
     p.y += dt * p.vy;
   }
   s_.time += dt;
-  nl_.update(s_, field_.config().left_wall);
+  nl_.update(s_, field_.config().left_wall, field_.config().parallel_min);
   evaluate();
-  kick_all();
+  kick(0.0);
   if (freedom_.x) p.vx += h * piston_fx_ / p.mass;
   if (freedom_.y) p.vy += h * piston_fy_ / p.mass;
 }

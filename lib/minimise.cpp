@@ -27,7 +27,7 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
   int positive = 0;
   RelaxResult result;
   for (long it = 0; it < settings.max_iterations; ++it) {
-    nl.update(s, c.left_wall);
+    nl.update(s, c.left_wall, c.parallel_min);
     field.compute(s, nl, f);
     const double fp = piston_free ? f.on_top.y - load : 0.0;
 

@@ -5,17 +5,38 @@
 #include <cstdio>
 
 #include "error.hpp"
+#include "parallel.hpp"
 
 namespace gr {
 
-bool Neighbours::update(const State& s, bool left_wall) {
+namespace {
+
+// The largest squared distance of a grain from where it was at the last
+// build. A max is exact in any order, so the vectorised reduction and the
+// split over threads are deterministic.
+__attribute__((target_clones("avx2", "default"))) double max_displacement2(
+    size_t n, const double* __restrict x, const double* __restrict y, const double* __restrict x0,
+    const double* __restrict y0) {
+  double max2 = 0.0;
+#pragma omp simd reduction(max : max2)
+  for (size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - x0[i], dy = y[i] - y0[i];
+    max2 = std::max(max2, dx * dx + dy * dy);
+  }
+  return max2;
+}
+
+}  // namespace
+
+bool Neighbours::update(const State& s, bool left_wall, size_t parallel_min) {
   bool stale = x0_.size() != s.size() || left_wall != left_wall_;
   if (!stale) {
     double max2 = 0.0;
-    for (size_t i = 0; i < s.size(); ++i) {
-      const double dx = s.x[i] - x0_[i], dy = s.y[i] - y0_[i];
-      max2 = std::max(max2, dx * dx + dy * dy);
-    }
+    split_work(s.size() >= parallel_min, s.size(), [&](size_t lo, size_t count) {
+      const double m = max_displacement2(count, s.x.data() + lo, s.y.data() + lo, x0_.data() + lo, y0_.data() + lo);
+#pragma omp critical
+      max2 = std::max(max2, m);
+    });
     const double grain = std::sqrt(max2);
     const double piston = std::fabs(s.piston.y - piston0_);
     // A pair closes by at most twice the largest displacement; a grain and
@@ -101,27 +122,39 @@ void Neighbours::build(const State& s, bool left_wall) {
         }
       }
 
+  // Pairs ordered by their first grain (stable within it, by a counting
+  // sort), so that each grain's pairs as i are one contiguous range; and for
+  // each grain the pairs where it is j.
   const size_t pairs = pair_i.size();
+  first_pair.assign(n + 1, 0);
+  j_start.assign(n + 1, 0);
+  for (size_t k = 0; k < pairs; ++k) {
+    ++first_pair[pair_i[k] + 1];
+    ++j_start[pair_j[k] + 1];
+  }
+  for (size_t i = 0; i < n; ++i) {
+    first_pair[i + 1] += first_pair[i];
+    j_start[i + 1] += j_start[i];
+  }
+  std::vector<int> sorted_i(pairs), sorted_j(pairs);
+  std::vector<int>& fill = cell_next_;  // reused as a fill cursor per grain
+  std::copy(first_pair.begin(), first_pair.end() - 1, fill.begin());
+  for (size_t k = 0; k < pairs; ++k) {
+    const int e = fill[pair_i[k]]++;
+    sorted_i[e] = pair_i[k];
+    sorted_j[e] = pair_j[k];
+  }
+  pair_i.swap(sorted_i);
+  pair_j.swap(sorted_j);
+  j_pairs.resize(pairs);
+  std::copy(j_start.begin(), j_start.end() - 1, fill.begin());
+  for (size_t k = 0; k < pairs; ++k) j_pairs[fill[pair_j[k]]++] = static_cast<int>(k);
   pair_reach.resize(pairs);
   pair_meff.resize(pairs);
-  grain_start.assign(n + 1, 0);
   for (size_t k = 0; k < pairs; ++k) {
     const int i = pair_i[k], j = pair_j[k];
     pair_reach[k] = 0.5 * s.diameter[i] + 0.5 * s.diameter[j];
     pair_meff[k] = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
-    ++grain_start[i + 1];
-    ++grain_start[j + 1];
-  }
-  for (size_t i = 0; i < n; ++i) grain_start[i + 1] += grain_start[i];
-  grain_pairs.resize(2 * pairs);
-  grain_sign.resize(2 * pairs);
-  std::vector<int>& fill = cell_next_;  // reused as the fill cursor of each grain
-  std::copy(grain_start.begin(), grain_start.end() - 1, fill.begin());
-  for (size_t k = 0; k < pairs; ++k) {
-    const int ei = fill[pair_i[k]]++, ej = fill[pair_j[k]]++;
-    grain_pairs[ei] = grain_pairs[ej] = static_cast<int>(k);
-    grain_sign[ei] = 1.0;
-    grain_sign[ej] = -1.0;
   }
 
   for (size_t i = 0; i < n; ++i) {

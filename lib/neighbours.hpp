@@ -12,21 +12,20 @@ namespace gr {
 class Neighbours {
  public:
   explicit Neighbours(double skin) : skin_(skin) {}
-  // Rebuilds if needed; returns whether it did.
-  bool update(const State& s, bool left_wall);
+  // Rebuilds if needed; returns whether it did. The check runs on threads
+  // from parallel_min grains up (ForceConfig::parallel_min).
+  bool update(const State& s, bool left_wall, size_t parallel_min);
   void build(const State& s, bool left_wall);
   long builds() const { return builds_; }
 
-  // The listed pairs, i < j, in the order the cells were visited, with
-  // their constants: contact distance R_i + R_j and reduced mass.
+  // The listed pairs, i < j, ordered by i (pairs first_pair[i] ..
+  // first_pair[i+1] - 1 have grain i first), with their constants: contact
+  // distance R_i + R_j and reduced mass. j_pairs[j_start[g] .. j_start[g+1])
+  // are the pairs whose second grain is g, in pair order. So each grain sums
+  // its own forces in a fixed order, whatever the number of threads.
   std::vector<int> pair_i, pair_j;
   std::vector<double> pair_reach, pair_meff;
-  // For each grain, the pairs it is in, in increasing pair order: entries
-  // grain_pairs[grain_start[i] .. grain_start[i+1]), with grain_sign +1 where
-  // the grain is the pair's i, -1 where it is j. Each grain sums its own
-  // forces in a fixed order whatever the number of threads, without a branch.
-  std::vector<int> grain_start, grain_pairs;
-  std::vector<double> grain_sign;
+  std::vector<int> first_pair, j_start, j_pairs;
   std::vector<int> near_left, near_right, near_bottom, near_top;
 
  private:

@@ -5,8 +5,9 @@
 //   gr-probe run STATE DT DURATION [PARALLEL_MIN]   final positions, velocities
 //       and spins (threads from PARALLEL_MIN grains up; default the tools')
 //   gr-probe energy STATE STEPS SEED SPEED [DT_SCALE]   undamped, fixed walls: energy drift
-//   gr-probe steps STATE STEPS [OMEGA A]   microseconds per step, loaded piston
-//       (driven at OMEGA with amplitude A, the tools' A/10 convention, if given)
+//   gr-probe steps STATE STEPS [OMEGA A [PARALLEL_MIN]]   microseconds per step,
+//       loaded piston (driven at OMEGA with amplitude A, the tools' A/10
+//       convention, if given; threads from PARALLEL_MIN grains up)
 //   gr-probe forces STATE SEED SHIFT SPEED [PARALLEL_MIN]   one force evaluation,
 //       per grain, after moving the grains by Gaussian steps of scale SHIFT and
 //       setting Gaussian velocities and spins of scale SPEED (0: none)
@@ -106,7 +107,7 @@ int energy(gr::State s, long steps, unsigned long seed, double speed, double dt_
   return 0;
 }
 
-int time_steps(gr::State s, long steps, double omega, double amplitude) {
+int time_steps(gr::State s, long steps, double omega, double amplitude, long parallel_min) {
   gr::PistonLoad load;
   load.p = s.piston.static_load;
   load.omega = omega;
@@ -114,7 +115,9 @@ int time_steps(gr::State s, long steps, double omega, double amplitude) {
   load.t0 = s.time;
   gr::PistonFreedom free;
   free.y = true;
-  gr::Integrator run(s, gr::ForceConfig::of(s), load, free);
+  gr::ForceConfig config = gr::ForceConfig::of(s);
+  if (parallel_min >= 0) config.parallel_min = static_cast<size_t>(parallel_min);
+  gr::Integrator run(s, config, load, free);
   run.run(steps / 10);  // warm up
   const auto t0 = std::chrono::steady_clock::now();
   run.run(steps);
@@ -247,9 +250,9 @@ int main(int argc, char** argv) {
     if (what == "bumps" && argc == 8)
       return bumps(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]));
     if (what == "damage" && argc == 6) return damage(argv[2], argv[3], argv[4], argv[5]);
-    if (what == "steps" && (argc == 4 || argc == 6))
-      return time_steps(gr::load_state(argv[2]), std::atol(argv[3]), argc == 6 ? std::atof(argv[4]) : 0.0,
-                        argc == 6 ? std::atof(argv[5]) : 0.0);
+    if (what == "steps" && argc >= 4 && argc <= 7 && argc != 5)
+      return time_steps(gr::load_state(argv[2]), std::atol(argv[3]), argc >= 6 ? std::atof(argv[4]) : 0.0,
+                        argc >= 6 ? std::atof(argv[5]) : 0.0, argc == 7 ? std::atol(argv[6]) : -1);
     if (what == "forces" && (argc == 6 || argc == 7))
       return forces(gr::load_state(argv[2]), std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]),
                     std::atof(argv[5]), argc == 7 ? std::atol(argv[6]) : -1);
