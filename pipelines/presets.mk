@@ -14,8 +14,9 @@ ifeq ($(PRESET),paper)
   figure2_P_AMPS  = 0.015 0.020 0.025 0.030
   figure2_A       = 0.010 0.012 0.014 0.015 0.016 0.018 0.020 0.022 0.024 0.025 0.026 0.028 0.030 0.032 0.034 0.036 0.038 0.040
   figure2_A_PRESS = 0.005 0.007 0.009 0.011
-  # omega_0 of the shear mode at N = 700 not yet measured: 0.15 at N = 150, scaled by the height.
-  OMEGA_REF_figure4 = 0.07
+  # Shear peak at N = 700 (bench packing, seed 1), p = 0.3, A = 1.0, a 30-point log sweep
+  # 0.01-0.3: eta 0.048 at omega 0.052-0.058, i.e. 0.065 at P_REF_figure4 = 0.5 by the p^(1/3) scaling.
+  OMEGA_REF_figure4 = 0.065
   figure4_P       = 0.3 0.4 0.5 0.6 0.7 0.8
   figure4_P_AMPS  = 3.0 5.0 7.0 10.0
   figure4_A       = 1.0 1.5 2.0 2.5 3.0 3.5 4.0 4.5 5.0 5.5 6.0 6.5 7.0 7.5 8.0 8.5 9.0 9.5 10.0

@@ -106,6 +106,19 @@ chain_resonance() {
   done
 }
 
+@test "the drive's default step is a tenth of the stiffest contact period: four times gr-load's T/40" {
+  gr-pack -q -n 30 --seed 5 | gr-load -q -p 0.01 > s.h5
+  gr-drive -q --transient 1 --cycles 1 --omega 0.05,0.2 s.h5 -o r.h5
+  dt=$(h5dump -a /dt s.h5 | awk '/\(0\)/ { print $2 }')
+  for f in 0 1; do
+    k=$(h5dump -a /sweep/000$f/steps_per_sample r.h5 | awk '/\(0\)/ { print $2 }')
+    w=$(h5dump -a /sweep/000$f/omega r.h5 | awk '/\(0\)/ { print $2 }')
+    # the fewest whole steps per sample whose step is at most 4 dt
+    expected=$(awk -v w="$w" -v dt="$dt" 'BEGIN { k = 8 * atan2(1, 1) / w / 64 / (4 * dt); print (k == int(k) ? k : int(k) + 1) }')
+    [ "$k" -eq "$expected" ]
+  done
+}
+
 @test "softening: omega_0 rises with p and falls with A, by margins well beyond the fit errors" {
   gr-pack -q -n 150 --seed 2 -o packed.h5
   sweep() { gr-load -q -p "$1" packed.h5 | gr-drive -q -A "$2" --omega 0.03:0.3:28 | gr-spectrum | gr-fit --peak > "$3"; }
