@@ -62,20 +62,20 @@ void for_each_wall(const State& s, const Neighbours& nl, const double* rad, Visi
   for (int i : nl.near_top) visit(3, i, s.piston.y - s.y[i], rad[i]);
 }
 
-// Each pair's separation, relative velocity and spin arm R_i w_i + R_j w_j
-// (wr = R w of each grain), into contiguous arrays.
+// Each pair's separation, relative velocity and spin arm
+// surface (R_i w_i + R_j w_j), into contiguous arrays.
 __attribute__((target_clones("avx2", "default"))) void gather_pairs(
-    size_t pairs, const int* __restrict pi, const int* __restrict pj, const double* __restrict x,
+    size_t pairs, double surface, const int* __restrict pi, const int* __restrict pj, const double* __restrict x,
     const double* __restrict y, const double* __restrict vx, const double* __restrict vy,
-    const double* __restrict wr, double* __restrict rx, double* __restrict ry, double* __restrict dvx,
-    double* __restrict dvy, double* __restrict arm) {
+    const double* __restrict rad, const double* __restrict spin, double* __restrict rx, double* __restrict ry,
+    double* __restrict dvx, double* __restrict dvy, double* __restrict arm) {
   for (size_t k = 0; k < pairs; ++k) {
     const int i = pi[k], j = pj[k];
     rx[k] = x[i] - x[j];
     ry[k] = y[i] - y[j];
     dvx[k] = vx[i] - vx[j];
     dvy[k] = vy[i] - vy[j];
-    arm[k] = wr[i] + wr[j];
+    arm[k] = surface * (rad[i] * spin[i] + rad[j] * spin[j]);
   }
 }
 
@@ -144,16 +144,22 @@ __attribute__((target_clones("avx2", "default"))) long count_positive(size_t cou
 void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) const {
   const size_t n = s.size();
   const size_t pairs = nl.pair_i.size();
-  out.fx.resize(n);
-  out.fy.resize(n);
-  out.torque.resize(n);
-  out.pair_fx.resize(pairs);
-  out.pair_fy.resize(pairs);
-  out.pair_ft.resize(pairs);
-  out.pair_delta.resize(pairs);
-  out.wall_overlap = 0.0;
-  out.hertz_g = config_.law.g;
-  out.on_left = out.on_right = out.on_bottom = out.on_top = WallForce{};
+  // Called by every thread of Integrator::step's team, or by one: the shared
+  // setup and the walls run once (single), the loops split (split_work).
+#pragma omp single
+  {
+    out.fx.resize(n);
+    out.fy.resize(n);
+    out.torque.resize(n);
+    out.pair_fx.resize(pairs);
+    out.pair_fy.resize(pairs);
+    out.pair_ft.resize(pairs);
+    out.pair_delta.resize(pairs);
+    out.wall_overlap = 0.0;
+    out.hertz_g = config_.law.g;
+    out.on_left = out.on_right = out.on_bottom = out.on_top = WallForce{};
+    out.contacts = 0;
+  }
 
   // Pass 1, over the listed pairs, in two loops: gather each pair's
   // separation and relative velocity into contiguous arrays, then apply the
@@ -168,18 +174,12 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
   const double* rad = radius_.data();
   const int* pi = nl.pair_i.data();
   const int* pj = nl.pair_j.data();
-  out.surface_speed.resize(n);
-  double* wr = out.surface_speed.data();
   const double* pfx = out.pair_fx.data();
   const double* pfy = out.pair_fy.data();
   const double* pft = out.pair_ft.data();
   const double* pdelta = out.pair_delta.data();
   const double gx = config_.gravity_x, gy = config_.gravity_y, drag = config_.drag;
   const bool parallel = n >= config_.parallel_min;
-  split_work(parallel, n, [&](size_t lo, size_t count) {
-    for (size_t i = lo; i < lo + count; ++i) wr[i] = surface * rad[i] * spin[i];
-  });
-  long contacts = 0;
   split_work(parallel, pairs, [&](size_t lo, size_t count) {
     // In chunks whose gathered data stay in the L1 cache between the two
     // loops: at 10^5 grains whole-list scratch arrays went to memory and back.
@@ -187,15 +187,14 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
     double rx[chunk], ry[chunk], dvx[chunk], dvy[chunk], arm[chunk];
     for (size_t a = lo; a < lo + count; a += chunk) {
       const size_t m = std::min(chunk, lo + count - a);
-      gather_pairs(m, pi + a, pj + a, x, y, vx, vy, wr, rx, ry, dvx, dvy, arm);
+      gather_pairs(m, surface, pi + a, pj + a, x, y, vx, vy, rad, spin, rx, ry, dvx, dvy, arm);
       apply_law(m, law, rx, ry, dvx, dvy, arm, nl.pair_reach.data() + a, nl.pair_meff.data() + a,
                 out.pair_fx.data() + a, out.pair_fy.data() + a, out.pair_ft.data() + a, out.pair_delta.data() + a);
     }
     const long touching = count_positive(count, pdelta + lo);
 #pragma omp atomic
-    contacts += touching;
+    out.contacts += touching;
   });
-  out.contacts = contacts;
 
   // Pass 2, over the grains: the external forces, then each grain's pairs in
   // pair order.
@@ -207,6 +206,7 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
   const bool surf = config_.surface_velocity;
   WallForce* on[4] = {&out.on_left, &out.on_right, &out.on_bottom, &out.on_top};
   const double normal[4][2] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
+#pragma omp single
   for_each_wall(s, nl, rad, [&](int w, int i, double d, double radius) {
     const bool top = w == 3;
     wall_contact(law, surf, s, radius, i, d, normal[w][0], normal[w][1], top ? s.piston.vx : 0.0,

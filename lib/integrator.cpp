@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 
 #include "error.hpp"
 #include "parallel.hpp"
@@ -26,8 +27,12 @@ Integrator::Integrator(State& s, const ForceConfig& config, const PistonLoad& lo
 
 void Integrator::evaluate() {
   field_.compute(s_, nl_, forces_);
-  piston_fx_ = load_.fx(s_.time) + forces_.on_top.x;
-  piston_fy_ = load_.fy(s_.time) + forces_.on_top.y;
+  // nowait: only the piston's last half-kick, after the team, reads these.
+#pragma omp single nowait
+  {
+    piston_fx_ = load_.fx(s_.time) + forces_.on_top.x;
+    piston_fy_ = load_.fy(s_.time) + forces_.on_top.y;
+  }
 }
 
 namespace {
@@ -59,28 +64,59 @@ __attribute__((target_clones("avx2", "default"))) void kick_drift(
 void Integrator::step() {
   const double dt = s_.dt, h = 0.5 * dt;
   const size_t n = s_.size();
-  const bool parallel = n >= field_.config().parallel_min;
-  auto kick = [&](double drift) {
-    split_work(parallel, n, [&](size_t lo, size_t count) {
-      kick_drift(count, h, drift, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo,
-                 inv_mass_.data() + lo, inv_inertia_.data() + lo, s_.vx.data() + lo, s_.vy.data() + lo,
-                 s_.spin.data() + lo, s_.x.data() + lo, s_.y.data() + lo, s_.angle.data() + lo);
-    });
+  auto kick = [&](size_t lo, size_t count, double drift) {
+    kick_drift(count, h, drift, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo,
+               inv_mass_.data() + lo, inv_inertia_.data() + lo, s_.vx.data() + lo, s_.vy.data() + lo,
+               s_.spin.data() + lo, s_.x.data() + lo, s_.y.data() + lo, s_.angle.data() + lo);
   };
-  kick(dt);
   Piston& p = s_.piston;
-  if (freedom_.x) {
-    p.vx += h * piston_fx_ / p.mass;
-    p.x += dt * p.vx;
+  auto move_piston = [&] {
+    if (freedom_.x) {
+      p.vx += h * piston_fx_ / p.mass;
+      p.x += dt * p.vx;
+    }
+    if (freedom_.y) {
+      p.vy += h * piston_fy_ / p.mass;
+      p.y += dt * p.vy;
+    }
+    s_.time += dt;
+  };
+  if (n < field_.config().parallel_min) {
+    kick(0, n, dt);
+    move_piston();
+    nl_.update(s_, field_.config().left_wall, field_.config().parallel_min);
+    evaluate();
+    kick(0, n, 0.0);
+  } else {
+    // One team for the whole step: forking per loop cost more than the
+    // loops at 10^4 grains. The shared steps run once (single), and an
+    // exception leaves the team first.
+    double max2 = 0.0;
+    std::exception_ptr failure;
+#pragma omp parallel
+    {
+      const auto [lo, count] = thread_block(n);
+      kick(lo, count, dt);
+      const double m = nl_.displacement2(s_, lo, count);
+#pragma omp critical
+      max2 = std::max(max2, m);
+#pragma omp barrier
+#pragma omp single
+      {
+        move_piston();
+        try {
+          nl_.update_given(s_, field_.config().left_wall, max2);
+        } catch (...) {
+          failure = std::current_exception();
+        }
+      }
+      if (!failure) {
+        evaluate();
+        kick(lo, count, 0.0);
+      }
+    }
+    if (failure) std::rethrow_exception(failure);
   }
-  if (freedom_.y) {
-    p.vy += h * piston_fy_ / p.mass;
-    p.y += dt * p.vy;
-  }
-  s_.time += dt;
-  nl_.update(s_, field_.config().left_wall, field_.config().parallel_min);
-  evaluate();
-  kick(0.0);
   if (freedom_.x) p.vx += h * piston_fx_ / p.mass;
   if (freedom_.y) p.vy += h * piston_fy_ / p.mass;
 }

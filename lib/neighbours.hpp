@@ -15,6 +15,11 @@ class Neighbours {
   // Rebuilds if needed; returns whether it did. The check runs on threads
   // from parallel_min grains up (ForceConfig::parallel_min).
   bool update(const State& s, bool left_wall, size_t parallel_min);
+  // The same, given the largest squared displacement since the last build,
+  // which a caller that has just moved the grains can find on its threads:
+  // displacement2 over the grains first .. first + count - 1.
+  bool update_given(const State& s, bool left_wall, double max_displacement2);
+  double displacement2(const State& s, size_t first, size_t count) const;
   void build(const State& s, bool left_wall);
   long builds() const { return builds_; }
 

@@ -3,13 +3,26 @@
 // inputs alone, so the results are the same for any thread count.
 #pragma once
 #include <cstddef>
+#include <utility>
 
 #include <omp.h>
 
 namespace gr {
 
+// This thread's block of [0, total): {first, count}. Static and contiguous:
+// each thread keeps the same grains and pairs, hot in its own cache, from loop
+// to loop (blocks handed out as threads came free ran 2.6x slower at 10^4).
+inline std::pair<size_t, size_t> thread_block(size_t total) {
+  const size_t threads = static_cast<size_t>(omp_get_num_threads());
+  const size_t t = static_cast<size_t>(omp_get_thread_num());
+  const size_t lo = total * t / threads, hi = total * (t + 1) / threads;
+  return {lo, hi - lo};
+}
+
 // Calls body(first, count) once over all of [0, total) when !parallel, else
-// once per thread over that thread's block. Serial calls stay out of any
+// once per thread over that thread's block: in a new team, or, when called
+// by every thread of a running one (Integrator::step), in that team followed
+// by a barrier, so that one step forks once. Serial calls stay out of any
 // OpenMP region, where the compiler would no longer keep pointers in registers.
 template <class Body>
 void split_work(bool parallel, size_t total, const Body& body) {
@@ -17,12 +30,16 @@ void split_work(bool parallel, size_t total, const Body& body) {
     body(size_t{0}, total);
     return;
   }
+  if (omp_in_parallel()) {
+    const auto [lo, count] = thread_block(total);
+    body(lo, count);
+#pragma omp barrier
+    return;
+  }
 #pragma omp parallel
   {
-    const size_t threads = static_cast<size_t>(omp_get_num_threads());
-    const size_t t = static_cast<size_t>(omp_get_thread_num());
-    const size_t lo = total * t / threads, hi = total * (t + 1) / threads;
-    body(lo, hi - lo);
+    const auto [lo, count] = thread_block(total);
+    body(lo, count);
   }
 }
 

@@ -103,4 +103,10 @@ hertz_expect() {
   gr-probe run loaded.h5 0.05 100 > run0.tsv
   cmp run0.tsv run1.tsv
   cmp run0.tsv run2.tsv
+  # a run that blows up leaves the team and stops with the simulation exit code
+  for threads in 1 2; do
+    OMP_NUM_THREADS=$threads run gr-probe run loaded.h5 8 4000 0
+    [ "$status" -eq 3 ]
+    [[ "$output" =~ unstable\ run:\ a\ grain\ position\ is\ not\ finite ]]
+  done
 }
