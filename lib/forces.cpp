@@ -62,20 +62,20 @@ void for_each_wall(const State& s, const Neighbours& nl, const double* rad, Visi
   for (int i : nl.near_top) visit(3, i, s.piston.y - s.y[i], rad[i]);
 }
 
-// Each pair's separation, relative velocity and spin arm
-// surface (R_i w_i + R_j w_j), into contiguous arrays.
+// Each pair's separation, relative velocity and spin arm R_i w_i + R_j w_j
+// (wr = R w of each grain), into contiguous arrays.
 __attribute__((target_clones("avx2", "default"))) void gather_pairs(
-    size_t pairs, double surface, const int* __restrict pi, const int* __restrict pj, const double* __restrict x,
+    size_t pairs, const int* __restrict pi, const int* __restrict pj, const double* __restrict x,
     const double* __restrict y, const double* __restrict vx, const double* __restrict vy,
-    const double* __restrict rad, const double* __restrict spin, double* __restrict rx, double* __restrict ry,
-    double* __restrict dvx, double* __restrict dvy, double* __restrict arm) {
+    const double* __restrict wr, double* __restrict rx, double* __restrict ry, double* __restrict dvx,
+    double* __restrict dvy, double* __restrict arm) {
   for (size_t k = 0; k < pairs; ++k) {
     const int i = pi[k], j = pj[k];
     rx[k] = x[i] - x[j];
     ry[k] = y[i] - y[j];
     dvx[k] = vx[i] - vx[j];
     dvy[k] = vy[i] - vy[j];
-    arm[k] = surface * (rad[i] * spin[i] + rad[j] * spin[j]);
+    arm[k] = wr[i] + wr[j];
   }
 }
 
@@ -155,6 +155,7 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
     out.pair_fy.resize(pairs);
     out.pair_ft.resize(pairs);
     out.pair_delta.resize(pairs);
+    out.surface_speed.resize(n);
     out.wall_overlap = 0.0;
     out.hertz_g = config_.law.g;
     out.on_left = out.on_right = out.on_bottom = out.on_top = WallForce{};
@@ -180,6 +181,11 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
   const double* pdelta = out.pair_delta.data();
   const double gx = config_.gravity_x, gy = config_.gravity_y, drag = config_.drag;
   const bool parallel = n >= config_.parallel_min;
+  // Each grain's R w once, not twice per pair (2% of a step at N = 700).
+  double* wr = out.surface_speed.data();
+  split_work(parallel, n, [&](size_t lo, size_t count) {
+    for (size_t i = lo; i < lo + count; ++i) wr[i] = surface * rad[i] * spin[i];
+  });
   split_work(parallel, pairs, [&](size_t lo, size_t count) {
     // In chunks whose gathered data stay in the L1 cache between the two
     // loops: at 10^5 grains whole-list scratch arrays went to memory and back.
@@ -187,7 +193,7 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
     double rx[chunk], ry[chunk], dvx[chunk], dvy[chunk], arm[chunk];
     for (size_t a = lo; a < lo + count; a += chunk) {
       const size_t m = std::min(chunk, lo + count - a);
-      gather_pairs(m, surface, pi + a, pj + a, x, y, vx, vy, rad, spin, rx, ry, dvx, dvy, arm);
+      gather_pairs(m, pi + a, pj + a, x, y, vx, vy, wr, rx, ry, dvx, dvy, arm);
       apply_law(m, law, rx, ry, dvx, dvy, arm, nl.pair_reach.data() + a, nl.pair_meff.data() + a,
                 out.pair_fx.data() + a, out.pair_fy.data() + a, out.pair_ft.data() + a, out.pair_delta.data() + a);
     }

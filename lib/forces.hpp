@@ -38,6 +38,7 @@ struct Forces {
   // Force on grain i of each listed pair, its tangential component, and the
   // overlap (all 0 when apart).
   std::vector<double> pair_fx, pair_fy, pair_ft, pair_delta;
+  std::vector<double> surface_speed;  // R w of each grain: scratch of the evaluation
   double wall_overlap = 0.0;  // largest grain-image overlap
   double hertz_g = 0.0;
 
