@@ -202,11 +202,12 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
     out.contacts += touching;
   });
 
-  // Pass 2, over the grains: the external forces, then each grain's pairs in
-  // pair order.
+  // Pass 2, over the grains: the external forces, then each grain's pairs,
+  // as first grain and then as second, in a fixed order.
   split_work(parallel, n, [&](size_t lo, size_t count) {
-    sum_pairs(count, nl.first_pair.data() + lo, nl.j_start.data() + lo, nl.j_pairs.data(), pfx, pfy, pft, rad + lo, s.mass.data() + lo, vx + lo, vy + lo, gx,
-              gy, drag, out.fx.data() + lo, out.fy.data() + lo, out.torque.data() + lo);
+    sum_pairs(count, nl.first_pair.data() + lo, nl.j_start.data() + lo, nl.j_pairs.data(), pfx, pfy, pft, rad + lo,
+              s.mass.data() + lo, vx + lo, vy + lo, gx, gy, drag, out.fx.data() + lo, out.fy.data() + lo,
+              out.torque.data() + lo);
   });
 
   const bool surf = config_.surface_velocity;
