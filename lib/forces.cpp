@@ -30,36 +30,34 @@ ForceField::ForceField(const State& s, const ForceConfig& config) : config_(conf
 
 namespace {
 
-// One grain against the wall through the point (px, py) with inward normal
-// (nx, ny), moving with (wvx, wvy). The image grain is the grain
+// One grain against the wall with inward normal (nx, ny), moving with
+// (wvx, wvy), its centre at distance d from it. The image grain is the grain
 // point-reflected through the contact point, so the pair has |r| = 2d,
 // overlap 2(R - d), reduced mass m/2 and relative velocity twice the slip.
-inline void wall_contact(const ContactLaw& law, bool surface, const State& s, double radius, int i, double d,
-                         double nx, double ny, double wvx, double wvy, Forces& out, WallForce& on_wall) {
-  if (d >= radius) return;
+// Sets delta to that overlap (0 when apart).
+inline ContactForce wall_contact(const ContactLaw& law, bool surface, const State& s, double radius, int i, double d,
+                                 double nx, double ny, double wvx, double wvy, double& delta) {
+  if (d >= radius) {
+    delta = 0.0;
+    return {0.0, 0.0, 0.0, 0.0};
+  }
   // A centre on or past the wall only happens in a run already unstable;
   // keep the numbers finite so that the integrator can report it.
   const double r = 2.0 * std::max(d, 1e-9 * radius);
-  const double delta = 2.0 * (radius - d);
+  delta = 2.0 * (radius - d);
   const double spin_arm = surface ? 2.0 * radius * s.spin[i] : 0.0;
-  const ContactForce c = hertz_contact(law, r * nx, r * ny, r, delta, 0.5 * s.mass[i], 2.0 * (s.vx[i] - wvx),
-                                       2.0 * (s.vy[i] - wvy), spin_arm);
-  out.fx[i] += c.fx;
-  out.fy[i] += c.fy;
-  out.torque[i] -= radius * c.ft;
-  on_wall.x -= c.fx;
-  on_wall.y -= c.fy;
-  out.wall_overlap = std::max(out.wall_overlap, delta);
+  return hertz_contact(law, r * nx, r * ny, r, delta, 0.5 * s.mass[i], 2.0 * (s.vx[i] - wvx), 2.0 * (s.vy[i] - wvy),
+                       spin_arm);
 }
 
-// Calls visit(i, d, radius) for each grain near a wall, d the distance of its
-// centre from the wall; the same walk serves forces and energies.
-template <class Visit>
-void for_each_wall(const State& s, const Neighbours& nl, const double* rad, Visit visit) {
-  for (int i : nl.near_left) visit(0, i, s.x[i] - s.walls.left, rad[i]);
-  for (int i : nl.near_right) visit(1, i, s.walls.right - s.x[i], rad[i]);
-  for (int i : nl.near_bottom) visit(2, i, s.y[i] - s.walls.bottom, rad[i]);
-  for (int i : nl.near_top) visit(3, i, s.piston.y - s.y[i], rad[i]);
+// The distance of grain i's centre from a wall.
+inline double wall_distance(const State& s, int wall, int i) {
+  switch (wall) {
+    case left_wall: return s.x[i] - s.walls.left;
+    case right_wall: return s.walls.right - s.x[i];
+    case bottom_wall: return s.y[i] - s.walls.bottom;
+    default: return s.piston.y - s.y[i];
+  }
 }
 
 // Each pair's separation, relative velocity and spin arm R_i w_i + R_j w_j
@@ -141,89 +139,110 @@ __attribute__((target_clones("avx2", "default"))) long count_positive(size_t cou
 
 }  // namespace
 
-void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) const {
+void ForceField::prepare(const State& s, const Neighbours& nl, Forces& out) const {
   const size_t n = s.size();
   const size_t pairs = nl.pair_i.size();
-  // Called by every thread of Integrator::step's team, or by one: the shared
-  // setup and the walls run once (single), the loops split (split_work).
-#pragma omp single
-  {
-    out.fx.resize(n);
-    out.fy.resize(n);
-    out.torque.resize(n);
-    out.pair_fx.resize(pairs);
-    out.pair_fy.resize(pairs);
-    out.pair_ft.resize(pairs);
-    out.pair_delta.resize(pairs);
-    out.surface_speed.resize(n);
-    out.wall_overlap = 0.0;
-    out.hertz_g = config_.law.g;
-    out.on_left = out.on_right = out.on_bottom = out.on_top = WallForce{};
-    out.contacts = 0;
+  out.fx.resize(n);
+  out.fy.resize(n);
+  out.torque.resize(n);
+  out.pair_fx.resize(pairs);
+  out.pair_fy.resize(pairs);
+  out.pair_ft.resize(pairs);
+  out.pair_delta.resize(pairs);
+  out.surface_speed.resize(n);
+  for (int w = 0; w < 4; ++w) {
+    const size_t near = nl.near(w).size();
+    out.wall[w].fx.resize(near);
+    out.wall[w].fy.resize(near);
+    out.wall[w].delta.resize(near);
   }
+  out.hertz_g = config_.law.g;
+}
 
-  // Pass 1, over the listed pairs, in two loops: gather each pair's
-  // separation and relative velocity into contiguous arrays, then apply the
-  // contact law to them (vectorised).
-  const ContactLaw law = config_.law;
-  const double surface = config_.surface_velocity ? 1.0 : 0.0;
-  const double* x = s.x.data();
-  const double* y = s.y.data();
-  const double* vx = s.vx.data();
-  const double* vy = s.vy.data();
-  const double* spin = s.spin.data();
-  const double* rad = radius_.data();
-  const int* pi = nl.pair_i.data();
-  const int* pj = nl.pair_j.data();
-  const double* pfx = out.pair_fx.data();
-  const double* pfy = out.pair_fy.data();
-  const double* pft = out.pair_ft.data();
-  const double* pdelta = out.pair_delta.data();
-  const double gx = config_.gravity_x, gy = config_.gravity_y, drag = config_.drag;
-  const bool parallel = n >= config_.parallel_min;
-  // Each grain's R w once, not twice per pair (2% of a step at N = 700).
-  double* wr = out.surface_speed.data();
-  split_work(parallel, n, [&](size_t lo, size_t count) {
-    for (size_t i = lo; i < lo + count; ++i) wr[i] = surface * rad[i] * spin[i];
-  });
-  split_work(parallel, pairs, [&](size_t lo, size_t count) {
-    // In chunks whose gathered data stay in the L1 cache between the two
-    // loops: at 10^5 grains whole-list scratch arrays went to memory and back.
-    constexpr size_t chunk = 256;
-    double rx[chunk], ry[chunk], dvx[chunk], dvy[chunk], arm[chunk];
-    for (size_t a = lo; a < lo + count; a += chunk) {
-      const size_t m = std::min(chunk, lo + count - a);
-      gather_pairs(m, pi + a, pj + a, x, y, vx, vy, wr, rx, ry, dvx, dvy, arm);
-      apply_law(m, law, rx, ry, dvx, dvy, arm, nl.pair_reach.data() + a, nl.pair_meff.data() + a,
-                out.pair_fx.data() + a, out.pair_fy.data() + a, out.pair_ft.data() + a, out.pair_delta.data() + a);
-    }
-    const long touching = count_positive(count, pdelta + lo);
+void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) const {
+  prepare(s, nl, out);
+  const bool parallel = s.size() >= config_.parallel_min;
+  long contacts = 0;
+  split_work(parallel, s.size(), [&](size_t lo, size_t count) { surface_speeds(s, out, lo, count); });
+  split_work(parallel, nl.pair_i.size(), [&](size_t lo, size_t count) {
+    const long touching = pair_forces(s, nl, out, lo, count);
 #pragma omp atomic
-    out.contacts += touching;
+    contacts += touching;
   });
+  split_work(parallel, s.size(), [&](size_t lo, size_t count) { grain_forces(s, nl, out, lo, count); });
+  finish(out, contacts);
+}
 
-  // Pass 2, over the grains: the external forces, then each grain's pairs,
-  // as first grain and then as second, in a fixed order.
-  split_work(parallel, n, [&](size_t lo, size_t count) {
-    sum_pairs(count, nl.first_pair.data() + lo, nl.j_start.data() + lo, nl.j_pairs.data(), pfx, pfy, pft, rad + lo,
-              s.mass.data() + lo, vx + lo, vy + lo, gx, gy, drag, out.fx.data() + lo, out.fy.data() + lo,
-              out.torque.data() + lo);
-  });
+void ForceField::surface_speeds(const State& s, Forces& out, size_t first, size_t count) const {
+  // Each grain's R w once, not twice per pair (2% of a step at N = 700).
+  const double surface = config_.surface_velocity ? 1.0 : 0.0;
+  for (size_t i = first; i < first + count; ++i) out.surface_speed[i] = surface * radius_[i] * s.spin[i];
+}
 
-  const bool surf = config_.surface_velocity;
+long ForceField::pair_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const {
+  // In chunks whose gathered data stay in the L1 cache between the gather
+  // and the (vectorised) law: at 10^5 grains whole-list scratch arrays went
+  // to memory and back.
+  constexpr size_t chunk = 256;
+  double rx[chunk], ry[chunk], dvx[chunk], dvy[chunk], arm[chunk];
+  for (size_t a = first; a < first + count; a += chunk) {
+    const size_t m = std::min(chunk, first + count - a);
+    gather_pairs(m, nl.pair_i.data() + a, nl.pair_j.data() + a, s.x.data(), s.y.data(), s.vx.data(), s.vy.data(),
+                 out.surface_speed.data(), rx, ry, dvx, dvy, arm);
+    apply_law(m, config_.law, rx, ry, dvx, dvy, arm, nl.pair_reach.data() + a, nl.pair_meff.data() + a,
+              out.pair_fx.data() + a, out.pair_fy.data() + a, out.pair_ft.data() + a, out.pair_delta.data() + a);
+  }
+  return count_positive(count, out.pair_delta.data() + first);
+}
+
+void ForceField::grain_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const {
+  // The external forces, then each grain's pairs, as first grain and then as
+  // second, in a fixed order; then the walls, in the order of gr::Wall.
+  sum_pairs(count, nl.first_pair.data() + first, nl.j_start.data() + first, nl.j_pairs.data(), out.pair_fx.data(),
+            out.pair_fy.data(), out.pair_ft.data(), radius_.data() + first, s.mass.data() + first,
+            s.vx.data() + first, s.vy.data() + first, config_.gravity_x, config_.gravity_y, config_.drag,
+            out.fx.data() + first, out.fy.data() + first, out.torque.data() + first);
+  static const double normal[4][2] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
+  const int lo = static_cast<int>(first), hi = static_cast<int>(first + count);
+  for (int w = 0; w < 4; ++w) {
+    const std::vector<int>& near = nl.near(w);
+    const bool top = w == top_wall;
+    WallContacts& c = out.wall[w];
+    // The lists ascend: this block's grains are one range of each.
+    for (size_t k = std::lower_bound(near.begin(), near.end(), lo) - near.begin(); k < near.size() && near[k] < hi;
+         ++k) {
+      const int i = near[k];
+      const double radius = radius_[i];
+      const ContactForce f = wall_contact(config_.law, config_.surface_velocity, s, radius, i, wall_distance(s, w, i),
+                                          normal[w][0], normal[w][1], top ? s.piston.vx : 0.0,
+                                          top ? s.piston.vy : 0.0, c.delta[k]);
+      out.fx[i] += f.fx;
+      out.fy[i] += f.fy;
+      out.torque[i] -= radius * f.ft;
+      c.fx[k] = f.fx;
+      c.fy[k] = f.fy;
+    }
+  }
+}
+
+void ForceField::finish(Forces& out, long contacts) const {
+  out.contacts = contacts;
   WallForce* on[4] = {&out.on_left, &out.on_right, &out.on_bottom, &out.on_top};
-  const double normal[4][2] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
-#pragma omp single
-  for_each_wall(s, nl, rad, [&](int w, int i, double d, double radius) {
-    const bool top = w == 3;
-    wall_contact(law, surf, s, radius, i, d, normal[w][0], normal[w][1], top ? s.piston.vx : 0.0,
-                 top ? s.piston.vy : 0.0, out, *on[w]);
-  });
+  for (int w = 0; w < 4; ++w) {
+    WallForce f;
+    for (size_t k = 0; k < out.wall[w].fx.size(); ++k) {
+      f.x -= out.wall[w].fx[k];
+      f.y -= out.wall[w].fy[k];
+    }
+    *on[w] = f;
+  }
 }
 
 double Forces::max_overlap() const {
-  double m = wall_overlap;
+  double m = 0.0;
   for (double d : pair_delta) m = std::max(m, d);
+  for (const WallContacts& c : wall)
+    for (double d : c.delta) m = std::max(m, d);
   return m;
 }
 
@@ -243,9 +262,11 @@ double ForceField::elastic_energy(const State& s, const Neighbours& nl) const {
     if (r < nl.pair_reach[k]) e += hertz_energy(g, nl.pair_reach[k] - r);
   }
   // Moving a grain by dd changes its image overlap by 2 dd: half the pair energy.
-  for_each_wall(s, nl, radius_.data(), [&](int, int, double d, double radius) {
-    if (d < radius) e += 0.5 * hertz_energy(g, 2.0 * (radius - d));
-  });
+  for (int w = 0; w < 4; ++w)
+    for (int i : nl.near(w)) {
+      const double d = wall_distance(s, w, i);
+      if (d < radius_[i]) e += 0.5 * hertz_energy(g, 2.0 * (radius_[i] - d));
+    }
   return e;
 }
 

@@ -17,8 +17,9 @@ struct ForceConfig {
   double drag = 0.0;       // background drag rate: force -drag * m * v (preparation only)
   bool left_wall = true;   // false while the packing is poured (DESIGN.md 2, step 1)
   // Grains from which the per-step loops run on OpenMP threads: below it
-  // forking and the barriers cost more than they save (bench/scaling, 2 threads
-  // on this 2-core VM: 1.27x at 10^4 grains, 2.0x at 10^5). Same results either way.
+  // forking and the barriers cost more than they save (2 threads on this
+  // 2-core VM: 0.7x at N = 700; bench/scaling: 1.73x at 10^4, 2.2x at 10^5).
+  // Same results either way.
   size_t parallel_min = 10000;
 
   // The model stored in the state, walls closed, no drag.
@@ -31,6 +32,17 @@ struct WallForce {
   double x = 0.0, y = 0.0;
 };
 
+// The walls in the order their contacts are applied; top is the piston.
+enum Wall { left_wall, right_wall, bottom_wall, top_wall };
+
+// The image-grain contacts of the grains listed near one wall
+// (Neighbours::near), in list order: force on the grain and overlap, 0 when
+// apart. Kept per grain so that the force on the wall is summed in list
+// order after the grains are done, whatever thread did which grain.
+struct WallContacts {
+  std::vector<double> fx, fy, delta;
+};
+
 struct Forces {
   std::vector<double> fx, fy, torque;
   WallForce on_left, on_right, on_bottom, on_top;  // force by the grains on each wall
@@ -38,8 +50,8 @@ struct Forces {
   // Force on grain i of each listed pair, its tangential component, and the
   // overlap (all 0 when apart).
   std::vector<double> pair_fx, pair_fy, pair_ft, pair_delta;
+  WallContacts wall[4];  // indexed by Wall
   std::vector<double> surface_speed;  // R w of each grain: scratch of the evaluation
-  double wall_overlap = 0.0;  // largest grain-image overlap
   double hertz_g = 0.0;
 
   // Summaries the dynamics does not need, computed when asked.
@@ -50,7 +62,22 @@ struct Forces {
 class ForceField {
  public:
   ForceField(const State& s, const ForceConfig& config);
+  // One whole evaluation: serial, or on a team of its own from
+  // config.parallel_min grains.
   void compute(const State& s, const Neighbours& nl, Forces& out) const;
+
+  // The same evaluation in stages, for a caller that runs them on threads of
+  // its own (Integrator::step): prepare (after every neighbour rebuild);
+  // surface_speeds over blocks of grains; when all are done, pair_forces over
+  // blocks of pairs (each returns its number of touching pairs); when all are
+  // done, grain_forces over blocks of grains; when all are done, finish. Each
+  // element is computed from its inputs alone, in a fixed order, so the
+  // blocks change no number.
+  void prepare(const State& s, const Neighbours& nl, Forces& out) const;
+  void surface_speeds(const State& s, Forces& out, size_t first, size_t count) const;
+  long pair_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const;
+  void grain_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const;
+  void finish(Forces& out, long contacts) const;
   // Elastic energy of the contacts (not needed by the dynamics, so apart).
   double elastic_energy(const State& s, const Neighbours& nl) const;
   const ForceConfig& config() const { return config_; }

@@ -27,12 +27,12 @@ Integrator::Integrator(State& s, const ForceConfig& config, const PistonLoad& lo
 
 void Integrator::evaluate() {
   field_.compute(s_, nl_, forces_);
-  // nowait: only the piston's last half-kick, after the team, reads these.
-#pragma omp single nowait
-  {
-    piston_fx_ = load_.fx(s_.time) + forces_.on_top.x;
-    piston_fy_ = load_.fy(s_.time) + forces_.on_top.y;
-  }
+  piston_force();
+}
+
+void Integrator::piston_force() {
+  piston_fx_ = load_.fx(s_.time) + forces_.on_top.x;
+  piston_fy_ = load_.fy(s_.time) + forces_.on_top.y;
 }
 
 namespace {
@@ -61,62 +61,86 @@ __attribute__((target_clones("avx2", "default"))) void kick_drift(
 
 }  // namespace
 
-void Integrator::step() {
+// Advances the grains lo .. lo + count - 1 by one step. Called by the calling
+// thread alone for all grains (barrier, single and master then bind to no
+// team and cost nothing), or by every thread of a team for its block, with a
+// barrier only where a stage reads what other threads wrote: the drifted
+// positions and surface speeds, then the pair forces. The rare rebuild runs
+// on one thread; an exception is kept in totals, not thrown out of a team.
+void Integrator::advance_block(size_t lo, size_t count, StepTotals& totals) {
   const double dt = s_.dt, h = 0.5 * dt;
-  const size_t n = s_.size();
-  auto kick = [&](size_t lo, size_t count, double drift) {
+  auto kick = [&](double drift) {
     kick_drift(count, h, drift, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo,
                inv_mass_.data() + lo, inv_inertia_.data() + lo, s_.vx.data() + lo, s_.vy.data() + lo,
                s_.spin.data() + lo, s_.x.data() + lo, s_.y.data() + lo, s_.angle.data() + lo);
   };
+  kick(dt);
+  field_.surface_speeds(s_, forces_, lo, count);
+  const double m = nl_.displacement2(s_, lo, count);
+#pragma omp critical
+  totals.max2 = std::max(totals.max2, m);
+#pragma omp master
+  move_piston();
+#pragma omp barrier
+  // Every thread takes the same decision, and all have taken it (the
+  // barrier) before the rebuild changes what it reads.
+  const bool left_wall = field_.config().left_wall;
+  if (nl_.stale(s_, left_wall, totals.max2)) {
+#pragma omp barrier
+#pragma omp single
+    try {
+      nl_.build(s_, left_wall);
+      field_.prepare(s_, nl_, forces_);
+    } catch (...) {
+      totals.failure = std::current_exception();
+    }
+  }
+  if (totals.failure) return;
+  // The pairs whose first grain is in this block: their forces are summed
+  // mostly by this thread, from its own cache.
+  const size_t first_pair = nl_.first_pair[lo], pairs = nl_.first_pair[lo + count] - first_pair;
+  const long touching = field_.pair_forces(s_, nl_, forces_, first_pair, pairs);
+#pragma omp atomic
+  totals.contacts += touching;
+#pragma omp barrier
+  field_.grain_forces(s_, nl_, forces_, lo, count);
+  kick(0.0);
+}
+
+void Integrator::move_piston() {
+  const double dt = s_.dt, h = 0.5 * dt;
   Piston& p = s_.piston;
-  auto move_piston = [&] {
-    if (freedom_.x) {
-      p.vx += h * piston_fx_ / p.mass;
-      p.x += dt * p.vx;
-    }
-    if (freedom_.y) {
-      p.vy += h * piston_fy_ / p.mass;
-      p.y += dt * p.vy;
-    }
-    s_.time += dt;
-  };
-  if (n < field_.config().parallel_min) {
-    kick(0, n, dt);
-    move_piston();
-    nl_.update(s_, field_.config().left_wall, field_.config().parallel_min);
-    evaluate();
-    kick(0, n, 0.0);
-  } else {
-    // One team for the whole step: forking per loop cost more than the
-    // loops at 10^4 grains. The shared steps run once (single), and an
-    // exception leaves the team first.
-    double max2 = 0.0;
-    std::exception_ptr failure;
+  if (freedom_.x) {
+    p.vx += h * piston_fx_ / p.mass;
+    p.x += dt * p.vx;
+  }
+  if (freedom_.y) {
+    p.vy += h * piston_fy_ / p.mass;
+    p.y += dt * p.vy;
+  }
+  s_.time += dt;
+}
+
+void Integrator::step() {
+  const size_t n = s_.size();
+  StepTotals totals;
+  // One team for the whole step from parallel_min grains: forking per loop
+  // cost more than the loops at 10^4. Below, no OpenMP region at all (even
+  // a team of one costs ~2 us to fork here, a fifth of a step at N = 700).
+  if (n >= field_.config().parallel_min) {
 #pragma omp parallel
     {
       const auto [lo, count] = thread_block(n);
-      kick(lo, count, dt);
-      const double m = nl_.displacement2(s_, lo, count);
-#pragma omp critical
-      max2 = std::max(max2, m);
-#pragma omp barrier
-#pragma omp single
-      {
-        move_piston();
-        try {
-          nl_.update_given(s_, field_.config().left_wall, max2);
-        } catch (...) {
-          failure = std::current_exception();
-        }
-      }
-      if (!failure) {
-        evaluate();
-        kick(lo, count, 0.0);
-      }
+      advance_block(lo, count, totals);
     }
-    if (failure) std::rethrow_exception(failure);
+  } else {
+    advance_block(0, n, totals);
   }
+  if (totals.failure) std::rethrow_exception(totals.failure);
+  field_.finish(forces_, totals.contacts);
+  piston_force();
+  const double h = 0.5 * s_.dt;
+  Piston& p = s_.piston;
   if (freedom_.x) p.vx += h * piston_fx_ / p.mass;
   if (freedom_.y) p.vy += h * piston_fy_ / p.mass;
 }

@@ -3,6 +3,7 @@
 // LAMMPS' fix nve/sphere does; the scheme is symplectic when they vanish.
 #pragma once
 #include <cmath>
+#include <exception>
 #include <vector>
 
 #include "forces.hpp"
@@ -51,7 +52,16 @@ class Integrator {
   double total_energy() const;
 
  private:
+  // What the threads of one step combine.
+  struct StepTotals {
+    double max2 = 0.0;  // largest squared displacement since the last rebuild
+    long contacts = 0;
+    std::exception_ptr failure;
+  };
+  void advance_block(size_t lo, size_t count, StepTotals& totals);
+  void move_piston();  // half-kick and drift, and the clock
   void evaluate();
+  void piston_force();  // from the load and forces_
   State& s_;
   ForceField field_;
   Neighbours nl_;

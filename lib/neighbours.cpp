@@ -30,31 +30,28 @@ __attribute__((target_clones("avx2", "default"))) double max_displacement2(
 
 bool Neighbours::update(const State& s, bool left_wall, size_t parallel_min) {
   double max2 = 0.0;
-  if (x0_.size() == s.size())
-    split_work(s.size() >= parallel_min, s.size(), [&](size_t lo, size_t count) {
-      const double m = displacement2(s, lo, count);
+  split_work(s.size() >= parallel_min, s.size(), [&](size_t lo, size_t count) {
+    const double m = displacement2(s, lo, count);
 #pragma omp critical
-      max2 = std::max(max2, m);
-    });
-  return update_given(s, left_wall, max2);
+    max2 = std::max(max2, m);
+  });
+  const bool rebuild = stale(s, left_wall, max2);
+  if (rebuild) build(s, left_wall);
+  return rebuild;
 }
 
 double Neighbours::displacement2(const State& s, size_t first, size_t count) const {
-  if (x0_.size() != s.size()) return 0.0;  // not built yet: update_given rebuilds
+  if (x0_.size() != s.size()) return 0.0;  // not built yet: stale() says so
   return max_displacement2(count, s.x.data() + first, s.y.data() + first, x0_.data() + first, y0_.data() + first);
 }
 
-bool Neighbours::update_given(const State& s, bool left_wall, double max_displacement2) {
-  bool stale = x0_.size() != s.size() || left_wall != left_wall_;
-  if (!stale) {
-    const double grain = std::sqrt(max_displacement2);
-    const double piston = std::fabs(s.piston.y - piston0_);
-    // A pair closes by at most twice the largest displacement; a grain and
-    // the piston by the sum of theirs.
-    stale = grain + std::max(grain, piston) > skin_;
-  }
-  if (stale) build(s, left_wall);
-  return stale;
+bool Neighbours::stale(const State& s, bool left_wall, double max_displacement2) const {
+  if (x0_.size() != s.size() || left_wall != left_wall_) return true;
+  const double grain = std::sqrt(max_displacement2);
+  const double piston = std::fabs(s.piston.y - piston0_);
+  // A pair closes by at most twice the largest displacement; a grain and
+  // the piston by the sum of theirs.
+  return grain + std::max(grain, piston) > skin_;
 }
 
 void Neighbours::build(const State& s, bool left_wall) {

@@ -15,11 +15,12 @@ class Neighbours {
   // Rebuilds if needed; returns whether it did. The check runs on threads
   // from parallel_min grains up (ForceConfig::parallel_min).
   bool update(const State& s, bool left_wall, size_t parallel_min);
-  // The same, given the largest squared displacement since the last build,
-  // which a caller that has just moved the grains can find on its threads:
-  // displacement2 over the grains first .. first + count - 1.
-  bool update_given(const State& s, bool left_wall, double max_displacement2);
+  // The two halves of update, for a caller that has just moved the grains on
+  // its own threads (Integrator): the largest squared displacement since the
+  // last build of the grains first .. first + count - 1, and, given the
+  // largest over all grains, whether the list must be rebuilt.
   double displacement2(const State& s, size_t first, size_t count) const;
+  bool stale(const State& s, bool left_wall, double max_displacement2) const;
   void build(const State& s, bool left_wall);
   long builds() const { return builds_; }
 
@@ -31,7 +32,12 @@ class Neighbours {
   std::vector<int> pair_i, pair_j;
   std::vector<double> pair_reach, pair_meff;
   std::vector<int> first_pair, j_start, j_pairs;
-  std::vector<int> near_left, near_right, near_bottom, near_top;
+  std::vector<int> near_left, near_right, near_bottom, near_top;  // ascending
+  // The list of a wall, 0 .. 3 = left, right, bottom, top (gr::Wall).
+  const std::vector<int>& near(int wall) const {
+    const std::vector<int>* lists[4] = {&near_left, &near_right, &near_bottom, &near_top};
+    return *lists[wall];
+  }
 
  private:
   double skin_;

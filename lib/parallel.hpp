@@ -20,20 +20,13 @@ inline std::pair<size_t, size_t> thread_block(size_t total) {
 }
 
 // Calls body(first, count) once over all of [0, total) when !parallel, else
-// once per thread over that thread's block: in a new team, or, when called
-// by every thread of a running one (Integrator::step), in that team followed
-// by a barrier, so that one step forks once. Serial calls stay out of any
-// OpenMP region, where the compiler would no longer keep pointers in registers.
+// in a new team, once per thread over that thread's block. Serial calls stay
+// out of any OpenMP region, where the compiler would no longer keep pointers
+// in registers.
 template <class Body>
 void split_work(bool parallel, size_t total, const Body& body) {
   if (!parallel) {
     body(size_t{0}, total);
-    return;
-  }
-  if (omp_in_parallel()) {
-    const auto [lo, count] = thread_block(total);
-    body(lo, count);
-#pragma omp barrier
     return;
   }
 #pragma omp parallel

@@ -87,7 +87,7 @@ hertz_expect() {
   less_than "$ratio" 5.5
 }
 
-@test "threads change nothing: serial, 1-thread and 2-thread force passes agree bit for bit" {
+@test "threads change nothing: serial, 1-thread and 2-thread force passes and runs agree bit for bit" {
   gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 > loaded.h5
   # Moved and moving grains, so that every term of the law is non-zero.
   gr-probe forces loaded.h5 7 1e-3 1e-3 > serial.tsv
@@ -97,10 +97,13 @@ hertz_expect() {
   less_than 40 "$output"
   cmp serial.tsv one.tsv
   cmp serial.tsv two.tsv
-  # and over a run: positions after 2000 steps
-  OMP_NUM_THREADS=1 gr-probe run loaded.h5 0.05 100 0 > run1.tsv
-  OMP_NUM_THREADS=2 gr-probe run loaded.h5 0.05 100 0 > run2.tsv
-  gr-probe run loaded.h5 0.05 100 > run0.tsv
+  # and over a run of 2000 steps from random velocities, in which the
+  # neighbour list is rebuilt (inside the team when threaded)
+  OMP_NUM_THREADS=1 gr-probe run loaded.h5 0.05 100 0 0.01 > run1.tsv
+  OMP_NUM_THREADS=2 gr-probe run loaded.h5 0.05 100 0 0.01 > run2.tsv
+  gr-probe run loaded.h5 0.05 100 -1 0.01 > run0.tsv
+  run awk '/^# neighbour list builds/ { print $5 }' run0.tsv
+  less_than 3 "$output"
   cmp run0.tsv run1.tsv
   cmp run0.tsv run2.tsv
   # a run that blows up leaves the team and stops with the simulation exit code

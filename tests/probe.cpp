@@ -2,8 +2,10 @@
 // analytic or conserved answer, and prints what it measured as TSV. It is a
 // test and benchmark helper, not a user tool.
 //   gr-probe collide STATE DT DURATION   one grain against the bottom wall
-//   gr-probe run STATE DT DURATION [PARALLEL_MIN]   final positions, velocities
-//       and spins (threads from PARALLEL_MIN grains up; default the tools')
+//   gr-probe run STATE DT DURATION [PARALLEL_MIN [SPEED]]   final positions,
+//       velocities and spins, and the number of neighbour list builds (threads
+//       from PARALLEL_MIN grains up, -1 the tools'; Gaussian velocities and
+//       spins of scale SPEED to start with, if SPEED > 0)
 //   gr-probe energy STATE STEPS SEED SPEED [DT_SCALE]   undamped, fixed walls: energy drift
 //   gr-probe steps STATE STEPS [OMEGA A [PARALLEL_MIN]]   microseconds per step,
 //       loaded piston (driven at OMEGA with amplitude A, the tools' A/10
@@ -65,7 +67,23 @@ int collide(gr::State s, double dt, double duration) {
   return 0;
 }
 
-int run_for(gr::State s, double dt, double duration, long parallel_min) {
+// Moves the grains by Gaussian steps of scale shift and sets Gaussian
+// velocities and spins of scale speed.
+void perturb(gr::State& s, unsigned long seed, double shift, double speed) {
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, seed);
+  for (size_t i = 0; i < s.size(); ++i) {
+    s.x[i] += shift * gsl_ran_gaussian(rng, 1.0);
+    s.y[i] += shift * gsl_ran_gaussian(rng, 1.0);
+    s.vx[i] = speed * gsl_ran_gaussian(rng, 1.0);
+    s.vy[i] = speed * gsl_ran_gaussian(rng, 1.0);
+    s.spin[i] = speed * gsl_ran_gaussian(rng, 1.0) / s.diameter[i];
+  }
+  gsl_rng_free(rng);
+}
+
+int run_for(gr::State s, double dt, double duration, long parallel_min, double speed) {
+  if (speed > 0.0) perturb(s, 1, 0.0, speed);
   s.dt = dt;
   gr::ForceConfig config = gr::ForceConfig::of(s);
   if (parallel_min >= 0) config.parallel_min = static_cast<size_t>(parallel_min);
@@ -75,6 +93,7 @@ int run_for(gr::State s, double dt, double duration, long parallel_min) {
   for (size_t i = 0; i < s.size(); ++i)
     std::printf("%zu\t%.12g\t%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n", i, s.x[i], s.y[i], s.vx[i], s.vy[i], s.spin[i],
                 0.5 * s.diameter[i]);
+  std::printf("# neighbour list builds %ld\n", run.neighbours().builds());
   return 0;
 }
 
@@ -130,16 +149,7 @@ int time_steps(gr::State s, long steps, double omega, double amplitude, long par
 }
 
 int forces(gr::State s, unsigned long seed, double shift, double speed, long parallel_min) {
-  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(rng, seed);
-  for (size_t i = 0; i < s.size(); ++i) {
-    s.x[i] += shift * gsl_ran_gaussian(rng, 1.0);
-    s.y[i] += shift * gsl_ran_gaussian(rng, 1.0);
-    s.vx[i] = speed * gsl_ran_gaussian(rng, 1.0);
-    s.vy[i] = speed * gsl_ran_gaussian(rng, 1.0);
-    s.spin[i] = speed * gsl_ran_gaussian(rng, 1.0) / s.diameter[i];
-  }
-  gsl_rng_free(rng);
+  perturb(s, seed, shift, speed);
   gr::Neighbours nl(gr::default_skin);
   nl.build(s, true);
   gr::Forces f;
@@ -149,6 +159,10 @@ int forces(gr::State s, unsigned long seed, double shift, double speed, long par
   std::printf("# walls left right bottom piston dt g gamma_n gamma_s\n# %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
               s.walls.left, s.walls.right, s.walls.bottom, s.piston.y, s.dt, s.model.hertz_g, s.model.gamma_n,
               s.model.gamma_s);
+  // The force of the grains on each wall, so that a test compares those too.
+  std::printf("# on_left on_right on_bottom on_top (x, y)\n# %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+              f.on_left.x, f.on_left.y, f.on_right.x, f.on_right.y, f.on_bottom.x, f.on_bottom.y, f.on_top.x,
+              f.on_top.y);
   std::printf("# i x y vx vy spin diameter mass fx fy torque\n");
   for (size_t i = 0; i < s.size(); ++i)
     std::printf("%zu\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", i, s.x[i], s.y[i],
@@ -239,8 +253,9 @@ int main(int argc, char** argv) {
     const std::string what = argc > 2 ? argv[1] : "";
     if (what == "collide" && argc == 5)
       return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
-    if (what == "run" && (argc == 5 || argc == 6))
-      return run_for(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]), argc == 6 ? std::atol(argv[5]) : -1);
+    if (what == "run" && argc >= 5 && argc <= 7)
+      return run_for(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]), argc >= 6 ? std::atol(argv[5]) : -1,
+                     argc == 7 ? std::atof(argv[6]) : 0.0);
     if (what == "energy" && (argc == 6 || argc == 7))
       return energy(gr::load_state(argv[2]), std::atol(argv[3]), std::strtoul(argv[4], nullptr, 10),
                     std::atof(argv[5]), argc == 7 ? std::atof(argv[6]) : 1.0);
