@@ -67,7 +67,16 @@ __attribute__((target_clones("avx2", "default"))) void kick_drift(
 // barrier only where a stage reads what other threads wrote: the drifted
 // positions and surface speeds, then the pair forces. The rare rebuild runs
 // on one thread; an exception is kept in totals, not thrown out of a team.
-void Integrator::advance_block(size_t lo, size_t count, StepTotals& totals) {
+void Integrator::advance_block(size_t lo, size_t count, StepTotals& totals, double* busy) {
+  // The time this thread works, waits left out, when a team balances its
+  // blocks (busy non-null).
+  double mark = busy ? omp_get_wtime() : 0.0, worked = 0.0;
+  auto work_done = [&] {
+    if (busy) worked += omp_get_wtime() - mark;
+  };
+  auto work_starts = [&] {
+    if (busy) mark = omp_get_wtime();
+  };
   const double dt = s_.dt, h = 0.5 * dt;
   auto kick = [&](double drift) {
     kick_drift(count, h, drift, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo,
@@ -81,7 +90,9 @@ void Integrator::advance_block(size_t lo, size_t count, StepTotals& totals) {
   totals.max2 = std::max(totals.max2, m);
 #pragma omp master
   move_piston();
+  work_done();
 #pragma omp barrier
+  work_starts();
   // Every thread takes the same decision, and all have taken it (the
   // barrier) before the rebuild changes what it reads.
   const bool left_wall = field_.config().left_wall;
@@ -102,9 +113,13 @@ void Integrator::advance_block(size_t lo, size_t count, StepTotals& totals) {
   const long touching = field_.pair_forces(s_, nl_, forces_, first_pair, pairs);
 #pragma omp atomic
   totals.contacts += touching;
+  work_done();
 #pragma omp barrier
+  work_starts();
   field_.grain_forces(s_, nl_, forces_, lo, count);
   kick(0.0);
+  work_done();
+  if (busy) *busy += worked;  // once: the threads' entries share a cache line
 }
 
 void Integrator::move_piston() {
@@ -128,13 +143,26 @@ void Integrator::step() {
   // cost more than the loops at 10^4. Below, no OpenMP region at all (even
   // a team of one costs ~2 us to fork here, a fifth of a step at N = 700).
   if (n >= field_.config().parallel_min) {
-#pragma omp parallel
-    {
-      const auto [lo, count] = thread_block(n);
-      advance_block(lo, count, totals);
+    const size_t threads = static_cast<size_t>(omp_get_max_threads());
+    if (block_start_.size() != threads + 1) {
+      block_start_.resize(threads + 1);
+      for (size_t t = 0; t <= threads; ++t) block_start_[t] = n * t / threads;
+      block_busy_.assign(threads, 0.0);
+      balance_countdown_ = balance_interval;
     }
+#pragma omp parallel num_threads(threads)
+    {
+      const size_t t = static_cast<size_t>(omp_get_thread_num());
+      if (static_cast<size_t>(omp_get_num_threads()) == threads) {
+        advance_block(block_start_[t], block_start_[t + 1] - block_start_[t], totals, &block_busy_[t]);
+      } else {  // a smaller team than asked for: equal blocks, this step
+        const auto [lo, count] = thread_block(n);
+        advance_block(lo, count, totals, nullptr);
+      }
+    }
+    if (--balance_countdown_ == 0) balance_blocks();
   } else {
-    advance_block(0, n, totals);
+    advance_block(0, n, totals, nullptr);
   }
   if (totals.failure) std::rethrow_exception(totals.failure);
   field_.finish(forces_, totals.contacts);
@@ -143,6 +171,31 @@ void Integrator::step() {
   Piston& p = s_.piston;
   if (freedom_.x) p.vx += h * piston_fx_ / p.mass;
   if (freedom_.y) p.vy += h * piston_fy_ / p.mass;
+}
+
+void Integrator::balance_blocks() {
+  balance_countdown_ = balance_interval;
+  const size_t threads = block_busy_.size(), n = s_.size();
+  // Each thread's share of the grains in proportion to its speed (grains per
+  // second of work), none below a quarter of an equal share, so that a thread
+  // held up for a while does not lose its block for good.
+  std::vector<double> share(threads);
+  double total = 0.0;
+  for (size_t t = 0; t < threads; ++t) {
+    if (block_busy_[t] <= 0.0) return block_busy_.assign(threads, 0.0);
+    share[t] = static_cast<double>(block_start_[t + 1] - block_start_[t]) / block_busy_[t];
+    total += share[t];
+  }
+  double sum = 0.0;
+  for (double& v : share) sum += v = std::max(v / total, 0.25 / static_cast<double>(threads));
+  // Blocks halfway from the present ones to those shares: the speeds are noisy.
+  double target = 0.0;
+  for (size_t t = 1; t < threads; ++t) {
+    target += static_cast<double>(n) * share[t - 1] / sum;
+    const double start = 0.5 * (static_cast<double>(block_start_[t]) + target);
+    block_start_[t] = std::clamp(static_cast<size_t>(start), block_start_[t - 1], n);
+  }
+  block_busy_.assign(threads, 0.0);
 }
 
 double Integrator::kinetic_energy() const {

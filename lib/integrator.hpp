@@ -58,7 +58,8 @@ class Integrator {
     long contacts = 0;
     std::exception_ptr failure;
   };
-  void advance_block(size_t lo, size_t count, StepTotals& totals);
+  void advance_block(size_t lo, size_t count, StepTotals& totals, double* busy);
+  void balance_blocks();
   void move_piston();  // half-kick and drift, and the clock
   void evaluate();
   void piston_force();  // from the load and forces_
@@ -69,6 +70,14 @@ class Integrator {
   PistonLoad load_;
   PistonFreedom freedom_;
   std::vector<double> inv_mass_, inv_inertia_;
+  // The team's blocks of grains: thread t advances block_start_[t] ..
+  // block_start_[t + 1] - 1. Moved every balance_interval steps so that the
+  // threads finish together (the cores of a shared machine differ in speed
+  // from minute to minute); no result depends on where they lie.
+  static constexpr long balance_interval = 20;
+  std::vector<size_t> block_start_;
+  std::vector<double> block_busy_;  // seconds each thread worked since the last move
+  long balance_countdown_ = 0;
   double piston_fx_ = 0.0, piston_fy_ = 0.0;
 };
 
