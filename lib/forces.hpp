@@ -18,7 +18,7 @@ struct ForceConfig {
   bool left_wall = true;   // false while the packing is poured (DESIGN.md 2, step 1)
   // Grains from which the per-step loops run on OpenMP threads: below it
   // forking and the barriers cost more than they save (2 threads on this
-  // 2-core VM: 0.7x at N = 700; bench/scaling: 1.73x at 10^4, 2.2x at 10^5).
+  // 2-core VM: 0.7x at N = 700; bench/scaling: 1.7x at 10^4, 2.1x at 10^5).
   // Same results either way.
   size_t parallel_min = 10000;
 

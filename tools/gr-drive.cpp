@@ -91,10 +91,11 @@ gr::ToolSpec spec() {
                   "comparison moves by 0.5-1.7% at any step, T/40 included (see NOISE)."}},
                 {"Threads",
                  {"Packings of 10000 grains or more split each time step over OpenMP threads (OMP_NUM_THREADS; "
-                  "by default one per core). Each grain's force is summed in the same order whatever the number "
-                  "of threads, so the record is the same bit for bit. On two cores (bench/scaling) two threads "
-                  "ran 1.27x faster than one at 10^4 grains and 2.0x at 10^5. Smaller packings run on one thread, "
-                  "and `make -j` runs sweeps side by side instead."}},
+                  "by default one per core), each thread a block of grains that moves every 20 steps to follow "
+                  "the threads' measured speeds. Each grain's force is summed in the same order whatever the "
+                  "number of threads and wherever the blocks lie, so the record is the same bit for bit. On two "
+                  "cores (bench/scaling) two threads ran 1.7x faster than one at 10^4 grains and 2.1x at 10^5. "
+                  "Smaller packings run on one thread, and `make -j` runs sweeps side by side instead."}},
                 {"Departures",
                  {"The paper does not say whether gravity stays on while driving; we follow gr-load(1), which "
                   "removes it by default so that p alone loads the packing. The A/10 convention is ours, chosen "
