@@ -61,30 +61,45 @@ inline double wall_distance(const State& s, int wall, int i) {
 }
 
 // Each pair's separation, relative velocity and spin arm R_i w_i + R_j w_j
-// (wr = R w of each grain), into contiguous arrays.
+// (wr = R w of each grain), into contiguous arrays. The pairs come ordered by
+// their first grain, whose values are loaded once for all its pairs (7% of a
+// step at N = 700).
 __attribute__((target_clones("avx2", "default"))) void gather_pairs(
     size_t pairs, const int* __restrict pi, const int* __restrict pj, const double* __restrict x,
     const double* __restrict y, const double* __restrict vx, const double* __restrict vy,
     const double* __restrict wr, double* __restrict rx, double* __restrict ry, double* __restrict dvx,
     double* __restrict dvy, double* __restrict arm) {
+  int i = -1;
+  double xi = 0.0, yi = 0.0, vxi = 0.0, vyi = 0.0, wri = 0.0;
   for (size_t k = 0; k < pairs; ++k) {
-    const int i = pi[k], j = pj[k];
-    rx[k] = x[i] - x[j];
-    ry[k] = y[i] - y[j];
-    dvx[k] = vx[i] - vx[j];
-    dvy[k] = vy[i] - vy[j];
-    arm[k] = wr[i] + wr[j];
+    if (pi[k] != i) {
+      i = pi[k];
+      xi = x[i];
+      yi = y[i];
+      vxi = vx[i];
+      vyi = vy[i];
+      wri = wr[i];
+    }
+    const int j = pj[k];
+    rx[k] = xi - x[j];
+    ry[k] = yi - y[j];
+    dvx[k] = vxi - vx[j];
+    dvy[k] = vyi - vy[j];
+    arm[k] = wri + wr[j];
   }
 }
 
 // The contact law over contiguous pair arrays, with no branch and no
 // indirection, so that the compiler vectorises it (restrict parameters: GCC
 // ignores restrict on locals). The two square roots and the division bound
-// the cost, and go two or four at a time.
-__attribute__((target_clones("avx2", "default"))) void apply_law(size_t pairs, ContactLaw law, const double* __restrict rx, const double* __restrict ry,
-               const double* __restrict dvx, const double* __restrict dvy, const double* __restrict arm,
-               const double* __restrict reach, const double* __restrict meff, double* __restrict fx,
-               double* __restrict fy, double* __restrict ft, double* __restrict overlap) {
+// the cost, and go two or four at a time. Returns the number of touching pairs.
+__attribute__((target_clones("avx2", "default"))) double apply_law(
+    size_t pairs, ContactLaw law, const double* __restrict rx, const double* __restrict ry,
+    const double* __restrict dvx, const double* __restrict dvy, const double* __restrict arm,
+    const double* __restrict reach, const double* __restrict meff, double* __restrict fx, double* __restrict fy,
+    double* __restrict ft, double* __restrict overlap) {
+  double touching_pairs = 0.0;  // a sum of 0s and 1s: exact in any order
+#pragma omp simd reduction(+ : touching_pairs)
   for (size_t k = 0; k < pairs; ++k) {
     const double r = std::sqrt(rx[k] * rx[k] + ry[k] * ry[k]);
     const double gap = reach[k] - r;
@@ -96,7 +111,9 @@ __attribute__((target_clones("avx2", "default"))) void apply_law(size_t pairs, C
     fy[k] = c.fy * touching;
     ft[k] = c.ft * touching;
     overlap[k] = delta;
+    touching_pairs += touching;
   }
+  return touching_pairs;
 }
 
 // Each grain's force and torque: the external forces (mass m, velocity v),
@@ -127,14 +144,6 @@ void sum_pairs(size_t grains, const int* __restrict first, const int* __restrict
     fy[i] = sy;
     torque[i] = -rad[i] * st;
   }
-}
-
-// The number of positive entries (a max-free integer count: vectorises).
-__attribute__((target_clones("avx2", "default"))) long count_positive(size_t count, const double* __restrict v) {
-  long positive = 0;
-#pragma omp simd reduction(+ : positive)
-  for (size_t k = 0; k < count; ++k) positive += v[k] > 0.0 ? 1 : 0;
-  return positive;
 }
 
 }  // namespace
@@ -185,14 +194,16 @@ long ForceField::pair_forces(const State& s, const Neighbours& nl, Forces& out, 
   // to memory and back.
   constexpr size_t chunk = 256;
   double rx[chunk], ry[chunk], dvx[chunk], dvy[chunk], arm[chunk];
+  long touching = 0;
   for (size_t a = first; a < first + count; a += chunk) {
     const size_t m = std::min(chunk, first + count - a);
     gather_pairs(m, nl.pair_i.data() + a, nl.pair_j.data() + a, s.x.data(), s.y.data(), s.vx.data(), s.vy.data(),
                  out.surface_speed.data(), rx, ry, dvx, dvy, arm);
-    apply_law(m, config_.law, rx, ry, dvx, dvy, arm, nl.pair_reach.data() + a, nl.pair_meff.data() + a,
-              out.pair_fx.data() + a, out.pair_fy.data() + a, out.pair_ft.data() + a, out.pair_delta.data() + a);
+    touching += static_cast<long>(apply_law(m, config_.law, rx, ry, dvx, dvy, arm, nl.pair_reach.data() + a,
+                                            nl.pair_meff.data() + a, out.pair_fx.data() + a, out.pair_fy.data() + a,
+                                            out.pair_ft.data() + a, out.pair_delta.data() + a));
   }
-  return count_positive(count, out.pair_delta.data() + first);
+  return touching;
 }
 
 void ForceField::grain_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const {
