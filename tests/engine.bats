@@ -87,7 +87,7 @@ hertz_expect() {
   less_than "$ratio" 5.5
 }
 
-@test "threads change nothing: serial, 1-thread and 2-thread force passes and runs agree bit for bit" {
+@test "threads change nothing: serial and 1, 2, 3-thread force passes and runs agree bit for bit" {
   gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 > loaded.h5
   # Moved and moving grains, so that every term of the law is non-zero.
   gr-probe forces loaded.h5 7 1e-3 1e-3 > serial.tsv
@@ -101,11 +101,14 @@ hertz_expect() {
   # neighbour list is rebuilt (inside the team when threaded)
   OMP_NUM_THREADS=1 gr-probe run loaded.h5 0.05 100 0 0.01 > run1.tsv
   OMP_NUM_THREADS=2 gr-probe run loaded.h5 0.05 100 0 0.01 > run2.tsv
+  # more threads than cores, so that the blocks (balanced by measured speed) move
+  OMP_NUM_THREADS=3 gr-probe run loaded.h5 0.05 100 0 0.01 > run3.tsv
   gr-probe run loaded.h5 0.05 100 -1 0.01 > run0.tsv
   run awk '/^# neighbour list builds/ { print $5 }' run0.tsv
   less_than 3 "$output"
   cmp run0.tsv run1.tsv
   cmp run0.tsv run2.tsv
+  cmp run0.tsv run3.tsv
   # a run that blows up leaves the team and stops with the simulation exit code
   for threads in 1 2; do
     OMP_NUM_THREADS=$threads run gr-probe run loaded.h5 8 4000 0
