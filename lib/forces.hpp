@@ -18,9 +18,14 @@ struct ForceConfig {
   bool left_wall = true;   // false while the packing is poured (DESIGN.md 2, step 1)
   // Grains from which the per-step loops run on OpenMP threads: below it
   // forking and the barriers cost more than they save (2 threads on this
-  // 2-core VM: 0.7x at N = 700; bench/scaling: 1.7x at 10^4, 2.1x at 10^5).
+  // 2-core VM: 0.7x at N = 700, 1.0x at 2100, 1.16x at 3500; bench/scaling:
+  // 1.5-1.7x at 10^4, 2.0-2.2x at 10^5).
   // Same results either way.
   size_t parallel_min = 10000;
+  // Whether Integrator::step may leave the threads for a while when they ran
+  // slower than one thread would (cores taken by other programs); off to
+  // test the threads whatever the machine does.
+  bool serial_fallback = true;
 
   // The model stored in the state, walls closed, no drag.
   static ForceConfig of(const State& s);

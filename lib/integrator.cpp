@@ -142,7 +142,10 @@ void Integrator::step() {
   // One team for the whole step from parallel_min grains: forking per loop
   // cost more than the loops at 10^4. Below, no OpenMP region at all (even
   // a team of one costs ~2 us to fork here, a fifth of a step at N = 700).
-  if (n >= field_.config().parallel_min) {
+  if (n >= field_.config().parallel_min && serial_steps_ > 0) {
+    --serial_steps_;
+    advance_block(0, n, totals, nullptr);
+  } else if (n >= field_.config().parallel_min) {
     const size_t threads = static_cast<size_t>(omp_get_max_threads());
     if (block_start_.size() != threads + 1) {
       block_start_.resize(threads + 1);
@@ -150,6 +153,7 @@ void Integrator::step() {
       block_busy_.assign(threads, 0.0);
       balance_countdown_ = balance_interval;
     }
+    if (balance_countdown_ == balance_interval) interval_start_ = omp_get_wtime();
 #pragma omp parallel num_threads(threads)
     {
       const size_t t = static_cast<size_t>(omp_get_thread_num());
@@ -176,6 +180,19 @@ void Integrator::step() {
 void Integrator::balance_blocks() {
   balance_countdown_ = balance_interval;
   const size_t threads = block_busy_.size(), n = s_.size();
+  // A team that took longer than its threads worked in all would have been
+  // beaten by one thread: the cores are taken by others (two sweeps side by
+  // side, each with a thread per core, ran 30x slower than serial here, the
+  // threads waiting at barriers for ones the system had put aside). Then go
+  // on alone for a while, twice as long at each failed try.
+  double worked = 0.0;
+  for (double b : block_busy_) worked += b;
+  if (field_.config().serial_fallback && omp_get_wtime() - interval_start_ > worked) {
+    serial_steps_ = serial_backoff_;
+    serial_backoff_ = std::min(2 * serial_backoff_, max_serial_backoff);
+    return block_busy_.assign(threads, 0.0);
+  }
+  serial_backoff_ = min_serial_backoff;
   // Each thread's share of the grains in proportion to its speed (grains per
   // second of work), none below a quarter of an equal share, so that a thread
   // held up for a while does not lose its block for good.

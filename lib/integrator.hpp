@@ -78,6 +78,12 @@ class Integrator {
   std::vector<size_t> block_start_;
   std::vector<double> block_busy_;  // seconds each thread worked since the last move
   long balance_countdown_ = 0;
+  double interval_start_ = 0.0;  // wall clock at the start of the balance interval
+  // Steps to run on the calling thread alone, when the team was slower than
+  // one thread (see balance_blocks), and how long the next such spell lasts.
+  static constexpr long min_serial_backoff = 1000, max_serial_backoff = 64000;
+  long serial_steps_ = 0;
+  long serial_backoff_ = min_serial_backoff;
   double piston_fx_ = 0.0, piston_fy_ = 0.0;
 };
 

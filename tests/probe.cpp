@@ -2,10 +2,11 @@
 // analytic or conserved answer, and prints what it measured as TSV. It is a
 // test and benchmark helper, not a user tool.
 //   gr-probe collide STATE DT DURATION   one grain against the bottom wall
-//   gr-probe run STATE DT DURATION [PARALLEL_MIN [SPEED]]   final positions,
-//       velocities and spins, and the number of neighbour list builds (threads
-//       from PARALLEL_MIN grains up, -1 the tools'; Gaussian velocities and
-//       spins of scale SPEED to start with, if SPEED > 0)
+//   gr-probe run STATE DT DURATION [PARALLEL_MIN [SPEED [fallback]]]   final
+//       positions, velocities and spins, and the number of neighbour list
+//       builds (threads from PARALLEL_MIN grains up, -1 the tools', kept on
+//       unless "fallback": then left, as by the tools, while slower than one;
+//       Gaussian velocities and spins of scale SPEED to start with, if > 0)
 //   gr-probe energy STATE STEPS SEED SPEED [DT_SCALE]   undamped, fixed walls: energy drift
 //   gr-probe steps STATE STEPS [OMEGA A [PARALLEL_MIN]]   microseconds per step,
 //       loaded piston (driven at OMEGA with amplitude A, the tools' A/10
@@ -67,6 +68,17 @@ int collide(gr::State s, double dt, double duration) {
   return 0;
 }
 
+// The state's model; with parallel_min >= 0, threads from that many grains
+// up, kept on whatever they cost (the probe tests and times them).
+gr::ForceConfig config_for(const gr::State& s, long parallel_min) {
+  gr::ForceConfig config = gr::ForceConfig::of(s);
+  if (parallel_min >= 0) {
+    config.parallel_min = static_cast<size_t>(parallel_min);
+    config.serial_fallback = false;
+  }
+  return config;
+}
+
 // Moves the grains by Gaussian steps of scale shift and sets Gaussian
 // velocities and spins of scale speed.
 void perturb(gr::State& s, unsigned long seed, double shift, double speed) {
@@ -82,11 +94,11 @@ void perturb(gr::State& s, unsigned long seed, double shift, double speed) {
   gsl_rng_free(rng);
 }
 
-int run_for(gr::State s, double dt, double duration, long parallel_min, double speed) {
+int run_for(gr::State s, double dt, double duration, long parallel_min, double speed, bool fallback) {
   if (speed > 0.0) perturb(s, 1, 0.0, speed);
   s.dt = dt;
-  gr::ForceConfig config = gr::ForceConfig::of(s);
-  if (parallel_min >= 0) config.parallel_min = static_cast<size_t>(parallel_min);
+  gr::ForceConfig config = config_for(s, parallel_min);
+  config.serial_fallback = config.serial_fallback || fallback;
   gr::Integrator run(s, config, gr::PistonLoad{}, gr::PistonFreedom{});
   run.run(static_cast<long>(duration / dt));
   std::printf("# i x y vx vy spin radius\n");
@@ -134,8 +146,7 @@ int time_steps(gr::State s, long steps, double omega, double amplitude, long par
   load.t0 = s.time;
   gr::PistonFreedom free;
   free.y = true;
-  gr::ForceConfig config = gr::ForceConfig::of(s);
-  if (parallel_min >= 0) config.parallel_min = static_cast<size_t>(parallel_min);
+  const gr::ForceConfig config = config_for(s, parallel_min);
   gr::Integrator run(s, config, load, free);
   run.run(steps / 10);  // warm up
   const auto t0 = std::chrono::steady_clock::now();
@@ -153,8 +164,7 @@ int forces(gr::State s, unsigned long seed, double shift, double speed, long par
   gr::Neighbours nl(gr::default_skin);
   nl.build(s, true);
   gr::Forces f;
-  gr::ForceConfig config = gr::ForceConfig::of(s);
-  if (parallel_min >= 0) config.parallel_min = static_cast<size_t>(parallel_min);
+  const gr::ForceConfig config = config_for(s, parallel_min);
   gr::ForceField(s, config).compute(s, nl, f);
   std::printf("# walls left right bottom piston dt g gamma_n gamma_s\n# %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
               s.walls.left, s.walls.right, s.walls.bottom, s.piston.y, s.dt, s.model.hertz_g, s.model.gamma_n,
@@ -253,9 +263,9 @@ int main(int argc, char** argv) {
     const std::string what = argc > 2 ? argv[1] : "";
     if (what == "collide" && argc == 5)
       return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
-    if (what == "run" && argc >= 5 && argc <= 7)
+    if (what == "run" && argc >= 5 && argc <= 8)
       return run_for(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]), argc >= 6 ? std::atol(argv[5]) : -1,
-                     argc == 7 ? std::atof(argv[6]) : 0.0);
+                     argc >= 7 ? std::atof(argv[6]) : 0.0, argc == 8 && std::string(argv[7]) == "fallback");
     if (what == "energy" && (argc == 6 || argc == 7))
       return energy(gr::load_state(argv[2]), std::atol(argv[3]), std::strtoul(argv[4], nullptr, 10),
                     std::atof(argv[5]), argc == 7 ? std::atof(argv[6]) : 1.0);

@@ -94,8 +94,12 @@ gr::ToolSpec spec() {
                   "by default one per core), each thread a block of grains that moves every 20 steps to follow "
                   "the threads' measured speeds. Each grain's force is summed in the same order whatever the "
                   "number of threads and wherever the blocks lie, so the record is the same bit for bit. On two "
-                  "cores (bench/scaling) two threads ran 1.7x faster than one at 10^4 grains and 2.1x at 10^5. "
-                  "Smaller packings run on one thread, and `make -j` runs sweeps side by side instead."}},
+                  "cores (bench/scaling) two threads ran 1.5-1.7x faster than one at 10^4 grains and 2.0-2.2x at "
+                  "10^5, depending on what else the machine ran. When the threads run slower than one thread would "
+                  "(the cores taken by other programs: two such sweeps side by side, each with two threads on two "
+                  "cores, ran 30x slower than serial), the run goes on alone for a while and tries again later, "
+                  "with the same results. Smaller packings run on one thread, and `make -j` runs sweeps side by "
+                  "side instead."}},
                 {"Departures",
                  {"The paper does not say whether gravity stays on while driving; we follow gr-load(1), which "
                   "removes it by default so that p alone loads the packing. The A/10 convention is ours, chosen "
