@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "neighbours.hpp"
 
@@ -13,7 +14,12 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
   const int n_min = 5;
   const double dt_max = 10.0 * s.dt;
 
-  const ForceConfig c = config.conservative();
+  // On one thread: FIRE's own loops are serial, and threads for the force
+  // pass alone lost (gr-load --increments 1 --ftol 3e-2 of 10^4 grains: 7.7 s
+  // on two threads, 7.3 s on one; two such loads side by side, two threads
+  // each on two cores: 39 s each).
+  ForceConfig c = config.conservative();
+  c.parallel_min = std::numeric_limits<size_t>::max();
   ForceField field(s, c);
   Neighbours nl(default_skin);
   Forces f;
