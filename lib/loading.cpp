@@ -23,9 +23,8 @@ LoadReport load(State& s, const LoadSettings& ls, Progress& progress) {
     RelaxResult r = relax(s, config, p, true, ls.relax);
     report.iterations += r.iterations;
     if (!r.converged)
-      throw simulation_error("increment " + std::to_string(k) + " (p = " + std::to_string(p) +
-                             "): the packing did not come to rest in " + std::to_string(r.iterations) +
-                             " FIRE iterations (largest residual force " + std::to_string(r.max_residual) + ")");
+      throw simulation_error("increment " + std::to_string(k) + " (p = " + std::to_string(p) + "): the packing " +
+                             r.not_at_rest(ls.relax, p));
     check_bounded(s, true);
   }
   s.piston.static_load = ls.p;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "neighbours.hpp"
@@ -98,6 +99,16 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
   std::fill(s.vy.begin(), s.vy.end(), 0.0);
   s.piston.vy = 0.0;
   return result;
+}
+
+std::string RelaxResult::not_at_rest(const RelaxSettings& settings, double load) const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "did not come to rest in %ld FIRE iterations (largest grain force %.3g, piston %.3g; at rest below "
+                "%.3g and %.3g, ftol times the mean contact force %.3g and the load)",
+                iterations, max_residual, piston_residual, settings.ftol * mean_contact_force,
+                settings.ftol * std::max(load, mean_contact_force), mean_contact_force);
+  return buf;
 }
 
 }  // namespace gr

@@ -2,6 +2,8 @@
 // its conservative forces (contacts, gravity, the static load on a free
 // piston). Used only in preparation and loading (DESIGN.md 2).
 #pragma once
+#include <string>
+
 #include "forces.hpp"
 #include "state.hpp"
 
@@ -20,6 +22,10 @@ struct RelaxResult {
   double piston_residual = 0.0;   // net force on the piston
   double mean_contact_force = 0.0;
   bool converged = false;
+
+  // For the error of a relaxation that did not converge: "did not come to
+  // rest in N FIRE iterations (...)", with the residuals against their targets.
+  std::string not_at_rest(const RelaxSettings& settings, double load) const;
 };
 
 // Relaxes s in place with the forces of config (its damping is ignored);

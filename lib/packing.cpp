@@ -39,8 +39,7 @@ void settle(State& s, const ForceConfig& config, double duration, Progress& prog
 void relax_or_fail(State& s, const ForceConfig& config, const RelaxSettings& settings, const std::string& stage) {
   RelaxResult r = relax(s, config, 0.0, false, settings);
   if (!r.converged)
-    throw simulation_error(stage + ": the packing did not come to rest in " + std::to_string(r.iterations) +
-                           " FIRE iterations (residual " + std::to_string(r.max_residual) + ")");
+    throw simulation_error(stage + ": the packing " + r.not_at_rest(settings, 0.0));
 }
 
 }  // namespace
