@@ -140,13 +140,11 @@ void Integrator::step() {
   const size_t n = s_.size();
   StepTotals totals;
   // One team for the whole step from parallel_min grains: forking per loop
-  // cost more than the loops at 10^4. Below, no OpenMP region at all (even
-  // a team of one costs ~2 us to fork here, a fifth of a step at N = 700).
-  if (n >= field_.config().parallel_min && serial_steps_ > 0) {
-    --serial_steps_;
-    advance_block(0, n, totals, nullptr);
-  } else if (n >= field_.config().parallel_min) {
-    const size_t threads = static_cast<size_t>(omp_get_max_threads());
+  // cost more than the loops at 10^4. Else, and with one thread, no OpenMP
+  // region at all (even a team of one costs ~2 us to fork here, a fifth of a
+  // step at N = 700).
+  const size_t threads = static_cast<size_t>(omp_get_max_threads());
+  if (n >= field_.config().parallel_min && threads > 1 && serial_steps_ == 0) {
     if (block_start_.size() != threads + 1) {
       block_start_.resize(threads + 1);
       for (size_t t = 0; t <= threads; ++t) block_start_[t] = n * t / threads;
@@ -166,6 +164,7 @@ void Integrator::step() {
     }
     if (--balance_countdown_ == 0) balance_blocks();
   } else {
+    if (serial_steps_ > 0) --serial_steps_;
     advance_block(0, n, totals, nullptr);
   }
   if (totals.failure) std::rethrow_exception(totals.failure);
@@ -180,14 +179,15 @@ void Integrator::step() {
 void Integrator::balance_blocks() {
   balance_countdown_ = balance_interval;
   const size_t threads = block_busy_.size(), n = s_.size();
-  // A team that took longer than its threads worked in all would have been
-  // beaten by one thread: the cores are taken by others (two sweeps side by
+  // A team that took twice as long as its threads worked in all was beaten
+  // by one thread, by far: the cores are taken by others (two sweeps side by
   // side, each with a thread per core, ran 30x slower than serial here, the
   // threads waiting at barriers for ones the system had put aside). Then go
-  // on alone for a while, twice as long at each failed try.
+  // on alone for a while, twice as long at each failed try. (Twice: a
+  // thread held up for a few ms made one interval in six 1.5x slower.)
   double worked = 0.0;
   for (double b : block_busy_) worked += b;
-  if (field_.config().serial_fallback && omp_get_wtime() - interval_start_ > worked) {
+  if (field_.config().serial_fallback && omp_get_wtime() - interval_start_ > 2.0 * worked) {
     serial_steps_ = serial_backoff_;
     serial_backoff_ = std::min(2 * serial_backoff_, max_serial_backoff);
     return block_busy_.assign(threads, 0.0);
