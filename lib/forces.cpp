@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "parallel.hpp"
 
 namespace gr {
 
@@ -170,15 +169,9 @@ void ForceField::prepare(const State& s, const Neighbours& nl, Forces& out) cons
 
 void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) const {
   prepare(s, nl, out);
-  const bool parallel = s.size() >= config_.parallel_min;
-  long contacts = 0;
-  split_work(parallel, s.size(), [&](size_t lo, size_t count) { surface_speeds(s, out, lo, count); });
-  split_work(parallel, nl.pair_i.size(), [&](size_t lo, size_t count) {
-    const long touching = pair_forces(s, nl, out, lo, count);
-#pragma omp atomic
-    contacts += touching;
-  });
-  split_work(parallel, s.size(), [&](size_t lo, size_t count) { grain_forces(s, nl, out, lo, count); });
+  surface_speeds(s, out, 0, s.size());
+  const long contacts = pair_forces(s, nl, out, 0, nl.pair_i.size());
+  grain_forces(s, nl, out, 0, s.size());
   finish(out, contacts);
 }
 

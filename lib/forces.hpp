@@ -16,7 +16,7 @@ struct ForceConfig {
   double gravity_x = 0.0, gravity_y = 0.0;
   double drag = 0.0;       // background drag rate: force -drag * m * v (preparation only)
   bool left_wall = true;   // false while the packing is poured (DESIGN.md 2, step 1)
-  // Grains from which the per-step loops run on OpenMP threads: below it
+  // Grains from which Integrator::step runs on OpenMP threads: below it
   // forking and the barriers cost more than they save (2 threads on this
   // 2-core VM: 0.7x at N = 700, 1.0x at 2100, 1.16x at 3500; bench/scaling:
   // 1.5-1.7x at 10^4, 2.0-2.2x at 10^5).
@@ -67,8 +67,10 @@ struct Forces {
 class ForceField {
  public:
   ForceField(const State& s, const ForceConfig& config);
-  // One whole evaluation: serial, or on a team of its own from
-  // config.parallel_min grains.
+  // One whole evaluation, on the calling thread: the relaxations and the
+  // one-off evaluations. (Threads for FIRE's force pass alone lost: gr-load
+  // --increments 1 --ftol 3e-2 of 10^4 grains took 7.7 s on two threads, 7.3 s
+  // on one, and 39 s each for two such loads side by side.)
   void compute(const State& s, const Neighbours& nl, Forces& out) const;
 
   // The same evaluation in stages, for a caller that runs them on threads of

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 #include "neighbours.hpp"
 
@@ -15,12 +14,7 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
   const int n_min = 5;
   const double dt_max = 10.0 * s.dt;
 
-  // On one thread: FIRE's own loops are serial, and threads for the force
-  // pass alone lost (gr-load --increments 1 --ftol 3e-2 of 10^4 grains: 7.7 s
-  // on two threads, 7.3 s on one; two such loads side by side, two threads
-  // each on two cores: 39 s each).
-  ForceConfig c = config.conservative();
-  c.parallel_min = std::numeric_limits<size_t>::max();
+  const ForceConfig c = config.conservative();
   ForceField field(s, c);
   Neighbours nl(default_skin);
   Forces f;
@@ -34,7 +28,7 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
   int positive = 0;
   RelaxResult result;
   for (long it = 0; it < settings.max_iterations; ++it) {
-    nl.update(s, c.left_wall, c.parallel_min);
+    nl.update(s, c.left_wall);
     field.compute(s, nl, f);
     const double fp = piston_free ? f.on_top.y - load : 0.0;
 
@@ -50,8 +44,8 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
     result.piston_residual = std::fabs(fp);
     result.mean_contact_force = f.mean_contact_force();
     const double scale = result.mean_contact_force;
-    if (scale > 0 && result.max_residual < settings.ftol * scale &&
-        result.piston_residual <= settings.ftol * std::max(load, scale)) {
+    if (scale > 0 && result.max_residual < settings.grain_limit(scale) &&
+        result.piston_residual <= settings.piston_limit(load, scale)) {
       result.converged = true;
       break;
     }
@@ -106,8 +100,8 @@ std::string RelaxResult::not_at_rest(const RelaxSettings& settings, double load)
   std::snprintf(buf, sizeof buf,
                 "did not come to rest in %ld FIRE iterations (largest grain force %.3g, piston %.3g; at rest below "
                 "%.3g and %.3g, ftol times the mean contact force %.3g and the load)",
-                iterations, max_residual, piston_residual, settings.ftol * mean_contact_force,
-                settings.ftol * std::max(load, mean_contact_force), mean_contact_force);
+                iterations, max_residual, piston_residual, settings.grain_limit(mean_contact_force),
+                settings.piston_limit(load, mean_contact_force), mean_contact_force);
   return buf;
 }
 

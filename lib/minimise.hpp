@@ -2,6 +2,7 @@
 // its conservative forces (contacts, gravity, the static load on a free
 // piston). Used only in preparation and loading (DESIGN.md 2).
 #pragma once
+#include <algorithm>
 #include <string>
 
 #include "forces.hpp"
@@ -14,6 +15,11 @@ struct RelaxSettings {
   // grain-grain contact force, and the piston's below ftol times the load.
   double ftol = 1e-4;
   long max_iterations = 2000000;
+
+  double grain_limit(double mean_contact_force) const { return ftol * mean_contact_force; }
+  double piston_limit(double load, double mean_contact_force) const {
+    return ftol * std::max(load, mean_contact_force);
+  }
 };
 
 struct RelaxResult {

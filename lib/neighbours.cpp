@@ -5,7 +5,6 @@
 #include <cstdio>
 
 #include "error.hpp"
-#include "parallel.hpp"
 
 namespace gr {
 
@@ -28,14 +27,8 @@ __attribute__((target_clones("avx2", "default"))) double max_displacement2(
 
 }  // namespace
 
-bool Neighbours::update(const State& s, bool left_wall, size_t parallel_min) {
-  double max2 = 0.0;
-  split_work(s.size() >= parallel_min, s.size(), [&](size_t lo, size_t count) {
-    const double m = displacement2(s, lo, count);
-#pragma omp critical
-    max2 = std::max(max2, m);
-  });
-  const bool rebuild = stale(s, left_wall, max2);
+bool Neighbours::update(const State& s, bool left_wall) {
+  const bool rebuild = stale(s, left_wall, displacement2(s, 0, s.size()));
   if (rebuild) build(s, left_wall);
   return rebuild;
 }

@@ -12,9 +12,8 @@ namespace gr {
 class Neighbours {
  public:
   explicit Neighbours(double skin) : skin_(skin) {}
-  // Rebuilds if needed; returns whether it did. The check runs on threads
-  // from parallel_min grains up (ForceConfig::parallel_min).
-  bool update(const State& s, bool left_wall, size_t parallel_min);
+  // Rebuilds if needed; returns whether it did.
+  bool update(const State& s, bool left_wall);
   // The two halves of update, for a caller that has just moved the grains on
   // its own threads (Integrator): the largest squared displacement since the
   // last build of the grains first .. first + count - 1, and, given the

@@ -19,21 +19,4 @@ inline std::pair<size_t, size_t> thread_block(size_t total) {
   return {lo, hi - lo};
 }
 
-// Calls body(first, count) once over all of [0, total) when !parallel, else
-// in a new team, once per thread over that thread's block. Serial calls stay
-// out of any OpenMP region, where the compiler would no longer keep pointers
-// in registers.
-template <class Body>
-void split_work(bool parallel, size_t total, const Body& body) {
-  if (!parallel) {
-    body(size_t{0}, total);
-    return;
-  }
-#pragma omp parallel
-  {
-    const auto [lo, count] = thread_block(total);
-    body(lo, count);
-  }
-}
-
 }  // namespace gr

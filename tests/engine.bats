@@ -87,19 +87,10 @@ hertz_expect() {
   less_than "$ratio" 5.5
 }
 
-@test "threads change nothing: serial and 1, 2, 3-thread force passes and runs agree bit for bit" {
+@test "threads change nothing: runs on 2, 3 and 4 threads agree bit for bit with the serial path" {
   gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 > loaded.h5
-  # Moved and moving grains, so that every term of the law is non-zero.
-  gr-probe forces loaded.h5 7 1e-3 1e-3 > serial.tsv
-  OMP_NUM_THREADS=1 gr-probe forces loaded.h5 7 1e-3 1e-3 0 > one.tsv
-  OMP_NUM_THREADS=2 gr-probe forces loaded.h5 7 1e-3 1e-3 0 > two.tsv
-  run awk '!/^#/ && ($9 != 0 || $10 != 0) { n++ } END { print n }' serial.tsv
-  less_than 40 "$output"
-  cmp serial.tsv one.tsv
-  cmp serial.tsv two.tsv
-  # and over a run of 2000 steps from random velocities, in which the
-  # neighbour list is rebuilt (inside the team when threaded)
-  OMP_NUM_THREADS=1 gr-probe run loaded.h5 0.05 100 0 0.01 > run1.tsv
+  # 2000 steps from random velocities, in which the neighbour list is rebuilt
+  # (inside the team when threaded); threads forced on from 0 grains
   OMP_NUM_THREADS=2 gr-probe run loaded.h5 0.05 100 0 0.01 > run2.tsv
   # more threads than cores, so that the blocks (balanced by measured speed) move
   OMP_NUM_THREADS=3 gr-probe run loaded.h5 0.05 100 0 0.01 > run3.tsv
@@ -109,7 +100,6 @@ hertz_expect() {
   gr-probe run loaded.h5 0.05 100 -1 0.01 > run0.tsv
   run awk '/^# neighbour list builds/ { print $5 }' run0.tsv
   less_than 3 "$output"
-  cmp run0.tsv run1.tsv
   cmp run0.tsv run2.tsv
   cmp run0.tsv run3.tsv
   cmp run0.tsv run4.tsv

@@ -11,7 +11,7 @@
 //   gr-probe steps STATE STEPS [OMEGA A [PARALLEL_MIN]]   microseconds per step,
 //       loaded piston (driven at OMEGA with amplitude A, the tools' A/10
 //       convention, if given; threads from PARALLEL_MIN grains up)
-//   gr-probe forces STATE SEED SHIFT SPEED [PARALLEL_MIN]   one force evaluation,
+//   gr-probe forces STATE SEED SHIFT SPEED   one force evaluation,
 //       per grain, after moving the grains by Gaussian steps of scale SHIFT and
 //       setting Gaussian velocities and spins of scale SPEED (0: none)
 //   gr-probe tones STATE OUT OMEGA AT PT AB PB   a drive record of known sinusoids:
@@ -159,12 +159,12 @@ int time_steps(gr::State s, long steps, double omega, double amplitude, long par
   return 0;
 }
 
-int forces(gr::State s, unsigned long seed, double shift, double speed, long parallel_min) {
+int forces(gr::State s, unsigned long seed, double shift, double speed) {
   perturb(s, seed, shift, speed);
   gr::Neighbours nl(gr::default_skin);
   nl.build(s, true);
   gr::Forces f;
-  const gr::ForceConfig config = config_for(s, parallel_min);
+  const gr::ForceConfig config = gr::ForceConfig::of(s);
   gr::ForceField(s, config).compute(s, nl, f);
   std::printf("# walls left right bottom piston dt g gamma_n gamma_s\n# %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
               s.walls.left, s.walls.right, s.walls.bottom, s.piston.y, s.dt, s.model.hertz_g, s.model.gamma_n,
@@ -278,9 +278,9 @@ int main(int argc, char** argv) {
     if (what == "steps" && argc >= 4 && argc <= 7 && argc != 5)
       return time_steps(gr::load_state(argv[2]), std::atol(argv[3]), argc >= 6 ? std::atof(argv[4]) : 0.0,
                         argc >= 6 ? std::atof(argv[5]) : 0.0, argc == 7 ? std::atol(argv[6]) : -1);
-    if (what == "forces" && (argc == 6 || argc == 7))
+    if (what == "forces" && argc == 6)
       return forces(gr::load_state(argv[2]), std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]),
-                    std::atof(argv[5]), argc == 7 ? std::atol(argv[6]) : -1);
+                    std::atof(argv[5]));
     std::cerr << "usage: see the comment at the top of tests/probe.cpp\n";
     return 2;
   } catch (const gr::Error& e) {
