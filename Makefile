@@ -1,6 +1,6 @@
 # gr-tools: build, tests, man pages and the studies (pipelines/*.mk).
-# `make demo` is the main job, `make test` runs the tests; both install the
-# Debian packages they need first (`make deps`).
+# `make demo` is the main job, `make check` runs the tests (plain and under
+# the sanitizers); both install the Debian packages they need first (`make deps`).
 
 CXX ?= g++
 CXXFLAGS ?= -O2 -g
@@ -13,15 +13,29 @@ override CPPFLAGS += -Ilib -I/usr/include/hdf5/serial -I/usr/include/eigen3
 LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lboost_program_options -lgsl -lgslcblas -lfftw3 -lm
 
 DEBIAN_PACKAGES = g++ make libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev \
-  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools
+  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools \
+  clang libclang-rt-14-dev
+
+# SANITIZE=1 builds everything with AddressSanitizer and
+# UndefinedBehaviorSanitizer into build/san (tools in build/san/bin), and
+# `make test SANITIZE=1` runs the tests on those tools.
+ifeq ($(SANITIZE),1)
+  BUILD = build/san
+  BIN = build/san/bin
+  SANITIZER_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+  override CXXFLAGS += $(SANITIZER_FLAGS)
+else
+  BUILD = build
+  BIN = bin
+endif
 
 TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots
-BINS = $(TOOLS:%=bin/%)
-LIB_OBJ = $(patsubst lib/%.cpp,build/lib/%.o,$(wildcard lib/*.cpp))
-PROBE = build/tests/gr-probe
+BINS = $(TOOLS:%=$(BIN)/%)
+LIB_OBJ = $(patsubst lib/%.cpp,$(BUILD)/lib/%.o,$(wildcard lib/*.cpp))
+PROBE = $(BUILD)/tests/gr-probe
 DEPS_OK = build/.deps-ok
 
-.PHONY: all deps test man demo clean
+.PHONY: all deps test check fuzz man demo clean
 .DELETE_ON_ERROR:
 # A pipe in a recipe fails when any of its commands does.
 SHELL = /bin/bash
@@ -45,35 +59,72 @@ deps:
 $(DEPS_OK):
 	@$(MAKE) --no-print-directory deps
 
-build/lib/%.o: lib/%.cpp | $(DEPS_OK)
+$(BUILD)/lib/%.o: lib/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
 
 # The per-step loops: -O3 runs the loop vectoriser, and -fno-trapping-math
 # lets it treat a compare as data (neither changes a result).
-HOT_OBJ = build/lib/forces.o build/lib/integrator.o
+HOT_OBJ = $(BUILD)/lib/forces.o $(BUILD)/lib/integrator.o
 $(HOT_OBJ): override CXXFLAGS += -O3 -fno-trapping-math
 
-build/tools/%.o: tools/%.cpp | $(DEPS_OK)
+$(BUILD)/tools/%.o: tools/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
 
-build/tests/%.o: tests/%.cpp | $(DEPS_OK)
+$(BUILD)/tests/%.o: tests/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
 
-build/libgr.a: $(LIB_OBJ)
+$(BUILD)/libgr.a: $(LIB_OBJ)
 	rm -f $@ && $(AR) rcs $@ $^
 
-bin/%: build/tools/%.o build/libgr.a
+$(BIN)/%: $(BUILD)/tools/%.o $(BUILD)/libgr.a
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $^ $(LDLIBS) -o $@
 
-$(PROBE): build/tests/probe.o build/libgr.a
+$(PROBE): $(BUILD)/tests/probe.o $(BUILD)/libgr.a
 	$(CXX) $(CXXFLAGS) $^ $(LDLIBS) -o $@
 
+# The tests find the tools through GR_BIN and pass GR_MAKEFLAGS to the
+# studies they run, so that SANITIZE=1 tests the sanitized tools throughout.
 test: $(BINS) $(PROBE)
-	bats --tap tests
+	GR_BIN=$(CURDIR)/$(BIN) GR_PROBE_DIR=$(CURDIR)/$(BUILD)/tests GR_MAKEFLAGS="$(if $(SANITIZE),SANITIZE=$(SANITIZE))" \
+	  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 bats --tap tests
+
+# What CI runs (the README's test command): the tests, then the same tests
+# on the sanitized build (the fuzz smoke test runs in the first only).
+check:
+	$(MAKE) --no-print-directory test
+	$(MAKE) --no-print-directory test SANITIZE=1
+
+# libFuzzer harnesses over the readers of states, records and tables
+# (tests/fuzz/readers.cpp; bench/fuzz runs them), built with clang and the
+# sanitizers, and their seed corpora, made by the tools.
+FUZZ_READERS = state record table
+FUZZ_LIB = h5file byte_stream state state_io state_check record tsv
+FUZZ_FLAGS = -g -O1 -std=c++17 -fsanitize=address,undefined -fno-sanitize-recover=undefined
+fuzz: $(FUZZ_READERS:%=build/fuzz/fuzz-%) $(FUZZ_READERS:%=build/fuzz/seeds-%/.made)
+build/fuzz/lib/%.o: lib/%.cpp | $(DEPS_OK)
+	@mkdir -p $(@D)
+	clang++ $(CPPFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+build/fuzz/fuzz-%: tests/fuzz/readers.cpp $(FUZZ_LIB:%=build/fuzz/lib/%.o)
+	clang++ $(CPPFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer -DGR_FUZZ_$(shell echo $* | tr a-z A-Z) $^ \
+	  -lhdf5_serial_hl -lhdf5_serial -o $@
+build/fuzz/seeds-state/.made: bin/gr-pack bin/gr-load
+	@mkdir -p $(@D)
+	bin/gr-pack -q -n 12 --seed 2 -o $(@D)/packed.h5
+	bin/gr-load -q $(@D)/packed.h5 -o $(@D)/loaded.h5
+	touch $@
+build/fuzz/seeds-record/.made: build/fuzz/seeds-state/.made bin/gr-drive
+	@mkdir -p $(@D)
+	bin/gr-drive -q --omega 0.2,0.3 --cycles 2 --transient 1 --samples 8 build/fuzz/seeds-state/loaded.h5 -o $(@D)/sweep.h5
+	touch $@
+build/fuzz/seeds-table/.made: build/fuzz/seeds-record/.made bin/gr-spectrum bin/gr-contacts
+	@mkdir -p $(@D)
+	bin/gr-spectrum -q build/fuzz/seeds-record/sweep.h5 -o $(@D)/eta.tsv
+	bin/gr-contacts -q build/fuzz/seeds-state/loaded.h5 -o $(@D)/grains.tsv
+	touch $@
 
 # The man pages of section 1 are generated from the option tables; a test
 # fails when the committed ones differ from what the tools print.
@@ -87,4 +138,4 @@ clean:
 include pipelines/presets.mk pipelines/study.mk
 include $(filter-out pipelines/presets.mk pipelines/study.mk,$(wildcard pipelines/*.mk))
 
--include $(LIB_OBJ:.o=.d) $(TOOLS:%=build/tools/%.d) build/tests/probe.d
+-include $(LIB_OBJ:.o=.d) $(TOOLS:%=$(BUILD)/tools/%.d) $(BUILD)/tests/probe.d

@@ -1,12 +1,14 @@
-// Whole-file reads and atomic writes, with "-" for the standard streams, so
-// that every tool works in a pipe and never leaves a partial output.
+// Whole-file reads and all-or-nothing writes, with "-" for the standard
+// streams, so that every tool works in a pipe and never leaves a partial
+// output (gr-tools(7), FILES).
 #pragma once
 #include <string>
 #include <vector>
 
 namespace gr {
 
-// Reads all of path ("-": standard input). Refuses an interactive terminal.
+// Reads all of path ("-": standard input). Refuses an interactive terminal
+// and anything that is not a file, a pipe or a device to read from.
 std::string read_all(const std::string& path);
 
 struct OutputFile {
@@ -15,12 +17,24 @@ struct OutputFile {
   bool binary;       // refused on a terminal
 };
 
-// Writes every file under a temporary name in its directory, then renames
-// them all: on failure none is left, partial or whole.
+// Checks, before a run, that its outputs can go where they are meant to:
+// each is "-", a new file, or an existing regular file (a symlink is written
+// through to its target); no two name the same file, standard output
+// included, and none names an input. Removes the temporaries that killed
+// runs of the same targets left behind. Throws usage_error naming the path.
+void check_outputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
+
+// Writes every file under a temporary name in its target's directory
+// (synced to disk), then standard output, then renames the temporaries into
+// place: when anything fails before the renames, no output appears.
 void write_outputs(const std::vector<OutputFile>& files);
 inline void write_atomic(const std::string& path, const std::string& bytes, bool binary) {
   write_outputs({{path, bytes, binary}});
 }
+
+// Removes a file if it is there (a checkpoint once the run is complete).
+void remove_file(const std::string& path);
+bool file_exists(const std::string& path);
 
 // Whether stderr is a terminal (progress is shown only there).
 bool stderr_is_terminal();

@@ -1,11 +1,14 @@
 #include "drive.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 #include "error.hpp"
 #include "integrator.hpp"
+#include "interrupt.hpp"
+#include "state_check.hpp"
 
 namespace gr {
 
@@ -15,6 +18,17 @@ struct Span {
   double from, to;  // of the whole run, for progress
 };
 
+// The steps per sample as a real number, before it is known to fit a long.
+double steps_needed(double omega, const DriveSettings& ds, double dt_max) {
+  if (ds.steps_per_sample > 0) return static_cast<double>(ds.steps_per_sample);
+  const double period = 2 * M_PI / omega;
+  return std::max(1.0, std::ceil(period / (static_cast<double>(ds.samples) * dt_max) - 1e-9));
+}
+
+void check_interrupt(double omega) {
+  if (interrupt_signal()) throw interrupted_error("during omega = " + message_number(omega));
+}
+
 FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progress& progress, Span span) {
   const double period = 2 * M_PI / omega;
   // From the stiffest contact of the state as it is now: a sweep that goes on
@@ -22,9 +36,7 @@ FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progres
   const double dt_max = ds.dt > 0 ? ds.dt : drive_dt(s);
   // A whole number of steps per sample and of samples per cycle, so that the
   // measured window holds whole cycles exactly.
-  const long sps = ds.steps_per_sample > 0
-                       ? ds.steps_per_sample
-                       : std::max(1L, static_cast<long>(std::ceil(period / (ds.samples * dt_max) - 1e-9)));
+  const long sps = steps_per_sample(omega, ds, dt_max);
   s.dt = period / static_cast<double>(ds.samples * sps);
 
   PistonLoad load;
@@ -49,6 +61,7 @@ FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progres
   for (long c = 0; c < ds.transient; ++c) {
     run.run(ds.samples * sps);
     check_bounded(s, true);
+    check_interrupt(omega);
     report(c + 1);
   }
 
@@ -88,11 +101,17 @@ FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progres
       dx[j * n + i] = static_cast<float>(s.x[i] - x0[i]);
       dy[j * n + i] = static_cast<float>(s.y[i] - y0[i]);
     }
+    check_interrupt(omega);
     if ((j + 1) % static_cast<size_t>(ds.samples) == 0) {
       check_bounded(s, true);
       report(ds.transient + static_cast<long>((j + 1) / static_cast<size_t>(ds.samples)));
     }
   }
+  // With no force on the piston over the whole window the drive reached
+  // nothing: the piston left the packing.
+  const std::vector<double>& drive_line = ds.shear ? f.top_x : f.top_y;
+  if (std::all_of(drive_line.begin(), drive_line.end(), [](double v) { return v == 0.0; }))
+    throw simulation_error("the piston lost the packing: no force of the grains on it over the measured cycles");
 
   // delta r_i = max_t |r_i(t) - r_i(0)|, r_i(0) the mean position (DESIGN.md 2.6).
   f.mean_x.assign(n, 0.0);
@@ -118,9 +137,83 @@ FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progres
   return f;
 }
 
+// The settings as one line of text, every number exact: what a checkpoint
+// must share with the run that resumes it.
+std::string settings_text(const DriveSettings& ds) {
+  std::string s = std::string("mode=") + (ds.shear ? "shear" : "compress");
+  char buf[40];
+  std::snprintf(buf, sizeof buf, " A=%.17g", ds.amplitude);
+  s += buf;
+  s += " omega=";
+  for (size_t k = 0; k < ds.omegas.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%s%.17g", k ? "," : "", ds.omegas[k]);
+    s += buf;
+  }
+  std::snprintf(buf, sizeof buf, " dt=%.17g", ds.dt);
+  s += " transient=" + std::to_string(ds.transient) + " cycles=" + std::to_string(ds.cycles) +
+       " samples=" + std::to_string(ds.samples) + " independent=" + (ds.independent ? "1" : "0") + buf +
+       " steps_per_sample=" + std::to_string(ds.steps_per_sample);
+  return s;
+}
+
 }  // namespace
 
-DriveRecord sweep(const State& loaded, const DriveSettings& ds, Progress& progress, const SweepCallback& after_each) {
+long steps_per_sample(double omega, const DriveSettings& ds, double dt_max) {
+  const double k = steps_needed(omega, ds, dt_max);
+  if (!(k <= static_cast<double>(max_steps_per_sample)))
+    throw usage_error("--omega", "omega = " + message_number(omega) + " would need " + message_number(k) + " steps per sample");
+  return static_cast<long>(k);
+}
+
+void check_settings(const DriveSettings& ds, const State& loaded) {
+  const std::vector<double>& w = ds.omegas;
+  if (w.size() > static_cast<size_t>(max_frequencies))
+    throw usage_error("--omega", std::to_string(w.size()) + " frequencies, more than a record may hold (" +
+                                     std::to_string(max_frequencies) + ")");
+  std::vector<double> sorted = w;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t k = 1; k < sorted.size(); ++k)
+    if (sorted[k] == sorted[k - 1]) throw usage_error("--omega", message_number(sorted[k]) + " is given twice");
+  // A sweep goes on from frequency to frequency: upward as the paper does,
+  // or downward, but in one direction.
+  if (!ds.independent && w.size() > 2) {
+    const bool rising = w[1] > w[0];
+    for (size_t k = 2; k < w.size(); ++k)
+      if ((w[k] > w[k - 1]) != rising)
+        throw usage_error("--omega", "a sweep must rise or fall throughout, but " + message_number(w[k]) + " follows " +
+                                         message_number(w[k - 1]) + " (use --independent for frequencies in any order)");
+  }
+  if (ds.samples < min_samples_per_cycle)
+    throw usage_error("--samples", "must be at least " + std::to_string(min_samples_per_cycle) +
+                                       ", so that the drive line lies below the Nyquist frequency");
+  if (ds.cycles * ds.samples > max_samples)
+    throw usage_error("--cycles", "CYCLES x SAMPLES = " + std::to_string(ds.cycles * ds.samples) +
+                                      " samples per frequency, more than " + std::to_string(max_samples));
+  const double bytes = 8.0 * static_cast<double>(loaded.size()) * static_cast<double>(ds.cycles * ds.samples);
+  if (bytes > 8e9)
+    throw usage_error("--cycles", "the positions of " + std::to_string(loaded.size()) + " grains over " +
+                                      std::to_string(ds.cycles * ds.samples) + " samples need " + message_number(bytes / 1e9) +
+                                      " GB (at most 8): fewer cycles or samples");
+  const double period = contact_period(loaded, 0.0);
+  if (ds.dt > period / M_PI)
+    throw usage_error("--dt", message_number(ds.dt) + " exceeds the stability limit T/pi = " + message_number(period / M_PI) +
+                                  " of the state's stiffest contact (period T)");
+  // No mode of the packing lies above its contact frequency 2 pi / T.
+  const double omega_c = 2 * M_PI / period;
+  const double dt_max = ds.dt > 0 ? ds.dt : drive_dt(loaded);
+  for (double omega : w) {
+    if (omega > 100 * omega_c)
+      throw usage_error("--omega", "omega = " + message_number(omega) + " is more than 100 times the contact frequency " +
+                                       message_number(omega_c) + " of the state: no mode of the packing lies there");
+    const double steps = static_cast<double>(ds.transient + ds.cycles) * static_cast<double>(ds.samples) *
+                         steps_needed(omega, ds, dt_max);
+    if (!(steps <= 1e11))
+      throw usage_error("--omega", "omega = " + message_number(omega) + " would take " + message_number(steps) +
+                                       " steps at a step of " + message_number(dt_max) + " (at most 1e11)");
+  }
+}
+
+DriveRecord start_record(const State& loaded, const DriveSettings& ds) {
   DriveRecord rec;
   rec.mode = ds.shear ? "shear" : "compress";
   rec.amplitude = ds.amplitude;
@@ -129,28 +222,43 @@ DriveRecord sweep(const State& loaded, const DriveSettings& ds, Progress& progre
   rec.cycles = ds.cycles;
   rec.samples_per_cycle = ds.samples;
   rec.independent = ds.independent;
+  rec.input_digest = state_digest(loaded);
+  rec.settings = settings_text(ds);
   rec.state = loaded;
   rec.history = loaded.history;
-  State current = loaded;
+  return rec;
+}
+
+std::string cannot_resume(const DriveRecord& checkpoint, const DriveRecord& fresh) {
+  if (checkpoint.complete) return "it is a complete record, not a checkpoint";
+  if (checkpoint.input_digest != fresh.input_digest) return "it started from another input state";
+  if (checkpoint.settings != fresh.settings)
+    return "it was made with other settings (" + checkpoint.settings + ")";
+  return "";
+}
+
+void run_sweep(DriveRecord& rec, const State& loaded, const DriveSettings& ds, Progress& progress,
+               const SweepCallback& after_each) {
   const double count = static_cast<double>(ds.omegas.size());
-  for (size_t k = 0; k < ds.omegas.size(); ++k) {
-    State s = ds.independent ? loaded : current;
+  for (size_t k = rec.sweep.size(); k < ds.omegas.size(); ++k) {
+    State s = ds.independent ? loaded : rec.state;
     const double omega = ds.omegas[k];
     try {
       rec.sweep.push_back(measure(s, omega, ds, progress, {static_cast<double>(k) / count, (k + 1.0) / count}));
     } catch (const Error& e) {
-      char where[64];
-      std::snprintf(where, sizeof where, "at omega = %.6g: ", omega);
-      throw Error(e.code(), e.subject(), where + std::string(e.what()));
+      if (interrupt_signal()) throw;
+      throw Error(e.code(), e.subject(), "at omega = " + message_number(omega) + ": " + e.what());
     }
-    if (!ds.independent) {
-      current = s;
-      rec.state = s;
-    }
+    if (!ds.independent) rec.state = s;
     if (after_each) after_each(rec);
   }
   rec.complete = true;
   progress.finish();
+}
+
+DriveRecord sweep(const State& loaded, const DriveSettings& ds, Progress& progress, const SweepCallback& after_each) {
+  DriveRecord rec = start_record(loaded, ds);
+  run_sweep(rec, loaded, ds, progress, after_each);
   return rec;
 }
 

@@ -27,11 +27,36 @@ struct DriveSettings {
   long steps_per_sample = 0; // > 0: exactly this many steps per sample, overriding dt
 };
 
+// Refuses settings that cannot give a meaningful record for this state,
+// before any step is taken: frequencies repeated, out of order or beyond
+// the packing's contact frequencies, a step above the stability limit, a
+// run too long or too large to hold (usage_error naming the option).
+void check_settings(const DriveSettings& settings, const State& loaded);
+
+// The record of a sweep of loaded that has measured nothing yet.
+DriveRecord start_record(const State& loaded, const DriveSettings& settings);
+
+// Why a checkpoint cannot be continued into the sweep `fresh` starts (it
+// was made by other settings or from another state), or "" when it can.
+std::string cannot_resume(const DriveRecord& checkpoint, const DriveRecord& fresh);
+
 // Called after each frequency with the record so far (for checkpoints).
 using SweepCallback = std::function<void(const DriveRecord&)>;
 
+// Measures the frequencies rec does not hold yet, going on from where it
+// ended (or from loaded, with --independent), and marks it complete. Stops
+// with interrupted_error after the current sample once SIGINT or SIGTERM
+// is caught (lib/interrupt.hpp).
+void run_sweep(DriveRecord& rec, const State& loaded, const DriveSettings& settings, Progress& progress,
+               const SweepCallback& after_each);
+
+// The whole sweep from the start.
 DriveRecord sweep(const State& loaded, const DriveSettings& settings, Progress& progress,
                   const SweepCallback& after_each);
+
+// The steps per sample of a frequency: the fewest whole steps no longer
+// than dt_max (or settings.steps_per_sample when given).
+long steps_per_sample(double omega, const DriveSettings& settings, double dt_max);
 
 // Parses "w1,w2,..." or "start:stop:count" or "start:stop:count:log";
 // throws std::invalid_argument with a reason.

@@ -1,6 +1,7 @@
 // Errors carry the exit code a tool ends with; the tool wrapper prints them as
 // one line "tool: subject: message" (DESIGN.md 3).
 #pragma once
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -34,6 +35,18 @@ inline Error data_error(const std::string& subject, const std::string& message) 
 }
 inline Error simulation_error(const std::string& message) {
   return Error(exit_simulation, "", message);
+}
+
+// Throws data_error(subject, message) unless ok: a check of input data.
+inline void require(bool ok, const std::string& subject, const std::string& message) {
+  if (!ok) throw data_error(subject, message);
+}
+
+// A number as messages print it: six significant digits.
+inline std::string message_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 }  // namespace gr

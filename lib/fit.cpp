@@ -62,11 +62,6 @@ int jacobian(const gsl_vector* p, void* data, gsl_matrix* j) {
   return GSL_SUCCESS;
 }
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -79,7 +74,7 @@ PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, con
     if (!(x[i] > x[i - 1])) throw data_error(source, "the x column must rise strictly");
   const size_t top = static_cast<size_t>(std::max_element(y.begin(), y.end()) - y.begin());
   if (top == 0 || top == n - 1)
-    throw data_error(source, "the maximum is at the edge of the sweep (x = " + number(x[top]) +
+    throw data_error(source, "the maximum is at the edge of the sweep (x = " + message_number(x[top]) +
                                  "): extend the sweep past the peak");
   const double low = *std::min_element(y.begin(), y.end());
   const double level = low + 0.25 * (y[top] - low);
@@ -139,9 +134,9 @@ PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, con
 
   if (status != GSL_SUCCESS || !(f.height > 0) || !(f.width > 0) || !std::isfinite(f.omega0) ||
       f.omega0 < f.lo || f.omega0 > f.hi)
-    throw data_error(source, "no resonance peak resolved around x = " + number(x[top]) +
-                                 " (the fit did not settle inside the window " + number(f.lo) + " to " +
-                                 number(f.hi) + ")");
+    throw data_error(source, "no resonance peak resolved around x = " + message_number(x[top]) +
+                                 " (the fit did not settle inside the window " + message_number(f.lo) + " to " +
+                                 message_number(f.hi) + ")");
   f.q = f.omega0 / f.width;
   const double r0 = f.omega0_err / f.omega0, rw = f.width_err / f.width;
   f.q_err = f.q * std::sqrt(std::max(0.0, r0 * r0 + rw * rw - 2 * cov_w0 / (f.omega0 * f.width)));
@@ -155,7 +150,7 @@ PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double
   for (size_t i = 0; i < n; ++i) {
     if (!(x[i] > 0) || !(y[i] > 0) || !std::isfinite(x[i]) || !std::isfinite(y[i]))
       throw data_error(source, "a power law needs positive values; row " + std::to_string(i + 1) + " has x = " +
-                                   number(x[i]) + ", y = " + number(y[i]));
+                                   message_number(x[i]) + ", y = " + message_number(y[i]));
     lx[i] = std::log(x[i]);
     ly[i] = std::log(y[i]);
   }

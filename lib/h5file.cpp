@@ -2,6 +2,10 @@
 
 #include <hdf5_hl.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstdio>
 #include <cstring>
 
 #include "byte_stream.hpp"
@@ -52,13 +56,69 @@ H5Id::~H5Id() {
   if (id_ >= 0 && closer_) closer_(id_);
 }
 
+H5File::H5File(H5File&& o) noexcept
+    : file_(std::move(o.file_)),
+      bytes_(std::move(o.bytes_)),
+      source_(std::move(o.source_)),
+      written_(std::move(o.written_)) {
+  // The library holds a pointer to *written_, which moves with it.
+}
+
+H5File::~H5File() { file_ = H5Id(); }
+
+namespace {
+
+// The core driver's buffer goes through these (H5Pset_file_image_callbacks):
+// when the file is closed its final bytes are kept, not freed. (The
+// library's own image of a file still open, H5Fget_file_image, carries a
+// wrong superblock checksum in the 1.8 format.)
+struct Written {
+  std::string bytes;
+  size_t size = 0;
+};
+void* image_malloc(size_t size, H5FD_file_image_op_t, void* user) {
+  static_cast<Written*>(user)->size = size;
+  return std::calloc(1, size);
+}
+void* image_memcpy(void* dst, const void* src, size_t size, H5FD_file_image_op_t, void*) {
+  return std::memcpy(dst, src, size);
+}
+void* image_realloc(void* ptr, size_t size, H5FD_file_image_op_t, void* user) {
+  void* p = std::realloc(ptr, size);
+  if (p) static_cast<Written*>(user)->size = size;
+  return p;
+}
+herr_t image_free(void* ptr, H5FD_file_image_op_t op, void* user) {
+  Written* w = static_cast<Written*>(user);
+  if (ptr && op == H5FD_FILE_IMAGE_OP_FILE_CLOSE) w->bytes.assign(static_cast<const char*>(ptr), w->size);
+  std::free(ptr);
+  return 0;
+}
+void* udata_copy(void* user) { return user; }
+herr_t udata_free(void*) { return 0; }
+
+}  // namespace
+
+struct H5File::WrittenBytes : Written {};
+
 H5File H5File::create() {
   silence_hdf5();
+  H5File f;
+  f.written_ = std::make_unique<WrittenBytes>();
   H5Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  H5Pset_fapl_core(fapl.get(), 1 << 20, false);
+  H5Pset_fapl_core(fapl.get(), 1 << 16, false);
+  H5FD_file_image_callbacks_t callbacks = {image_malloc, image_memcpy, image_realloc, image_free,
+                                           udata_copy,   udata_free,   f.written_.get()};
+  H5Pset_file_image_callbacks(fapl.get(), &callbacks);
+  // Closing the file closes what is still open in it, so that image() has
+  // the final bytes at once.
+  H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG);
+  // The 1.8 file format: its superblock, object headers (attributes
+  // included), heaps and B-trees carry checksums that the library verifies
+  // on read, so a damaged file is an error rather than wrong numbers.
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18);
   H5Id fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   H5Pset_obj_track_times(fcpl.get(), false);
-  H5File f;
   f.file_ = H5Id(H5Fcreate("gr-tools-memory.h5", H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
   if (!f.file_.valid()) throw std::runtime_error("cannot create an in-memory HDF5 file");
   return f;
@@ -89,12 +149,18 @@ std::string H5File::format() const {
   return h5::read_attr_string(id(), "format", source_);
 }
 
-std::string H5File::image() const {
-  H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
-  ssize_t size = H5Fget_file_image(file_.get(), nullptr, 0);
-  if (size < 0) throw std::runtime_error("cannot take the HDF5 file image");
-  std::string bytes(static_cast<size_t>(size), '\0');
-  H5Fget_file_image(file_.get(), bytes.data(), bytes.size());
+std::string H5File::image() {
+  if (!written_) throw std::logic_error("image() of a file not made by create()");
+  file_ = H5Id();  // closing hands the final bytes to image_free
+  std::string bytes = std::move(written_->bytes);
+  written_.reset();
+  // The buffer runs to the driver's last increment; the file ends where its
+  // superblock (version 2, at 0) says: its end-of-file address, bytes 28-35.
+  uint64_t end = 0;
+  if (bytes.size() < 48 || bytes[8] != 2) throw std::runtime_error("unexpected HDF5 superblock");
+  for (int k = 7; k >= 0; --k) end = (end << 8) | static_cast<unsigned char>(bytes[28 + k]);
+  if (end > bytes.size()) throw std::runtime_error("HDF5 end of file past its image");
+  bytes.resize(end);
   return bytes;
 }
 
@@ -131,6 +197,11 @@ void write_doubles(hid_t loc, const std::string& name, const double* data, size_
   hsize_t dims[2] = {rows, cols};
   H5Id space(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose);
   H5Id dcpl = dataset_properties();
+  // One chunk with a Fletcher32 checksum, verified by every read.
+  if (rows > 0) {
+    H5Pset_chunk(dcpl.get(), cols ? 2 : 1, dims);
+    H5Pset_fletcher32(dcpl.get());
+  }
   H5Id set(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
            H5Dclose);
   if (!set.valid() || (rows > 0 && H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
@@ -188,7 +259,7 @@ std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t rows
                                  (cols ? " x " + std::to_string(cols) : std::string(" long")));
   std::vector<double> out(rows * (cols ? cols : 1));
   if (!out.empty() && H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    throw data_error(source, "cannot read " + object_name(loc, name) + " (truncated or damaged file?)");
+    throw data_error(source, "cannot read " + object_name(loc, name) + ": damaged (checksum) or truncated file");
   return out;
 }
 
@@ -199,6 +270,13 @@ void write_attr(hid_t loc, const std::string& name, const std::vector<double>& v
   H5Id space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose);
   H5Id attr(H5Acreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
   if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, values.data()) < 0)
+    throw std::runtime_error("cannot write attribute " + name);
+}
+
+void write_count(hid_t loc, const std::string& name, long value) {
+  H5Id space(H5Screate(H5S_SCALAR), H5Sclose);
+  H5Id attr(H5Acreate2(loc, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_LONG, &value) < 0)
     throw std::runtime_error("cannot write attribute " + name);
 }
 
@@ -227,7 +305,8 @@ std::vector<double> read_attr_doubles(hid_t loc, const std::string& name, size_t
   H5Id space(H5Aget_space(attr.get()), H5Sclose);
   H5Id type(H5Aget_type(attr.get()), H5Tclose);
   hssize_t n = H5Sget_simple_extent_npoints(space.get());
-  if (H5Tget_class(type.get()) != H5T_FLOAT || n != static_cast<hssize_t>(count))
+  const H5T_class_t kind = H5Tget_class(type.get());
+  if ((kind != H5T_FLOAT && kind != H5T_INTEGER) || n != static_cast<hssize_t>(count))
     throw data_error(source, "attribute " + name + " should be " + std::to_string(count) + " number(s)");
   std::vector<double> out(count);
   if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, out.data()) < 0) throw data_error(source, "cannot read attribute " + name);
@@ -236,6 +315,15 @@ std::vector<double> read_attr_doubles(hid_t loc, const std::string& name, size_t
 
 double read_attr_double(hid_t loc, const std::string& name, const std::string& source) {
   return read_attr_doubles(loc, name, 1, source)[0];
+}
+
+long read_count(hid_t loc, const std::string& name, long lo, long hi, const std::string& source) {
+  // Older layouts stored counts as doubles: read either, and check.
+  const double v = read_attr_double(loc, name, source);
+  if (!(v >= static_cast<double>(lo) && v <= static_cast<double>(hi)) || v != std::floor(v))
+    throw data_error(source, "attribute " + object_name(loc, name) + " should be a whole number from " +
+                                 std::to_string(lo) + " to " + std::to_string(hi));
+  return static_cast<long>(v);
 }
 
 std::string read_attr_string(hid_t loc, const std::string& name, const std::string& source) {
@@ -258,14 +346,15 @@ std::string read_attr_string(hid_t loc, const std::string& name, const std::stri
   return out;
 }
 
-void check_layout(hid_t loc, const std::string& format, int version, const std::string& source) {
+int check_layout(hid_t loc, const std::string& format, int oldest, int newest, const std::string& source) {
   if (!has_attr(loc, "format")) throw data_error(source, "no 'format' attribute: not a gr-tools file");
   const std::string found = read_attr_string(loc, "format", source);
   if (found != format) throw data_error(source, "layout '" + found + "' where a " + format + " was expected");
   const double v = read_attr_double(loc, "format_version", source);
-  if (v != version)
-    throw data_error(source, format + " format_version " + std::to_string(static_cast<int>(v)) +
-                                 " is not supported (this build reads " + std::to_string(version) + ")");
+  if (!(v >= oldest && v <= newest) || v != std::floor(v))
+    throw data_error(source, format + " format_version " + message_number(v) + " is not supported (this build reads " +
+                                 std::to_string(oldest) + " to " + std::to_string(newest) + ")");
+  return static_cast<int>(v);
 }
 
 void write_lines(hid_t loc, const std::string& name, const std::vector<std::string>& lines) {

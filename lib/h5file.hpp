@@ -3,6 +3,7 @@
 #pragma once
 #include <hdf5.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,11 @@ class H5Id {
 
 class H5File {
  public:
-  // An empty in-memory file, for writing.
+  H5File() = default;
+  H5File(H5File&& o) noexcept;
+  H5File& operator=(H5File&&) = delete;
+  ~H5File();
+  // An empty file in memory, for writing.
   static H5File create();
   // Opens a file image read-only; source names it in errors.
   static H5File open_image(const std::string& bytes, const std::string& source);
@@ -36,8 +41,9 @@ class H5File {
   static H5File read(const std::string& path);
   // The root's 'format' attribute; data_error when there is none.
   std::string format() const;
-  // The bytes of the file, ready to be written out.
-  std::string image() const;
+  // Closes a file made by create() and returns its bytes, ready to be
+  // written out; the file cannot be used after.
+  std::string image();
   hid_t id() const { return file_.get(); }
   const std::string& source() const { return source_; }
 
@@ -45,6 +51,8 @@ class H5File {
   H5Id file_;
   std::string bytes_;  // kept alive: the library reads the image in place
   std::string source_;
+  struct WrittenBytes;
+  std::unique_ptr<WrittenBytes> written_;  // of a file being written: its bytes once closed
 };
 
 // Reading and writing inside a file or group; every read throws data_error
@@ -70,13 +78,18 @@ size_t length(hid_t loc, const std::string& name, const std::string& source);
 void write_attr(hid_t loc, const std::string& name, double value);
 void write_attr(hid_t loc, const std::string& name, const std::vector<double>& values);
 void write_attr(hid_t loc, const std::string& name, const std::string& value);
+// A count, as a 64-bit integer.
+void write_count(hid_t loc, const std::string& name, long value);
+// A count in lo .. hi (stored as an integer, or as a double by older layouts).
+long read_count(hid_t loc, const std::string& name, long lo, long hi, const std::string& source);
 double read_attr_double(hid_t loc, const std::string& name, const std::string& source);
 std::vector<double> read_attr_doubles(hid_t loc, const std::string& name, size_t count,
                                       const std::string& source);
 std::string read_attr_string(hid_t loc, const std::string& name, const std::string& source);
 bool has_attr(hid_t loc, const std::string& name);
-// Checks the 'format' and 'format_version' attributes of a location.
-void check_layout(hid_t loc, const std::string& format, int version, const std::string& source);
+// Checks the 'format' and 'format_version' attributes of a location; the
+// version must lie in oldest .. newest, and is returned.
+int check_layout(hid_t loc, const std::string& format, int oldest, int newest, const std::string& source);
 // A list of lines as one text attribute, newline-terminated.
 void write_lines(hid_t loc, const std::string& name, const std::vector<std::string>& lines);
 std::vector<std::string> read_lines(hid_t loc, const std::string& name, const std::string& source);

@@ -3,6 +3,7 @@
 #include <boost/program_options.hpp>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -49,9 +50,17 @@ std::string dashed(const OptionSpec& o) {
   return s;
 }
 
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+
 std::string with_default(const OptionSpec& o) {
-  if (o.default_value.empty() || o.kind == OptionKind::flag) return o.doc;
-  return o.doc + " Default: " + o.default_value + ".";
+  std::string s = o.doc;
+  if (o.max < HUGE_VAL) s += " At most " + number_text(o.max) + ".";
+  if (!o.default_value.empty() && o.kind != OptionKind::flag) s += " Default: " + o.default_value + ".";
+  return s;
 }
 
 std::string wrap(const std::string& text, size_t indent, size_t width) {
@@ -105,6 +114,7 @@ void check_value(const std::string& tool, const OptionSpec& o, const std::string
       throw usage_error(subject, "must be positive, got " + v);
     if (o.bound == Bound::non_negative && !(x >= 0))
       throw usage_error(subject, "must not be negative, got " + v);
+    if (x > o.max) throw usage_error(subject, "must be at most " + number_text(o.max) + ", got " + v);
   }
   (void)tool;
 }
@@ -114,8 +124,9 @@ void check_value(const std::string& tool, const OptionSpec& o, const std::string
 OptionSpec output_option(const std::string& what) {
   return {"output", 'o', OptionKind::text, "-", "FILE",
           "Write " + what + " to FILE; - is standard output. The file appears only when "
-          "complete (written under a temporary name, then renamed).",
-          Bound::none};
+          "complete (written under a temporary name, then renamed); an existing FILE must be a regular file "
+          "(or a symlink to one, written through) and may not be an input.",
+          Bound::none, FileRole::output};
 }
 
 OptionSpec quiet_option() {
@@ -158,6 +169,20 @@ bool Args::given(const std::string& name) const {
 }
 
 bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
+
+std::vector<std::string> Args::input_files() const {
+  std::vector<std::string> files = inputs_.empty() ? std::vector<std::string>{"-"} : inputs_;
+  for (const auto& o : tool_->options)
+    if (o.role == FileRole::input && has(o.name)) files.push_back(values_.at(o.name));
+  return files;
+}
+
+std::vector<std::string> Args::output_files() const {
+  std::vector<std::string> files;
+  for (const auto& o : tool_->options)
+    if (o.role == FileRole::output && has(o.name)) files.push_back(values_.at(o.name));
+  return files;
+}
 
 std::string Args::effective() const {
   std::string s;

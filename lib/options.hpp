@@ -1,6 +1,7 @@
 // One table of options per tool: it drives parsing, --help and the man page,
 // so that the three cannot drift apart (STYLE.md, ripgrep's model).
 #pragma once
+#include <cmath>
 #include <map>
 #include <string>
 #include <utility>
@@ -10,6 +11,9 @@ namespace gr {
 
 enum class OptionKind { real, integer, text, flag };
 enum class Bound { none, positive, non_negative };
+// What a text option names: an output file (checked before the run: not an
+// input, not another output, not a device) or an input file.
+enum class FileRole { none, input, output };
 
 struct OptionSpec {
   std::string name;           // long name, without dashes
@@ -19,6 +23,8 @@ struct OptionSpec {
   std::string metavar;        // shown in help, e.g. "P"
   std::string doc;            // one paragraph
   Bound bound = Bound::none;
+  FileRole role = FileRole::none;
+  double max = HUGE_VAL;      // largest value a number may take
 };
 
 struct ManSection {
@@ -51,6 +57,9 @@ class Args {
   bool given(const std::string& name) const;  // on the command line
   bool has(const std::string& name) const;    // given or defaulted
   const std::vector<std::string>& inputs() const { return inputs_; }
+  // The files this run reads and writes, by the roles of the table.
+  std::vector<std::string> input_files() const;
+  std::vector<std::string> output_files() const;
   // The input argument, "-" for standard input when none was given.
   std::string input() const { return inputs_.empty() ? "-" : inputs_.front(); }
   const std::string& command_line() const { return command_line_; }

@@ -10,6 +10,7 @@
 
 #include "error.hpp"
 #include "integrator.hpp"
+#include "state_check.hpp"
 
 namespace gr {
 
@@ -162,6 +163,7 @@ State import_packing(const Table& grains, const std::string& source, const Impor
     if (s.x[i] <= s.walls.left || s.x[i] >= s.walls.right || s.y[i] <= s.walls.bottom || s.y[i] >= s.piston.y)
       throw data_error(source, "grain " + std::to_string(i) + " has its centre outside the box");
   s.piston.mass = piston_mass > 0 ? piston_mass : layer_mass(s);
+  check_state(s, source);
   s.dt = stable_dt(s, 0.0);
   return s;
 }

@@ -1,9 +1,11 @@
 #include "record.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "error.hpp"
 #include "h5file.hpp"
+#include "state_check.hpp"
 #include "state_io.hpp"
 
 namespace gr {
@@ -16,26 +18,7 @@ std::string group_name(size_t k) {
   return buf;
 }
 
-}  // namespace
-
-std::string record_image(const DriveRecord& r) {
-  H5File file = H5File::create();
-  hid_t root = file.id();
-  h5::write_attr(root, "format", std::string(record_format));
-  h5::write_attr(root, "format_version", static_cast<double>(record_format_version));
-  h5::write_attr(root, "mode", r.mode);
-  h5::write_attr(root, "amplitude", r.amplitude);
-  h5::write_attr(root, "drive_force", r.drive_force);
-  h5::write_attr(root, "transient_cycles", static_cast<double>(r.transient));
-  h5::write_attr(root, "measured_cycles", static_cast<double>(r.cycles));
-  h5::write_attr(root, "samples_per_cycle", static_cast<double>(r.samples_per_cycle));
-  h5::write_attr(root, "independent", r.independent ? 1.0 : 0.0);
-  h5::write_attr(root, "complete", r.complete ? 1.0 : 0.0);
-  h5::write_lines(root, "history", r.history);
-  {
-    H5Id state = h5::create_group(root, "state");
-    write_state(state.get(), r.state);
-  }
+void write_sweep(hid_t root, const DriveRecord& r) {
   H5Id sweep = h5::create_group(root, "sweep");
   for (size_t k = 0; k < r.sweep.size(); ++k) {
     const FrequencyRecord& f = r.sweep[k];
@@ -44,7 +27,7 @@ std::string record_image(const DriveRecord& r) {
     const size_t ns = f.time.size(), n = f.mean_x.size();
     h5::write_attr(id, "omega", f.omega);
     h5::write_attr(id, "dt", f.dt);
-    h5::write_attr(id, "steps_per_sample", static_cast<double>(f.steps_per_sample));
+    h5::write_count(id, "steps_per_sample", f.steps_per_sample);
     h5::write_attr(id, "start_time", f.start_time);
     h5::write_doubles(id, "time", f.time.data(), ns, 0);
     h5::write_pairs(id, "top_force", f.top_x, f.top_y);
@@ -54,40 +37,92 @@ std::string record_image(const DriveRecord& r) {
     h5::write_pairs(id, "mean_position", f.mean_x, f.mean_y);
     h5::write_doubles(id, "max_displacement", f.max_displacement.data(), n, 0);
   }
+}
+
+}  // namespace
+
+std::string record_image(const DriveRecord& r) {
+  H5File file = H5File::create();
+  hid_t root = file.id();
+  h5::write_attr(root, "format", std::string(record_format));
+  h5::write_count(root, "format_version", record_format_version);
+  h5::write_attr(root, "mode", r.mode);
+  h5::write_attr(root, "amplitude", r.amplitude);
+  h5::write_attr(root, "drive_force", r.drive_force);
+  h5::write_count(root, "transient_cycles", r.transient);
+  h5::write_count(root, "measured_cycles", r.cycles);
+  h5::write_count(root, "samples_per_cycle", r.samples_per_cycle);
+  h5::write_count(root, "independent", r.independent ? 1 : 0);
+  h5::write_count(root, "complete", r.complete ? 1 : 0);
+  h5::write_count(root, "frequencies", static_cast<long>(r.sweep.size()));
+  h5::write_attr(root, "input_digest", r.input_digest);
+  h5::write_attr(root, "sweep_settings", r.settings);
+  h5::write_lines(root, "history", r.history);
+  {
+    H5Id state = h5::create_group(root, "state");
+    write_state(state.get(), r.state);
+  }
+  write_sweep(root, r);
   return file.image();
 }
 
-DriveRecord record_of(const H5File& file) {
+namespace {
+
+void all_finite(const std::vector<double>& v, const std::string& what, const std::string& source) {
+  for (double x : v) require(std::isfinite(x), source, what + " holds a value that is not finite");
+}
+
+}  // namespace
+
+DriveRecord record_of(const H5File& file, bool allow_incomplete) {
   const std::string& source = file.source();
   hid_t root = file.id();
   if (file.format() == state_format)
     throw data_error(source, "a state, where a drive record was expected (make one with gr-drive)");
-  h5::check_layout(root, record_format, record_format_version, source);
+  const int version = h5::check_layout(root, record_format, 1, record_format_version, source);
   DriveRecord r;
   r.mode = h5::read_attr_string(root, "mode", source);
+  require(r.mode == "compress" || r.mode == "shear", source, "mode '" + r.mode + "' is neither compress nor shear");
   r.amplitude = h5::read_attr_double(root, "amplitude", source);
   r.drive_force = h5::read_attr_double(root, "drive_force", source);
-  r.transient = static_cast<long>(h5::read_attr_double(root, "transient_cycles", source));
-  r.cycles = static_cast<long>(h5::read_attr_double(root, "measured_cycles", source));
-  r.samples_per_cycle = static_cast<long>(h5::read_attr_double(root, "samples_per_cycle", source));
-  r.independent = h5::read_attr_double(root, "independent", source) != 0;
-  r.complete = h5::read_attr_double(root, "complete", source) != 0;
+  require(std::isfinite(r.amplitude) && r.amplitude >= 0 && std::isfinite(r.drive_force) && r.drive_force >= 0, source,
+       "amplitude and drive_force must be finite and not negative");
+  r.transient = h5::read_count(root, "transient_cycles", 0, max_cycles, source);
+  r.cycles = h5::read_count(root, "measured_cycles", 1, max_cycles, source);
+  // The drive line, bin CYCLES, must lie below the Nyquist bin.
+  r.samples_per_cycle = h5::read_count(root, "samples_per_cycle", min_samples_per_cycle, max_samples_per_cycle, source);
+  require(r.cycles * r.samples_per_cycle <= max_samples, source, "measured_cycles x samples_per_cycle is too large");
+  r.independent = h5::read_count(root, "independent", 0, 1, source) != 0;
+  r.complete = h5::read_count(root, "complete", 0, 1, source) != 0;
+  if (!r.complete && !allow_incomplete)
+    throw data_error(source, "an incomplete record (the checkpoint of an interrupted sweep): resume it with "
+                             "gr-drive --resume, or read it anyway with --allow-incomplete");
+  if (version >= 2) {
+    r.input_digest = h5::read_attr_string(root, "input_digest", source);
+    r.settings = h5::read_attr_string(root, "sweep_settings", source);
+  }
   {
     H5Id state = h5::open_group(root, "state", source);
     r.state = read_state(state.get(), source);
   }
   r.history = h5::read_lines(root, "history", source);
-  if (r.cycles <= 0 || r.samples_per_cycle <= 0) throw data_error(source, "measured_cycles and samples_per_cycle must be positive");
   const size_t ns = static_cast<size_t>(r.cycles * r.samples_per_cycle), n = r.state.size();
   H5Id sweep = h5::open_group(root, "sweep", source);
-  for (size_t k = 0; h5::exists(sweep.get(), group_name(k)); ++k) {
-    H5Id g = h5::open_group(sweep.get(), group_name(k), source);
+  // Version 1 has no count: its groups run until one is missing.
+  const long count = version >= 2 ? h5::read_count(root, "frequencies", 0, max_frequencies, source) : max_frequencies;
+  for (long k = 0; k < count; ++k) {
+    const std::string name = group_name(static_cast<size_t>(k));
+    if (version < 2 && !h5::exists(sweep.get(), name)) break;
+    H5Id g = h5::open_group(sweep.get(), name, source);
     hid_t id = g.get();
     FrequencyRecord f;
     f.omega = h5::read_attr_double(id, "omega", source);
     f.dt = h5::read_attr_double(id, "dt", source);
-    f.steps_per_sample = static_cast<long>(h5::read_attr_double(id, "steps_per_sample", source));
+    require(std::isfinite(f.omega) && f.omega > 0 && std::isfinite(f.dt) && f.dt > 0, source,
+         "/sweep/" + name + ": omega and dt must be positive and finite");
+    f.steps_per_sample = h5::read_count(id, "steps_per_sample", 1, max_steps_per_sample, source);
     f.start_time = h5::read_attr_double(id, "start_time", source);
+    require(std::isfinite(f.start_time), source, "/sweep/" + name + ": start_time is not finite");
     f.time = h5::read_doubles(id, "time", ns, 0, source);
     h5::read_pairs(id, "top_force", ns, source, f.top_x, f.top_y);
     h5::read_pairs(id, "bottom_force", ns, source, f.bottom_x, f.bottom_y);
@@ -95,11 +130,31 @@ DriveRecord record_of(const H5File& file) {
     f.contacts = h5::read_doubles(id, "contacts", ns, 0, source);
     h5::read_pairs(id, "mean_position", n, source, f.mean_x, f.mean_y);
     f.max_displacement = h5::read_doubles(id, "max_displacement", n, 0, source);
+    for (const auto* v : {&f.time, &f.top_x, &f.top_y, &f.bottom_x, &f.bottom_y, &f.piston_x, &f.piston_y, &f.contacts,
+                          &f.mean_x, &f.mean_y, &f.max_displacement})
+      all_finite(*v, "/sweep/" + name, source);
     r.sweep.push_back(std::move(f));
   }
+  if (version >= 2 && h5::exists(sweep.get(), group_name(static_cast<size_t>(count))))
+    throw data_error(source, "/sweep holds more frequencies than its count says");
   return r;
 }
 
-DriveRecord load_record(const std::string& path) { return record_of(H5File::read(path)); }
+DriveRecord load_record(const std::string& path, bool allow_incomplete) {
+  return record_of(H5File::read(path), allow_incomplete);
+}
+
+std::string mismatch(const DriveRecord& a, const DriveRecord& b) {
+  if (a.mode != b.mode) return "mode " + b.mode + " where the first record has " + a.mode;
+  if (a.amplitude != b.amplitude)
+    return "amplitude " + message_number(b.amplitude) + " where the first record has " + message_number(a.amplitude);
+  if (a.state.piston.static_load != b.state.piston.static_load)
+    return "load p = " + message_number(b.state.piston.static_load) + " where the first record has " +
+           message_number(a.state.piston.static_load);
+  if (packing_digest(a.state) != packing_digest(b.state)) return "another packing than the first record";
+  if (a.transient != b.transient || a.cycles != b.cycles || a.samples_per_cycle != b.samples_per_cycle)
+    return "another protocol (transient, cycles, samples) than the first record";
+  return "";
+}
 
 }  // namespace gr

@@ -39,6 +39,7 @@ Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int co
   const Spectrum top = power_spectrum(component == 0 ? f.top_x : f.top_y, interval);
   const Spectrum bottom = power_spectrum(component == 0 ? f.bottom_x : f.bottom_y, interval);
   const size_t k = static_cast<size_t>(r.cycles);
+  if (k + 1 >= top.power.size()) throw std::invalid_argument("the drive line lies at or above the Nyquist frequency");
   Transmission t;
   t.omega = f.omega;
   t.nu = top.nu[k];

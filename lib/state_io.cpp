@@ -4,22 +4,14 @@
 
 #include "error.hpp"
 #include "h5file.hpp"
+#include "state_check.hpp"
 
 namespace gr {
-
-namespace {
-
-void check_finite(const std::vector<double>& v, const std::string& what, const std::string& source) {
-  for (double x : v)
-    if (!std::isfinite(x)) throw data_error(source, what + " holds a value that is not finite");
-}
-
-}  // namespace
 
 void write_state(hid_t loc, const State& s) {
   const size_t n = s.size();
   h5::write_attr(loc, "format", std::string(state_format));
-  h5::write_attr(loc, "format_version", static_cast<double>(state_format_version));
+  h5::write_count(loc, "format_version", state_format_version);
   h5::write_attr(loc, "hertz_g", s.model.hertz_g);
   h5::write_attr(loc, "gamma_n", s.model.gamma_n);
   h5::write_attr(loc, "gamma_s", s.model.gamma_s);
@@ -53,7 +45,7 @@ void write_state(hid_t loc, const State& s) {
 }
 
 State read_state(hid_t loc, const std::string& source) {
-  h5::check_layout(loc, state_format, state_format_version, source);
+  h5::check_layout(loc, state_format, 1, state_format_version, source);
   State s;
   s.model.hertz_g = h5::read_attr_double(loc, "hertz_g", source);
   s.model.gamma_n = h5::read_attr_double(loc, "gamma_n", source);
@@ -74,6 +66,7 @@ State read_state(hid_t loc, const std::string& source) {
   hid_t g = grains.get();
   const size_t n = h5::length(g, "diameter", source);
   if (n == 0) throw data_error(source, "the state holds no grains");
+  if (n > max_grains) throw data_error(source, "/grains holds " + std::to_string(n) + " grains, more than a state may");
   h5::read_pairs(g, "position", n, source, s.x, s.y);
   h5::read_pairs(g, "velocity", n, source, s.vx, s.vy);
   s.angle = h5::read_doubles(g, "angle", n, 0, source);
@@ -81,10 +74,6 @@ State read_state(hid_t loc, const std::string& source) {
   s.diameter = h5::read_doubles(g, "diameter", n, 0, source);
   s.mass = h5::read_doubles(g, "mass", n, 0, source);
   s.inertia = h5::read_doubles(g, "inertia", n, 0, source);
-  for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.angle, &s.spin}) check_finite(*v, "/grains", source);
-  for (size_t i = 0; i < n; ++i)
-    if (!(s.diameter[i] > 0 && s.mass[i] > 0 && s.inertia[i] > 0))
-      throw data_error(source, "grain " + std::to_string(i) + " has a non-positive diameter, mass or inertia");
 
   H5Id walls = h5::open_group(loc, "walls", source);
   hid_t w = walls.get();
@@ -97,9 +86,7 @@ State read_state(hid_t loc, const std::string& source) {
   s.piston.vx = h5::read_attr_double(w, "piston_vx", source);
   s.piston.mass = h5::read_attr_double(w, "piston_mass", source);
   s.piston.static_load = h5::read_attr_double(w, "static_load", source);
-  if (!(s.walls.right > s.walls.left && s.piston.y > s.walls.bottom))
-    throw data_error(source, "the box is empty: walls left < right and bottom < piston_y are required");
-  if (!(s.piston.mass > 0)) throw data_error(source, "piston_mass must be positive");
+  check_state(s, source);
   return s;
 }
 

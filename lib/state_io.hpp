@@ -1,5 +1,6 @@
-// The state file (man/gr-state.5): layout "gr-state", version 1. A drive
-// record (gr-record) holds a state at /state, which is read in its place.
+// The state file (man/gr-state.5): layout "gr-state", version 2 (version 1,
+// without checksums, is read too). A drive record (gr-record) holds a state
+// at /state, which is read in its place.
 #pragma once
 #include <hdf5.h>
 
@@ -11,7 +12,9 @@
 namespace gr {
 
 inline constexpr const char* state_format = "gr-state";
-inline constexpr int state_format_version = 1;
+inline constexpr int state_format_version = 2;
+// More grains than any state may hold (10^8: 7 GB of grain data).
+inline constexpr size_t max_grains = 100000000;
 
 // Writes the state into a file or group location.
 void write_state(hid_t loc, const State& s);

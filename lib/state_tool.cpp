@@ -40,7 +40,7 @@ Model model_from(const Args& args) {
 OptionSpec report_option() {
   return {"report", 0, OptionKind::text, "", "FILE",
           "Also write the summary of the packing as a one-row TSV to FILE (columns in the SUMMARY section).",
-          Bound::none};
+          Bound::none, FileRole::output};
 }
 
 void write_state_outputs(const ToolSpec& tool, const Args& args, State& s) {

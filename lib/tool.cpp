@@ -3,6 +3,7 @@
 #include <iostream>
 #include <new>
 
+#include "byte_stream.hpp"
 #include "error.hpp"
 #include "version.hpp"
 
@@ -12,6 +13,7 @@ int run_tool(const ToolSpec& tool, int argc, char** argv, const std::function<vo
   try {
     Args args = parse_args(tool, argc, argv);
     if (args.exit_now()) return exit_ok;
+    check_outputs(args.output_files(), args.input_files());
     body(args);
     return exit_ok;
   } catch (const Error& e) {

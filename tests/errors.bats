@@ -3,16 +3,6 @@
 # usage, 1 for data; never an output file, partial or temporary.
 load helpers
 
-# fails CODE PATTERN CMD...: CMD exits with CODE and prints one line matching PATTERN.
-fails() {
-  local code=$1 pattern=$2
-  shift 2
-  run "$@"
-  [ "$status" -eq "$code" ] || { echo "exit $status, expected $code: $output" >&2; return 1; }
-  [ "${#lines[@]}" -eq 1 ] || { echo "expected one line, got: $output" >&2; return 1; }
-  [[ "$output" =~ $pattern ]] || { echo "message '$output' does not match '$pattern'" >&2; return 1; }
-}
-
 @test "bad options: N <= 0, p < 0, unknown, repeated, non-numeric; exit 2, no output" {
   fails 2 '^gr-pack: --grains: must be positive, got 0$' gr-pack -n 0 -o out.h5
   fails 2 '^gr-pack: --grains: must be positive' gr-pack -n -3 -o out.h5
@@ -45,11 +35,13 @@ fails() {
 @test "another layout, another version, a missing dataset or group: exit 1, no output" {
   gr-pack -q -n 20 -o good.h5
   gr-probe damage good.h5 other.h5 format gr-record
-  gr-probe damage good.h5 future.h5 version 2
+  gr-probe damage good.h5 future.h5 version 3
+  gr-probe damage good.h5 nan.h5 version nan
   gr-probe damage good.h5 nomass.h5 drop /grains/mass
   gr-probe damage good.h5 nowalls.h5 drop /walls
   fails 1 "^gr-load: other.h5: layout 'gr-record' where a gr-state was expected$" gr-load other.h5 -o out.h5
-  fails 1 '^gr-load: future.h5: gr-state format_version 2 is not supported' gr-load future.h5 -o out.h5
+  fails 1 '^gr-load: future.h5: gr-state format_version 3 is not supported \(this build reads 1 to 2\)$' gr-load future.h5 -o out.h5
+  fails 1 '^gr-load: nan.h5: gr-state format_version nan is not supported' gr-load nan.h5 -o out.h5
   fails 1 '^gr-load: nomass.h5: missing dataset /grains/mass$' gr-load nomass.h5 -o out.h5
   fails 1 '^gr-load: nowalls.h5: missing group /walls$' gr-load nowalls.h5 -o out.h5
   [ ! -e out.h5 ]

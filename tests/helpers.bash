@@ -1,7 +1,8 @@
 # Shared by the bats files: each test runs the real tools in a fresh
 # temporary directory (GMT's model), with the built tools first on PATH.
 ROOT="$(cd "$(dirname "${BATS_TEST_FILENAME}")/.." && pwd)"
-PATH="$ROOT/bin:$ROOT/build/tests:$PATH"
+# make test sets GR_BIN and GR_PROBE_DIR (the sanitized build's with SANITIZE=1).
+PATH="${GR_BIN:-$ROOT/bin}:${GR_PROBE_DIR:-$ROOT/build/tests}:$PATH"
 load '/usr/lib/bats/bats-support/load'
 load '/usr/lib/bats/bats-assert/load'
 
@@ -31,7 +32,17 @@ less_than() {
   awk -v a="$1" -v b="$2" 'BEGIN { if (a + 0 < b + 0) exit 0; printf "expected %s < %s\n", a, b > "/dev/stderr"; exit 1 }'
 }
 
-# no_output_left: nothing but the listed files in the directory (no partial or temporary output).
+# fails CODE PATTERN CMD...: CMD exits with CODE and prints one line matching PATTERN.
+fails() {
+  local code=$1 pattern=$2
+  shift 2
+  run "$@"
+  [ "$status" -eq "$code" ] || { echo "exit $status, expected $code: $output" >&2; return 1; }
+  [ "${#lines[@]}" -eq 1 ] || { echo "expected one line, got: $output" >&2; return 1; }
+  [[ "$output" =~ $pattern ]] || { echo "message '$output' does not match '$pattern'" >&2; return 1; }
+}
+
+# only_files: nothing but the listed files in the directory (no partial or temporary output).
 only_files() {
   local have want
   have=$(ls -A | sort | tr '\n' ' ')

@@ -19,9 +19,11 @@
 //       f_b = 0.004 + AB sin(w t + PB) + 0.2 AB sin(3 w t), 50 cycles x 64 samples
 //   gr-probe bumps STATE OUT X1 Y1 X2 Y2   a one-frequency record whose delta r_i
 //       are two Gaussian bumps (width 2, heights 1 and 0.7) on 0.01, at the grains
-//   gr-probe damage STATE OUT WHAT [VALUE]   a broken copy, for the error tests:
-//       WHAT = format (VALUE: the layout name), version (VALUE: a number) or
-//       drop (VALUE: a dataset path to remove)
+//   gr-probe damage FILE OUT WHAT ARGS   a broken copy, for the error tests:
+//       format NAME (the layout's name), version NUMBER, drop PATH (remove a
+//       dataset or group), attr PATH NUMBER[,NUMBER...] (an attribute, e.g.
+//       /hertz_g or /walls/piston_mass, set to doubles), text PATH STRING, element
+//       DATASET INDEX=NUMBER (one element of a dataset, flattened)
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
@@ -31,6 +33,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <hdf5_hl.h>
 
@@ -232,27 +235,55 @@ int bumps(const std::string& in, const std::string& out, double x1, double y1, d
   return 0;
 }
 
-int damage(const std::string& in, const std::string& out, const std::string& what, const std::string& value) {
-  std::string bytes = gr::read_all(in);
-  hid_t file = H5LTopen_file_image(bytes.data(), bytes.size(), H5LT_FILE_IMAGE_OPEN_RW);
+// Opens a copy of in as out, read-write, on disk (the library's image of a
+// file open for writing has a wrong superblock checksum), and applies what.
+int damage(const std::string& in, const std::string& out, const std::string& what, const std::string& a,
+           const std::string& b) {
+  gr::write_atomic(out, gr::read_all(in), true);
+  hid_t file = H5Fopen(out.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (file < 0) throw gr::data_error(in, "cannot open");
-  if (what == "format") {
-    H5Adelete(file, "format");
-    gr::h5::write_attr(file, "format", value);
-  } else if (what == "version") {
-    H5Adelete(file, "format_version");
-    gr::h5::write_attr(file, "format_version", std::atof(value.c_str()));
+  // PATH as an object and the name of an attribute on it.
+  auto split = [](const std::string& path, std::string& object, std::string& name) {
+    const size_t slash = path.rfind('/');
+    object = slash == 0 ? "/" : path.substr(0, slash);
+    name = path.substr(slash + 1);
+  };
+  std::string object, name;
+  if (what == "format" || what == "version" || what == "attr" || what == "text") {
+    if (what == "format" || what == "version") split(what == "format" ? "/format" : "/format_version", object, name);
+    else split(a, object, name);
+    const std::string& value = what == "format" || what == "version" ? a : b;
+    hid_t loc = H5Oopen(file, object.c_str(), H5P_DEFAULT);
+    H5Adelete(loc, name.c_str());
+    if (what == "format" || what == "text") gr::h5::write_attr(loc, name, value);
+    else {
+      std::vector<double> numbers;  // "v" or "v1,v2,..."
+      for (size_t at = 0; at <= value.size();) {
+        const size_t comma = std::min(value.find(',', at), value.size());
+        numbers.push_back(std::strtod(value.substr(at, comma - at).c_str(), nullptr));
+        at = comma + 1;
+      }
+      gr::h5::write_attr(loc, name, numbers);
+    }
+    H5Oclose(loc);
   } else if (what == "drop") {
-    if (H5Ldelete(file, value.c_str(), H5P_DEFAULT) < 0) throw gr::data_error(in, "no " + value);
+    if (H5Ldelete(file, a.c_str(), H5P_DEFAULT) < 0) throw gr::data_error(in, "no " + a);
+  } else if (what == "element") {
+    // DATASET INDEX=VALUE: one element, by its index in the flattened data.
+    hid_t set = H5Dopen2(file, a.c_str(), H5P_DEFAULT);
+    if (set < 0) throw gr::data_error(in, "no dataset " + a);
+    hid_t space = H5Dget_space(set);
+    std::vector<double> data(static_cast<size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+    const size_t eq = b.find('=');
+    data.at(std::stoul(b.substr(0, eq))) = std::strtod(b.c_str() + eq + 1, nullptr);
+    H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+    H5Sclose(space);
+    H5Dclose(set);
   } else {
     throw gr::usage_error(what, "unknown damage");
   }
-  H5Fflush(file, H5F_SCOPE_GLOBAL);
-  ssize_t size = H5Fget_file_image(file, nullptr, 0);
-  std::string image(static_cast<size_t>(size), '\0');
-  H5Fget_file_image(file, image.data(), image.size());
   H5Fclose(file);
-  gr::write_atomic(out, image, true);
   return 0;
 }
 
@@ -274,7 +305,8 @@ int main(int argc, char** argv) {
                    std::atof(argv[8]));
     if (what == "bumps" && argc == 8)
       return bumps(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]));
-    if (what == "damage" && argc == 6) return damage(argv[2], argv[3], argv[4], argv[5]);
+    if (what == "damage" && (argc == 6 || argc == 7))
+      return damage(argv[2], argv[3], argv[4], argv[5], argc == 7 ? argv[6] : "");
     if (what == "steps" && argc >= 4 && argc <= 7 && argc != 5)
       return time_steps(gr::load_state(argv[2]), std::atol(argv[3]), argc >= 6 ? std::atof(argv[4]) : 0.0,
                         argc >= 6 ? std::atof(argv[5]) : 0.0, argc == 7 ? std::atol(argv[6]) : -1);

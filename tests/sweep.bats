@@ -206,16 +206,3 @@ chain_resonance() {
   [[ "$output" =~ ^gr-drive:\ at\ omega\ =\ 0.05:\ unstable\ run:\ grain\ [0-9]+\ .*\ at\ t\ =\  ]]
   [ ! -e r.h5 ]
 }
-
-@test "an interrupted sweep keeps the frequencies it finished, marked incomplete" {
-  gr-pack -q -n 30 | gr-load -q > s.h5
-  # The first frequency takes milliseconds, the second far longer than the timeout.
-  run timeout -s INT 3 gr-drive -q --omega 0.5,0.00002 s.h5 -o part.h5
-  [ "$status" -ne 0 ]
-  run gr-spectrum part.h5 -o eta.tsv
-  assert_success
-  assert_output "gr-spectrum: part.h5: incomplete record (an interrupted sweep), 1 frequencies"
-  [ "$(wc -l < eta.tsv)" -eq 2 ]
-  [ "$(col eta.tsv omega)" = 0.5 ]
-  only_files s.h5 part.h5 eta.tsv
-}

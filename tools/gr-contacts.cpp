@@ -9,6 +9,7 @@
 #include "error.hpp"
 #include "h5file.hpp"
 #include "record.hpp"
+#include "record_tool.hpp"
 #include "state_io.hpp"
 #include "tool.hpp"
 #include "tsv.hpp"
@@ -32,7 +33,7 @@ gr::ToolSpec spec() {
       "number of rattlers.",
       "<Z_c> follows the paper's definition: the sum runs over all N grains, rattlers included, and counts "
       "grain-grain contacts only (a contact is an overlap, r_ij < (D_i + D_j) / 2)."};
-  t.options = {gr::output_option("the table"), gr::quiet_option()};
+  t.options = {gr::allow_incomplete_option(), gr::mix_option(), gr::output_option("the table"), gr::quiet_option()};
   t.examples = {{"gr-contacts sweep.h5", "<Z_c>(omega) of a sweep."},
                 {"gr-contacts loaded.h5 > grains.tsv", "Per-grain contacts of a state, and its rattlers."}};
   t.see_also = {"gr-drive(1)", "gr-spectrum(1)", "gr-state(5)", "gr-record(5)"};
@@ -77,13 +78,21 @@ int main(int argc, char** argv) {
 
     gr::Table table;
     table.columns = {"omega", "z_mean", "z_min", "z_max", "amplitude", "p"};
+    gr::DriveRecord first;
     for (const auto& path : inputs) {
       const gr::H5File file = gr::H5File::read(path);
       if (file.format() == gr::state_format) {
         if (inputs.size() > 1) throw gr::usage_error(path, "a state is read alone, not with other inputs");
         table = per_grain(gr::state_of(file), tool, args.flag("quiet"));
       } else {
-        per_frequency(gr::record_of(file), table);
+        gr::DriveRecord r = gr::read_record(file, args, tool.name);
+        if (&path == &inputs.front()) {
+          first = r;
+          first.sweep.clear();
+        } else {
+          gr::check_same_sweep(first, r, file.source(), args);
+        }
+        per_frequency(r, table);
       }
     }
     if (table.columns.front() == "omega") table.sort_by(0);

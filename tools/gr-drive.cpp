@@ -6,6 +6,7 @@
 #include "byte_stream.hpp"
 #include "drive.hpp"
 #include "error.hpp"
+#include "interrupt.hpp"
 #include "record.hpp"
 #include "state_io.hpp"
 #include "tool.hpp"
@@ -40,10 +41,22 @@ gr::ToolSpec spec() {
       "the piston position at its end. The step is the largest below --dt (default: the state's) that fits a "
       "whole number of times in a sample, so the measured window holds whole cycles exactly.",
       "The piston moves in y (and in x when shearing) under the static load, the drive and the grains. "
-      "Gravity is the state's (gr-load removes it by default). With -o FILE the record is rewritten after "
-      "each frequency, marked incomplete until the sweep ends, so an interrupted run keeps what it finished. "
-      "A run that becomes unstable (a value not finite, a grain out of the box) stops with a message naming "
-      "the frequency and time (exit 3)."};
+      "Gravity is the state's (gr-load removes it by default). The record appears under its name only when "
+      "the sweep is complete. After each frequency the record so far goes to a checkpoint, CHECKPOINT "
+      "(default FILE.partial for -o FILE; none for standard output unless given), marked incomplete. SIGINT "
+      "or SIGTERM end the sweep within a sample: the finished frequencies stay in the checkpoint and the tool "
+      "exits 130 or 143. With --resume the same command goes on from the checkpoint, if there is one, and "
+      "writes the record an uninterrupted run would have written, the same bit for bit in every dataset; a "
+      "checkpoint made with other settings or from another state is refused. The checkpoint is removed once "
+      "the record is written. No other tool reads a checkpoint unless told to (--allow-incomplete).",
+      "The settings are checked against the state before the first step: frequencies given twice, a sweep "
+      "that does not rise (or fall) throughout, a frequency more than 100 times the contact frequency 2 pi / T "
+      "of the state's stiffest contact, a --dt above the stability limit T/pi, more than 1e11 steps at one "
+      "frequency, or positions that would need more than 8 GB are refused (exit 2). A compressional drive "
+      "force A/10 above the static load p lifts the piston off the packing for part of each cycle: the tool "
+      "says so on standard error. A run that becomes unstable (a value not finite, a grain out of the box) or "
+      "whose piston loses the packing (no force on it over the measured cycles) stops with a message naming "
+      "the frequency (exit 3)."};
   t.options = {
       {"omega", 0, OptionKind::text, "", "LIST",
        "Angular drive frequencies: w1,w2,... or START:STOP:COUNT (evenly spaced) or START:STOP:COUNT:log. "
@@ -54,10 +67,12 @@ gr::ToolSpec spec() {
       {"mode", 0, OptionKind::text, "compress", "compress|shear", "Drive along y (compress) or x (shear).",
        Bound::none},
       {"transient", 0, OptionKind::integer, "20", "CYCLES", "Cycles discarded at each frequency.",
-       Bound::non_negative},
-      {"cycles", 0, OptionKind::integer, "50", "CYCLES", "Cycles recorded at each frequency.", Bound::positive},
+       Bound::non_negative, gr::FileRole::none, static_cast<double>(gr::max_cycles)},
+      {"cycles", 0, OptionKind::integer, "50", "CYCLES", "Cycles recorded at each frequency.", Bound::positive,
+       gr::FileRole::none, static_cast<double>(gr::max_cycles)},
       {"samples", 0, OptionKind::integer, "64", "N",
-       "Samples per cycle; the drive line is bin CYCLES of a spectrum of CYCLES x N samples.", Bound::positive},
+       "Samples per cycle, at least 3; the drive line is bin CYCLES of a spectrum of CYCLES x N samples.",
+       Bound::positive, gr::FileRole::none, static_cast<double>(gr::max_samples_per_cycle)},
       {"independent", 0, OptionKind::flag, "", "", "Start every frequency from the input state.", Bound::none},
       {"dt", 0, OptionKind::real, "0", "DT", "Largest time step; 0: a tenth of the period of the stiffest contact at the start of each frequency "
        "(see TIME STEP).",
@@ -65,7 +80,12 @@ gr::ToolSpec spec() {
       {"steps-per-sample", 0, OptionKind::integer, "0", "K",
        "Exactly K steps per sample (the step is then 2 pi / (omega SAMPLES K)), instead of the largest step "
        "below DT: K and 2K halve the step exactly, for convergence checks. 0: from DT.",
-       Bound::non_negative},
+       Bound::non_negative, gr::FileRole::none, static_cast<double>(gr::max_steps_per_sample)},
+      {"checkpoint", 0, OptionKind::text, "", "CHECKPOINT",
+       "Where the finished frequencies are kept while the sweep runs; default FILE.partial for -o FILE.",
+       Bound::none, gr::FileRole::output},
+      {"resume", 0, OptionKind::flag, "", "",
+       "Go on from the checkpoint of an interrupted run of the same command, if there is one.", Bound::none},
       gr::output_option("the drive record"),
       gr::quiet_option(),
   };
@@ -134,17 +154,50 @@ int main(int argc, char** argv) {
     ds.dt = args.real("dt");
     ds.steps_per_sample = args.integer("steps-per-sample");
     const std::string output = args.text("output");
+    const std::string checkpoint =
+        args.has("checkpoint") ? args.text("checkpoint") : output == "-" ? "" : output + ".partial";
+    if (args.flag("resume") && checkpoint.empty())
+      throw gr::usage_error("--resume", "needs a checkpoint to go on from: give -o FILE or --checkpoint");
+    if (!checkpoint.empty()) gr::check_outputs({output, checkpoint}, args.input_files());
+    const bool quiet = args.flag("quiet");
 
     gr::State loaded = gr::load_state(args.input());
+    gr::check_settings(ds, loaded);
+    if (!ds.shear && gr::drive_force_per_amplitude * ds.amplitude > loaded.piston.static_load && !quiet)
+      std::fprintf(stderr, "%s: the drive force A/10 = %.4g exceeds the static load p = %.4g: the piston leaves the "
+                           "packing for part of each cycle\n",
+                   tool.name.c_str(), gr::drive_force_per_amplitude * ds.amplitude, loaded.piston.static_load);
     loaded.history.push_back(gr::history_line(tool, args));
 
-    gr::Progress progress(tool.name, gr::stderr_is_terminal() && !args.flag("quiet"));
-    // A file output is rewritten after each frequency: an interruption keeps what was done.
-    auto checkpoint = [&](const gr::DriveRecord& partial) {
-      if (output != "-") gr::write_atomic(output, gr::record_image(partial), true);
+    gr::DriveRecord record = gr::start_record(loaded, ds);
+    if (args.flag("resume") && gr::file_exists(checkpoint)) {
+      gr::DriveRecord saved = gr::load_record(checkpoint, true);
+      const std::string why = gr::cannot_resume(saved, record);
+      if (!why.empty())
+        throw gr::data_error(checkpoint, "cannot be resumed by this run: " + why + "; remove it, or run without --resume");
+      record.sweep = std::move(saved.sweep);
+      record.state = std::move(saved.state);
+    }
+
+    gr::catch_interrupts();
+    gr::Progress progress(tool.name, gr::stderr_is_terminal() && !quiet);
+    auto keep = [&](const gr::DriveRecord& partial) {
+      if (!checkpoint.empty()) gr::write_atomic(checkpoint, gr::record_image(partial), true);
     };
-    gr::DriveRecord record = gr::sweep(loaded, ds, progress, checkpoint);
+    try {
+      gr::run_sweep(record, loaded, ds, progress, keep);
+    } catch (const gr::Error& e) {
+      if (!gr::interrupt_signal()) throw;
+      progress.finish();
+      const std::string kept = std::to_string(record.sweep.size()) + " of " + std::to_string(ds.omegas.size()) +
+                               " frequencies finished";
+      throw gr::Error(e.code(), "", e.what() + (": " + kept) +
+                                        (checkpoint.empty() || record.sweep.empty()
+                                             ? ", none kept"
+                                             : " and kept in " + checkpoint + "; the same command with --resume goes on"));
+    }
 
     gr::write_atomic(output, gr::record_image(record), true);
+    if (!checkpoint.empty()) gr::remove_file(checkpoint);
   });
 }

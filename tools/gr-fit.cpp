@@ -44,7 +44,7 @@ gr::ToolSpec spec() {
       {"curve", 0, OptionKind::text, "", "FILE",
        "With --peak, also write the fitted curve (columns X and Y, 200 points over the fitted window lo..hi) "
        "to FILE, for plotting.",
-       Bound::none},
+       Bound::none, gr::FileRole::output},
       gr::output_option("the fitted parameters"),
   };
   t.examples = {{"gr-spectrum sweep.h5 | gr-fit --peak", "omega_0 of a sweep."},

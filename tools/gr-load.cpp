@@ -27,9 +27,10 @@ gr::ToolSpec spec() {
       "the stiffest contact (a fortieth of the period of two small grains joined by the Hertz tangent "
       "stiffness 1.5 g delta^(1/2) of the largest overlap)."};
   t.options = {
-      {"pressure", 'p', OptionKind::real, "0.005", "P", "Total static force on the piston.",
+      {"pressure", 'p', OptionKind::real, "0.005", "P", "Total static force on the piston; 0 only with --gravity on.",
        Bound::non_negative},
-      {"increments", 0, OptionKind::integer, "10", "K", "Number of equal load increments.", Bound::positive},
+      {"increments", 0, OptionKind::integer, "10", "K", "Number of equal load increments.", Bound::positive,
+       gr::FileRole::none, 1e6},
       {"gravity", 0, OptionKind::text, "off", "on|off",
        "Whether the preparation's gravity stays on during loading and in the output.", Bound::none},
       {"piston-mass", 0, OptionKind::real, "0", "M", "Piston mass; 0 keeps the state's.", Bound::non_negative},
@@ -66,6 +67,9 @@ int main(int argc, char** argv) {
     const std::string gravity = args.text("gravity");
     if (gravity != "on" && gravity != "off") throw gr::usage_error("--gravity", "must be on or off, got '" + gravity + "'");
     ls.gravity = gravity == "on";
+    if (ls.p == 0 && !ls.gravity)
+      throw gr::usage_error("--pressure", "p = 0 with gravity off leaves nothing to hold the packing together: "
+                                          "give p > 0 or --gravity on");
     ls.piston_mass = args.real("piston-mass");
     ls.relax.ftol = args.real("ftol");
 

@@ -37,12 +37,15 @@ gr::ToolSpec spec() {
       "diameter (optionally vx, vy and spin), and the box is --box or the tightest box around the grains. "
       "Gravity is then (0, -GRAVITY)."};
   t.options = {
-      {"grains", 'n', OptionKind::integer, "700", "N", "Number of grains.", Bound::positive},
+      {"grains", 'n', OptionKind::integer, "700", "N", "Number of grains.", Bound::positive, gr::FileRole::none,
+       static_cast<double>(gr::max_grains)},
       {"ratio", 0, OptionKind::real, "1.4", "RATIO", "Diameter of the large grains over that of the small.",
        Bound::positive},
       {"large-fraction", 0, OptionKind::real, "0.5", "F", "Fraction of large grains (rounded to a whole number).",
        Bound::non_negative},
-      {"seed", 0, OptionKind::integer, "1", "SEED", "Seed of the random gas (GSL mt19937).", Bound::non_negative},
+      {"seed", 0, OptionKind::integer, "1", "SEED",
+       "Seed of the random gas (GSL mt19937, which takes 32-bit seeds).", Bound::non_negative, gr::FileRole::none,
+       4294967295.0},
       {"aspect", 0, OptionKind::real, "0.57", "H/W", "Height over width of the packed box.", Bound::positive},
       {"gravity", 0, OptionKind::real, "1e-4", "G_G",
        "Gravitational acceleration g_g of the preparation; the weight of grain i is m_i g_g.",
@@ -57,7 +60,7 @@ gr::ToolSpec spec() {
        "At rest when every grain's net force is below TOL times the mean grain-grain contact force.",
        Bound::positive},
       {"import", 0, OptionKind::text, "", "FILE", "Read the grains from a TSV instead of pouring them.",
-       Bound::none},
+       Bound::none, gr::FileRole::input},
       {"box", 0, OptionKind::text, "", "L,R,B,T",
        "With --import: left, right and bottom walls and the piston height.", Bound::none},
   };

@@ -6,6 +6,7 @@
 #include "byte_stream.hpp"
 #include "error.hpp"
 #include "record.hpp"
+#include "record_tool.hpp"
 #include "softspots.hpp"
 #include "spectrum.hpp"
 #include "tool.hpp"
@@ -37,14 +38,16 @@ gr::ToolSpec spec() {
        Bound::non_negative},
       {"omega", 0, OptionKind::real, "", "W", "The recorded frequency nearest W.", Bound::positive},
       {"peak", 0, OptionKind::text, "", "FILE", "The recorded frequency nearest omega0 of a gr-fit --peak table.",
-       Bound::none},
+       Bound::none, gr::FileRole::input},
       {"grid", 0, OptionKind::real, "0.5", "H", "Spacing of the map's grid.", Bound::positive},
       {"kernel", 0, OptionKind::real, "1", "SIGMA", "Width of the Gaussian kernel.", Bound::positive},
       {"sigmas", 0, OptionKind::real, "1.5", "K", "Default threshold: mean + K standard deviations of the map.",
        Bound::non_negative},
       {"threshold", 0, OptionKind::real, "", "T", "Absolute threshold for a soft spot, instead.",
        Bound::non_negative},
-      {"map", 0, OptionKind::text, "", "FILE", "Also write the map to FILE.", Bound::none},
+      {"map", 0, OptionKind::text, "", "FILE", "Also write the map to FILE.", Bound::none,
+       gr::FileRole::output},
+      gr::allow_incomplete_option(),
       gr::output_option("the soft spots"),
       gr::quiet_option(),
   };
@@ -76,8 +79,9 @@ int main(int argc, char** argv) {
       wanted = fit.rows[0][fit.column("omega0", path)];
     }
 
-    const gr::DriveRecord r = gr::load_record(args.input());
-    const std::string source = args.input() == "-" ? "standard input" : args.input();
+    const gr::H5File file = gr::H5File::read(args.input());
+    const gr::DriveRecord r = gr::read_record(file, args, tool.name);
+    const std::string& source = file.source();
     if (r.sweep.empty()) throw gr::data_error(source, "the record holds no frequency");
 
     size_t k = 0;

@@ -1,10 +1,12 @@
 // gr-spectrum: power spectra of the recorded wall forces and the
 // transmission eta = S_b / S_t at the drive frequency, per frequency.
+#include <cmath>
 #include <iostream>
 
 #include "byte_stream.hpp"
 #include "error.hpp"
 #include "record.hpp"
+#include "record_tool.hpp"
 #include "spectrum.hpp"
 #include "tool.hpp"
 #include "tsv.hpp"
@@ -36,6 +38,8 @@ gr::ToolSpec spec() {
       {"component", 0, OptionKind::text, "auto", "auto|x|y",
        "Force component analysed; auto: y when compressing, x when shearing.", Bound::none},
       {"full", 0, OptionKind::flag, "", "", "Write whole spectra rather than the drive line.", Bound::none},
+      gr::allow_incomplete_option(),
+      gr::mix_option(),
       gr::output_option("the table"),
       gr::quiet_option(),
   };
@@ -60,11 +64,15 @@ int main(int argc, char** argv) {
     gr::Table table;
     table.columns = full ? std::vector<std::string>{"omega", "nu", "S_t", "S_b"}
                          : std::vector<std::string>{"omega", "nu", "eta", "S_t", "S_b", "phase", "amplitude", "p"};
+    gr::DriveRecord first;
     for (const auto& path : inputs) {
-      const gr::DriveRecord r = gr::load_record(path);
-      if (!r.complete && !args.flag("quiet"))
-        std::cerr << tool.name << ": " << path << ": incomplete record (an interrupted sweep), "
-                  << r.sweep.size() << " frequencies\n";
+      const gr::H5File file = gr::H5File::read(path);
+      const gr::DriveRecord r = gr::read_record(file, args, tool.name);
+      if (&path == &inputs.front()) {
+        first = r;
+        first.sweep.clear();
+      }
+      else gr::check_same_sweep(first, r, file.source(), args);
       const int c = component == "x" ? 0 : component == "y" ? 1 : (r.mode == "shear" ? 0 : 1);
       for (const auto& f : r.sweep) {
         if (full) {
@@ -75,6 +83,9 @@ int main(int argc, char** argv) {
             table.rows.push_back({f.omega, top.nu[k], top.power[k], bottom.power[k]});
         } else {
           const gr::Transmission t = gr::transmission(r, f, c);
+          if (!std::isfinite(t.eta))
+            throw gr::data_error(file.source(), "eta is not finite at omega = " + std::to_string(f.omega) +
+                                                    ": no force on the top wall at the drive frequency");
           table.rows.push_back({t.omega, t.nu, t.eta, t.s_top, t.s_bottom, t.phase, r.amplitude,
                                 r.state.piston.static_load});
         }
