@@ -103,7 +103,10 @@ check:
 # sanitizers, and their seed corpora, made by the tools.
 FUZZ_READERS = state record table
 FUZZ_LIB = h5file byte_stream state state_io state_check record tsv
-FUZZ_FLAGS = -g -O1 -std=c++17 -fsanitize=address,undefined -fno-sanitize-recover=undefined
+# (UBSan's vptr check is left out: with ASan, clang 14 then corrupted a
+# reference on the stack when an error was thrown after a failed HDF5 call,
+# in the fuzz builds only; neither sanitizer alone did.)
+FUZZ_FLAGS = -g -O1 -std=c++17 -fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
 fuzz: $(FUZZ_READERS:%=build/fuzz/fuzz-%) $(FUZZ_READERS:%=build/fuzz/seeds-%/.made)
 build/fuzz/lib/%.o: lib/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)

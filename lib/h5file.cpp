@@ -25,11 +25,22 @@ void silence_hdf5() {
 }
 
 std::string object_name(hid_t loc, const std::string& name) {
-  char buf[512];
-  ssize_t n = H5Iget_name(loc, buf, sizeof buf);
-  std::string base = n > 0 ? std::string(buf, static_cast<size_t>(n)) : "";
+  char buf[512] = "";
+  // The name may be longer than buf (or, in a damaged file, nonsense): take
+  // what the library wrote, which it ends with a NUL.
+  const ssize_t n = H5Iget_name(loc, buf, sizeof buf);
+  std::string base = n > 0 ? std::string(buf, strnlen(buf, sizeof buf)) : "";
   if (base == "/") base.clear();
   return base + "/" + name;
+}
+
+// A group's links and attributes kept in its object header, which carries a
+// checksum, never moved to "dense" storage: the library keeps that in
+// fractal heaps whose blocks have none, so that a damaged byte there would
+// be read as a name, a number or an address.
+void keep_compact(hid_t group_properties) {
+  H5Pset_link_phase_change(group_properties, 65535, 65535);
+  H5Pset_attr_phase_change(group_properties, 65535, 65535);
 }
 
 // Dataset and attribute creation without timestamps, so that the same run
@@ -58,7 +69,6 @@ H5Id::~H5Id() {
 
 H5File::H5File(H5File&& o) noexcept
     : file_(std::move(o.file_)),
-      bytes_(std::move(o.bytes_)),
       source_(std::move(o.source_)),
       written_(std::move(o.written_)) {
   // The library holds a pointer to *written_, which moves with it.
@@ -113,12 +123,16 @@ H5File H5File::create() {
   // Closing the file closes what is still open in it, so that image() has
   // the final bytes at once.
   H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG);
-  // The 1.8 file format: its superblock, object headers (attributes
-  // included), heaps and B-trees carry checksums that the library verifies
-  // on read, so a damaged file is an error rather than wrong numbers.
-  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18);
+  // The 1.10 file format: its superblock and object headers (attributes and
+  // the place of each dataset's single chunk included) carry checksums that
+  // the library verifies on read, and the chunks carry Fletcher32, so a
+  // damaged file is an error rather than wrong numbers. (The 1.8 format
+  // indexes chunks by B-trees without checksums, which the library follows
+  // wherever a damaged one points.)
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110);
   H5Id fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   H5Pset_obj_track_times(fcpl.get(), false);
+  keep_compact(fcpl.get());
   f.file_ = H5Id(H5Fcreate("gr-tools-memory.h5", H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
   if (!f.file_.valid()) throw std::runtime_error("cannot create an in-memory HDF5 file");
   return f;
@@ -131,12 +145,15 @@ H5File H5File::open_image(const std::string& bytes, const std::string& source) {
   if (bytes.size() < 8 || std::memcmp(bytes.data(), signature, 8) != 0)
     throw data_error(source, "not an HDF5 file");
   H5File f;
-  f.bytes_ = bytes;
   f.source_ = source;
-  unsigned flags = H5LT_FILE_IMAGE_DONT_COPY | H5LT_FILE_IMAGE_DONT_RELEASE;
-  hid_t id = H5LTopen_file_image(f.bytes_.data(), f.bytes_.size(), flags);
-  if (id < 0) throw data_error(source, "HDF5 file is truncated or damaged");
-  f.file_ = H5Id(id, H5Fclose);
+  // The core driver takes a copy of the image (H5LTopen_file_image leaks a
+  // little at every open).
+  H5Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_core(fapl.get(), 1 << 16, false);
+  if (H5Pset_file_image(fapl.get(), const_cast<char*>(bytes.data()), bytes.size()) < 0)
+    throw std::runtime_error("cannot hand the file image to HDF5");
+  f.file_ = H5Id(H5Fopen("gr-tools-image.h5", H5F_ACC_RDONLY, fapl.get()), H5Fclose);
+  if (!f.file_.valid()) throw data_error(source, "HDF5 file is truncated or damaged");
   return f;
 }
 
@@ -155,9 +172,9 @@ std::string H5File::image() {
   std::string bytes = std::move(written_->bytes);
   written_.reset();
   // The buffer runs to the driver's last increment; the file ends where its
-  // superblock (version 2, at 0) says: its end-of-file address, bytes 28-35.
+  // superblock (version 3, at 0) says: its end-of-file address, bytes 28-35.
   uint64_t end = 0;
-  if (bytes.size() < 48 || bytes[8] != 2) throw std::runtime_error("unexpected HDF5 superblock");
+  if (bytes.size() < 48 || bytes[8] != 3) throw std::runtime_error("unexpected HDF5 superblock");
   for (int k = 7; k >= 0; --k) end = (end << 8) | static_cast<unsigned char>(bytes[28 + k]);
   if (end > bytes.size()) throw std::runtime_error("HDF5 end of file past its image");
   bytes.resize(end);
@@ -181,6 +198,7 @@ bool exists(hid_t loc, const std::string& path) {
 H5Id create_group(hid_t loc, const std::string& name) {
   H5Id gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
   H5Pset_obj_track_times(gcpl.get(), false);
+  keep_compact(gcpl.get());
   H5Id g(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
   if (!g.valid()) throw std::runtime_error("cannot create group " + name);
   return g;
@@ -329,7 +347,10 @@ long read_count(hid_t loc, const std::string& name, long lo, long hi, const std:
 std::string read_attr_string(hid_t loc, const std::string& name, const std::string& source) {
   H5Id attr = open_attr(loc, name, source);
   H5Id type(H5Aget_type(attr.get()), H5Tclose);
-  if (H5Tget_class(type.get()) != H5T_STRING) throw data_error(source, "attribute " + name + " is not a string");
+  H5Id space(H5Aget_space(attr.get()), H5Sclose);
+  // One string, of a sane size: the read below writes npoints x size bytes.
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Sget_simple_extent_npoints(space.get()) != 1)
+    throw data_error(source, "attribute " + name + " is not a string");
   if (H5Tis_variable_str(type.get()) > 0) {
     char* s = nullptr;
     H5Id mem(H5Tcopy(H5T_C_S1), H5Tclose);
@@ -339,7 +360,8 @@ std::string read_attr_string(hid_t loc, const std::string& name, const std::stri
     H5free_memory(s);
     return out;
   }
-  size_t size = H5Tget_size(type.get());
+  const size_t size = H5Tget_size(type.get());
+  if (size == 0 || size > (size_t{1} << 26)) throw data_error(source, "attribute " + name + " is not a string");
   std::string out(size, '\0');
   if (H5Aread(attr.get(), type.get(), out.data()) < 0) throw data_error(source, "cannot read attribute " + name);
   out.resize(std::strlen(out.c_str()));

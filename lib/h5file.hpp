@@ -49,7 +49,6 @@ class H5File {
 
  private:
   H5Id file_;
-  std::string bytes_;  // kept alive: the library reads the image in place
   std::string source_;
   struct WrittenBytes;
   std::unique_ptr<WrittenBytes> written_;  // of a file being written: its bytes once closed
