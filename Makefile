@@ -13,7 +13,7 @@ override CPPFLAGS += -Ilib -I/usr/include/hdf5/serial -I/usr/include/eigen3
 LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lboost_program_options -lgsl -lgslcblas -lfftw3 -lm
 
 DEBIAN_PACKAGES = g++ make libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev \
-  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools
+  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools python3-pandas
 
 TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots
 BINS = $(TOOLS:%=bin/%)

@@ -107,16 +107,42 @@ PackingSummary summarise(const State& s) {
   return m;
 }
 
+const Columns& summary_columns() {
+  static const Columns c = {
+      {"n", "1", "grains"},
+      {"width", "a0", "of the box, wall to wall"},
+      {"height", "a0", "of the box, bottom to piston"},
+      {"area_fraction", "1", "grain area over box area"},
+      {"bulk_area_fraction", "1",
+       "the same inside the box inset by two large diameters from every wall, measured on a grid of spacing 0.025"},
+      {"max_overlap", "a0",
+       "largest overlap of a contact; for a wall the overlap of the grain-image pair, twice the penetration"},
+      {"mean_contact_force", "f0", "mean g delta^1.5 over grain-grain contacts"},
+      {"max_residual", "f0", "largest net conservative force on a grain"},
+      {"mean_z", "1", "grain-grain contacts per grain, rattlers included"},
+      {"rattlers", "1", "grains with fewer than 2 contacts, walls counted"},
+      {"mean_z_backbone", "1", "mean grain-grain contacts of the other grains"},
+      {"top_grains", "1", "grains touching the piston"},
+      {"piston_force", "f0", "force of the grains on the piston, +y"},
+      {"bottom_force", "f0", "force of the grains on the bottom wall, -y"},
+      {"left_force", "f0", "force of the grains on the left wall, outward"},
+      {"right_force", "f0", "force of the grains on the right wall, outward"},
+      {"weight", "f0", "of all grains, -y"},
+      {"static_load", "f0", "p, the static load on the piston"},
+      {"kinetic_energy", "f0.a0", "of the grains, translation and rotation"},
+  };
+  return c;
+}
+
 Table summary_table(const PackingSummary& m) {
-  Table t;
-  t.columns = {"n",          "width",         "height",       "area_fraction", "bulk_area_fraction",
-               "max_overlap", "mean_contact_force", "max_residual", "mean_z",   "rattlers",
-               "mean_z_backbone", "top_grains", "piston_force", "bottom_force", "left_force",
-               "right_force", "weight",       "static_load",  "kinetic_energy"};
-  t.rows.push_back({m.n, m.width, m.height, m.area_fraction, m.bulk_area_fraction, m.max_overlap,
-                    m.mean_contact_force, m.max_residual, m.mean_z, m.rattlers, m.mean_z_backbone, m.top_grains,
-                    m.piston_force, m.bottom_force, m.left_force, m.right_force, m.weight, m.static_load,
-                    m.kinetic_energy});
+  Table t(summary_columns());
+  t.add({{"n", m.n}, {"width", m.width}, {"height", m.height}, {"area_fraction", m.area_fraction},
+         {"bulk_area_fraction", m.bulk_area_fraction}, {"max_overlap", m.max_overlap},
+         {"mean_contact_force", m.mean_contact_force}, {"max_residual", m.max_residual}, {"mean_z", m.mean_z},
+         {"rattlers", m.rattlers}, {"mean_z_backbone", m.mean_z_backbone}, {"top_grains", m.top_grains},
+         {"piston_force", m.piston_force}, {"bottom_force", m.bottom_force}, {"left_force", m.left_force},
+         {"right_force", m.right_force}, {"weight", m.weight}, {"static_load", m.static_load},
+         {"kinetic_energy", m.kinetic_energy}});
   return t;
 }
 

@@ -39,6 +39,8 @@ struct ContactCounts {
 ContactCounts count_contacts(const State& s);
 
 PackingSummary summarise(const State& s);
+// The table of gr-pack and gr-load --report, one row.
+const Columns& summary_columns();
 Table summary_table(const PackingSummary& m);
 std::string summary_line(const PackingSummary& m);
 

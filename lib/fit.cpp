@@ -170,4 +170,54 @@ PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double
   return f;
 }
 
+const Columns& peak_columns() {
+  static const Columns c = {
+      {"omega0", "X", "resonance omega_0: the X of the maximum of the fitted curve"},
+      {"omega0_err", "X", "standard error of omega0"},
+      {"width", "X", "full width at half height, half_left + half_right"},
+      {"width_err", "X", "standard error of width"},
+      {"Q", "1", "quality factor omega0 / width"},
+      {"Q_err", "1", "standard error of Q"},
+      {"half_left", "X", "half width below omega0"},
+      {"half_right", "X", "half width above omega0"},
+      {"height", "Y", "height of the peak over the baseline"},
+      {"baseline", "Y", "baseline of the fitted curve"},
+      {"lo", "X", "lowest X of the fitted window"},
+      {"hi", "X", "highest X of the fitted window"},
+      {"points", "1", "number of points fitted"},
+  };
+  return c;
+}
+
+void add_peak_row(Table& t, const PeakFit& f) {
+  t.add({{"omega0", f.omega0}, {"omega0_err", f.omega0_err}, {"width", f.width}, {"width_err", f.width_err},
+         {"Q", f.q}, {"Q_err", f.q_err}, {"half_left", f.half_left}, {"half_right", f.half_right},
+         {"height", f.height}, {"baseline", f.baseline}, {"lo", f.lo}, {"hi", f.hi},
+         {"points", static_cast<double>(f.points)}});
+}
+
+const Columns& power_law_columns() {
+  static const Columns c = {
+      {"beta", "1", "exponent of Y = c X^beta"},
+      {"beta_err", "1", "standard error of beta"},
+      {"c", "Y/X^beta", "prefactor c"},
+      {"c_err", "Y/X^beta", "standard error of c"},
+      {"points", "1", "number of points fitted"},
+  };
+  return c;
+}
+
+void resolve_units(Table& t, const std::string& x_unit, const std::string& y_unit) {
+  for (auto& u : t.units) {
+    if (u == "X") u = x_unit;
+    else if (u == "Y") u = y_unit;
+    else if (u == "Y/X^beta") u = "";  // depends on the fitted beta
+  }
+}
+
+void add_power_law_row(Table& t, const PowerLawFit& f) {
+  t.add({{"beta", f.beta}, {"beta_err", f.beta_err}, {"c", f.c}, {"c_err", f.c_err},
+         {"points", static_cast<double>(f.points)}});
+}
+
 }  // namespace gr

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "tsv.hpp"
+
 namespace gr {
 
 // eta(omega) = baseline + height / (1 + u^2), u = (omega - omega0) / h_left
@@ -35,5 +37,14 @@ struct PowerLawFit {
   size_t points = 0;
 };
 PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y, const std::string& source);
+
+// gr-fit's tables: one row of the fitted parameters. Units written "X" and
+// "Y" are those of the fitted columns: resolve_units puts them in ("" when
+// not known).
+const Columns& peak_columns();
+void add_peak_row(Table& t, const PeakFit& f);
+const Columns& power_law_columns();
+void add_power_law_row(Table& t, const PowerLawFit& f);
+void resolve_units(Table& t, const std::string& x_unit, const std::string& y_unit);
 
 }  // namespace gr

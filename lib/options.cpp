@@ -252,6 +252,7 @@ std::string render_man(const ToolSpec& tool) {
   for (const auto& sec : tool.sections) {
     s += ".SH " + upper(sec.title) + "\n";
     for (size_t i = 0; i < sec.paragraphs.size(); ++i) s += (i ? ".PP\n" : "") + roff(sec.paragraphs[i]) + "\n";
+    for (const auto& [tag, text] : sec.items) s += ".TP\n.B " + roff(tag) + "\n" + roff(text) + "\n";
   }
   s += ".SH UNITS\n" + roff(units_text) + "\n";
   s += ".SH EXIT STATUS\n" + roff(exit_text) + "\n";

@@ -24,6 +24,7 @@ struct OptionSpec {
 struct ManSection {
   std::string title;
   std::vector<std::string> paragraphs;
+  std::vector<std::pair<std::string, std::string>> items = {};  // tag, text: after the paragraphs
 };
 
 struct ToolSpec {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "record_columns.hpp"
+
 namespace gr {
 
 DisplacementMap displacement_map(const State& box, const FrequencyRecord& f, double spacing, double sigma) {
@@ -65,6 +67,43 @@ std::vector<SoftSpot> soft_spots(const DisplacementMap& m, double threshold) {
     }
   std::sort(spots.begin(), spots.end(), [](const SoftSpot& a, const SoftSpot& b) { return a.value > b.value; });
   return spots;
+}
+
+const Columns& spot_columns() {
+  static const Columns c = {
+      {"x", "a0", "position of the soft spot, a node of the map"},
+      {"y", "a0", "position of the soft spot, a node of the map"},
+      {"delta_r", "a0", "the map's value there"},
+      {"omega", "rad/t0", "the frequency mapped"},
+      amplitude_column(),
+      load_column(),
+  };
+  return c;
+}
+
+Table spot_table(const std::vector<SoftSpot>& spots, const DriveRecord& r, const FrequencyRecord& f) {
+  Table t(spot_columns());
+  for (const auto& s : spots)
+    t.add({{"x", s.x}, {"y", s.y}, {"delta_r", s.value}, {"omega", f.omega}, {"amplitude", r.amplitude},
+           {"p", r.state.piston.static_load}});
+  return t;
+}
+
+const Columns& map_columns() {
+  static const Columns c = {
+      {"x", "a0", "node of the grid"},
+      {"y", "a0", "node of the grid"},
+      {"delta_r", "a0", "kernel average of the grains' largest displacements delta r_i there"},
+  };
+  return c;
+}
+
+Table map_table(const DisplacementMap& m) {
+  Table t(map_columns());
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) t.add({{"x", m.x0 + i * m.spacing}, {"y", m.y0 + j * m.spacing}, {"delta_r", m.at(i, j)}});
+  t.block_rows = static_cast<size_t>(m.nx);
+  return t;
 }
 
 }  // namespace gr

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "record.hpp"
+#include "tsv.hpp"
 
 namespace gr {
 
@@ -28,5 +29,12 @@ std::vector<SoftSpot> soft_spots(const DisplacementMap& m, double threshold);
 
 // The default threshold: the map's mean plus k standard deviations.
 double map_threshold(const DisplacementMap& m, double k);
+
+// gr-softspots' tables: the spots found at frequency f of record r, and the
+// map, one block of rows per grid row.
+const Columns& spot_columns();
+Table spot_table(const std::vector<SoftSpot>& spots, const DriveRecord& r, const FrequencyRecord& f);
+const Columns& map_columns();
+Table map_table(const DisplacementMap& m);
 
 }  // namespace gr

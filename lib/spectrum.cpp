@@ -3,7 +3,10 @@
 #include <fftw3.h>
 
 #include <memory>
+#include <utility>
 #include <stdexcept>
+
+#include "record_columns.hpp"
 
 namespace gr {
 
@@ -34,10 +37,19 @@ Spectrum power_spectrum(const std::vector<double>& samples, double interval) {
   return s;
 }
 
-Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int component) {
+namespace {
+
+// The spectra of the forces on the top and bottom walls at one frequency.
+std::pair<Spectrum, Spectrum> wall_spectra(const DriveRecord& r, const FrequencyRecord& f, int component) {
   const double interval = 2 * M_PI / f.omega / static_cast<double>(r.samples_per_cycle);
-  const Spectrum top = power_spectrum(component == 0 ? f.top_x : f.top_y, interval);
-  const Spectrum bottom = power_spectrum(component == 0 ? f.bottom_x : f.bottom_y, interval);
+  return {power_spectrum(component == 0 ? f.top_x : f.top_y, interval),
+          power_spectrum(component == 0 ? f.bottom_x : f.bottom_y, interval)};
+}
+
+}  // namespace
+
+Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int component) {
+  const auto [top, bottom] = wall_spectra(r, f, component);
   const size_t k = static_cast<size_t>(r.cycles);
   Transmission t;
   t.omega = f.omega;
@@ -47,6 +59,42 @@ Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int co
   t.eta = t.s_bottom / t.s_top;
   t.phase = std::arg(bottom.coefficient[k] / top.coefficient[k]);
   return t;
+}
+
+const Columns& transmission_columns() {
+  static const Columns c = {
+      omega_column(),
+      {"nu", "1/t0", "drive frequency nu_d = omega / 2 pi, the centre of the drive bin"},
+      {"eta", "1", "transmission S_b(nu_d) / S_t(nu_d)"},
+      {"S_t", "f0^2", "power of the force on the top wall at nu_d"},
+      {"S_b", "f0^2", "power of the force on the bottom wall at nu_d"},
+      {"phase", "rad", "phase of f_b relative to f_t at nu_d, in (-pi, pi]"},
+      amplitude_column(),
+      load_column(),
+  };
+  return c;
+}
+
+void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component) {
+  const Transmission x = transmission(r, f, component);
+  t.add({{"omega", x.omega}, {"nu", x.nu}, {"eta", x.eta}, {"S_t", x.s_top}, {"S_b", x.s_bottom},
+         {"phase", x.phase}, {"amplitude", r.amplitude}, {"p", r.state.piston.static_load}});
+}
+
+const Columns& spectrum_columns() {
+  static const Columns c = {
+      omega_column(),
+      {"nu", "1/t0", "frequency of the bin"},
+      {"S_t", "f0^2", "power of the force on the top wall in the bin"},
+      {"S_b", "f0^2", "power of the force on the bottom wall in the bin"},
+  };
+  return c;
+}
+
+void add_spectrum_rows(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component) {
+  const auto [top, bottom] = wall_spectra(r, f, component);
+  for (size_t k = 0; k < top.nu.size(); ++k)
+    t.add({{"omega", f.omega}, {"nu", top.nu[k]}, {"S_t", top.power[k]}, {"S_b", bottom.power[k]}});
 }
 
 }  // namespace gr

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "record.hpp"
+#include "tsv.hpp"
 
 namespace gr {
 
@@ -27,5 +28,12 @@ struct Transmission {
 // The drive bin is bin CYCLES of the measured window (whole cycles).
 // component: 0 for x, 1 for y.
 Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int component);
+
+// gr-spectrum's table, one row per frequency of a record.
+const Columns& transmission_columns();
+void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component);
+// With --full, the whole spectra: one row per bin and frequency.
+const Columns& spectrum_columns();
+void add_spectrum_rows(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component);
 
 }  // namespace gr

@@ -39,7 +39,7 @@ Model model_from(const Args& args) {
 
 OptionSpec report_option() {
   return {"report", 0, OptionKind::text, "", "FILE",
-          "Also write the summary of the packing as a one-row TSV to FILE (columns in the SUMMARY section).",
+          "Also write the summary of the packing as a one-row table to FILE (see COLUMNS OF --REPORT).",
           Bound::none};
 }
 
@@ -49,26 +49,25 @@ void write_state_outputs(const ToolSpec& tool, const Args& args, State& s) {
   write_state(file.id(), s);
   const PackingSummary m = summarise(s);
   std::vector<OutputFile> outputs = {{args.text("output"), file.image(), true}};
-  if (args.has("report")) outputs.push_back({args.text("report"), format_tsv(summary_table(m)), false});
+  if (args.has("report")) {
+    Table report = summary_table(m);
+    report.history = s.history;
+    outputs.push_back({args.text("report"), format_tsv(report), false});
+  }
   write_outputs(outputs);
   if (!args.flag("quiet")) std::cerr << tool.name << ": " << summary_line(m) << "\n";
 }
 
 ManSection summary_section() {
-  return {"Summary",
-          {"After writing its state the tool prints one summary line on standard error (not with --quiet). "
-           "With --report FILE the same numbers go to FILE as a TSV with the columns: n (grains); width, "
-           "height (box, wall to wall and bottom to piston); area_fraction (grain area over box area); "
-           "bulk_area_fraction (the same inside the box inset by two large diameters from every wall, "
-           "measured on a grid of spacing 0.025); max_overlap (largest overlap of a contact; for a wall the "
-           "overlap of the grain-image pair, twice the penetration); mean_contact_force (mean g delta^1.5 "
-           "over grain-grain contacts); max_residual (largest net conservative force on a grain); mean_z "
-           "(grain-grain contacts per grain, rattlers included); rattlers (grains with fewer than 2 "
-           "contacts, walls counted); mean_z_backbone (mean grain-grain contacts of the other grains); "
-           "top_grains (grains touching the piston); piston_force (force of the grains on the piston, +y); "
-           "bottom_force (on the bottom wall, -y); left_force, right_force (outward, on the side walls); "
-           "weight (of all grains, -y); static_load (p); kinetic_energy.",
-           "All forces are conservative contact forces of the stored positions: velocities do not enter."}};
+  ManSection s = columns_section(
+      "Columns of --report",
+      "After writing its state the tool prints one summary line on standard error (not with --quiet). With "
+      "--report FILE the same numbers go to FILE as a table of one row (the history of the state comes "
+      "first). All forces are conservative contact forces of the stored positions: velocities do not enter. "
+      "The columns:",
+      summary_columns());
+  s.paragraphs.push_back(table_format);
+  return s;
 }
 
 }  // namespace gr

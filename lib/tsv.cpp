@@ -5,11 +5,80 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <sstream>
+#include <stdexcept>
 
+#include "byte_stream.hpp"
 #include "error.hpp"
 
 namespace gr {
+
+namespace {
+
+const char* units_prefix = "units:";
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> w;
+  for (std::string s; in >> s;) w.push_back(s);
+  return w;
+}
+
+bool is_number(const std::string& w) {
+  errno = 0;
+  char* end = nullptr;
+  std::strtod(w.c_str(), &end);
+  return end != w.c_str() && *end == '\0' && errno != ERANGE;
+}
+
+// "# units: omega [rad/t0] nu [1/t0] ..." -> unit of each named column.
+void read_units(const std::vector<std::string>& w, Table& t) {
+  for (size_t k = 1; k + 1 < w.size(); k += 2) {
+    const std::string& u = w[k + 1];
+    if (u.size() < 2 || u.front() != '[' || u.back() != ']') continue;
+    for (size_t c = 0; c < t.columns.size(); ++c)
+      if (t.columns[c] == w[k]) t.units[c] = u.substr(1, u.size() - 2);
+  }
+}
+
+}  // namespace
+
+Table::Table(const Columns& layout) {
+  for (const auto& c : layout) {
+    columns.push_back(c.name);
+    units.push_back(c.unit);
+  }
+}
+
+void Table::add(std::initializer_list<Cell> cells) {
+  if (cells.size() != columns.size())
+    throw std::logic_error("a row of " + std::to_string(cells.size()) + " values for " +
+                           std::to_string(columns.size()) + " columns");
+  std::vector<double> row(columns.size());
+  std::vector<bool> set(columns.size(), false);
+  for (const Cell& cell : cells) {
+    const auto it = std::find(columns.begin(), columns.end(), cell.first);
+    if (it == columns.end()) throw std::logic_error(std::string("a value for no column: ") + cell.first);
+    const size_t c = static_cast<size_t>(it - columns.begin());
+    if (set[c]) throw std::logic_error(std::string("two values for column ") + cell.first);
+    set[c] = true;
+    row[c] = cell.second;
+  }
+  rows.push_back(std::move(row));
+}
+
+void Table::add_column(const std::string& name, const std::string& unit, double value) {
+  columns.push_back(name);
+  units.resize(columns.size() - 1);
+  units.push_back(unit);
+  for (auto& row : rows) row.push_back(value);
+}
+
+void Table::add_history(const std::vector<std::string>& lines) {
+  for (const auto& line : lines)
+    if (std::find(history.begin(), history.end(), line) == history.end()) history.push_back(line);
+}
 
 size_t Table::column(const std::string& name, const std::string& source) const {
   for (size_t i = 0; i < columns.size(); ++i)
@@ -20,10 +89,10 @@ size_t Table::column(const std::string& name, const std::string& source) const {
 }
 
 bool Table::has_column(const std::string& name) const {
-  for (const auto& c : columns)
-    if (c == name) return true;
-  return false;
+  return std::find(columns.begin(), columns.end(), name) != columns.end();
 }
+
+std::string Table::unit_of(size_t c) const { return c < units.size() ? units[c] : ""; }
 
 void Table::sort_by(size_t c) {
   std::stable_sort(rows.begin(), rows.end(),
@@ -31,16 +100,26 @@ void Table::sort_by(size_t c) {
 }
 
 std::string format_tsv(const Table& t) {
-  std::string s = "#";
-  for (const auto& c : t.columns) s += " " + c;
+  std::string s;
+  for (std::string line : t.history) {
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    s += "# " + line + "\n";
+  }
+  std::string units;
+  for (size_t c = 0; c < t.columns.size(); ++c)
+    if (!t.unit_of(c).empty()) units += " " + t.columns[c] + " [" + t.unit_of(c) + "]";
+  if (!units.empty()) s += std::string("# ") + units_prefix + units + "\n";
+  for (size_t c = 0; c < t.columns.size(); ++c) s += (c ? "\t" : "") + t.columns[c];
   s += "\n";
   char buf[32];
-  for (const auto& row : t.rows) {
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    const auto& row = t.rows[r];
     for (size_t i = 0; i < row.size(); ++i) {
       std::snprintf(buf, sizeof buf, "%.12g", row[i]);
       s += (i ? "\t" : "") + std::string(buf);
     }
     s += "\n";
+    if (t.block_rows && (r + 1) % t.block_rows == 0) s += "\n";
   }
   return s;
 }
@@ -48,29 +127,46 @@ std::string format_tsv(const Table& t) {
 Table parse_tsv(const std::string& text, const std::string& source) {
   Table t;
   std::istringstream in(text);
+  std::vector<std::string> comments;
+  std::vector<std::string> units;  // the words of a units line
   std::string line;
   long number = 0;
   bool header = false;
   while (std::getline(in, line)) {
     ++number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
     if (line[0] == '#') {
-      // The first comment line names the columns; later ones are comments.
-      if (!header) {
-        std::istringstream names(line.substr(1));
-        for (std::string w; names >> w;) t.columns.push_back(w);
-        header = true;
-      }
+      if (header) continue;  // a comment among the rows
+      std::string body = line.substr(1);
+      if (!body.empty() && body[0] == ' ') body.erase(0, 1);
+      const std::vector<std::string> w = words(body);
+      if (!w.empty() && w[0] == units_prefix) units = w;
+      else comments.push_back(body);
       continue;
     }
-    if (!header) throw data_error(source, "line " + std::to_string(number) + ": data before the '# names' header");
-    std::istringstream fields(line);
+    std::vector<std::string> fields = words(line);
+    if (!header) {
+      header = true;
+      // A line with numbers before any line of names: the first layout, whose
+      // first comment line names the columns.
+      if (std::any_of(fields.begin(), fields.end(), is_number)) {
+        if (comments.empty())
+          throw data_error(source, "line " + std::to_string(number) + ": data before the header line of names");
+        t.columns = words(comments.front());
+        comments.erase(comments.begin());
+        t.old_layout = true;
+      } else {
+        t.columns = fields;
+        continue;
+      }
+    }
     std::vector<double> row;
-    for (std::string w; fields >> w;) {
+    for (const std::string& w : fields) {
       errno = 0;
       char* end = nullptr;
       double v = std::strtod(w.c_str(), &end);
-      if (*end != '\0' || errno == ERANGE)
+      if (end == w.c_str() || *end != '\0' || errno == ERANGE)
         throw data_error(source, "line " + std::to_string(number) + ": '" + w + "' is not a number");
       row.push_back(v);
     }
@@ -79,8 +175,44 @@ Table parse_tsv(const std::string& text, const std::string& source) {
                                    " fields where the header names " + std::to_string(t.columns.size()));
     t.rows.push_back(std::move(row));
   }
-  if (!header) throw data_error(source, "no '# names' header line: not a gr-tools table");
+  if (!header) {
+    // No line but comments: a table of the first layout with no rows.
+    if (comments.empty()) throw data_error(source, "no header line of column names: not a table");
+    t.columns = words(comments.front());
+    comments.erase(comments.begin());
+    t.old_layout = true;
+  }
+  if (t.columns.empty()) throw data_error(source, "no header line of column names: not a table");
+  t.units.assign(t.columns.size(), "");
+  read_units(units, t);
+  t.history = comments;
   return t;
+}
+
+Table read_table(const std::string& path, const std::string& tool) {
+  const std::string source = path == "-" ? "standard input" : path;
+  Table t = parse_tsv(read_all(path), source);
+  if (t.old_layout)
+    std::cerr << tool << ": " << source
+              << ": warning: old table layout ('# name ...' header), read for this version only; "
+                 "write the names as a plain first line instead\n";
+  return t;
+}
+
+const char* const table_format =
+    "Tables are tab-separated text: first '#' comment lines, the history of the inputs (one line per tool "
+    "that made them, with its version and command line) and of this command, then '# units: name [unit] "
+    "...'; then one line of column names (see COLUMNS), then one line of numbers per row. pandas "
+    "(read_csv(f, sep=\"\\t\", comment=\"#\")), R (read.delim(f, comment.char=\"#\")), gnuplot (set "
+    "datafile columnheaders; using \"omega\":\"eta\") and awk read the columns by name. Units: a0 length, t0 "
+    "time, m0 mass, f0 = m0 a0 / t0^2 force (see UNITS), rad, and 1 for a pure number or a count.";
+
+ManSection columns_section(const std::string& title, const std::string& intro, const Columns& layout) {
+  ManSection s;
+  s.title = title;
+  s.paragraphs = {intro};
+  for (const auto& c : layout) s.items.push_back({c.name + " [" + c.unit + "]", c.meaning});
+  return s;
 }
 
 }  // namespace gr

@@ -31,7 +31,7 @@ $(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv bin/gr-fit
 	bin/gr-fit --peak $< --curve $(DEMO_DIR)/curve.tsv -o $@
 
 $(DEMO_DIR)/eta.png: pipelines/demo.gp $(DEMO_DIR)/eta.tsv $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv
-	gnuplot -e "dir='$(DEMO_DIR)'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'" pipelines/demo.gp
+	gnuplot -e "dir='$(DEMO_DIR)'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'; tsv='$(TSV_AWK)'" pipelines/demo.gp
 
 demo: $(DEMO_DIR)/eta.png
-	@awk 'NR == 2 { printf "omega_0 = %.5g +- %.2g (Q = %.3g) at p = $(DEMO_P), A = $(DEMO_A), N = $(DEMO_N); figure: $(DEMO_DIR)/eta.png\n", $$1, $$2, $$5 }' $(DEMO_DIR)/peak.tsv
+	@$(TSV_AWK) 'data { printf "omega_0 = %.5g +- %.2g (Q = %.3g) at p = $(DEMO_P), A = $(DEMO_A), N = $(DEMO_N); figure: $(DEMO_DIR)/eta.png\n", v("omega0"), v("omega0_err"), v("Q") }' $(DEMO_DIR)/peak.tsv

@@ -7,13 +7,15 @@ figure5_HIGH = 0.030
 
 # p, omega_0 at both amplitudes with errors, and their difference with its error.
 $(figure5_DIR)/delta-omega0.tsv: $$(foreach p,$$(figure5_P),$(figure5_DIR)/peak-$$p-$(figure5_LOW).tsv $(figure5_DIR)/peak-$$p-$(figure5_HIGH).tsv)
-	{ echo "# p omega0_low omega0_low_err omega0_high omega0_high_err delta delta_err"; \
+	{ echo "# units: p [f0] omega0_low [rad/t0] omega0_low_err [rad/t0] omega0_high [rad/t0] omega0_high_err [rad/t0] delta [rad/t0] delta_err [rad/t0]"; \
+	  printf 'p\tomega0_low\tomega0_low_err\tomega0_high\tomega0_high_err\tdelta\tdelta_err\n'; \
 	  for p in $(figure5_P); do \
-	    paste <(awk 'NR == 2' $(figure5_DIR)/peak-$$p-$(figure5_LOW).tsv) <(awk 'NR == 2' $(figure5_DIR)/peak-$$p-$(figure5_HIGH).tsv) | \
-	    awk -v p=$$p -F '\t' '{ n = NF / 2; if ($$1 == "nan" || $$(n + 1) == "nan") next; \
-	      printf "%s\t%s\t%s\t%s\t%s\t%.8g\t%.3g\n", p, $$1, $$2, $$(n + 1), $$(n + 2), $$1 - $$(n + 1), sqrt($$2 * $$2 + $$(n + 2) * $$(n + 2)) }'; \
+	    $(TSV_AWK) -v p=$$p 'FNR == 1 { k++ } data { w[k] = v("omega0"); e[k] = v("omega0_err") } \
+	      END { if (w[1] == "nan" || w[2] == "nan") exit; \
+	        printf "%s\t%s\t%s\t%s\t%s\t%.8g\t%.3g\n", p, w[1], e[1], w[2], e[2], w[1] - w[2], sqrt(e[1] * e[1] + e[2] * e[2]) }' \
+	      $(figure5_DIR)/peak-$$p-$(figure5_LOW).tsv $(figure5_DIR)/peak-$$p-$(figure5_HIGH).tsv; \
 	  done; } > $@
 
 $(eval $(call draw_figure,figure5,figure5,$(figure5_DIR)/delta-omega0.tsv,))
 figure5::
-	@awk 'NR > 1 { printf "  p = %s: Delta omega_0 = %.4g +- %.2g\n", $$1, $$6, $$7 }' $(figure5_DIR)/delta-omega0.tsv
+	@$(TSV_AWK) 'data { printf "  p = %s: Delta omega_0 = %.4g +- %.2g\n", v("p"), v("delta"), v("delta_err") }' $(figure5_DIR)/delta-omega0.tsv

@@ -5,10 +5,10 @@ figure6_DIR = $(STUDY)/figure6
 
 # <Z_c> at the recorded frequency nearest omega_0, for every A at load p.
 $(figure6_DIR)/zc-vs-a-%.tsv: $$(foreach a,$$(figure6_A),$(figure6_DIR)/peak-$$*-$$a.tsv $(figure6_DIR)/contacts-$$*-$$a.tsv)
-	{ echo "# amplitude p omega0 z_c"; \
+	{ echo "# units: amplitude [f0] p [f0] omega0 [rad/t0] z_c [1]"; printf 'amplitude\tp\tomega0\tz_c\n'; \
 	  for a in $(figure6_A); do \
-	    w=$$(awk 'NR == 2 { print $$1 }' $(figure6_DIR)/peak-$*-$$a.tsv); [ "$$w" = nan ] && continue; \
-	    awk -v w=$$w -v a=$$a -v p=$* 'NR > 1 { d = $$1 - w; if (d < 0) d = -d; if (!n++ || d < best) { best = d; z = $$2 } } \
+	    w=$$($(TSV_AWK) 'data { print v("omega0"); exit }' $(figure6_DIR)/peak-$*-$$a.tsv); [ "$$w" = nan ] && continue; \
+	    $(TSV_AWK) -v w=$$w -v a=$$a -v p=$* 'data { d = v("omega") - w; if (d < 0) d = -d; if (!n++ || d < best) { best = d; z = v("z_mean") } } \
 	      END { printf "%s\t%s\t%s\t%s\n", a, p, w, z }' $(figure6_DIR)/contacts-$*-$$a.tsv; \
 	  done; } > $@
 
@@ -17,4 +17,4 @@ figure6_DATA = $(foreach a,$(figure6_A),$(figure6_DIR)/eta-$(figure6_PANEL)-$a.t
 
 $(eval $(call draw_figure,figure6,figure6,$(figure6_DATA),alist='$(figure6_A)'; plist='$(figure6_P)'; panel='$(figure6_PANEL)'))
 figure6::
-	@for p in $(figure6_P); do awk -v p=$$p 'NR > 1 { s = s sprintf(" A=%s:%.3f", $$1, $$4) } END { print "  <Z_c(omega_0)> at p = " p ":" s }' $(figure6_DIR)/zc-vs-a-$$p.tsv; done
+	@for p in $(figure6_P); do $(TSV_AWK) -v p=$$p 'data { s = s sprintf(" A=%s:%.3f", v("amplitude"), v("z_c")) } END { print "  <Z_c(omega_0)> at p = " p ":" s }' $(figure6_DIR)/zc-vs-a-$$p.tsv; done

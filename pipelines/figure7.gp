@@ -1,4 +1,5 @@
 # Figure 7 from pipelines/figure7.mk: delta r maps at omega_0 with soft spots.
+set datafile columnheaders
 do for [term_name in "pngcairo pdfcairo"] {
   if (term_name eq "pngcairo") { set terminal pngcairo size 1400,1000 font ",11"; set output dir."/figure7.png" }
   else { set terminal pdfcairo size 14in,10in font ",11"; set output dir."/figure7.pdf" }
@@ -8,8 +9,8 @@ do for [term_name in "pngcairo pdfcairo"] {
   do for [i = 1:words(alist)] {
     a = word(alist, i)
     set title sprintf("(%c) A = %s", 96 + i, a)
-    splot sprintf("%s/map-%s-%s.tsv", dir, panel, a) using 1:2:3 with pm3d notitle, \
-          sprintf("%s/spots-%s-%s.tsv", dir, panel, a) using 1:2:3 with points pt 6 ps 2 lc rgb "black" title "soft spots"
+    splot sprintf("%s/map-%s-%s.tsv", dir, panel, a) using "x":"y":"delta_r" with pm3d notitle, \
+          sprintf("%s/spots-%s-%s.tsv", dir, panel, a) using "x":"y":"delta_r" with points pt 6 ps 2 lc rgb "black" title "soft spots"
   }
   unset multiplot
   set output

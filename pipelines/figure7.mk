@@ -6,14 +6,14 @@ $(eval $(call study_rules,figure7,compress))
 figure7_DIR = $(STUDY)/figure7
 
 $(figure7_DIR)/spots-%.tsv $(figure7_DIR)/map-%.tsv &: $(figure7_DIR)/sweep-%.h5 $(figure7_DIR)/peak-%.tsv bin/gr-softspots
-	if [ "$$(awk 'NR == 2 { print $$1 }' $(figure7_DIR)/peak-$*.tsv)" = nan ]; then sel=; else sel="--peak $(figure7_DIR)/peak-$*.tsv"; fi; \
+	if [ "$$($(TSV_AWK) 'data { print v("omega0"); exit }' $(figure7_DIR)/peak-$*.tsv)" = nan ]; then sel=; else sel="--peak $(figure7_DIR)/peak-$*.tsv"; fi; \
 	bin/gr-softspots -q $$sel --threshold $(figure7_THRESHOLD) --map $(figure7_DIR)/map-$*.tsv $< -o $(figure7_DIR)/spots-$*.tsv
 
 # The number of soft spots against A.
 $(figure7_DIR)/spot-count.tsv: $(foreach a,$(figure7_A),$(figure7_DIR)/spots-$(figure7_PANEL)-$a.tsv)
-	{ echo "# amplitude p spots"; for a in $(figure7_A); do \
-	  echo "$$a	$(figure7_PANEL)	$$(($$(wc -l < $(figure7_DIR)/spots-$(figure7_PANEL)-$$a.tsv) - 1))"; done; } > $@
+	{ echo "# units: amplitude [f0] p [f0] spots [1]"; printf 'amplitude\tp\tspots\n'; for a in $(figure7_A); do \
+	  echo "$$a	$(figure7_PANEL)	$$($(TSV_AWK) 'data { n++ } END { print n + 0 }' $(figure7_DIR)/spots-$(figure7_PANEL)-$$a.tsv)"; done; } > $@
 
 $(eval $(call draw_figure,figure7,figure7,$(figure7_DIR)/spot-count.tsv,alist='$(figure7_A)'; panel='$(figure7_PANEL)'))
 figure7::
-	@awk 'NR > 1 { printf "  A = %s: %d soft spots\n", $$1, $$3 }' $(figure7_DIR)/spot-count.tsv
+	@$(TSV_AWK) 'data { printf "  A = %s: %d soft spots\n", v("amplitude"), v("spots") }' $(figure7_DIR)/spot-count.tsv

@@ -1,10 +1,14 @@
 # The four panels of figures 2 and 4 from the TSVs of pipelines/study.mk
 # (powerlaw_figure). Called with dir, name, heading, plist, pamps, alist,
 # apress, panel_a, panel_c, preset and n set.
-beta(f) = real(system("awk 'NR==2{print $1}' ".f))
-berr(f) = real(system("awk 'NR==2{print $2}' ".f))
-coef(f) = real(system("awk 'NR==2{print $3}' ".f))
-ok(f) = system("awk 'NR==2{print ($1 == \"nan\") ? 0 : 1}' ".f) eq "1"
+# Columns by name: tables through set datafile columnheaders, single values
+# through the awk helper tsv (pipelines/tsv-awk, given by make).
+set datafile columnheaders
+column_of(f, name) = system(sprintf("%s 'data { print v(\"%s\"); exit }' %s", tsv, name, f))
+beta(f) = real(column_of(f, "beta"))
+berr(f) = real(column_of(f, "beta_err"))
+coef(f) = real(column_of(f, "c"))
+ok(f) = column_of(f, "beta") ne "nan"
 eta(p, a) = sprintf("%s/eta-%s-%s.tsv", dir, p, a)
 # The fits, read once (a function calling awk would run at every sample of a curve).
 array Bp[words(pamps)]; array Ep[words(pamps)]; array Cp[words(pamps)]
@@ -29,21 +33,21 @@ do for [term_name in "pngcairo pdfcairo"] {
   unset logscale
   set xlabel "{/Symbol w}"; set ylabel "{/Symbol h}"
   set title sprintf("(a) {/Symbol h} vs {/Symbol w}, A = %s, p from %s to %s", panel_a, word(plist, 1), word(plist, words(plist)))
-  plot for [p in plist] eta(p, panel_a) using 1:3 with linespoints pt 7 ps 0.5 title "p = ".p
+  plot for [p in plist] eta(p, panel_a) using "omega":"eta" with linespoints pt 7 ps 0.5 title "p = ".p
   set logscale xy
   set xlabel "p"; set ylabel "{/Symbol w}_0"
   set title "(b) {/Symbol w}_0 vs p (log-log), fits {/Symbol w}_0 ∝ p^{/Symbol b}"
-  plot for [a in pamps] dir."/omega0-vs-p-".a.".tsv" using 15:1:2 with yerrorbars pt 7 title "A = ".a, \
+  plot for [a in pamps] dir."/omega0-vs-p-".a.".tsv" using "p":"omega0":"omega0_err" with yerrorbars pt 7 title "A = ".a, \
        for [i = 1:words(pamps)] Cp[i] * x ** Bp[i] \
          with lines dt 2 title sprintf("A = %s: {/Symbol b} = %.2f ± %.2f", word(pamps, i), Bp[i], Ep[i])
   unset logscale
   set xlabel "{/Symbol w}"; set ylabel "{/Symbol h}"
   set title sprintf("(c) {/Symbol h} vs {/Symbol w}, p = %s, A from %s to %s", panel_c, word(alist, 1), word(alist, words(alist)))
-  plot for [a in alist] eta(panel_c, a) using 1:3 with linespoints pt 7 ps 0.5 title "A = ".a
+  plot for [a in alist] eta(panel_c, a) using "omega":"eta" with linespoints pt 7 ps 0.5 title "A = ".a
   set logscale xy
   set xlabel "A"; set ylabel "{/Symbol w}_0"
   set title "(d) {/Symbol w}_0 vs A (log-log), fits {/Symbol w}_0 ∝ A^{-{/Symbol b}}"
-  plot for [p in apress] dir."/omega0-vs-a-".p.".tsv" using 14:1:2 with yerrorbars pt 7 title "p = ".p, \
+  plot for [p in apress] dir."/omega0-vs-a-".p.".tsv" using "amplitude":"omega0":"omega0_err" with yerrorbars pt 7 title "p = ".p, \
        for [i = 1:words(apress)] Ca[i] * x ** Ba[i] \
          with lines dt 2 title sprintf("p = %s: {/Symbol b} = %.2f ± %.2f", word(apress, i), -Ba[i], Ea[i])
   unset multiplot

@@ -21,13 +21,22 @@ omega_grid = $(shell awk -v p=$1 -v p0=$(P_REF_$2) -v w=$(OMEGA_REF_$2) -v n=$(O
 # sweeps FIGURE, P-LIST, A-LIST: the file stems of every pair.
 pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
 
-# A table of the peaks of some sweeps (rows with no resolved peak left out).
+# Tables are read by column name through pipelines/tsv-awk (rules in tsv.awk).
+TSV_AWK = pipelines/tsv-awk
+
+# A table of the peaks of some sweeps (rows with no resolved peak left out):
+# the comment lines of all (each once), one header, the rows.
 define join_peaks
-	awk 'FNR == 1 { if (NR == 1) print; next } $$1 != "nan" { print }' $1 > $@
+	$(TSV_AWK) 'comment && !seen[$$0]++ { c[++nc] = $$0 } header { h = $$0 } data && v("omega0") != "nan" { r[++nr] = $$0 } \
+	  END { for (i = 1; i <= nc; i++) print c[i]; print h; for (i = 1; i <= nr; i++) print r[i] }' $1 > $@
 endef
 
-# The columns of gr-fit --peak on a gr-spectrum table (amplitude and p pass through).
-PEAK_COLUMNS = \# omega0 omega0_err width width_err Q Q_err half_left half_right height baseline lo hi points amplitude p
+# A fit $1 (a command and its input) to $@, or where it fails the table of
+# gr-fit $2 (the same fit) with nan in the fitted columns (--columns) and the
+# warning $3.
+define fit_or_nan
+	$1 -o $@ || { echo "warning: $3" >&2; bin/gr-fit $2 --columns -o $@; }
+endef
 
 define study_rules
 $(STUDY)/$1/packed.h5: bin/gr-pack
@@ -49,9 +58,7 @@ $(STUDY)/$1/contacts-%.tsv: $(STUDY)/$1/sweep-%.h5 bin/gr-contacts
 # A sweep whose peak cannot be fitted (at an edge, or not resolved) gives a
 # row of nan and a warning, not a failed study.
 $(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv bin/gr-fit
-	$$(FIT_PEAK) $$< -o $$@ || { echo "warning: no peak fitted for $$*" >&2; \
-	  { echo "$$(PEAK_COLUMNS)"; printf 'nan\t%.0s' 1 2 3 4 5 6 7 8 9 10 11 12 13; \
-	    echo "$$(call a_of,$$*)	$$(call p_of,$$*)"; } > $$@; }
+	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted for $$*)
 endef
 
 
@@ -60,7 +67,7 @@ endef
 # prints where; a figure adds its summary with a `$1::` rule of its own.
 define draw_figure
 $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 pipelines/$2.gp
-	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; preset='$(PRESET)'; n='$(STUDY_N)'; $4" pipelines/$2.gp
+	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; preset='$(PRESET)'; n='$(STUDY_N)'; tsv='$(TSV_AWK)'; $4" pipelines/$2.gp
 $1:: $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf
 	@echo "$1 ($(PRESET)): $(STUDY)/$1/$1.png, $(STUDY)/$1/$1.pdf"
 .PHONY: $1
@@ -80,9 +87,9 @@ $$($1_DIR)/omega0-vs-p-%.tsv: $$$$(foreach p,$$$$($1_P),$$($1_DIR)/peak-$$$$p-$$
 $$($1_DIR)/omega0-vs-a-%.tsv: $$$$(foreach a,$$$$($1_A),$$($1_DIR)/peak-$$$$*-$$$$a.tsv)
 	$$(call join_peaks,$$^)
 $$($1_DIR)/fit-p-%.tsv: $$($1_DIR)/omega0-vs-p-%.tsv bin/gr-fit
-	bin/gr-fit --power-law --x p --y omega0 $$< -o $$@ || printf '# beta beta_err\nnan\tnan\n' > $$@
+	$$(call fit_or_nan,bin/gr-fit --power-law --x p --y omega0 $$<,--power-law --x p --y omega0 $$<,no power law fitted to $$<)
 $$($1_DIR)/fit-a-%.tsv: $$($1_DIR)/omega0-vs-a-%.tsv bin/gr-fit
-	bin/gr-fit --power-law --x amplitude --y omega0 $$< -o $$@ || printf '# beta beta_err\nnan\tnan\n' > $$@
+	$$(call fit_or_nan,bin/gr-fit --power-law --x amplitude --y omega0 $$<,--power-law --x amplitude --y omega0 $$<,no power law fitted to $$<)
 
 $1_DATA = $$(foreach s,$$($1_SWEEPS),$$($1_DIR)/eta-$$s.tsv) \
           $$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv) \
@@ -91,6 +98,6 @@ $1_DATA = $$(foreach s,$$($1_SWEEPS),$$($1_DIR)/eta-$$s.tsv) \
 $$(eval $$(call draw_figure,$1,powerlaw,$$($1_DATA),heading='$3'; plist='$$($1_P)'; pamps='$$($1_P_AMPS)'; \
   alist='$$($1_A)'; apress='$$($1_A_PRESS)'; panel_a='$$($1_PANEL_A)'; panel_c='$$($1_PANEL_C)'))
 $1::
-	@for f in $$($1_DIR)/fit-p-*.tsv; do awk -v f="$$$$f" 'NR == 2 { printf "  %s: omega_0 ~ p^%.3f +- %.3f\n", f, $$$$1, $$$$2 }' $$$$f; done
-	@for f in $$($1_DIR)/fit-a-*.tsv; do awk -v f="$$$$f" 'NR == 2 { printf "  %s: omega_0 ~ A^%.3f +- %.3f\n", f, $$$$1, $$$$2 }' $$$$f; done
+	@for f in $$($1_DIR)/fit-p-*.tsv; do $(TSV_AWK) -v f="$$$$f" 'data { printf "  %s: omega_0 ~ p^%.3f +- %.3f\n", f, v("beta"), v("beta_err") }' $$$$f; done
+	@for f in $$($1_DIR)/fit-a-*.tsv; do $(TSV_AWK) -v f="$$$$f" 'data { printf "  %s: omega_0 ~ A^%.3f +- %.3f\n", f, v("beta"), v("beta_err") }' $$$$f; done
 endef

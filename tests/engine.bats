@@ -6,7 +6,7 @@ load helpers
 # hertz_wall D V G: one grain of diameter D falling at speed V onto the bottom
 # wall, with Hertz constant G and no damping; writes hit.tsv.
 hertz_wall() {
-  printf '# x y diameter vx vy\n5 %s %s 0 -%s\n' "$(awk -v d="$1" 'BEGIN{print d/2 + 0.05}')" "$1" "$2" > one.tsv
+  printf 'x\ty\tdiameter\tvx\tvy\n5 %s %s 0 -%s\n' "$(awk -v d="$1" 'BEGIN{print d/2 + 0.05}')" "$1" "$2" > one.tsv
   gr-pack -q --import one.tsv --box 0,10,0,10 --gravity 0 --gamma-n 0 --gamma-s 0 --hertz-g "$3" -o one.h5
   gr-probe collide one.h5 "$4" 60 > hit.tsv
 }
@@ -34,7 +34,7 @@ hertz_expect() {
 }
 
 @test "normal damping: restitution below 1 and falling as gamma_n grows" {
-  printf '# x y diameter vx vy\n5 0.55 1 0 -0.01\n' > one.tsv
+  printf 'x\ty\tdiameter\tvx\tvy\n5 0.55 1 0 -0.01\n' > one.tsv
   for g in 0.1 0.3; do
     gr-pack -q --import one.tsv --box 0,10,0,10 --gravity 0 --gamma-n "$g" -o "g$g.h5"
     gr-probe collide "g$g.h5" 0.002 60 > "hit$g.tsv"
@@ -51,7 +51,7 @@ hertz_expect() {
 # grain ends rolling at v0 / (1 + I/(m R^2)) = 2 v0 / 3.
 @test "surface velocity: a sliding grain ends rolling at 2/3 of its speed" {
   # Resting depth under gravity 0.01: the image overlap (m g_g / g)^(2/3) = 0.01.
-  printf '# x y diameter vx vy spin\n5 0.495 1 0.01 0 0\n' > slide.tsv
+  printf 'x\ty\tdiameter\tvx\tvy\tspin\n5 0.495 1 0.01 0 0\n' > slide.tsv
   gr-pack -q --import slide.tsv --box 0,100,0,10 --gravity 0.01 -o slide.h5
   gr-probe run slide.h5 0.01 100 > end.tsv
   close_to "$(col end.tsv vx)" "$(awk 'BEGIN{print 0.01 * 2 / 3}')" 1e-3
@@ -62,7 +62,7 @@ hertz_expect() {
 # With the centre velocity the damping never sees the spin: the wall stops
 # the grain, and the torque R F spins it to -R m v0 / I without feedback.
 @test "centre velocity (the paper's literal reading): the wall stops the slide, the spin does not act back" {
-  printf '# x y diameter vx vy spin\n5 0.495 1 0.01 0 0\n' > slide.tsv
+  printf 'x\ty\tdiameter\tvx\tvy\tspin\n5 0.495 1 0.01 0 0\n' > slide.tsv
   gr-pack -q --import slide.tsv --box 0,100,0,10 --gravity 0.01 --tangential centre -o slide.h5
   gr-probe run slide.h5 0.01 200 > end.tsv
   less_than "$(col end.tsv vx)" 1e-6

@@ -68,9 +68,9 @@ fails() {
 }
 
 @test "a bad import table: missing column, non-number, grain outside the box" {
-  printf '# x y\n1 1\n' > nodiam.tsv
-  printf '# x y diameter\n1 1 one\n' > word.tsv
-  printf '# x y diameter\n9 1 1\n' > outside.tsv
+  printf 'x\ty\n1 1\n' > nodiam.tsv
+  printf 'x\ty\tdiameter\n1 1 one\n' > word.tsv
+  printf 'x\ty\tdiameter\n9 1 1\n' > outside.tsv
   fails 1 "^gr-pack: nodiam.tsv: no column 'diameter'" gr-pack --import nodiam.tsv -o out.h5
   fails 1 "^gr-pack: word.tsv: line 2: 'one' is not a number$" gr-pack --import word.tsv -o out.h5
   fails 1 "^gr-pack: outside.tsv: grain 0 has its centre outside the box$" gr-pack --import outside.tsv --box 0,5,0,5 -o out.h5

@@ -11,27 +11,34 @@ load helpers
   # Every eta table of a sweep: its columns, one row per frequency, finite.
   n=0
   for f in "$dir"/eta-*.tsv; do
-    [ "$(head -1 "$f")" = "# omega nu eta S_t S_b phase amplitude p" ]
-    [ "$(wc -l < "$f")" -eq 11 ]
-    awk 'NR > 1 { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }' "$f"
+    [ "$(header "$f")" = "omega nu eta S_t S_b phase amplitude p" ]
+    [ "$(rows "$f")" -eq 10 ]
+    all_finite "$f"
     n=$((n + 1))
   done
   [ "$n" -eq 10 ]    # 3 p x 2 A and 2 p x 3 A, sharing (0.005, 0.005) and (0.020, 0.005)
   # The tables of omega_0 and the power-law fits: columns by name, finite numbers.
   for f in "$dir"/omega0-vs-*.tsv; do
-    head -1 "$f" | grep -q '^# omega0 omega0_err .* amplitude p$'
-    awk 'NR > 1 { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }' "$f"
+    header "$f" | grep -q '^omega0 omega0_err .* amplitude p$'
+    all_finite "$f"
   done
-  for f in "$dir"/fit-*.tsv; do head -1 "$f" | grep -q '^# beta beta_err'; done
+  for f in "$dir"/fit-*.tsv; do header "$f" | grep -q '^beta beta_err'; done
+  # Every table starts with the history of its inputs: the peaks name the whole chain.
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit; do grep -q "^# $tool " "$dir/omega0-vs-p-0.025.tsv"; done
   # The history of a sweep names the commands that made it.
   h5dump -a /history "$dir/sweep-0.005-0.025.h5" | grep -q 'gr-drive 0.1.0: bin/gr-drive -q --mode compress -A 0.025'
 }
 
-# finite_table FILE HEADER-PATTERN: the header matches and every field is a finite number.
+# all_finite FILE: every field of every row of a table is a finite number.
+all_finite() {
+  "$ROOT/pipelines/tsv-awk" 'data { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) { print FILENAME ": " $0 > "/dev/stderr"; exit 1 } }' "$1"
+}
+
+# finite_table FILE HEADER-PATTERN: the header matches, there are rows, and every field is a finite number.
 finite_table() {
-  head -1 "$1" | grep -q -- "$2" || { echo "$1: header $(head -1 "$1")" >&2; return 1; }
-  [ "$(wc -l < "$1")" -ge 2 ] || { echo "$1: no rows" >&2; return 1; }
-  awk 'NR > 1 && NF { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) { print FILENAME ": " $0 > "/dev/stderr"; exit 1 } }' "$1"
+  header "$1" | grep -q -- "$2" || { echo "$1: header $(header "$1")" >&2; return 1; }
+  [ "$(rows "$1")" -ge 1 ] || { echo "$1: no rows" >&2; return 1; }
+  all_finite "$1"
 }
 
 is_png_pdf() {
@@ -44,14 +51,14 @@ is_png_pdf() {
   for k in 4 5 6 7; do is_png_pdf "$out/figure$k/figure$k"; done
   # Shear: the drive and the analysis along x.
   h5dump -a /mode "$out/figure4/sweep-0.5-3.0.h5" | grep -q '"shear"'
-  for f in "$out"/figure4/eta-*.tsv; do finite_table "$f" '^# omega nu eta S_t S_b phase amplitude p$'; done
-  finite_table "$out/figure5/delta-omega0.tsv" '^# p omega0_low omega0_low_err omega0_high omega0_high_err delta delta_err$'
-  finite_table "$out/figure6/zc-vs-a-0.005.tsv" '^# amplitude p omega0 z_c$'
-  for f in "$out"/figure6/contacts-*.tsv; do finite_table "$f" '^# omega z_mean z_min z_max amplitude p$'; done
-  finite_table "$out/figure7/spot-count.tsv" '^# amplitude p spots$'
-  finite_table "$out/figure7/map-0.005-0.030.tsv" '^# x y delta_r$'
+  for f in "$out"/figure4/eta-*.tsv; do finite_table "$f" '^omega nu eta S_t S_b phase amplitude p$'; done
+  finite_table "$out/figure5/delta-omega0.tsv" '^p omega0_low omega0_low_err omega0_high omega0_high_err delta delta_err$'
+  finite_table "$out/figure6/zc-vs-a-0.005.tsv" '^amplitude p omega0 z_c$'
+  for f in "$out"/figure6/contacts-*.tsv; do finite_table "$f" '^omega z_mean z_min z_max amplitude p$'; done
+  finite_table "$out/figure7/spot-count.tsv" '^amplitude p spots$'
+  finite_table "$out/figure7/map-0.005-0.030.tsv" '^x y delta_r$'
   # Each map row block spans the box; the spots lie on the map.
-  [ "$(awk 'NR > 1 && NF' "$out/figure7/map-0.005-0.030.tsv" | wc -l)" -gt 100 ]
+  [ "$(rows "$out/figure7/map-0.005-0.030.tsv")" -gt 100 ]
 }
 
 @test "examples/smooth-eta inserted between gr-spectrum and gr-fit by FILTER_ETA smooths the eta tables" {
@@ -60,7 +67,7 @@ is_png_pdf() {
   dir="$BATS_TEST_TMPDIR/out/figure2"
   gr-spectrum -q "$dir/sweep-0.005-0.025.h5" > raw.tsv
   # Row 5 of the smoothed table is the mean of rows 4 to 6 of the raw one; row 1 is untouched.
-  want=$(awk 'NR >= 5 && NR <= 7 { s += $3 } END { printf "%.12g", s / 3 }' raw.tsv)
+  want=$(column raw.tsv eta | awk 'NR >= 4 && NR <= 6 { s += $1 } END { printf "%.12g", s / 3 }')
   close_to "$(col "$dir/eta-0.005-0.025.tsv" eta 5)" "$want" 1e-9
   [ "$(col "$dir/eta-0.005-0.025.tsv" eta 1)" = "$(col raw.tsv eta 1)" ]
   [ "$(col "$dir/eta-0.005-0.025.tsv" omega 5)" = "$(col raw.tsv omega 5)" ]

@@ -9,12 +9,34 @@ setup() {
   cd "$BATS_TEST_TMPDIR" || return 1
 }
 
-# col FILE NAME [ROW]: the value in column NAME of a gr-tools TSV (row 1 by default).
+# col FILE NAME [ROW]: the value in column NAME of a gr-tools table (row 1 by
+# default), read by name with the pipelines' awk helper.
 col() {
-  awk -v name="$2" -v row="${3:-1}" '
-    NR == 1 { for (i = 2; i <= NF; i++) if ($i == name) c = i - 1; next }
-    NR == row + 1 { if (!c) { print "no column " name > "/dev/stderr"; exit 1 } print $c; exit }
+  "$ROOT/pipelines/tsv-awk" -v name="$2" -v row="${3:-1}" '
+    data && ++n == row { print v(name); found = 1; exit }
+    END { if (!found) { print "no row " row > "/dev/stderr"; exit 1 } }
   ' "$1"
+}
+
+# rows FILE: the number of data rows of a table.
+rows() {
+  "$ROOT/pipelines/tsv-awk" 'data { n++ } END { print n + 0 }' "$1"
+}
+
+# column FILE NAME: every value of column NAME, one per line.
+column() {
+  "$ROOT/pipelines/tsv-awk" -v name="$2" 'data { print v(name) }' "$1"
+}
+
+# header FILE: the column names of a table, separated by single spaces.
+header() {
+  grep -v '^#' "$1" | head -1 | tr '\t' ' '
+}
+
+# data_of FILE: the header and rows of a table without its comment lines
+# (the history names the command, which differs between equivalent runs).
+data_of() {
+  grep -v '^#' "$1"
 }
 
 # close_to A B REL: |A - B| <= REL * |B|, with the numbers shown on failure.

@@ -89,7 +89,7 @@ load helpers
 }
 
 @test "imported grains keep their positions, diameters, masses and velocities" {
-  printf '# x y diameter vx vy\n1 1 1 0.5 0\n3 1 1.4 0 -0.25\n' > g.tsv
+  printf 'x\ty\tdiameter\tvx\tvy\n1 1 1 0.5 0\n3 1 1.4 0 -0.25\n' > g.tsv
   gr-pack -q --import g.tsv --box 0,5,0,3 --gravity 0 -o s.h5
   h5dump -d /grains/mass -d /grains/inertia -d /grains/velocity s.h5 > dump.txt
   grep -q '1, 1.96' dump.txt                       # m = D^2

@@ -63,7 +63,7 @@ int collide(gr::State s, double dt, double duration) {
     prev_pen = pen;
     prev_t = s.time;
   }
-  std::printf("# t_contact f_peak v_in v_out restitution\n%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n", t_end - t_start,
+  std::printf("t_contact\tf_peak\tv_in\tv_out\trestitution\n%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n", t_end - t_start,
               f_peak, v_in, s.vy[0], -s.vy[0] / v_in);
   return 0;
 }
@@ -101,7 +101,7 @@ int run_for(gr::State s, double dt, double duration, long parallel_min, double s
   config.serial_fallback = config.serial_fallback || fallback;
   gr::Integrator run(s, config, gr::PistonLoad{}, gr::PistonFreedom{});
   run.run(static_cast<long>(duration / dt));
-  std::printf("# i x y vx vy spin radius\n");
+  std::printf("i\tx\ty\tvx\tvy\tspin\tradius\n");
   for (size_t i = 0; i < s.size(); ++i)
     std::printf("%zu\t%.12g\t%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n", i, s.x[i], s.y[i], s.vx[i], s.vy[i], s.spin[i],
                 0.5 * s.diameter[i]);
@@ -132,7 +132,7 @@ int energy(gr::State s, long steps, unsigned long seed, double speed, double dt_
     if (k % 10 == 0) max_drift = std::max(max_drift, std::fabs(run.total_energy() - e0) / e0);
   }
   gr::check_bounded(s, true);
-  std::printf("# steps dt e0 kinetic0_fraction max_rel_drift final_rel_drift rebuilds\n");
+  std::printf("steps\tdt\te0\tkinetic0_fraction\tmax_rel_drift\tfinal_rel_drift\trebuilds\n");
   std::printf("%ld\t%.6g\t%.12g\t%.6g\t%.6g\t%.6g\t%ld\n", steps, s.dt, e0, ke0 / e0, max_drift,
               std::fabs(run.total_energy() - e0) / e0, run.neighbours().builds());
   return 0;
@@ -153,7 +153,7 @@ int time_steps(gr::State s, long steps, double omega, double amplitude, long par
   run.run(steps);
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   gr::check_bounded(s, true);
-  std::printf("# n steps us_per_step ns_per_grain_step listed_pairs contacts rebuilds\n%zu\t%ld\t%.4g\t%.4g\t%zu\t%ld\t%ld\n",
+  std::printf("n\tsteps\tus_per_step\tns_per_grain_step\tlisted_pairs\tcontacts\trebuilds\n%zu\t%ld\t%.4g\t%.4g\t%zu\t%ld\t%ld\n",
               s.size(), steps, us / steps, 1e3 * us / steps / static_cast<double>(s.size()),
               run.neighbours().pair_i.size(), run.forces().contacts, run.neighbours().builds());
   return 0;

@@ -7,21 +7,21 @@ load helpers
   gr-pack -q -n 300 --seed 4 -o s.h5
   gr-probe bumps s.h5 r.h5 8 6 20 9
   gr-softspots r.h5 --map map.tsv > spots.tsv
-  [ "$(wc -l < spots.tsv)" -eq 3 ]
-  awk 'NR == 2 { d = ($1 - 8) ^ 2 + ($2 - 6) ^ 2; exit !(d < 1) }' spots.tsv
-  awk 'NR == 3 { d = ($1 - 20) ^ 2 + ($2 - 9) ^ 2; exit !(d < 1) }' spots.tsv
+  [ "$(rows spots.tsv)" -eq 2 ]
+  awk -v x="$(col spots.tsv x 1)" -v y="$(col spots.tsv y 1)" 'BEGIN { d = (x - 8) ^ 2 + (y - 6) ^ 2; exit !(d < 1) }'
+  awk -v x="$(col spots.tsv x 2)" -v y="$(col spots.tsv y 2)" 'BEGIN { d = (x - 20) ^ 2 + (y - 9) ^ 2; exit !(d < 1) }'
   # The map of a kernel average stays between the lowest and highest delta r.
-  awk 'NF == 3 && $1 != "#" { if ($3 < 0.01 - 1e-12 || $3 > 1.01 + 1e-12) exit 1; n++ } END { exit !(n > 100) }' map.tsv
+  column map.tsv delta_r | awk '{ if ($1 < 0.01 - 1e-12 || $1 > 1.01 + 1e-12) exit 1; n++ } END { exit !(n > 100) }'
 }
 
 @test "a flat field has no soft spot; a threshold above the peaks leaves none" {
   gr-pack -q -n 100 --seed 4 -o s.h5
   gr-probe bumps s.h5 r.h5 1000 1000 2000 2000       # bumps far outside: delta r = 0.01 everywhere
   gr-softspots -q r.h5 > spots.tsv
-  [ "$(wc -l < spots.tsv)" -eq 1 ]
+  [ "$(rows spots.tsv)" -eq 0 ]
   gr-probe bumps s.h5 r2.h5 5 4 12 5
   gr-softspots -q --threshold 2 r2.h5 > none.tsv
-  [ "$(wc -l < none.tsv)" -eq 1 ]
+  [ "$(rows none.tsv)" -eq 0 ]
 }
 
 @test "on a real sweep: the frequency chosen by --peak, --omega and --index agree, and spots lie in the box" {
@@ -30,13 +30,13 @@ load helpers
   gr-softspots -q --peak peak.tsv r.h5 > a.tsv
   w=$(col a.tsv omega)
   gr-softspots -q --omega "$w" r.h5 > b.tsv
-  cmp a.tsv b.tsv
+  cmp <(data_of a.tsv) <(data_of b.tsv)
   k=$(awk -v w="$w" 'BEGIN { printf "%d", (w - 0.05) / 0.025 + 0.5 }')
   gr-softspots -q --index "$k" r.h5 > c.tsv
-  cmp a.tsv c.tsv
-  [ "$(wc -l < a.tsv)" -ge 2 ]
+  cmp <(data_of a.tsv) <(data_of c.tsv)
+  [ "$(rows a.tsv)" -ge 1 ]
   width=$(h5dump -a /state/walls/right r.h5 | awk '/\(0\)/ { print $2 }')
-  awk -v w="$width" 'NR > 1 { if ($1 < 0 || $1 > w || $3 <= 0) exit 1 }' a.tsv
+  "$ROOT/pipelines/tsv-awk" -v w="$width" 'data { if (v("x") < 0 || v("x") > w || v("delta_r") <= 0) exit 1 }' a.tsv
   run gr-softspots --index 7 r.h5
   [ "$status" -eq 2 ] && [[ "$output" =~ "the record has 7 frequencies" ]]
   run gr-softspots --index 1 --omega 0.1 r.h5

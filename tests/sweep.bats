@@ -14,14 +14,14 @@ load helpers
   close_to "$(col eta.tsv nu)" "$(awk 'BEGIN{printf "%.15g", 0.1 / (8 * atan2(1, 1))}')" 1e-11
   # The bins next to the drive line (bin 50 of 3200 samples) hold only round-off.
   gr-spectrum --full tones.h5 > full.tsv
-  awk 'NR > 1 { k = NR - 2; if (k == 49 || k == 51) { if ($3 > 1e-20 * 2e-6 * 1e6 || $4 > 1e-14) exit 1; n++ } }
-       END { exit n == 2 ? 0 : 1 }' full.tsv
+  "$ROOT/pipelines/tsv-awk" 'data { k = n++; if (k == 49 || k == 51) { if (v("S_t") > 1e-20 * 2e-6 * 1e6 || v("S_b") > 1e-14) exit 1; m++ } }
+       END { exit m == 2 ? 0 : 1 }' full.tsv
 }
 
 # A Lorentzian of known centre 0.0937 and width 0.018 on a baseline, sampled
 # with uniform noise of +-0.2 (awk's rand, seeded).
 lorentz_table() {
-  awk -v seed="$1" 'BEGIN { srand(seed); print "# omega eta"
+  awk -v seed="$1" 'BEGIN { srand(seed); print "omega\teta"
     for (w = 0.05; w <= 0.15001; w += 0.004) {
       u = 2 * (w - 0.0937) / 0.018
       printf "%.6f\t%.8g\n", w, 0.8 + 12 / (1 + u * u) + 0.2 * (2 * rand() - 1) } }'
@@ -33,7 +33,7 @@ lorentz_table() {
 @test "gr-fit --peak recovers omega_0 and the width of noisy resonances within their standard errors" {
   for seed in $(seq 1 40); do
     lorentz_table "$seed" > peak.tsv
-    gr-fit --peak peak.tsv | awk 'NR == 2 { print $1, $2, $3, $4, $5 }'
+    gr-fit --peak peak.tsv | "$ROOT/pipelines/tsv-awk" 'data { print v("omega0"), v("omega0_err"), v("width"), v("width_err"), v("Q") }'
   done > fits.txt
   awk '{ d0 = $1 - 0.0937; dw = $3 - 0.018; if (d0 < 0) d0 = -d0; if (dw < 0) dw = -dw
          one0 += d0 < $2; two0 += d0 < 2 * $2; onew += dw < $4; twow += dw < 2 * $4; far += d0 > 0.002
@@ -44,7 +44,7 @@ lorentz_table() {
 }
 
 @test "gr-fit --power-law recovers a known exponent; labels travel with the fit" {
-  awk 'BEGIN { srand(7); print "# p omega0 amplitude"
+  awk 'BEGIN { srand(7); print "p\tomega0\tamplitude"
     for (p = 0.005; p < 0.0145; p += 0.001) printf "%.4f\t%.8g\t0.025\n", p, 2.5 * p ^ 0.35 * (1 + 0.01 * (2 * rand() - 1)) }' > w.tsv
   gr-fit --power-law --x p --y omega0 w.tsv > fit.tsv
   b=$(col fit.tsv beta); e=$(col fit.tsv beta_err)
@@ -71,7 +71,7 @@ chain_mode() {
 # predicted mode; the fitted omega_0 must lie within 1% of the prediction.
 chain_resonance() {
   local n=$1 d=$2 p=$3 a=$4 w
-  awk -v n="$n" -v d="$d" 'BEGIN { print "# x y diameter"; for (i = 0; i < n; i++) print d, d / 2 + i * d, d }' > chain.tsv
+  awk -v n="$n" -v d="$d" 'BEGIN { print "x\ty\tdiameter"; for (i = 0; i < n; i++) print d, d / 2 + i * d, d }' > chain.tsv
   gr-pack -q --import chain.tsv --box "0,$(awk -v d="$d" 'BEGIN{print 2 * d}'),0,$(awk -v n="$n" -v d="$d" 'BEGIN{print n * d}')" \
     --gravity 0 -o chain.h5
   gr-load -q -p "$p" chain.h5 > loaded.h5
@@ -95,7 +95,7 @@ chain_resonance() {
 @test "time step: eta at the default dt and dt/2 differs by less than 1% at three frequencies around the peak" {
   gr-pack -q -n 40 --seed 2 | gr-load -q -p 0.02 --gravity on > s.h5
   gr-drive -q -A 0.001 --omega 0.1:0.4:16 s.h5 | gr-spectrum > coarse.tsv
-  peak=$(awk 'NR > 1 && $3 > m { m = $3; w = $1 } END { print w }' coarse.tsv)
+  peak=$("$ROOT/pipelines/tsv-awk" 'data && v("eta") > m { m = v("eta"); w = v("omega") } END { print w }' coarse.tsv)
   for f in 0.92 1 1.08; do
     w=$(awk -v w="$peak" -v f="$f" 'BEGIN { printf "%.5f", f * w }')
     # The default step gives K steps per sample; 2K halves it exactly.
@@ -157,15 +157,15 @@ chain_resonance() {
 
 @test "gr-contacts: exact contact numbers and rattlers of an imported configuration; <Z_c> of a record" {
   # Three grains touching in a row, pressed into the floor (overlaps 0.01), one far away.
-  printf '# x y diameter\n1 0.49 1\n1.99 0.49 1\n2.98 0.49 1\n8 3 1\n' > g.tsv
+  printf 'x\ty\tdiameter\n1 0.49 1\n1.99 0.49 1\n2.98 0.49 1\n8 3 1\n' > g.tsv
   gr-pack -q --import g.tsv --box 0,10,0,5 --gravity 0 -o s.h5
   gr-contacts s.h5 > z.tsv
-  [ "$(cut -f5 z.tsv | tail -n +2 | tr '\n' ' ')" = "1 2 1 0 " ]       # grain-grain
-  [ "$(cut -f6 z.tsv | tail -n +2 | tr '\n' ' ')" = "1 1 1 0 " ]       # walls: the floor
-  [ "$(cut -f7 z.tsv | tail -n +2 | tr '\n' ' ')" = "0 0 0 1 " ]       # rattler: fewer than 2 contacts
+  [ "$(column z.tsv z | tr '\n' ' ')" = "1 2 1 0 " ]         # grain-grain
+  [ "$(column z.tsv walls | tr '\n' ' ')" = "1 1 1 0 " ]     # walls: the floor
+  [ "$(column z.tsv rattler | tr '\n' ' ')" = "0 0 0 1 " ]   # rattler: fewer than 2 contacts
   # A loaded packing at a tiny amplitude keeps the contacts of its state.
   gr-pack -q -n 60 --seed 3 | gr-load -q -p 0.02 --gravity on > l.h5
-  z0=$(gr-contacts -q l.h5 | awk 'NR > 1 { s += $5; n++ } END { print s / n }')
+  z0=$(gr-contacts -q l.h5 | column /dev/stdin z | awk '{ s += $1; n++ } END { print s / n }')
   gr-drive -q -A 0.0001 --omega 0.1 l.h5 | gr-contacts > zr.tsv
   close_to "$(col zr.tsv z_mean)" "$z0" 0.01
 }
@@ -188,10 +188,10 @@ chain_resonance() {
   [ "$status" -eq 2 ] && [[ "$output" =~ "--mode: must be compress or shear" ]]
   run gr-spectrum s.h5 -o e.tsv
   [ "$status" -eq 1 ] && [[ "$output" =~ "gr-spectrum: s.h5: a state, where a drive record was expected" ]]
-  printf '# omega S_t\n0.1 1\n0.2 2\n' > t.tsv
+  printf 'omega\tS_t\n0.1 1\n0.2 2\n' > t.tsv
   run gr-fit --peak t.tsv -o f.tsv
   [ "$status" -eq 1 ] && [[ "$output" =~ "gr-fit: t.tsv: no column 'eta' (columns: omega, S_t)" ]]
-  printf '# omega eta\n0.1 1\n0.2 2\n0.3 3\n0.4 4\n0.5 5\n0.6 6\n' > edge.tsv
+  printf 'omega\teta\n0.1 1\n0.2 2\n0.3 3\n0.4 4\n0.5 5\n0.6 6\n' > edge.tsv
   run gr-fit --peak edge.tsv -o f.tsv
   [ "$status" -eq 1 ] && [[ "$output" =~ "maximum is at the edge of the sweep" ]]
   run gr-fit --peak --power-law edge.tsv
@@ -215,7 +215,7 @@ chain_resonance() {
   run gr-spectrum part.h5 -o eta.tsv
   assert_success
   assert_output "gr-spectrum: part.h5: incomplete record (an interrupted sweep), 1 frequencies"
-  [ "$(wc -l < eta.tsv)" -eq 2 ]
+  [ "$(rows eta.tsv)" -eq 1 ]
   [ "$(col eta.tsv omega)" = 0.5 ]
   only_files s.h5 part.h5 eta.tsv
 }

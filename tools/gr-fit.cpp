@@ -34,8 +34,13 @@ gr::ToolSpec spec() {
       "With --power-law it fits Y = c X^beta by linear least squares on log Y against log X and writes beta "
       "and c with their standard errors and the number of points.",
       "Every input column other than X and Y whose value is the same in all rows (say amplitude or p in a "
-      "gr-spectrum table) is copied into the output row, so that fits of several sweeps can be joined into "
-      "a table of omega0 against p or A."};
+      "gr-spectrum table) is copied into the output row, after the columns listed below, so that fits of "
+      "several sweeps can be joined into a table of omega0 against p or A. Units written X and Y below are "
+      "those of the fitted columns (taken from the input's units line).",
+      "With --columns no fit is made: the table the fit would write for these inputs is written with nan "
+      "in every fitted column (the copied columns keep their values), so that a pipeline can stand it in "
+      "for a sweep whose peak cannot be fitted.",
+      gr::table_format};
   t.options = {
       {"peak", 0, OptionKind::flag, "", "", "Fit the resonance peak.", Bound::none},
       {"power-law", 0, OptionKind::flag, "", "", "Fit a power law.", Bound::none},
@@ -45,20 +50,32 @@ gr::ToolSpec spec() {
        "With --peak, also write the fitted curve (columns X and Y, 200 points over the fitted window lo..hi) "
        "to FILE, for plotting.",
        Bound::none},
+      {"columns", 0, OptionKind::flag, "", "",
+       "Write the table of the fit with a row of nan instead of fitting (see above).", Bound::none},
       gr::output_option("the fitted parameters"),
+      gr::quiet_option(),
   };
+  t.sections = {gr::columns_section("Columns", "With --peak, one row:", gr::peak_columns()),
+                gr::columns_section("Columns with --power-law", "One row:", gr::power_law_columns())};
   t.examples = {{"gr-spectrum sweep.h5 | gr-fit --peak", "omega_0 of a sweep."},
-                {"gr-fit --power-law --x p --y omega0 fits.tsv", "The exponent of omega_0 ~ p^beta."}};
+                {"gr-fit --power-law --x p --y omega0 fits.tsv", "The exponent of omega_0 ~ p^beta."},
+                {"gr-fit --peak eta.tsv -o peak.tsv || gr-fit --peak --columns eta.tsv -o peak.tsv",
+                 "A row of nan where no peak can be fitted."}};
   t.see_also = {"gr-spectrum(1)"};
   return t;
 }
 
-gr::Table read_tables(const std::vector<std::string>& inputs) {
+gr::Table read_tables(const std::vector<std::string>& inputs, const std::string& tool) {
   gr::Table all;
   for (const auto& path : inputs) {
-    gr::Table t = gr::parse_tsv(gr::read_all(path), path == "-" ? "standard input" : path);
-    if (all.columns.empty()) all.columns = t.columns;
-    else if (t.columns != all.columns) throw gr::data_error(path, "names other columns than the first table");
+    gr::Table t = gr::read_table(path, tool);
+    if (all.columns.empty()) {
+      all.columns = t.columns;
+      all.units = t.units;
+    } else if (t.columns != all.columns) {
+      throw gr::data_error(path, "names other columns than the first table");
+    }
+    all.add_history(t.history);
     for (auto& row : t.rows) all.rows.push_back(std::move(row));
   }
   return all;
@@ -79,7 +96,10 @@ int main(int argc, char** argv) {
     if (inputs.empty()) inputs.push_back("-");
     const std::string source = inputs.size() == 1 ? (inputs[0] == "-" ? "standard input" : inputs[0]) : "input";
 
-    const gr::Table in = read_tables(inputs);
+    const bool nan_row = args.flag("columns");
+    if (nan_row && args.has("curve")) throw gr::usage_error("--curve", "has no meaning with --columns");
+
+    const gr::Table in = read_tables(inputs, tool.name);
     const size_t cx = in.column(xname, source), cy = in.column(yname, source);
     std::vector<double> x, y;
     for (const auto& row : in.rows) {
@@ -87,38 +107,36 @@ int main(int argc, char** argv) {
       y.push_back(row[cy]);
     }
 
-    gr::Table out;
+    gr::Table out(peak ? gr::peak_columns() : gr::power_law_columns());
     std::vector<gr::OutputFile> files;
-    if (peak) {
+    if (nan_row) {
+      out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
+    } else if (peak) {
       const gr::PeakFit f = gr::fit_peak(x, y, source);
-      out.columns = {"omega0", "omega0_err", "width", "width_err", "Q",    "Q_err", "half_left",
-                     "half_right", "height", "baseline", "lo", "hi", "points"};
-      out.rows.push_back({f.omega0, f.omega0_err, f.width, f.width_err, f.q, f.q_err, f.half_left, f.half_right,
-                          f.height, f.baseline, f.lo, f.hi, static_cast<double>(f.points)});
+      gr::add_peak_row(out, f);
       if (args.has("curve")) {
-        gr::Table curve;
-        curve.columns = {xname, yname};
+        gr::Table curve({{xname, in.unit_of(cx), ""}, {yname, in.unit_of(cy), ""}});
         for (int k = 0; k < 200; ++k) {
           const double u = f.lo + (f.hi - f.lo) * k / 199.0;
           curve.rows.push_back({u, gr::lorentzian(f, u)});
         }
+        curve.add_history(in.history);
+        curve.add_history({gr::history_line(tool, args)});
         files.push_back({args.text("curve"), gr::format_tsv(curve), false});
       }
     } else {
-      const gr::PowerLawFit f = gr::fit_power_law(x, y, source);
-      out.columns = {"beta", "beta_err", "c", "c_err", "points"};
-      out.rows.push_back({f.beta, f.beta_err, f.c, f.c_err, static_cast<double>(f.points)});
+      gr::add_power_law_row(out, gr::fit_power_law(x, y, source));
     }
+    gr::resolve_units(out, in.unit_of(cx), in.unit_of(cy));
     // Columns that label the data set travel with the fit.
     for (size_t c = 0; c < in.columns.size(); ++c) {
-      if (c == cx || c == cy || in.rows.empty()) continue;
+      if (c == cx || c == cy || in.rows.empty() || out.has_column(in.columns[c])) continue;
       bool constant = true;
       for (const auto& row : in.rows) constant = constant && row[c] == in.rows[0][c];
-      if (constant) {
-        out.columns.push_back(in.columns[c]);
-        out.rows[0].push_back(in.rows[0][c]);
-      }
+      if (constant) out.add_column(in.columns[c], in.unit_of(c), in.rows[0][c]);
     }
+    out.add_history(in.history);
+    out.add_history({gr::history_line(tool, args)});
     files.insert(files.begin(), {args.text("output"), gr::format_tsv(out), false});
     gr::write_outputs(files);
   });

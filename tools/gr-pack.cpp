@@ -33,8 +33,9 @@ gr::ToolSpec spec() {
       "The box height is chosen so that the packing's height over width is ASPECT, assuming an area fraction "
       "of 0.84; the width follows from the pour. With the defaults about 26 grains touch the piston at "
       "N = 700, as in the paper.",
-      "With --import FILE the protocol is skipped: the grains are read from a TSV with columns x, y and "
-      "diameter (optionally vx, vy and spin), and the box is --box or the tightest box around the grains. "
+      "With --import FILE the protocol is skipped: the grains are read from a table (a line of column names, "
+      "then one line of numbers per grain; '#' lines are comments) with columns x, y and diameter "
+      "(optionally vx, vy and spin) in any order, and the box is --box or the tightest box around the grains. "
       "Gravity is then (0, -GRAVITY)."};
   t.options = {
       {"grains", 'n', OptionKind::integer, "700", "N", "Number of grains.", Bound::positive},
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
       const std::string path = args.text("import");
       gr::ImportBox box = args.has("box") ? parse_box(args.text("box")) : gr::ImportBox{};
       model.gravity_y = -args.real("gravity");
-      s = gr::import_packing(gr::parse_tsv(gr::read_all(path), path), path, box, model, args.real("piston-mass"));
+      s = gr::import_packing(gr::read_table(path, tool.name), path, box, model, args.real("piston-mass"));
     } else {
       if (args.has("box")) throw gr::usage_error("--box", "needs --import");
       if (args.real("large-fraction") > 1) throw gr::usage_error("--large-fraction", "must be at most 1");

@@ -29,9 +29,10 @@ gr::ToolSpec spec() {
       "m(x) = sum_i w_i delta r_i / sum_i w_i with w_i = exp(-|x - r_i(0)|^2 / 2 KERNEL^2), grains farther "
       "than 3 KERNEL left out. The soft spots are the grid nodes higher than their 8 neighbours and above "
       "the threshold: --threshold, or by default the map's mean plus SIGMAS standard deviations.",
-      "The output lists the spots, highest first: x y delta_r omega amplitude p. Their number goes to "
-      "standard error. --map writes the map as x y delta_r, one block per grid row separated by blank lines "
-      "(gnuplot's pm3d and contour read it as is)."};
+      "The output lists the spots, highest first; their number goes to standard error. --map writes the "
+      "map, one block of rows per grid row separated by blank lines (gnuplot's pm3d and contour read it as "
+      "is).",
+      gr::table_format};
   t.options = {
       {"index", 0, OptionKind::integer, "", "K", "The K-th frequency of the record (0 the first).",
        Bound::non_negative},
@@ -48,6 +49,8 @@ gr::ToolSpec spec() {
       gr::output_option("the soft spots"),
       gr::quiet_option(),
   };
+  t.sections = {gr::columns_section("Columns", "The soft spots, highest first:", gr::spot_columns()),
+                gr::columns_section("Columns of --map", "One row per node of the grid:", gr::map_columns())};
   t.examples = {{"gr-softspots --peak peak.tsv --map map.tsv sweep.h5 > spots.tsv",
                  "Soft spots at the resonance, and the map to draw."}};
   t.see_also = {"gr-drive(1)", "gr-fit(1)", "gr-record(5)"};
@@ -69,9 +72,10 @@ int main(int argc, char** argv) {
     const int choices = args.has("index") + args.has("omega") + args.has("peak");
     if (choices > 1) throw gr::usage_error("", "give at most one of --index, --omega and --peak");
     double wanted = 0;
+    gr::Table fit;  // of --peak
     if (args.has("peak")) {
       const std::string path = args.text("peak");
-      const gr::Table fit = gr::parse_tsv(gr::read_all(path), path);
+      fit = gr::read_table(path, tool.name);
       if (fit.rows.empty()) throw gr::data_error(path, "no rows");
       wanted = fit.rows[0][fit.column("omega0", path)];
     }
@@ -98,22 +102,15 @@ int main(int argc, char** argv) {
     const double threshold = args.has("threshold") ? args.real("threshold") : gr::map_threshold(map, args.real("sigmas"));
     const std::vector<gr::SoftSpot> spots = gr::soft_spots(map, threshold);
 
-    gr::Table out;
-    out.columns = {"x", "y", "delta_r", "omega", "amplitude", "p"};
-    for (const auto& s : spots) out.rows.push_back({s.x, s.y, s.value, f.omega, r.amplitude, r.state.piston.static_load});
+    gr::Table out = gr::spot_table(spots, r, f);
+    out.add_history(r.history);
+    out.add_history(fit.history);
+    out.add_history({gr::history_line(tool, args)});
     std::vector<gr::OutputFile> files = {{args.text("output"), gr::format_tsv(out), false}};
     if (args.has("map")) {
-      std::string text = "# x y delta_r\n";
-      char buf[96];
-      for (int j = 0; j < map.ny; ++j) {
-        for (int i = 0; i < map.nx; ++i) {
-          std::snprintf(buf, sizeof buf, "%.6g\t%.6g\t%.8g\n", map.x0 + i * map.spacing, map.y0 + j * map.spacing,
-                        map.at(i, j));
-          text += buf;
-        }
-        text += "\n";
-      }
-      files.push_back({args.text("map"), text, false});
+      gr::Table m = gr::map_table(map);
+      m.history = out.history;
+      files.push_back({args.text("map"), gr::format_tsv(m), false});
     }
     gr::write_outputs(files);
     if (!args.flag("quiet"))

@@ -29,9 +29,7 @@ gr::ToolSpec spec() {
       "The component is y for a compressional record and x for a shear one, unless --component says "
       "otherwise. S(nu_k) = 2 |X_k|^2 / n^2 for n samples: a sine of amplitude a has power a^2 / 2 in its "
       "bin (the DC and Nyquist bins carry |X_k|^2 / n^2).",
-      "Output columns: omega (angular, radians per time unit), nu (cycles per time unit), eta, S_t, S_b, "
-      "phase (radians, in (-pi, pi]), amplitude (A of the record), p (its static load). With --full the "
-      "whole spectra instead: omega, nu, S_t, S_b, one row per bin and frequency."};
+      "With --full it writes the whole spectra instead, one row per bin and frequency.", gr::table_format};
   t.options = {
       {"component", 0, OptionKind::text, "auto", "auto|x|y",
        "Force component analysed; auto: y when compressing, x when shearing.", Bound::none},
@@ -39,6 +37,8 @@ gr::ToolSpec spec() {
       gr::output_option("the table"),
       gr::quiet_option(),
   };
+  t.sections = {gr::columns_section("Columns", "One row per frequency, sorted by omega:", gr::transmission_columns()),
+                gr::columns_section("Columns with --full", "One row per bin and frequency:", gr::spectrum_columns())};
   t.examples = {{"gr-spectrum sweep.h5 > eta.tsv", "eta(omega) of one sweep."},
                 {"gr-spectrum part1.h5 part2.h5 -o eta.tsv", "A sweep split with gr-drive --independent."}};
   t.see_also = {"gr-drive(1)", "gr-fit(1)", "gr-record(5)"};
@@ -57,29 +57,17 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs = args.inputs();
     if (inputs.empty()) inputs.push_back("-");
 
-    gr::Table table;
-    table.columns = full ? std::vector<std::string>{"omega", "nu", "S_t", "S_b"}
-                         : std::vector<std::string>{"omega", "nu", "eta", "S_t", "S_b", "phase", "amplitude", "p"};
+    gr::Table table(full ? gr::spectrum_columns() : gr::transmission_columns());
     for (const auto& path : inputs) {
       const gr::DriveRecord r = gr::load_record(path);
       if (!r.complete && !args.flag("quiet"))
         std::cerr << tool.name << ": " << path << ": incomplete record (an interrupted sweep), "
                   << r.sweep.size() << " frequencies\n";
       const int c = component == "x" ? 0 : component == "y" ? 1 : (r.mode == "shear" ? 0 : 1);
-      for (const auto& f : r.sweep) {
-        if (full) {
-          const double interval = 2 * M_PI / f.omega / static_cast<double>(r.samples_per_cycle);
-          const gr::Spectrum top = gr::power_spectrum(c == 0 ? f.top_x : f.top_y, interval);
-          const gr::Spectrum bottom = gr::power_spectrum(c == 0 ? f.bottom_x : f.bottom_y, interval);
-          for (size_t k = 0; k < top.nu.size(); ++k)
-            table.rows.push_back({f.omega, top.nu[k], top.power[k], bottom.power[k]});
-        } else {
-          const gr::Transmission t = gr::transmission(r, f, c);
-          table.rows.push_back({t.omega, t.nu, t.eta, t.s_top, t.s_bottom, t.phase, r.amplitude,
-                                r.state.piston.static_load});
-        }
-      }
+      for (const auto& f : r.sweep) (full ? gr::add_spectrum_rows : gr::add_transmission_row)(table, r, f, c);
+      table.add_history(r.history);
     }
+    table.add_history({gr::history_line(tool, args)});
     table.sort_by(0);
     gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
   });
