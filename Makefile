@@ -21,7 +21,7 @@ LIB_OBJ = $(patsubst lib/%.cpp,build/lib/%.o,$(wildcard lib/*.cpp))
 PROBE = build/tests/gr-probe
 DEPS_OK = build/.deps-ok
 
-.PHONY: all deps test man demo clean
+.PHONY: all deps test man demo clean FORCE
 .DELETE_ON_ERROR:
 # A pipe in a recipe fails when any of its commands does.
 SHELL = /bin/bash
@@ -44,6 +44,16 @@ deps:
 
 $(DEPS_OK):
 	@$(MAKE) --no-print-directory deps
+
+# The commit the tools are built from, for --version and the history lines;
+# build/commit.h is rewritten only when the commit (or its dirty mark) changes.
+build/commit.h: FORCE
+	@mkdir -p $(@D)
+	@c=$$(git describe --always --dirty 2>/dev/null || echo "none: not built from a git checkout"); \
+	echo "#define GR_COMMIT \"$$c\"" > $@.new; cmp -s $@.new $@ && rm $@.new || mv $@.new $@
+build/lib/version.o: build/commit.h
+build/lib/version.o: override CPPFLAGS += -Ibuild
+FORCE:
 
 build/lib/%.o: lib/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)

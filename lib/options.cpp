@@ -21,7 +21,7 @@ const std::vector<OptionSpec>& common_options() {
   static const std::vector<OptionSpec> common = {
       {"help", 'h', OptionKind::flag, "", "", "Print this help and exit.", Bound::none},
       {"man", 0, OptionKind::flag, "", "", "Print the man page (roff) and exit.", Bound::none},
-      {"version", 0, OptionKind::flag, "", "", "Print the version and exit.", Bound::none},
+      {"version", 0, OptionKind::flag, "", "", "Print the version, the git commit it was built from and the versions of HDF5, FFTW, GSL and Boost, and exit.", Bound::none},
   };
   return common;
 }
@@ -218,7 +218,7 @@ Args parse_args(const ToolSpec& tool, int argc, char** argv) {
     std::cout << render_man(tool);
     args.exit_now_ = true;
   } else if (args.flag("version")) {
-    std::cout << tool.name << " " << version << "\n";
+    std::cout << tool.name << " " << build_version() << "\n";
     args.exit_now_ = true;
   } else if (tool.max_inputs >= 0 && static_cast<int>(args.inputs_.size()) > tool.max_inputs) {
     throw usage_error("", tool.max_inputs == 0 ? "takes no file arguments"

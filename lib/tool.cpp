@@ -27,7 +27,7 @@ int run_tool(const ToolSpec& tool, int argc, char** argv, const std::function<vo
 }
 
 std::string history_line(const ToolSpec& tool, const Args& args) {
-  return tool.name + " " + version + ": " + args.command_line() + " [effective: " + args.effective() + "]";
+  return tool.name + " " + build_version() + ": " + args.command_line() + " [effective: " + args.effective() + "]";
 }
 
 }  // namespace gr

@@ -9,7 +9,8 @@ namespace gr {
 
 int run_tool(const ToolSpec& tool, int argc, char** argv, const std::function<void(const Args&)>& body);
 
-// "tool version: command line [effective: ...]", one line of a file's history.
+// "tool version (commit; libraries): command line [effective: ...]", one line
+// of a file's history.
 std::string history_line(const ToolSpec& tool, const Args& args);
 
 }  // namespace gr

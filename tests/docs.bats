@@ -42,9 +42,19 @@ load helpers
 }
 
 @test "--version and --help exit 0 and say who they are" {
-  run gr-pack --version
-  assert_success
-  assert_output "gr-pack 0.1.0"
+  # The commit it was built from, and the library versions as their own tools report them.
+  commit=$(git -C "$ROOT" describe --always --dirty 2>/dev/null || echo "none: not built from a git checkout")
+  hdf5=$(h5dump --version | sed 's/.*Version //')
+  boost=$(dpkg-query -W -f='${Version}' libboost-program-options-dev | cut -d. -f1-3)
+  libs="HDF5 $hdf5, FFTW $(pkg-config --modversion fftw3), GSL $(gsl-config --version), Boost $boost"
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do
+    run "$tool" --version
+    assert_success
+    assert_output "$tool 0.1.0 (commit $commit; $libs)"
+  done
+  # The same in every history line.
+  gr-pack -q -n 10 -o s.h5
+  h5dump -a /history s.h5 | grep -qF "gr-pack 0.1.0 (commit $commit; $libs): gr-pack -q -n 10 -o s.h5"
   run gr-load --help
   assert_success
   assert_line --index 0 "gr-load - load a granular packing to a static piston force"

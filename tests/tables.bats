@@ -114,7 +114,7 @@ print(pandas.read_csv(sys.argv[1], sep="\t", comment="#")["diameter"].iloc[0])' 
 
 @test "every table starts with the history of its inputs and this command, and the units" {
   for f in eta.tsv contacts.tsv spots.tsv map.tsv; do
-    for tool in gr-pack gr-load gr-drive; do grep -q "^# $tool 0.1.0: .*$tool " "$f"; done
+    for tool in gr-pack gr-load gr-drive; do grep -q "^# $tool 0.1.0 (commit .*): .*$tool " "$f"; done
   done
   grep -q '^# gr-spectrum .*gr-spectrum -q sweep.h5 -o eta.tsv' eta.tsv
   grep -q '^# gr-softspots .*--map map.tsv' map.tsv
