@@ -1,5 +1,6 @@
 #include "drive.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -152,6 +153,20 @@ DriveRecord sweep(const State& loaded, const DriveSettings& ds, Progress& progre
   rec.complete = true;
   progress.finish();
   return rec;
+}
+
+std::string sweep_summary(const DriveRecord& r, double seconds) {
+  double steps = 0, lo = 0, hi = 0;
+  for (const auto& f : r.sweep) {
+    steps += static_cast<double>((r.transient + r.cycles) * r.samples_per_cycle * f.steps_per_sample);
+    lo = lo == 0 ? f.omega : std::min(lo, f.omega);
+    hi = std::max(hi, f.omega);
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "%zu frequencies, omega %.5g to %.5g, %s, A = %.4g; %ld + %ld cycles each, %.4g steps in %.1f s",
+                r.sweep.size(), lo, hi, r.mode.c_str(), r.amplitude, r.transient, r.cycles, steps, seconds);
+  return buf;
 }
 
 std::vector<double> parse_frequencies(const std::string& text) {

@@ -33,6 +33,9 @@ using SweepCallback = std::function<void(const DriveRecord&)>;
 DriveRecord sweep(const State& loaded, const DriveSettings& settings, Progress& progress,
                   const SweepCallback& after_each);
 
+// One line on a finished sweep: its frequencies, cycles, steps and wall time.
+std::string sweep_summary(const DriveRecord& r, double seconds);
+
 // Parses "w1,w2,..." or "start:stop:count" or "start:stop:count:log";
 // throws std::invalid_argument with a reason.
 std::vector<double> parse_frequencies(const std::string& text);

@@ -123,6 +123,14 @@ OptionSpec quiet_option() {
           "No progress and no summary on standard error; errors are still printed.", Bound::none};
 }
 
+OptionSpec progress_option() {
+  return {"progress", 0, OptionKind::text, "auto", "auto|always|never",
+          "Progress on standard error. auto: when it is a terminal, one line rewritten in place; always: also "
+          "to a file or pipe (a batch log), one line per stage or frequency with the elapsed and the estimated "
+          "remaining time, and the total at the end; never: none. Not with --quiet, which means never.",
+          Bound::none};
+}
+
 const OptionSpec& Args::spec_of(const std::string& name, OptionKind kind) const {
   for (const OptionSpec* o : all_options(*tool_))
     if (o->name == name) {

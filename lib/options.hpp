@@ -42,6 +42,8 @@ struct ToolSpec {
 // Options every tool shares; defined here once.
 OptionSpec output_option(const std::string& what);
 OptionSpec quiet_option();
+// --progress auto|always|never, for the long-running tools (tool.hpp progress_mode).
+OptionSpec progress_option();
 
 class Args {
  public:

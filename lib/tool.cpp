@@ -3,6 +3,7 @@
 #include <iostream>
 #include <new>
 
+#include "byte_stream.hpp"
 #include "error.hpp"
 #include "version.hpp"
 
@@ -24,6 +25,19 @@ int run_tool(const ToolSpec& tool, int argc, char** argv, const std::function<vo
     std::cerr << tool.name << ": internal error: " << e.what() << "\n";
     return exit_data;
   }
+}
+
+ProgressMode progress_mode(const Args& args) {
+  const std::string& p = args.text("progress");
+  if (p != "auto" && p != "always" && p != "never")
+    throw usage_error("--progress", "must be auto, always or never, got '" + p + "'");
+  if (args.flag("quiet")) {
+    if (args.given("progress")) throw usage_error("--progress", "has no meaning with --quiet (no progress)");
+    return ProgressMode::off;
+  }
+  if (p == "never") return ProgressMode::off;
+  if (stderr_is_terminal()) return ProgressMode::terminal;
+  return p == "always" ? ProgressMode::lines : ProgressMode::off;
 }
 
 std::string history_line(const ToolSpec& tool, const Args& args) {

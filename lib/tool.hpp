@@ -4,10 +4,15 @@
 #include <functional>
 
 #include "options.hpp"
+#include "progress.hpp"
 
 namespace gr {
 
 int run_tool(const ToolSpec& tool, int argc, char** argv, const std::function<void(const Args&)>& body);
+
+// The progress of --progress and --quiet (usage_error for a bad value, or
+// --progress with --quiet).
+ProgressMode progress_mode(const Args& args);
 
 // "tool version (commit; libraries): command line [effective: ...]", one line
 // of a file's history.

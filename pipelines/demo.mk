@@ -1,7 +1,8 @@
 # The demo (the README's main job): pack, load, sweep one compressional
 # amplitude across the resonance, fit the peak, draw eta(omega).
 # Every simulation runs through $(RUN) (empty by default: a batch scheduler's
-# launcher goes there). Override DEMO_* to change the study.
+# launcher goes there). Override DEMO_* to change the study; PROGRESS
+# (auto, always or never: study.mk) is passed to the long runs.
 
 DEMO_DIR   ?= out/demo
 DEMO_N     ?= 700
@@ -13,13 +14,13 @@ RUN        ?=
 
 $(DEMO_DIR)/packed.h5: bin/gr-pack
 	@mkdir -p $(@D)
-	$(RUN) bin/gr-pack -n $(DEMO_N) --seed $(DEMO_SEED) --report $(DEMO_DIR)/packed.tsv -o $@
+	$(RUN) bin/gr-pack --progress $(PROGRESS) -n $(DEMO_N) --seed $(DEMO_SEED) --report $(DEMO_DIR)/packed.tsv -o $@
 
 $(DEMO_DIR)/loaded.h5: $(DEMO_DIR)/packed.h5 bin/gr-load
-	$(RUN) bin/gr-load -p $(DEMO_P) --report $(DEMO_DIR)/loaded.tsv $< -o $@
+	$(RUN) bin/gr-load --progress $(PROGRESS) -p $(DEMO_P) --report $(DEMO_DIR)/loaded.tsv $< -o $@
 
 $(DEMO_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 bin/gr-drive
-	$(RUN) bin/gr-drive -A $(DEMO_A) --omega $(DEMO_OMEGA) $< -o $@
+	$(RUN) bin/gr-drive --progress $(PROGRESS) -A $(DEMO_A) --omega $(DEMO_OMEGA) $< -o $@
 
 $(DEMO_DIR)/eta.tsv: $(DEMO_DIR)/sweep.h5 bin/gr-spectrum
 	bin/gr-spectrum $< -o $@

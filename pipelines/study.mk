@@ -12,6 +12,11 @@
 STUDY     = out/$(PRESET)
 FIT_PEAK ?= bin/gr-fit --peak
 FILTER_ETA ?= cat
+# PROGRESS=always: the long runs (gr-pack, gr-load, gr-drive) write one line
+# per stage or frequency, and their summaries, to standard error, for a batch
+# log. Otherwise (auto, never) they run with -q: many run side by side.
+PROGRESS ?= auto
+STUDY_QUIET = $(if $(filter always,$(PROGRESS)),--progress always,-q)
 
 p_of = $(word 1,$(subst -, ,$1))
 a_of = $(word 2,$(subst -, ,$1))
@@ -41,13 +46,13 @@ endef
 define study_rules
 $(STUDY)/$1/packed.h5: bin/gr-pack
 	@mkdir -p $$(@D)
-	$$(RUN) bin/gr-pack -q -n $(STUDY_N) --seed $(STUDY_SEED) -o $$@
+	$$(RUN) bin/gr-pack $$(STUDY_QUIET) -n $(STUDY_N) --seed $(STUDY_SEED) -o $$@
 
 $(STUDY)/$1/loaded-%.h5: $(STUDY)/$1/packed.h5 bin/gr-load
-	$$(RUN) bin/gr-load -q -p $$* $$< -o $$@
+	$$(RUN) bin/gr-load $$(STUDY_QUIET) -p $$* $$< -o $$@
 
 $(STUDY)/$1/sweep-%.h5: $(STUDY)/$1/loaded-$$$$(call p_of,$$$$*).h5 bin/gr-drive
-	$$(RUN) bin/gr-drive -q --mode $2 -A $$(call a_of,$$*) --omega $$(call omega_grid,$$(call p_of,$$*),$1) $$< -o $$@
+	$$(RUN) bin/gr-drive $$(STUDY_QUIET) --mode $2 -A $$(call a_of,$$*) --omega $$(call omega_grid,$$(call p_of,$$*),$1) $$< -o $$@
 
 $(STUDY)/$1/eta-%.tsv: $(STUDY)/$1/sweep-%.h5 bin/gr-spectrum
 	bin/gr-spectrum -q $$< | $$(FILTER_ETA) > $$@

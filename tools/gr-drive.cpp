@@ -67,6 +67,7 @@ gr::ToolSpec spec() {
        "below DT: K and 2K halve the step exactly, for convergence checks. 0: from DT.",
        Bound::non_negative},
       gr::output_option("the drive record"),
+      gr::progress_option(),
       gr::quiet_option(),
   };
   t.sections = {{"Noise",
@@ -134,11 +135,11 @@ int main(int argc, char** argv) {
     ds.dt = args.real("dt");
     ds.steps_per_sample = args.integer("steps-per-sample");
     const std::string output = args.text("output");
+    gr::Progress progress(tool.name, gr::progress_mode(args));
 
     gr::State loaded = gr::load_state(args.input());
     loaded.history.push_back(gr::history_line(tool, args));
 
-    gr::Progress progress(tool.name, gr::stderr_is_terminal() && !args.flag("quiet"));
     // A file output is rewritten after each frequency: an interruption keeps what was done.
     auto checkpoint = [&](const gr::DriveRecord& partial) {
       if (output != "-") gr::write_atomic(output, gr::record_image(partial), true);
@@ -146,5 +147,6 @@ int main(int argc, char** argv) {
     gr::DriveRecord record = gr::sweep(loaded, ds, progress, checkpoint);
 
     gr::write_atomic(output, gr::record_image(record), true);
+    if (!args.flag("quiet")) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), gr::sweep_summary(record, progress.elapsed()).c_str());
   });
 }

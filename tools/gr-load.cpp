@@ -39,6 +39,7 @@ gr::ToolSpec spec() {
        Bound::positive},
       gr::report_option(),
       gr::output_option("the loaded state"),
+      gr::progress_option(),
       gr::quiet_option(),
   };
   t.sections = {{"Settle criterion",
@@ -68,10 +69,10 @@ int main(int argc, char** argv) {
     ls.gravity = gravity == "on";
     ls.piston_mass = args.real("piston-mass");
     ls.relax.ftol = args.real("ftol");
+    gr::Progress progress(tool.name, gr::progress_mode(args));
 
     gr::State s = gr::load_state(args.input());
 
-    gr::Progress progress(tool.name, gr::stderr_is_terminal() && !args.flag("quiet"));
     gr::load(s, ls, progress);
 
     gr::write_state_outputs(tool, args, s);

@@ -65,6 +65,7 @@ gr::ToolSpec spec() {
   for (auto& o : gr::model_options()) t.options.push_back(o);
   t.options.push_back(gr::report_option());
   t.options.push_back(gr::output_option("the state"));
+  t.options.push_back(gr::progress_option());
   t.options.push_back(gr::quiet_option());
   t.sections = {gr::summary_section(),
                 {"Departures",
@@ -118,7 +119,7 @@ int main(int argc, char** argv) {
       ps.piston_mass = args.real("piston-mass");
       ps.model = model;
       ps.relax.ftol = args.real("ftol");
-      gr::Progress progress(tool.name, gr::stderr_is_terminal() && !args.flag("quiet"));
+      gr::Progress progress(tool.name, gr::progress_mode(args));
       s = gr::pour(ps, progress);
     }
     gr::write_state_outputs(tool, args, s);
