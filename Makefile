@@ -21,7 +21,7 @@ LIB_OBJ = $(patsubst lib/%.cpp,build/lib/%.o,$(wildcard lib/*.cpp))
 PROBE = build/tests/gr-probe
 DEPS_OK = build/.deps-ok
 
-.PHONY: all deps test man demo clean FORCE
+.PHONY: all deps test man completion demo clean FORCE
 .DELETE_ON_ERROR:
 # A pipe in a recipe fails when any of its commands does.
 SHELL = /bin/bash
@@ -89,6 +89,11 @@ test: $(BINS) $(PROBE)
 # fails when the committed ones differ from what the tools print.
 man: $(BINS)
 	@for t in $(TOOLS); do bin/$$t --man > man/$$t.1; done
+
+# The bash completions, generated from the option tables likewise (and tested).
+completion: $(BINS)
+	@mkdir -p completions
+	@for t in $(TOOLS); do bin/$$t --completion bash > completions/$$t; done
 
 clean:
 	rm -rf build bin

@@ -59,7 +59,7 @@ class Args {
   const std::string& command_line() const { return command_line_; }
   // Every option with a value, "name=value" separated by spaces.
   std::string effective() const;
-  bool exit_now() const { return exit_now_; }  // --help, --man or --version was served
+  bool exit_now() const { return exit_now_; }  // --help, --man, --completion or --version was served
 
  private:
   friend Args parse_args(const ToolSpec&, int, char**);
@@ -72,11 +72,13 @@ class Args {
   bool exit_now_ = false;
 };
 
-// Parses argv against the table. Serves --help, --man and --version on stdout
+// Parses argv against the table. Serves --help, --man, --completion and --version on stdout
 // (exit_now() is then true). Throws usage_error for anything wrong.
 Args parse_args(const ToolSpec& tool, int argc, char** argv);
 
 std::string render_help(const ToolSpec& tool);
 std::string render_man(const ToolSpec& tool);
+// A bash completion script: options, their listed values, files.
+std::string render_completion(const ToolSpec& tool);
 
 }  // namespace gr

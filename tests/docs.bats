@@ -59,3 +59,37 @@ load helpers
   assert_success
   assert_line --index 0 "gr-load - load a granular packing to a static piston force"
 }
+
+@test "each tool's bash completion is what the tool prints from its option table (run make completion)" {
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do
+    "$tool" --completion bash > generated
+    diff -u "$ROOT/completions/$tool" generated
+  done
+  run gr-pack --completion zsh
+  [ "$status" -eq 2 ]
+}
+
+# complete TOOL WORD...: what bash completion offers for the last word.
+complete_words() {
+  local tool=$1
+  shift
+  bash -c 'source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _${1//-/_}; printf "%s\n" "${COMPREPLY[@]}"' \
+    _ "$ROOT/completions/$tool" "$tool" "$@" | sort
+}
+
+@test "bash completion offers every option --help lists, the listed values, and files where a file goes" {
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do
+    "$tool" --help | grep -o '^  \(-., \)\?--[a-z][a-z-]*' | grep -o -- '-[-a-zA-Z]*' | sort > help.txt
+    complete_words "$tool" - > offered.txt
+    diff help.txt offered.txt
+  done
+  [ "$(complete_words gr-load --gravity '' | tr '\n' ' ')" = "off on " ]
+  [ "$(complete_words gr-drive --mode s)" = shear ]
+  [ "$(complete_words gr-drive --progress a | tr '\n' ' ')" = "always auto " ]
+  touch sweep.h5 spots.tsv
+  [ "$(complete_words gr-softspots --map sp)" = spots.tsv ]
+  [ "$(complete_words gr-spectrum sw)" = sweep.h5 ]
+  # A number is not completed; gr-pack takes no file argument.
+  [ -z "$(complete_words gr-load -p '')" ]
+  [ -z "$(complete_words gr-pack sw)" ]
+}
