@@ -73,8 +73,8 @@ load helpers
   assert_success
   assert_output --partial 'DATASPACE  SIMPLE { ( 60, 2 ) / ( 60, 2 ) }'
   h5dump -a /history s.h5 > history.txt
-  grep -q 'gr-pack 0.1.0: gr-pack -n 60' history.txt
-  grep -q 'gr-load 0.1.0: gr-load -p 0.005 .*pressure=0.005 increments=10' history.txt
+  grep -q 'gr-pack 0.1.0 (commit .*): gr-pack -n 60' history.txt
+  grep -q 'gr-load 0.1.0 (commit .*): gr-load -p 0.005 .*pressure=0.005 increments=10' history.txt
   run h5dump -a /walls/static_load s.h5
   assert_output --partial '0.005'
 }
