@@ -1,6 +1,7 @@
-# gr-tools: build, tests, man pages and the studies (pipelines/*.mk).
-# `make demo` is the main job, `make test` runs the tests; both install the
-# Debian packages they need first (`make deps`).
+# gr-tools: build, tests, man pages, install and the studies (pipelines/*.mk).
+# `make demo` is the main job, `make test` runs the tests. On Debian both
+# install the packages they need (`make deps`), but only when a library or
+# test tool is missing; NO_DEPS=1 never does (a cluster with modules).
 
 CXX ?= g++
 CXXFLAGS ?= -O2 -g
@@ -9,11 +10,27 @@ CXXFLAGS ?= -O2 -g
 # -march: the numbers must not depend on the machine or the thread count (hot
 # loops get an AVX2 clone, chosen at run time, with the same IEEE results).
 override CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -MMD -MP -fno-math-errno -fopenmp
-override CPPFLAGS += -Ilib -I/usr/include/hdf5/serial -I/usr/include/eigen3
-LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lboost_program_options -lgsl -lgslcblas -lfftw3 -lm
+# The libraries' flags from pkg-config (hdf5, fftw3, gsl; eigen3), or
+# Debian's paths where pkg-config does not know them. Set LIB_CPPFLAGS and
+# LIB_LDLIBS to give them by hand (say from a module's HDF5_DIR).
+PKG_CONFIG ?= pkg-config
+ifeq ($(origin LIB_CPPFLAGS)$(origin LIB_LDLIBS),undefinedundefined)
+  ifeq ($(shell $(PKG_CONFIG) --exists hdf5 fftw3 gsl 2>/dev/null && echo yes),yes)
+    LIB_CPPFLAGS := $(shell $(PKG_CONFIG) --cflags hdf5 fftw3 gsl) \
+                    $(shell $(PKG_CONFIG) --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)
+    # The high-level library (in-memory file images) sits beside libhdf5.
+    LIB_LDLIBS := $(patsubst -lhdf5,-lhdf5_hl -lhdf5,$(shell $(PKG_CONFIG) --libs hdf5)) \
+                  $(shell $(PKG_CONFIG) --libs fftw3 gsl)
+  else
+    LIB_CPPFLAGS = -I/usr/include/hdf5/serial -I/usr/include/eigen3
+    LIB_LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lgsl -lgslcblas -lfftw3
+  endif
+endif
+override CPPFLAGS += -Ilib $(LIB_CPPFLAGS)
+LDLIBS = $(LIB_LDLIBS) -lboost_program_options -lm
 
 DEBIAN_PACKAGES = g++ make libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev \
-  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools python3-pandas
+  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools python3-pandas man-db
 
 TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots
 BINS = $(TOOLS:%=bin/%)
@@ -42,8 +59,23 @@ deps:
 	fi
 	@mkdir -p build && touch $(DEPS_OK)
 
+# The libraries are there when a program using each compiles and links;
+# make deps runs only when not (and never with NO_DEPS=1).
+LIBRARY_CHECK = '\#include <hdf5_hl.h>\n\#include <fftw3.h>\n\#include <gsl/gsl_version.h>\n\#include <boost/program_options.hpp>\nint main() { H5open(); fftw_cleanup(); return gsl_version[0] == 0; }\n'
 $(DEPS_OK):
-	@$(MAKE) --no-print-directory deps
+	@mkdir -p build
+	@if [ -z "$(NO_DEPS)" ] && ! printf $(LIBRARY_CHECK) | $(CXX) $(CPPFLAGS) -x c++ - -o build/.library-check $(LDLIBS) 2>/dev/null; then \
+	  echo "make: a library is missing; installing the Debian packages (NO_DEPS=1 skips this)"; \
+	  $(MAKE) --no-print-directory deps; fi
+	@rm -f build/.library-check; touch $@
+
+# The tests' tools (bats, gnuplot, h5dump, man, pandas), checked the same way.
+TEST_DEPS_OK = build/.test-deps-ok
+$(TEST_DEPS_OK): | $(DEPS_OK)
+	@if [ -z "$(NO_DEPS)" ] && ! { command -v bats && command -v gnuplot && command -v h5dump && command -v man && \
+	    /usr/bin/python3 -c 'import pandas' && [ -e /usr/lib/bats/bats-assert/load.bash ]; } > /dev/null 2>&1; then \
+	  $(MAKE) --no-print-directory deps; fi
+	@touch $@
 
 # The commit the tools are built from, for --version and the history lines;
 # build/commit.h is rewritten only when the commit (or its dirty mark) changes.
@@ -82,7 +114,7 @@ bin/%: build/tools/%.o build/libgr.a
 $(PROBE): build/tests/probe.o build/libgr.a
 	$(CXX) $(CXXFLAGS) $^ $(LDLIBS) -o $@
 
-test: $(BINS) $(PROBE)
+test: $(BINS) $(PROBE) | $(TEST_DEPS_OK)
 	bats --tap tests
 
 # The man pages of section 1 are generated from the option tables; a test
@@ -98,7 +130,41 @@ completion: $(BINS)
 clean:
 	rm -rf build bin
 
-# Presets and the shared data flow first, then the studies.
+# make install PREFIX=/usr/local DESTDIR=: the tools, man pages (1 and 5),
+# bash completions, and under share/gr-tools the pipelines, gnuplot scripts
+# and a Makefile that runs the studies from any directory (README).
+PREFIX ?= /usr/local
+bindir = $(PREFIX)/bin
+mandir = $(PREFIX)/share/man
+completiondir = $(PREFIX)/share/bash-completion/completions
+sharedir = $(PREFIX)/share/gr-tools
+SHARE_DATA = $(wildcard pipelines/*.mk pipelines/*.gp) pipelines/tsv.awk
+SHARE_SCRIPTS = pipelines/tsv-awk pipelines/check-trends
+MAN1 = $(wildcard man/*.1)
+MAN5 = $(wildcard man/*.5)
+.PHONY: install uninstall
+install: $(BINS)
+	install -d $(DESTDIR)$(bindir) $(DESTDIR)$(mandir)/man1 $(DESTDIR)$(mandir)/man5 $(DESTDIR)$(completiondir) \
+	  $(DESTDIR)$(sharedir)/pipelines $(DESTDIR)$(sharedir)/examples
+	install -m 755 $(BINS) $(DESTDIR)$(bindir)
+	install -m 644 $(MAN1) $(DESTDIR)$(mandir)/man1
+	install -m 644 $(MAN5) $(DESTDIR)$(mandir)/man5
+	install -m 644 $(TOOLS:%=completions/%) $(DESTDIR)$(completiondir)
+	install -m 644 $(SHARE_DATA) $(DESTDIR)$(sharedir)/pipelines
+	install -m 755 $(SHARE_SCRIPTS) $(DESTDIR)$(sharedir)/pipelines
+	install -m 644 pipelines/installed.make $(DESTDIR)$(sharedir)/Makefile
+	install -m 755 examples/smooth-eta $(DESTDIR)$(sharedir)/examples
+	install -m 644 examples/README.md $(DESTDIR)$(sharedir)/examples
+
+uninstall:
+	rm -f $(TOOLS:%=$(DESTDIR)$(bindir)/%) $(MAN1:man/%=$(DESTDIR)$(mandir)/man1/%) \
+	  $(MAN5:man/%=$(DESTDIR)$(mandir)/man5/%) $(TOOLS:%=$(DESTDIR)$(completiondir)/%)
+	rm -rf $(DESTDIR)$(sharedir)
+
+# Presets and the shared data flow first, then the studies; they run the
+# tools of BIN and the scripts of PIPELINES (installed: share/gr-tools/Makefile).
+BIN = bin
+PIPELINES = pipelines
 include pipelines/presets.mk pipelines/study.mk
 include $(filter-out pipelines/presets.mk pipelines/study.mk,$(wildcard pipelines/*.mk))
 

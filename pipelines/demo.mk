@@ -12,27 +12,27 @@ DEMO_A     ?= 0.025
 DEMO_OMEGA ?= 0.010:0.040:31
 RUN        ?=
 
-$(DEMO_DIR)/packed.h5: bin/gr-pack
+$(DEMO_DIR)/packed.h5: $(BIN)/gr-pack
 	@mkdir -p $(@D)
-	$(RUN) bin/gr-pack --progress $(PROGRESS) -n $(DEMO_N) --seed $(DEMO_SEED) --report $(DEMO_DIR)/packed.tsv -o $@
+	$(RUN) $(BIN)/gr-pack --progress $(PROGRESS) -n $(DEMO_N) --seed $(DEMO_SEED) --report $(DEMO_DIR)/packed.tsv -o $@
 
-$(DEMO_DIR)/loaded.h5: $(DEMO_DIR)/packed.h5 bin/gr-load
-	$(RUN) bin/gr-load --progress $(PROGRESS) -p $(DEMO_P) --report $(DEMO_DIR)/loaded.tsv $< -o $@
+$(DEMO_DIR)/loaded.h5: $(DEMO_DIR)/packed.h5 $(BIN)/gr-load
+	$(RUN) $(BIN)/gr-load --progress $(PROGRESS) -p $(DEMO_P) --report $(DEMO_DIR)/loaded.tsv $< -o $@
 
-$(DEMO_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 bin/gr-drive
-	$(RUN) bin/gr-drive --progress $(PROGRESS) -A $(DEMO_A) --omega $(DEMO_OMEGA) $< -o $@
+$(DEMO_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-drive
+	$(RUN) $(BIN)/gr-drive --progress $(PROGRESS) -A $(DEMO_A) --omega $(DEMO_OMEGA) $< -o $@
 
-$(DEMO_DIR)/eta.tsv: $(DEMO_DIR)/sweep.h5 bin/gr-spectrum
-	bin/gr-spectrum $< -o $@
+$(DEMO_DIR)/eta.tsv: $(DEMO_DIR)/sweep.h5 $(BIN)/gr-spectrum
+	$(BIN)/gr-spectrum $< -o $@
 
-$(DEMO_DIR)/contacts.tsv: $(DEMO_DIR)/sweep.h5 bin/gr-contacts
-	bin/gr-contacts $< -o $@
+$(DEMO_DIR)/contacts.tsv: $(DEMO_DIR)/sweep.h5 $(BIN)/gr-contacts
+	$(BIN)/gr-contacts $< -o $@
 
-$(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv bin/gr-fit
-	bin/gr-fit --peak $< --curve $(DEMO_DIR)/curve.tsv -o $@
+$(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv $(BIN)/gr-fit
+	$(BIN)/gr-fit --peak $< --curve $(DEMO_DIR)/curve.tsv -o $@
 
-$(DEMO_DIR)/eta.png: pipelines/demo.gp $(DEMO_DIR)/eta.tsv $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv
-	gnuplot -e "dir='$(DEMO_DIR)'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'; tsv='$(TSV_AWK)'" pipelines/demo.gp
+$(DEMO_DIR)/eta.png: $(PIPELINES)/demo.gp $(DEMO_DIR)/eta.tsv $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv
+	gnuplot -e "dir='$(DEMO_DIR)'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'; tsv='$(TSV_AWK)'" $(PIPELINES)/demo.gp
 
 demo: $(DEMO_DIR)/eta.png
 	@$(TSV_AWK) 'data { printf "omega_0 = %.5g +- %.2g (Q = %.3g) at p = $(DEMO_P), A = $(DEMO_A), N = $(DEMO_N); figure: $(DEMO_DIR)/eta.png\n", v("omega0"), v("omega0_err"), v("Q") }' $(DEMO_DIR)/peak.tsv

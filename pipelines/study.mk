@@ -10,7 +10,7 @@
 .SECONDEXPANSION:
 
 STUDY     = out/$(PRESET)
-FIT_PEAK ?= bin/gr-fit --peak
+FIT_PEAK ?= $(BIN)/gr-fit --peak
 FILTER_ETA ?= cat
 # PROGRESS=always: the long runs (gr-pack, gr-load, gr-drive) write one line
 # per stage or frequency, and their summaries, to standard error, for a batch
@@ -27,7 +27,7 @@ omega_grid = $(shell awk -v p=$1 -v p0=$(P_REF_$2) -v w=$(OMEGA_REF_$2) -v n=$(O
 pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
 
 # Tables are read by column name through pipelines/tsv-awk (rules in tsv.awk).
-TSV_AWK = pipelines/tsv-awk
+TSV_AWK = $(PIPELINES)/tsv-awk
 
 # A table of the peaks of some sweeps (rows with no resolved peak left out):
 # the comment lines of all (each once), one header, the rows.
@@ -40,29 +40,29 @@ endef
 # gr-fit $2 (the same fit) with nan in the fitted columns (--columns) and the
 # warning $3.
 define fit_or_nan
-	$1 -o $@ || { echo "warning: $3" >&2; bin/gr-fit $2 --columns -o $@; }
+	$1 -o $@ || { echo "warning: $3" >&2; $(BIN)/gr-fit $2 --columns -o $@; }
 endef
 
 define study_rules
-$(STUDY)/$1/packed.h5: bin/gr-pack
+$(STUDY)/$1/packed.h5: $(BIN)/gr-pack
 	@mkdir -p $$(@D)
-	$$(RUN) bin/gr-pack $$(STUDY_QUIET) -n $(STUDY_N) --seed $(STUDY_SEED) -o $$@
+	$$(RUN) $(BIN)/gr-pack $$(STUDY_QUIET) -n $(STUDY_N) --seed $(STUDY_SEED) -o $$@
 
-$(STUDY)/$1/loaded-%.h5: $(STUDY)/$1/packed.h5 bin/gr-load
-	$$(RUN) bin/gr-load $$(STUDY_QUIET) -p $$* $$< -o $$@
+$(STUDY)/$1/loaded-%.h5: $(STUDY)/$1/packed.h5 $(BIN)/gr-load
+	$$(RUN) $(BIN)/gr-load $$(STUDY_QUIET) -p $$* $$< -o $$@
 
-$(STUDY)/$1/sweep-%.h5: $(STUDY)/$1/loaded-$$$$(call p_of,$$$$*).h5 bin/gr-drive
-	$$(RUN) bin/gr-drive $$(STUDY_QUIET) --mode $2 -A $$(call a_of,$$*) --omega $$(call omega_grid,$$(call p_of,$$*),$1) $$< -o $$@
+$(STUDY)/$1/sweep-%.h5: $(STUDY)/$1/loaded-$$$$(call p_of,$$$$*).h5 $(BIN)/gr-drive
+	$$(RUN) $(BIN)/gr-drive $$(STUDY_QUIET) --mode $2 -A $$(call a_of,$$*) --omega $$(call omega_grid,$$(call p_of,$$*),$1) $$< -o $$@
 
-$(STUDY)/$1/eta-%.tsv: $(STUDY)/$1/sweep-%.h5 bin/gr-spectrum
-	bin/gr-spectrum -q $$< | $$(FILTER_ETA) > $$@
+$(STUDY)/$1/eta-%.tsv: $(STUDY)/$1/sweep-%.h5 $(BIN)/gr-spectrum
+	$(BIN)/gr-spectrum -q $$< | $$(FILTER_ETA) > $$@
 
-$(STUDY)/$1/contacts-%.tsv: $(STUDY)/$1/sweep-%.h5 bin/gr-contacts
-	bin/gr-contacts -q $$< -o $$@
+$(STUDY)/$1/contacts-%.tsv: $(STUDY)/$1/sweep-%.h5 $(BIN)/gr-contacts
+	$(BIN)/gr-contacts -q $$< -o $$@
 
 # A sweep whose peak cannot be fitted (at an edge, or not resolved) gives a
 # row of nan and a warning, not a failed study.
-$(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv bin/gr-fit
+$(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv $(BIN)/gr-fit
 	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted for $$*)
 endef
 
@@ -71,8 +71,8 @@ endef
 # gets dir, name, preset and n, and the assignments $4. `make $1` draws it and
 # prints where; a figure adds its summary with a `$1::` rule of its own.
 define draw_figure
-$(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 pipelines/$2.gp
-	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; preset='$(PRESET)'; n='$(STUDY_N)'; tsv='$(TSV_AWK)'; $4" pipelines/$2.gp
+$(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 $(PIPELINES)/$2.gp
+	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; preset='$(PRESET)'; n='$(STUDY_N)'; tsv='$(TSV_AWK)'; $4" $(PIPELINES)/$2.gp
 $1:: $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf
 	@echo "$1 ($(PRESET)): $(STUDY)/$1/$1.png, $(STUDY)/$1/$1.pdf"
 .PHONY: $1
@@ -91,10 +91,10 @@ $$($1_DIR)/omega0-vs-p-%.tsv: $$$$(foreach p,$$$$($1_P),$$($1_DIR)/peak-$$$$p-$$
 	$$(call join_peaks,$$^)
 $$($1_DIR)/omega0-vs-a-%.tsv: $$$$(foreach a,$$$$($1_A),$$($1_DIR)/peak-$$$$*-$$$$a.tsv)
 	$$(call join_peaks,$$^)
-$$($1_DIR)/fit-p-%.tsv: $$($1_DIR)/omega0-vs-p-%.tsv bin/gr-fit
-	$$(call fit_or_nan,bin/gr-fit --power-law --x p --y omega0 $$<,--power-law --x p --y omega0 $$<,no power law fitted to $$<)
-$$($1_DIR)/fit-a-%.tsv: $$($1_DIR)/omega0-vs-a-%.tsv bin/gr-fit
-	$$(call fit_or_nan,bin/gr-fit --power-law --x amplitude --y omega0 $$<,--power-law --x amplitude --y omega0 $$<,no power law fitted to $$<)
+$$($1_DIR)/fit-p-%.tsv: $$($1_DIR)/omega0-vs-p-%.tsv $(BIN)/gr-fit
+	$$(call fit_or_nan,$(BIN)/gr-fit --power-law --x p --y omega0 $$<,--power-law --x p --y omega0 $$<,no power law fitted to $$<)
+$$($1_DIR)/fit-a-%.tsv: $$($1_DIR)/omega0-vs-a-%.tsv $(BIN)/gr-fit
+	$$(call fit_or_nan,$(BIN)/gr-fit --power-law --x amplitude --y omega0 $$<,--power-law --x amplitude --y omega0 $$<,no power law fitted to $$<)
 
 $1_DATA = $$(foreach s,$$($1_SWEEPS),$$($1_DIR)/eta-$$s.tsv) \
           $$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv) \
