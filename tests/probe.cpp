@@ -19,6 +19,9 @@
 //       f_b = 0.004 + AB sin(w t + PB) + 0.2 AB sin(3 w t), 50 cycles x 64 samples
 //   gr-probe bumps STATE OUT X1 Y1 X2 Y2   a one-frequency record whose delta r_i
 //       are two Gaussian bumps (width 2, heights 1 and 0.7) on 0.01, at the grains
+//   gr-probe row CASE   a table of columns a, b, c and one row given by name
+//       out of order (CASE ok), or with a name missing, repeated or unknown:
+//       the table, or "refused: ..." and exit 4
 //   gr-probe damage STATE OUT WHAT [VALUE]   a broken copy, for the error tests:
 //       WHAT = format (VALUE: the layout name), version (VALUE: a number) or
 //       drop (VALUE: a dataset path to remove)
@@ -41,6 +44,7 @@
 #include "integrator.hpp"
 #include "record.hpp"
 #include "state_io.hpp"
+#include "tsv.hpp"
 
 namespace {
 
@@ -258,9 +262,26 @@ int damage(const std::string& in, const std::string& out, const std::string& wha
 
 }  // namespace
 
+int table_row(const std::string& which) {
+  gr::Table t({{"a", "1", "first"}, {"b", "a0", "second"}, {"c", "t0", "third"}});
+  try {
+    if (which == "ok") t.add({{"c", 3}, {"a", 1}, {"b", 2}});
+    else if (which == "missing") t.add({{"a", 1}, {"b", 2}});
+    else if (which == "repeated") t.add({{"a", 1}, {"b", 2}, {"a", 3}});
+    else if (which == "unknown") t.add({{"a", 1}, {"b", 2}, {"d", 3}});
+    else return 2;
+  } catch (const std::logic_error& e) {
+    std::printf("refused: %s\n", e.what());
+    return 4;
+  }
+  std::fputs(gr::format_tsv(t).c_str(), stdout);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   try {
     const std::string what = argc > 2 ? argv[1] : "";
+    if (what == "row" && argc == 3) return table_row(argv[2]);
     if (what == "collide" && argc == 5)
       return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
     if (what == "run" && argc >= 5 && argc <= 8)

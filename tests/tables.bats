@@ -202,3 +202,14 @@ old_layout() {
   sed 's/\[rad\/t0\]/[X]/g; s/\(height\|baseline\) \[1\]/\1 [Y]/g' peak.tsv > generic.tsv
   check gr-fit generic.tsv
 }
+
+@test "a row is filled by name: out of order it lands under its names; a missing, repeated or unknown name is refused" {
+  gr-probe row ok > ok.tsv
+  [ "$(header ok.tsv)" = "a b c" ]
+  [ "$(col ok.tsv a)" = 1 ] && [ "$(col ok.tsv b)" = 2 ] && [ "$(col ok.tsv c)" = 3 ]
+  grep -qx '# units: a \[1\] b \[a0\] c \[t0\]' ok.tsv
+  for bad in missing repeated unknown; do
+    run gr-probe row "$bad"
+    [ "$status" -eq 4 ] && [[ "$output" =~ ^refused: ]]
+  done
+}
