@@ -1,6 +1,8 @@
-# gr-tools: build, tests, man pages and the studies (pipelines/*.mk).
+# gr-tools: build, tests, man pages, install and the studies (pipelines/*.mk).
 # `make demo` is the main job, `make check` runs the tests (plain and under
-# the sanitizers); both install the Debian packages they need first (`make deps`).
+# the sanitizers). On Debian both install the packages they need (`make
+# deps`), but only when a library or test tool is missing; NO_DEPS=1 never
+# does (a cluster with modules).
 
 CXX ?= g++
 CXXFLAGS ?= -O2 -g
@@ -9,11 +11,27 @@ CXXFLAGS ?= -O2 -g
 # -march: the numbers must not depend on the machine or the thread count (hot
 # loops get an AVX2 clone, chosen at run time, with the same IEEE results).
 override CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -MMD -MP -fno-math-errno -fopenmp
-override CPPFLAGS += -Ilib -I/usr/include/hdf5/serial -I/usr/include/eigen3
-LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lboost_program_options -lgsl -lgslcblas -lfftw3 -lm
+# The libraries' flags from pkg-config (hdf5, fftw3, gsl; eigen3), or
+# Debian's paths where pkg-config does not know them. Set LIB_CPPFLAGS and
+# LIB_LDLIBS to give them by hand (say from a module's HDF5_DIR).
+PKG_CONFIG ?= pkg-config
+ifeq ($(origin LIB_CPPFLAGS)$(origin LIB_LDLIBS),undefinedundefined)
+  ifeq ($(shell $(PKG_CONFIG) --exists hdf5 fftw3 gsl 2>/dev/null && echo yes),yes)
+    LIB_CPPFLAGS := $(shell $(PKG_CONFIG) --cflags hdf5 fftw3 gsl) \
+                    $(shell $(PKG_CONFIG) --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)
+    # The high-level library (in-memory file images) sits beside libhdf5.
+    LIB_LDLIBS := $(patsubst -lhdf5,-lhdf5_hl -lhdf5,$(shell $(PKG_CONFIG) --libs hdf5)) \
+                  $(shell $(PKG_CONFIG) --libs fftw3 gsl)
+  else
+    LIB_CPPFLAGS = -I/usr/include/hdf5/serial -I/usr/include/eigen3
+    LIB_LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lgsl -lgslcblas -lfftw3
+  endif
+endif
+override CPPFLAGS += -Ilib $(LIB_CPPFLAGS)
+LDLIBS = $(LIB_LDLIBS) -lboost_program_options -lm
 
 DEBIAN_PACKAGES = g++ make libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev \
-  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools \
+  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools python3-pandas man-db \
   clang libclang-rt-14-dev
 
 # SANITIZE=1 builds everything with AddressSanitizer and
@@ -35,7 +53,7 @@ LIB_OBJ = $(patsubst lib/%.cpp,$(BUILD)/lib/%.o,$(wildcard lib/*.cpp))
 PROBE = $(BUILD)/tests/gr-probe
 DEPS_OK = build/.deps-ok
 
-.PHONY: all deps test check fuzz man demo clean
+.PHONY: all deps test check fuzz man completion demo clean FORCE
 .DELETE_ON_ERROR:
 # A pipe in a recipe fails when any of its commands does.
 SHELL = /bin/bash
@@ -56,8 +74,33 @@ deps:
 	fi
 	@mkdir -p build && touch $(DEPS_OK)
 
+# The libraries are there when a program using each compiles and links;
+# make deps runs only when not (and never with NO_DEPS=1).
+LIBRARY_CHECK = '\#include <hdf5_hl.h>\n\#include <fftw3.h>\n\#include <gsl/gsl_version.h>\n\#include <boost/program_options.hpp>\nint main() { H5open(); fftw_cleanup(); return gsl_version[0] == 0; }\n'
 $(DEPS_OK):
-	@$(MAKE) --no-print-directory deps
+	@mkdir -p build
+	@if [ -z "$(NO_DEPS)" ] && ! printf $(LIBRARY_CHECK) | $(CXX) $(CPPFLAGS) -x c++ - -o build/.library-check $(LDLIBS) 2>/dev/null; then \
+	  echo "make: a library is missing; installing the Debian packages (NO_DEPS=1 skips this)"; \
+	  $(MAKE) --no-print-directory deps; fi
+	@rm -f build/.library-check; touch $@
+
+# The tests' tools (bats, gnuplot, h5dump, man, pandas), checked the same way.
+TEST_DEPS_OK = build/.test-deps-ok
+$(TEST_DEPS_OK): | $(DEPS_OK)
+	@if [ -z "$(NO_DEPS)" ] && ! { command -v bats && command -v gnuplot && command -v h5dump && command -v man && \
+	    /usr/bin/python3 -c 'import pandas' && [ -e /usr/lib/bats/bats-assert/load.bash ]; } > /dev/null 2>&1; then \
+	  $(MAKE) --no-print-directory deps; fi
+	@touch $@
+
+# The commit the tools are built from, for --version and the history lines;
+# build/commit.h is rewritten only when the commit (or its dirty mark) changes.
+build/commit.h: FORCE
+	@mkdir -p $(@D)
+	@c=$$(git describe --always --dirty 2>/dev/null || echo "none: not built from a git checkout"); \
+	echo "#define GR_COMMIT \"$$c\"" > $@.new; cmp -s $@.new $@ && rm $@.new || mv $@.new $@
+$(BUILD)/lib/version.o: build/commit.h
+$(BUILD)/lib/version.o: override CPPFLAGS += -Ibuild
+FORCE:
 
 $(BUILD)/lib/%.o: lib/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)
@@ -88,7 +131,7 @@ $(PROBE): $(BUILD)/tests/probe.o $(BUILD)/libgr.a
 
 # The tests find the tools through GR_BIN and pass GR_MAKEFLAGS to the
 # studies they run, so that SANITIZE=1 tests the sanitized tools throughout.
-test: $(BINS) $(PROBE)
+test: $(BINS) $(PROBE) | $(TEST_DEPS_OK)
 	GR_BIN=$(CURDIR)/$(BIN) GR_PROBE_DIR=$(CURDIR)/$(BUILD)/tests GR_MAKEFLAGS="$(if $(SANITIZE),SANITIZE=$(SANITIZE))" \
 	  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 bats --tap tests
 
@@ -113,7 +156,7 @@ build/fuzz/lib/%.o: lib/%.cpp | $(DEPS_OK)
 	clang++ $(CPPFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
 build/fuzz/fuzz-%: tests/fuzz/readers.cpp $(FUZZ_LIB:%=build/fuzz/lib/%.o)
 	clang++ $(CPPFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer -DGR_FUZZ_$(shell echo $* | tr a-z A-Z) $^ \
-	  -lhdf5_serial_hl -lhdf5_serial -o $@
+	  $(LIB_LDLIBS) -o $@
 build/fuzz/seeds-state/.made: bin/gr-pack bin/gr-load
 	@mkdir -p $(@D)
 	bin/gr-pack -q -n 12 --seed 2 -o $(@D)/packed.h5
@@ -134,10 +177,48 @@ build/fuzz/seeds-table/.made: build/fuzz/seeds-record/.made bin/gr-spectrum bin/
 man: $(BINS)
 	@for t in $(TOOLS); do bin/$$t --man > man/$$t.1; done
 
+# The bash completions, generated from the option tables likewise (and tested).
+completion: $(BINS)
+	@mkdir -p completions
+	@for t in $(TOOLS); do bin/$$t --completion bash > completions/$$t; done
+
 clean:
 	rm -rf build bin
 
-# Presets and the shared data flow first, then the studies.
+# make install PREFIX=/usr/local DESTDIR=: the tools, man pages (1 and 5),
+# bash completions, and under share/gr-tools the pipelines, gnuplot scripts
+# and a Makefile that runs the studies from any directory (README).
+PREFIX ?= /usr/local
+bindir = $(PREFIX)/bin
+mandir = $(PREFIX)/share/man
+completiondir = $(PREFIX)/share/bash-completion/completions
+sharedir = $(PREFIX)/share/gr-tools
+SHARE_DATA = $(wildcard pipelines/*.mk pipelines/*.gp) pipelines/tsv.awk
+SHARE_SCRIPTS = pipelines/tsv-awk pipelines/check-trends
+MAN1 = $(wildcard man/*.1)
+MAN5 = $(wildcard man/*.5)
+.PHONY: install uninstall
+install: $(BINS)
+	install -d $(DESTDIR)$(bindir) $(DESTDIR)$(mandir)/man1 $(DESTDIR)$(mandir)/man5 $(DESTDIR)$(completiondir) \
+	  $(DESTDIR)$(sharedir)/pipelines $(DESTDIR)$(sharedir)/examples
+	install -m 755 $(BINS) $(DESTDIR)$(bindir)
+	install -m 644 $(MAN1) $(DESTDIR)$(mandir)/man1
+	install -m 644 $(MAN5) $(DESTDIR)$(mandir)/man5
+	install -m 644 $(TOOLS:%=completions/%) $(DESTDIR)$(completiondir)
+	install -m 644 $(SHARE_DATA) $(DESTDIR)$(sharedir)/pipelines
+	install -m 755 $(SHARE_SCRIPTS) $(DESTDIR)$(sharedir)/pipelines
+	install -m 644 pipelines/installed.make $(DESTDIR)$(sharedir)/Makefile
+	install -m 755 examples/smooth-eta $(DESTDIR)$(sharedir)/examples
+	install -m 644 examples/README.md $(DESTDIR)$(sharedir)/examples
+
+uninstall:
+	rm -f $(TOOLS:%=$(DESTDIR)$(bindir)/%) $(MAN1:man/%=$(DESTDIR)$(mandir)/man1/%) \
+	  $(MAN5:man/%=$(DESTDIR)$(mandir)/man5/%) $(TOOLS:%=$(DESTDIR)$(completiondir)/%)
+	rm -rf $(DESTDIR)$(sharedir)
+
+# Presets and the shared data flow first, then the studies; they run the
+# tools of BIN and the scripts of PIPELINES (installed: share/gr-tools/Makefile).
+PIPELINES = pipelines
 include pipelines/presets.mk pipelines/study.mk
 include $(filter-out pipelines/presets.mk pipelines/study.mk,$(wildcard pipelines/*.mk))
 

@@ -262,6 +262,20 @@ DriveRecord sweep(const State& loaded, const DriveSettings& ds, Progress& progre
   return rec;
 }
 
+std::string sweep_summary(const DriveRecord& r, double seconds) {
+  double steps = 0, lo = 0, hi = 0;
+  for (const auto& f : r.sweep) {
+    steps += static_cast<double>((r.transient + r.cycles) * r.samples_per_cycle * f.steps_per_sample);
+    lo = lo == 0 ? f.omega : std::min(lo, f.omega);
+    hi = std::max(hi, f.omega);
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "%zu frequencies, omega %.5g to %.5g, %s, A = %.4g; %ld + %ld cycles each, %.4g steps in %.1f s",
+                r.sweep.size(), lo, hi, r.mode.c_str(), r.amplitude, r.transient, r.cycles, steps, seconds);
+  return buf;
+}
+
 std::vector<double> parse_frequencies(const std::string& text) {
   auto number = [&](const std::string& w) {
     size_t used = 0;

@@ -58,6 +58,9 @@ DriveRecord sweep(const State& loaded, const DriveSettings& settings, Progress& 
 // than dt_max (or settings.steps_per_sample when given).
 long steps_per_sample(double omega, const DriveSettings& settings, double dt_max);
 
+// One line on a finished sweep: its frequencies, cycles, steps and wall time.
+std::string sweep_summary(const DriveRecord& r, double seconds);
+
 // Parses "w1,w2,..." or "start:stop:count" or "start:stop:count:log";
 // throws std::invalid_argument with a reason.
 std::vector<double> parse_frequencies(const std::string& text);

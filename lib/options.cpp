@@ -1,6 +1,8 @@
 #include "options.hpp"
 
 #include <boost/program_options.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -22,7 +24,11 @@ const std::vector<OptionSpec>& common_options() {
   static const std::vector<OptionSpec> common = {
       {"help", 'h', OptionKind::flag, "", "", "Print this help and exit.", Bound::none},
       {"man", 0, OptionKind::flag, "", "", "Print the man page (roff) and exit.", Bound::none},
-      {"version", 0, OptionKind::flag, "", "", "Print the version and exit.", Bound::none},
+      {"completion", 0, OptionKind::text, "", "bash",
+       "Print the bash completion of this tool (from its option table) and exit; make completion writes them "
+       "to completions/.",
+       Bound::none},
+      {"version", 0, OptionKind::flag, "", "", "Print the version, the git commit it was built from and the versions of HDF5, FFTW, GSL and Boost, and exit.", Bound::none},
   };
   return common;
 }
@@ -134,6 +140,14 @@ OptionSpec quiet_option() {
           "No progress and no summary on standard error; errors are still printed.", Bound::none};
 }
 
+OptionSpec progress_option() {
+  return {"progress", 0, OptionKind::text, "auto", "auto|always|never",
+          "Progress on standard error. auto: when it is a terminal, one line rewritten in place; always: also "
+          "to a file or pipe (a batch log), one line per stage or frequency with the elapsed and the estimated "
+          "remaining time, and the total at the end; never: none. Not with --quiet, which means never.",
+          Bound::none};
+}
+
 const OptionSpec& Args::spec_of(const std::string& name, OptionKind kind) const {
   for (const OptionSpec* o : all_options(*tool_))
     if (o->name == name) {
@@ -242,8 +256,12 @@ Args parse_args(const ToolSpec& tool, int argc, char** argv) {
   } else if (args.flag("man")) {
     std::cout << render_man(tool);
     args.exit_now_ = true;
+  } else if (args.has("completion")) {
+    if (args.text("completion") != "bash") throw usage_error("--completion", "knows bash only, not '" + args.text("completion") + "'");
+    std::cout << render_completion(tool);
+    args.exit_now_ = true;
   } else if (args.flag("version")) {
-    std::cout << tool.name << " " << version << "\n";
+    std::cout << tool.name << " " << build_version() << "\n";
     args.exit_now_ = true;
   } else if (tool.max_inputs >= 0 && static_cast<int>(args.inputs_.size()) > tool.max_inputs) {
     throw usage_error("", tool.max_inputs == 0 ? "takes no file arguments"
@@ -277,6 +295,7 @@ std::string render_man(const ToolSpec& tool) {
   for (const auto& sec : tool.sections) {
     s += ".SH " + upper(sec.title) + "\n";
     for (size_t i = 0; i < sec.paragraphs.size(); ++i) s += (i ? ".PP\n" : "") + roff(sec.paragraphs[i]) + "\n";
+    for (const auto& [tag, text] : sec.items) s += ".TP\n.B " + roff(tag) + "\n" + roff(text) + "\n";
   }
   s += ".SH UNITS\n" + roff(units_text) + "\n";
   s += ".SH EXIT STATUS\n" + roff(exit_text) + "\n";
@@ -289,6 +308,59 @@ std::string render_man(const ToolSpec& tool) {
     for (size_t i = 0; i < tool.see_also.size(); ++i) s += (i ? ", " : "") + roff(tool.see_also[i]);
     s += "\n";
   }
+  return s;
+}
+
+namespace {
+
+// The values of an option whose metavar is in lower case, the literal values
+// ("on|off", "bash"); none for a placeholder such as FILE or P.
+std::vector<std::string> choices(const OptionSpec& o) {
+  std::vector<std::string> c;
+  if (o.kind == OptionKind::flag || o.metavar.empty() ||
+      std::any_of(o.metavar.begin(), o.metavar.end(), [](char ch) { return std::isupper(static_cast<unsigned char>(ch)); }))
+    return c;
+  std::istringstream in(o.metavar);
+  for (std::string w; std::getline(in, w, '|');) c.push_back(w);
+  return c;
+}
+
+std::string spellings(const OptionSpec& o) {
+  return (o.short_name ? std::string("-") + o.short_name + "|" : "") + "--" + o.name;
+}
+
+}  // namespace
+
+std::string render_completion(const ToolSpec& tool) {
+  std::string fn = "_" + tool.name;
+  for (char& c : fn)
+    if (c == '-') c = '_';
+  std::string words, choice_cases, file_cases, value_cases;
+  for (const OptionSpec* o : all_options(tool)) {
+    if (o->short_name) words += std::string(words.empty() ? "" : " ") + "-" + o->short_name;
+    words += (words.empty() ? "--" : " --") + o->name;
+    if (o->kind == OptionKind::flag) continue;
+    const std::vector<std::string> c = choices(*o);
+    if (!c.empty()) {
+      std::string list;
+      for (const auto& w : c) list += (list.empty() ? "" : " ") + w;
+      choice_cases += "    " + spellings(*o) + ") COMPREPLY=($(compgen -W \"" + list + "\" -- \"$cur\")); return ;;\n";
+    } else if (o->metavar.find("FILE") != std::string::npos) {
+      file_cases += (file_cases.empty() ? "" : "|") + spellings(*o);
+    } else {
+      value_cases += (value_cases.empty() ? "" : "|") + spellings(*o);
+    }
+  }
+  std::string s = "# bash completion for " + tool.name + ", generated by " + tool.name +
+                  " --completion bash from its option table; do not edit.\n";
+  s += fn + "() {\n  local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD-1]}\n  case $prev in\n";
+  s += choice_cases;
+  if (!file_cases.empty()) s += "    " + file_cases + ") COMPREPLY=($(compgen -f -- \"$cur\")); return ;;\n";
+  if (!value_cases.empty()) s += "    " + value_cases + ") COMPREPLY=(); return ;;\n";
+  s += "  esac\n";
+  s += "  if [[ $cur == -* ]]; then\n    COMPREPLY=($(compgen -W \"" + words + "\" -- \"$cur\"))\n";
+  s += tool.max_inputs == 0 ? "  else\n    COMPREPLY=()\n" : "  else\n    COMPREPLY=($(compgen -f -- \"$cur\"))\n";
+  s += "  fi\n}\ncomplete -o filenames -F " + fn + " " + tool.name + "\n";
   return s;
 }
 

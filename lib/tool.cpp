@@ -28,8 +28,21 @@ int run_tool(const ToolSpec& tool, int argc, char** argv, const std::function<vo
   }
 }
 
+ProgressMode progress_mode(const Args& args) {
+  const std::string& p = args.text("progress");
+  if (p != "auto" && p != "always" && p != "never")
+    throw usage_error("--progress", "must be auto, always or never, got '" + p + "'");
+  if (args.flag("quiet")) {
+    if (args.given("progress")) throw usage_error("--progress", "has no meaning with --quiet (no progress)");
+    return ProgressMode::off;
+  }
+  if (p == "never") return ProgressMode::off;
+  if (stderr_is_terminal()) return ProgressMode::terminal;
+  return p == "always" ? ProgressMode::lines : ProgressMode::off;
+}
+
 std::string history_line(const ToolSpec& tool, const Args& args) {
-  return tool.name + " " + version + ": " + args.command_line() + " [effective: " + args.effective() + "]";
+  return tool.name + " " + build_version() + ": " + args.command_line() + " [effective: " + args.effective() + "]";
 }
 
 }  // namespace gr

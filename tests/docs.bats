@@ -42,10 +42,54 @@ load helpers
 }
 
 @test "--version and --help exit 0 and say who they are" {
-  run gr-pack --version
-  assert_success
-  assert_output "gr-pack 0.1.0"
+  # The commit it was built from, and the library versions as their own tools report them.
+  commit=$(git -C "$ROOT" describe --always --dirty 2>/dev/null || echo "none: not built from a git checkout")
+  hdf5=$(h5dump --version | sed 's/.*Version //')
+  boost=$(dpkg-query -W -f='${Version}' libboost-program-options-dev | cut -d. -f1-3)
+  libs="HDF5 $hdf5, FFTW $(pkg-config --modversion fftw3), GSL $(gsl-config --version), Boost $boost"
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do
+    run "$tool" --version
+    assert_success
+    assert_output "$tool 0.1.0 (commit $commit; $libs)"
+  done
+  # The same in every history line.
+  gr-pack -q -n 10 -o s.h5
+  h5dump -a /history s.h5 | grep -qF "gr-pack 0.1.0 (commit $commit; $libs): gr-pack -q -n 10 -o s.h5"
   run gr-load --help
   assert_success
   assert_line --index 0 "gr-load - load a granular packing to a static piston force"
+}
+
+@test "each tool's bash completion is what the tool prints from its option table (run make completion)" {
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do
+    "$tool" --completion bash > generated
+    diff -u "$ROOT/completions/$tool" generated
+  done
+  run gr-pack --completion zsh
+  [ "$status" -eq 2 ]
+}
+
+# complete TOOL WORD...: what bash completion offers for the last word.
+complete_words() {
+  local tool=$1
+  shift
+  bash -c 'source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _${1//-/_}; printf "%s\n" "${COMPREPLY[@]}"' \
+    _ "$ROOT/completions/$tool" "$tool" "$@" | sort
+}
+
+@test "bash completion offers every option --help lists, the listed values, and files where a file goes" {
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do
+    "$tool" --help | grep -o '^  \(-., \)\?--[a-z][a-z-]*' | grep -o -- '-[-a-zA-Z]*' | sort > help.txt
+    complete_words "$tool" - > offered.txt
+    diff help.txt offered.txt
+  done
+  [ "$(complete_words gr-load --gravity '' | tr '\n' ' ')" = "off on " ]
+  [ "$(complete_words gr-drive --mode s)" = shear ]
+  [ "$(complete_words gr-drive --progress a | tr '\n' ' ')" = "always auto " ]
+  touch sweep.h5 spots.tsv
+  [ "$(complete_words gr-softspots --map sp)" = spots.tsv ]
+  [ "$(complete_words gr-spectrum sw)" = sweep.h5 ]
+  # A number is not completed; gr-pack takes no file argument.
+  [ -z "$(complete_words gr-load -p '')" ]
+  [ -z "$(complete_words gr-pack sw)" ]
 }

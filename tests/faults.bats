@@ -138,7 +138,7 @@ same_record() {
   fails 1 '^gr-load: same.h5: grains 0 and 1 lie on top of each other \(centres [0-9.e+-]+ apart, less than half' gr-load same.h5 -o out.h5
   fails 1 '^gr-load: version.h5: gr-state format_version nan is not supported' gr-load version.h5 -o out.h5
   # the same checks on an imported table
-  printf '# x y diameter\n1 1 1\n1 1 1\n' > twin.tsv
+  printf 'x\ty\tdiameter\n1\t1\t1\n1\t1\t1\n' > twin.tsv
   fails 1 '^gr-pack: twin.tsv: grains 0 and 1 lie on top of each other' gr-pack --import twin.tsv --box 0,5,0,5 -o out.h5
   [ ! -e out.h5 ] && [ ! -e out.tsv ]
 }

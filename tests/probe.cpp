@@ -19,6 +19,9 @@
 //       f_b = 0.004 + AB sin(w t + PB) + 0.2 AB sin(3 w t), 50 cycles x 64 samples
 //   gr-probe bumps STATE OUT X1 Y1 X2 Y2   a one-frequency record whose delta r_i
 //       are two Gaussian bumps (width 2, heights 1 and 0.7) on 0.01, at the grains
+//   gr-probe row CASE   a table of columns a, b, c and one row given by name
+//       out of order (CASE ok), or with a name missing, repeated or unknown:
+//       the table, or "refused: ..." and exit 4
 //   gr-probe damage FILE OUT WHAT ARGS   a broken copy, for the error tests:
 //       format NAME (the layout's name), version NUMBER, drop PATH (remove a
 //       dataset or group), attr PATH NUMBER[,NUMBER...] (an attribute, e.g.
@@ -44,6 +47,7 @@
 #include "integrator.hpp"
 #include "record.hpp"
 #include "state_io.hpp"
+#include "tsv.hpp"
 
 namespace {
 
@@ -66,7 +70,7 @@ int collide(gr::State s, double dt, double duration) {
     prev_pen = pen;
     prev_t = s.time;
   }
-  std::printf("# t_contact f_peak v_in v_out restitution\n%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n", t_end - t_start,
+  std::printf("t_contact\tf_peak\tv_in\tv_out\trestitution\n%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n", t_end - t_start,
               f_peak, v_in, s.vy[0], -s.vy[0] / v_in);
   return 0;
 }
@@ -104,7 +108,7 @@ int run_for(gr::State s, double dt, double duration, long parallel_min, double s
   config.serial_fallback = config.serial_fallback || fallback;
   gr::Integrator run(s, config, gr::PistonLoad{}, gr::PistonFreedom{});
   run.run(static_cast<long>(duration / dt));
-  std::printf("# i x y vx vy spin radius\n");
+  std::printf("i\tx\ty\tvx\tvy\tspin\tradius\n");
   for (size_t i = 0; i < s.size(); ++i)
     std::printf("%zu\t%.12g\t%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n", i, s.x[i], s.y[i], s.vx[i], s.vy[i], s.spin[i],
                 0.5 * s.diameter[i]);
@@ -135,7 +139,7 @@ int energy(gr::State s, long steps, unsigned long seed, double speed, double dt_
     if (k % 10 == 0) max_drift = std::max(max_drift, std::fabs(run.total_energy() - e0) / e0);
   }
   gr::check_bounded(s, true);
-  std::printf("# steps dt e0 kinetic0_fraction max_rel_drift final_rel_drift rebuilds\n");
+  std::printf("steps\tdt\te0\tkinetic0_fraction\tmax_rel_drift\tfinal_rel_drift\trebuilds\n");
   std::printf("%ld\t%.6g\t%.12g\t%.6g\t%.6g\t%.6g\t%ld\n", steps, s.dt, e0, ke0 / e0, max_drift,
               std::fabs(run.total_energy() - e0) / e0, run.neighbours().builds());
   return 0;
@@ -156,7 +160,7 @@ int time_steps(gr::State s, long steps, double omega, double amplitude, long par
   run.run(steps);
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   gr::check_bounded(s, true);
-  std::printf("# n steps us_per_step ns_per_grain_step listed_pairs contacts rebuilds\n%zu\t%ld\t%.4g\t%.4g\t%zu\t%ld\t%ld\n",
+  std::printf("n\tsteps\tus_per_step\tns_per_grain_step\tlisted_pairs\tcontacts\trebuilds\n%zu\t%ld\t%.4g\t%.4g\t%zu\t%ld\t%ld\n",
               s.size(), steps, us / steps, 1e3 * us / steps / static_cast<double>(s.size()),
               run.neighbours().pair_i.size(), run.forces().contacts, run.neighbours().builds());
   return 0;
@@ -289,9 +293,26 @@ int damage(const std::string& in, const std::string& out, const std::string& wha
 
 }  // namespace
 
+int table_row(const std::string& which) {
+  gr::Table t({{"a", "1", "first"}, {"b", "a0", "second"}, {"c", "t0", "third"}});
+  try {
+    if (which == "ok") t.add({{"c", 3}, {"a", 1}, {"b", 2}});
+    else if (which == "missing") t.add({{"a", 1}, {"b", 2}});
+    else if (which == "repeated") t.add({{"a", 1}, {"b", 2}, {"a", 3}});
+    else if (which == "unknown") t.add({{"a", 1}, {"b", 2}, {"d", 3}});
+    else return 2;
+  } catch (const std::logic_error& e) {
+    std::printf("refused: %s\n", e.what());
+    return 4;
+  }
+  std::fputs(gr::format_tsv(t).c_str(), stdout);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   try {
     const std::string what = argc > 2 ? argv[1] : "";
+    if (what == "row" && argc == 3) return table_row(argv[2]);
     if (what == "collide" && argc == 5)
       return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
     if (what == "run" && argc >= 5 && argc <= 8)

@@ -87,6 +87,7 @@ gr::ToolSpec spec() {
       {"resume", 0, OptionKind::flag, "", "",
        "Go on from the checkpoint of an interrupted run of the same command, if there is one.", Bound::none},
       gr::output_option("the drive record"),
+      gr::progress_option(),
       gr::quiet_option(),
   };
   t.sections = {{"Noise",
@@ -180,7 +181,7 @@ int main(int argc, char** argv) {
     }
 
     gr::catch_interrupts();
-    gr::Progress progress(tool.name, gr::stderr_is_terminal() && !quiet);
+    gr::Progress progress(tool.name, gr::progress_mode(args));
     auto keep = [&](const gr::DriveRecord& partial) {
       if (!checkpoint.empty()) gr::write_atomic(checkpoint, gr::record_image(partial), true);
     };
@@ -199,5 +200,6 @@ int main(int argc, char** argv) {
 
     gr::write_atomic(output, gr::record_image(record), true);
     if (!checkpoint.empty()) gr::remove_file(checkpoint);
+    if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), gr::sweep_summary(record, progress.elapsed()).c_str());
   });
 }
