@@ -21,6 +21,9 @@ Integrator::Integrator(State& s, const ForceConfig& config, const PistonLoad& lo
     inv_mass_.push_back(1.0 / s_.mass[i]);
     inv_inertia_.push_back(1.0 / s_.inertia[i]);
   }
+  half_vx_.resize(s_.size());
+  half_vy_.resize(s_.size());
+  half_spin_.resize(s_.size());
   nl_.build(s_, config.left_wall);
   evaluate();
 }
@@ -37,25 +40,42 @@ void Integrator::piston_force() {
 
 namespace {
 
-// Half a kick: v += (dt/2) F / m, w += (dt/2) T / I; then, if dt > 0, a drift
-// by dt at the kicked velocities.
-__attribute__((target_clones("avx2", "default"))) void kick_drift(
+// The first half of a step: the half-kicked velocities vh = v + (dt/2) F / m
+// (and w), kept in (hvx, hvy, hspin); the drift by dt at vh; and into v the
+// forward prediction vh + (dt/2) F / m of the velocity at the end of the step,
+// which the velocity-dependent forces of the new positions read.
+__attribute__((target_clones("avx2", "default"))) void kick_drift_predict(
     size_t n, double h, double dt, const double* __restrict fx, const double* __restrict fy,
     const double* __restrict tq, const double* __restrict inv_m, const double* __restrict inv_i,
     double* __restrict vx, double* __restrict vy, double* __restrict spin, double* __restrict x,
-    double* __restrict y, double* __restrict angle) {
+    double* __restrict y, double* __restrict angle, double* __restrict hvx, double* __restrict hvy,
+    double* __restrict hspin) {
 #pragma omp simd
   for (size_t i = 0; i < n; ++i) {
-    vx[i] += h * fx[i] * inv_m[i];
-    vy[i] += h * fy[i] * inv_m[i];
-    spin[i] += h * tq[i] * inv_i[i];
+    const double ax = h * fx[i] * inv_m[i], ay = h * fy[i] * inv_m[i], at = h * tq[i] * inv_i[i];
+    hvx[i] = vx[i] + ax;
+    hvy[i] = vy[i] + ay;
+    hspin[i] = spin[i] + at;
+    x[i] += dt * hvx[i];
+    y[i] += dt * hvy[i];
+    angle[i] += dt * hspin[i];
+    vx[i] = hvx[i] + ax;
+    vy[i] = hvy[i] + ay;
+    spin[i] = hspin[i] + at;
   }
-  if (dt == 0.0) return;
+}
+
+// The second half kick, from the kept half-step velocities: v = vh + (dt/2) F / m.
+__attribute__((target_clones("avx2", "default"))) void kick(
+    size_t n, double h, const double* __restrict fx, const double* __restrict fy, const double* __restrict tq,
+    const double* __restrict inv_m, const double* __restrict inv_i, const double* __restrict hvx,
+    const double* __restrict hvy, const double* __restrict hspin, double* __restrict vx, double* __restrict vy,
+    double* __restrict spin) {
 #pragma omp simd
   for (size_t i = 0; i < n; ++i) {
-    x[i] += dt * vx[i];
-    y[i] += dt * vy[i];
-    angle[i] += dt * spin[i];
+    vx[i] = hvx[i] + h * fx[i] * inv_m[i];
+    vy[i] = hvy[i] + h * fy[i] * inv_m[i];
+    spin[i] = hspin[i] + h * tq[i] * inv_i[i];
   }
 }
 
@@ -78,12 +98,10 @@ void Integrator::advance_block(size_t lo, size_t count, StepTotals& totals, doub
     if (busy) mark = omp_get_wtime();
   };
   const double dt = s_.dt, h = 0.5 * dt;
-  auto kick = [&](double drift) {
-    kick_drift(count, h, drift, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo,
-               inv_mass_.data() + lo, inv_inertia_.data() + lo, s_.vx.data() + lo, s_.vy.data() + lo,
-               s_.spin.data() + lo, s_.x.data() + lo, s_.y.data() + lo, s_.angle.data() + lo);
-  };
-  kick(dt);
+  kick_drift_predict(count, h, dt, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo,
+                     inv_mass_.data() + lo, inv_inertia_.data() + lo, s_.vx.data() + lo, s_.vy.data() + lo,
+                     s_.spin.data() + lo, s_.x.data() + lo, s_.y.data() + lo, s_.angle.data() + lo,
+                     half_vx_.data() + lo, half_vy_.data() + lo, half_spin_.data() + lo);
   field_.surface_speeds(s_, forces_, lo, count);
   const double m = nl_.displacement2(s_, lo, count);
 #pragma omp critical
@@ -117,7 +135,9 @@ void Integrator::advance_block(size_t lo, size_t count, StepTotals& totals, doub
 #pragma omp barrier
   work_starts();
   field_.grain_forces(s_, nl_, forces_, lo, count);
-  kick(0.0);
+  kick(count, h, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo, inv_mass_.data() + lo,
+       inv_inertia_.data() + lo, half_vx_.data() + lo, half_vy_.data() + lo, half_spin_.data() + lo,
+       s_.vx.data() + lo, s_.vy.data() + lo, s_.spin.data() + lo);
   work_done();
   if (busy) *busy += worked;  // once: the threads' entries share a cache line
 }
@@ -125,13 +145,16 @@ void Integrator::advance_block(size_t lo, size_t count, StepTotals& totals, doub
 void Integrator::move_piston() {
   const double dt = s_.dt, h = 0.5 * dt;
   Piston& p = s_.piston;
+  // As the grains': half kick, drift, and the predicted end-of-step velocity.
   if (freedom_.x) {
-    p.vx += h * piston_fx_ / p.mass;
-    p.x += dt * p.vx;
+    half_piston_vx_ = p.vx + h * piston_fx_ / p.mass;
+    p.x += dt * half_piston_vx_;
+    p.vx = half_piston_vx_ + h * piston_fx_ / p.mass;
   }
   if (freedom_.y) {
-    p.vy += h * piston_fy_ / p.mass;
-    p.y += dt * p.vy;
+    half_piston_vy_ = p.vy + h * piston_fy_ / p.mass;
+    p.y += dt * half_piston_vy_;
+    p.vy = half_piston_vy_ + h * piston_fy_ / p.mass;
   }
   s_.time += dt;
 }
@@ -172,8 +195,8 @@ void Integrator::step() {
   piston_force();
   const double h = 0.5 * s_.dt;
   Piston& p = s_.piston;
-  if (freedom_.x) p.vx += h * piston_fx_ / p.mass;
-  if (freedom_.y) p.vy += h * piston_fy_ / p.mass;
+  if (freedom_.x) p.vx = half_piston_vx_ + h * piston_fx_ / p.mass;
+  if (freedom_.y) p.vy = half_piston_vy_ + h * piston_fy_ / p.mass;
 }
 
 void Integrator::balance_blocks() {

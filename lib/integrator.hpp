@@ -1,6 +1,11 @@
 // Velocity Verlet for the grains (translation and spin) and the piston.
-// Velocity-dependent forces are evaluated with the half-step velocities, as
-// LAMMPS' fix nve/sphere does; the scheme is symplectic when they vanish.
+// Velocity-dependent forces (the contact damping, the preparation's drag) are
+// evaluated with the predicted velocity at the end of the step, v(t) +
+// dt F(t) / m, which is off by O(dt^2): the modified velocity Verlet of Groot
+// and Warren (J. Chem. Phys. 107, 4423 (1997)) with lambda = 1. With the
+// half-step velocity instead (lambda = 1/2, LAMMPS' fix nve/sphere) the
+// damping lags by dt/2 and the scheme is only first order in dt. Without
+// velocity-dependent forces it is velocity Verlet, symplectic.
 #pragma once
 #include <cmath>
 #include <exception>
@@ -70,6 +75,9 @@ class Integrator {
   PistonLoad load_;
   PistonFreedom freedom_;
   std::vector<double> inv_mass_, inv_inertia_;
+  // The half-step velocities of the step under way (see the header comment).
+  std::vector<double> half_vx_, half_vy_, half_spin_;
+  double half_piston_vx_ = 0.0, half_piston_vy_ = 0.0;
   // The team's blocks of grains: thread t advances block_start_[t] ..
   // block_start_[t + 1] - 1. Moved every balance_interval steps so that the
   // threads finish together (the cores of a shared machine differ in speed

@@ -91,13 +91,13 @@ hertz_expect() {
   gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 > loaded.h5
   # 2000 steps from random velocities, in which the neighbour list is rebuilt
   # (inside the team when threaded); threads forced on from 0 grains
-  OMP_NUM_THREADS=2 gr-probe run loaded.h5 0.05 100 0 0.01 > run2.tsv
+  OMP_NUM_THREADS=2 gr-probe run loaded.h5 0.05 100 0 0.02 > run2.tsv
   # more threads than cores, so that the blocks (balanced by measured speed) move
-  OMP_NUM_THREADS=3 gr-probe run loaded.h5 0.05 100 0 0.01 > run3.tsv
+  OMP_NUM_THREADS=3 gr-probe run loaded.h5 0.05 100 0 0.02 > run3.tsv
   # threads that the tools' rule leaves and takes again: four on two cores
   # at 60 grains, ten times slower than one thread
-  OMP_NUM_THREADS=4 gr-probe run loaded.h5 0.05 100 0 0.01 fallback > run4.tsv
-  gr-probe run loaded.h5 0.05 100 -1 0.01 > run0.tsv
+  OMP_NUM_THREADS=4 gr-probe run loaded.h5 0.05 100 0 0.02 fallback > run4.tsv
+  gr-probe run loaded.h5 0.05 100 -1 0.02 > run0.tsv
   run awk '/^# neighbour list builds/ { print $5 }' run0.tsv
   less_than 3 "$output"
   cmp run0.tsv run2.tsv
