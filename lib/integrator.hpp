@@ -104,13 +104,10 @@ double contact_period(const State& s, double min_overlap);
 // the energy of an undamped packing to ~1e-3 (tests/engine.bats).
 double stable_dt(const State& s, double min_overlap);
 
-// The drive's default step, T/10 of the state being driven. bench/timestep
-// (N = 700, p = 0.005, gravity on, three frequencies around the peak): eta at
-// T/X and T/2X differ by 0.46%, 0.29%, 0.22%, 0.14% for X = 5, 8, 10, 15 at
-// A = 0.025 (0.43%, 0.31%, 0.12%, 0.08% at A = 0.04); all pass the 1% rule
-// of DESIGN.md 1, and X = 10 is the largest
-// that also keeps a factor 3 below velocity Verlet's limit T/pi, since driven
-// overlaps exceed the loaded ones.
+// The drive's default step, T/10 of the state being driven: a factor 3 below
+// velocity Verlet's stability limit T/pi, since driven overlaps exceed the
+// loaded ones. Its error on eta is stated in gr-drive(1), TIME STEP, and
+// printed by bench/accuracy.
 inline constexpr double drive_steps_per_period = 10.0;
 double drive_dt(const State& s);
 

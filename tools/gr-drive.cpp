@@ -70,25 +70,45 @@ gr::ToolSpec spec() {
       gr::quiet_option(),
   };
   t.sections = {{"Noise",
-                 {"Without gravity (gr-load's default) a packing keeps its rattlers: grains with no or only "
-                  "force-free contacts, which the drive knocks about. Their collisions make eta sensitive to any "
-                  "small change of the run, the time step included: in a 40-grain packing at p = 0.02 and "
-                  "A = 0.001, eta near the peak moved by 1 to 3% between K, 2K, 4K and 8K steps per sample, "
-                  "with no trend. With gravity kept on (gr-load --gravity on) the same sweep converges: 0.1% "
-                  "between K and 2K. Read eta of a small packing without gravity as carrying a few per cent of "
-                  "such noise; tests/sweep.bats checks time-step convergence with gravity on."}},
+                 {"Without gravity (gr-load's default) a driven packing keeps its rattlers and, at the paper's "
+                  "amplitudes, is often chaotic or settles in one of several states: eta of one frequency then "
+                  "depends on any small change of the run. Changing omega by 1e-6 of itself (a phase of 4e-4 "
+                  "over 70 cycles) moved eta by up to 8% in 60-grain packings at A = 0.04 and up to 3% at "
+                  "A = 0.005 (bench/accuracy steps), by 0.17% rms over the demo's sweep (N = 700, A = 0.025; "
+                  "0.55% at most), and by 1e-5, smoothly, at A = 1e-5. A change of the step moves eta by as "
+                  "much, and now and then a run falls into another state of the packing, several per cent "
+                  "away. This scatter is statistical: gr-fit's errors, from the scatter of eta about the fitted "
+                  "peak, include it. (The differences of 1-3% between step sizes once read as this noise were "
+                  "mostly the systematic error of an earlier integrator; see TIME STEP.) With gravity kept on "
+                  "(gr-load --gravity on) a 40-grain packing at p = 0.02, A = 0.001 responds smoothly: replicas "
+                  "agree to 1e-6 and eta converges at order 2 in the step."}},
                 {"Memory",
                  {"Positions are kept for every sample of the frequency being measured, as single-precision "
                   "offsets: 8 bytes x N x CYCLES x SAMPLES (18 MB for N = 700 and the defaults)."}},
                 {"Time step",
                  {"By default the step is T/10, T the period of two small grains joined by the Hertz tangent "
-                  "stiffness of the largest overlap of the state being driven (gr-load(1) prepares with T/40). "
-                  "DESIGN.md asks that eta(omega) change by less than 1% when the step is halved. bench/timestep "
-                  "(N = 700, p = 0.005, A = 0.025, gravity on, three frequencies around the peak) measured "
-                  "0.46%, 0.29%, 0.22%, 0.14% and 0.07% for T/5, T/8, T/10, T/15 and T/40 against half the "
-                  "step; T/10 is the largest that passes while staying a factor 3 below the stability limit "
-                  "T/pi of velocity Verlet, as driven overlaps exceed the loaded ones. Without gravity the same "
-                  "comparison moves by 0.5-1.7% at any step, T/40 included (see NOISE)."}},
+                  "stiffness of the largest overlap of the state being driven, taken at the start of each "
+                  "frequency (gr-load(1) prepares with T/40); the step used is the largest below it that fits a "
+                  "whole number K of times in a sample. T/10 stays a factor 3 below velocity Verlet's stability "
+                  "limit T/pi, as driven overlaps exceed the loaded ones.",
+                  "The damping forces are evaluated with the velocity predicted for the end of the step, "
+                  "v + dt F/m (gr-tools' integrator, after Groot and Warren), so that eta converges as dt^2 and "
+                  "its dt -> 0 limit is the Richardson extrapolation eta(2K) + (eta(2K) - eta(K)) / 3 from K and "
+                  "2K steps per sample (--steps-per-sample halves the step exactly). Evaluated with the "
+                  "half-step velocity instead (LAMMPS' nve/sphere, and earlier versions of gr-tools) the "
+                  "damping lags by dt/2, which stiffens every damped contact and shifts the resonance up: eta "
+                  "converged only as dt, and at the default step it was 1 to 2% off its limit on the flanks of "
+                  "the resonance (a 60-grain packing at A = 1e-5: -1.0% at 0.85 omega_0, +1.9% at 1.15 omega_0).",
+                  "Where the packing responds smoothly (A = 1e-5, 60 grains, p = 0.005) eta at the default "
+                  "step lies within 0.13% of its limit from half to twice omega_0, converging at order 2 "
+                  "(tests/accuracy.bats checks 0.5% on both flanks). At the paper's amplitudes the step's "
+                  "error is of the size of the scatter of NOISE: in the demo's sweep (N = 700, A = 0.025) eta "
+                  "at the default step differs from the limit by 0.26% rms over the 31 frequencies, what that "
+                  "scatter alone gives, and omega_0 by 0.16%, a fourteenth of its fit error; in 60-grain "
+                  "packings at A = 0.005 and 0.04, averaged over 8 replicas, by at most 0.23% on average over "
+                  "each flank and the peak, though single frequencies, where the response is not smooth in the "
+                  "step, converge unevenly and were off by up to 1.5%. bench/accuracy prints the budget of step, transient and measured window; the "
+                  "README gives it for the demo and for PRESET=paper."}},
                 {"Threads",
                  {"Packings of 10000 grains or more split each time step over OpenMP threads (OMP_NUM_THREADS; "
                   "by default one per core), each thread a block of grains that moves every 20 steps to follow "
