@@ -99,15 +99,18 @@ gr::ToolSpec spec() {
                   "damping lags by dt/2, which stiffens every damped contact and shifts the resonance up: eta "
                   "converged only as dt, and at the default step it was 1 to 2% off its limit on the flanks of "
                   "the resonance (a 60-grain packing at A = 1e-5: -1.0% at 0.85 omega_0, +1.9% at 1.15 omega_0).",
-                  "Where the packing responds smoothly (A = 1e-5, 60 grains, p = 0.005) eta at the default "
-                  "step lies within 0.13% of its limit from half to twice omega_0, converging at order 2 "
-                  "(tests/accuracy.bats checks 0.5% on both flanks). At the paper's amplitudes the step's "
+                  "Where the packing responds smoothly (A = 1e-5; bench/accuracy rule: three 60-grain packings at "
+                  "p = 0.005, nine frequencies from half to twice omega_0) eta converges at order 2, and at "
+                  "T/10 lies within 0.23% of its limit (T/14: 0.11%; T/7: 0.43%; at T/5 it was off by up to "
+                  "180%): T/10 is the cheapest of these steps that keeps 0.5% "
+                  "with a margin. tests/accuracy.bats checks 0.5% on both flanks. At the paper's amplitudes the step's "
                   "error is of the size of the scatter of NOISE: in the demo's sweep (N = 700, A = 0.025) eta "
                   "at the default step differs from the limit by 0.26% rms over the 31 frequencies, what that "
                   "scatter alone gives, and omega_0 by 0.16%, a fourteenth of its fit error; in 60-grain "
                   "packings at A = 0.005 and 0.04, averaged over 8 replicas, by at most 0.23% on average over "
-                  "each flank and the peak, though single frequencies, where the response is not smooth in the "
-                  "step, converge unevenly and were off by up to 1.5%. bench/accuracy prints the budget of step, transient and measured window; the "
+                  "each flank and the peak. Single frequencies, where the response is not smooth in the step, "
+                  "converge unevenly: one at A = 0.005 was off by 1.5% (standard error 0.13%); at A = 0.04 the "
+                  "scatter of single runs, up to 8%, hides the step's error at single frequencies. bench/accuracy prints the budget of step, transient and measured window; the "
                   "README gives it for the demo and for PRESET=paper."}},
                 {"Threads",
                  {"Packings of 10000 grains or more split each time step over OpenMP threads (OMP_NUM_THREADS; "
