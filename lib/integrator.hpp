@@ -1,6 +1,11 @@
 // Velocity Verlet for the grains (translation and spin) and the piston.
-// Velocity-dependent forces are evaluated with the half-step velocities, as
-// LAMMPS' fix nve/sphere does; the scheme is symplectic when they vanish.
+// Velocity-dependent forces (the contact damping, the preparation's drag) are
+// evaluated with the predicted velocity at the end of the step, v(t) +
+// dt F(t) / m, which is off by O(dt^2): the modified velocity Verlet of Groot
+// and Warren (J. Chem. Phys. 107, 4423 (1997)) with lambda = 1. With the
+// half-step velocity instead (lambda = 1/2, LAMMPS' fix nve/sphere) the
+// damping lags by dt/2 and the scheme is only first order in dt. Without
+// velocity-dependent forces it is velocity Verlet, symplectic.
 #pragma once
 #include <cmath>
 #include <exception>
@@ -70,6 +75,9 @@ class Integrator {
   PistonLoad load_;
   PistonFreedom freedom_;
   std::vector<double> inv_mass_, inv_inertia_;
+  // The half-step velocities of the step under way (see the header comment).
+  std::vector<double> half_vx_, half_vy_, half_spin_;
+  double half_piston_vx_ = 0.0, half_piston_vy_ = 0.0;
   // The team's blocks of grains: thread t advances block_start_[t] ..
   // block_start_[t + 1] - 1. Moved every balance_interval steps so that the
   // threads finish together (the cores of a shared machine differ in speed
@@ -96,13 +104,10 @@ double contact_period(const State& s, double min_overlap);
 // the energy of an undamped packing to ~1e-3 (tests/engine.bats).
 double stable_dt(const State& s, double min_overlap);
 
-// The drive's default step, T/10 of the state being driven. bench/timestep
-// (N = 700, p = 0.005, gravity on, three frequencies around the peak): eta at
-// T/X and T/2X differ by 0.46%, 0.29%, 0.22%, 0.14% for X = 5, 8, 10, 15 at
-// A = 0.025 (0.43%, 0.31%, 0.12%, 0.08% at A = 0.04); all pass the 1% rule
-// of DESIGN.md 1, and X = 10 is the largest
-// that also keeps a factor 3 below velocity Verlet's limit T/pi, since driven
-// overlaps exceed the loaded ones.
+// The drive's default step, T/10 of the state being driven: a factor 3 below
+// velocity Verlet's stability limit T/pi, since driven overlaps exceed the
+// loaded ones. Its error on eta is stated in gr-drive(1), TIME STEP, and
+// printed by bench/accuracy.
 inline constexpr double drive_steps_per_period = 10.0;
 double drive_dt(const State& s);
 
