@@ -1,7 +1,8 @@
 # eta(omega) of the demo sweep, the fitted Lorentzian, omega_0 marked, and
-# <Z_c> on the right axis. Called with dir, A, p, n and tsv set (pipelines/demo.mk).
+# <Z_c> on the right axis. Called with dir, out (the file less .png), A, p, n
+# and tsv set (pipelines/demo.mk).
 set terminal pngcairo size 900,600 font ",12"
-set output dir.'/eta.png'
+set output out.'.png'
 set datafile columnheaders
 column_of(f, name) = system(sprintf("%s 'data { print v(\"%s\"); exit }' %s", tsv, name, f))
 omega0 = real(column_of(dir.'/peak.tsv', "omega0"))

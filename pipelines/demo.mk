@@ -20,7 +20,7 @@ $(DEMO_DIR)/loaded.h5: $(DEMO_DIR)/packed.h5 $(BIN)/gr-load
 	$(RUN) $(BIN)/gr-load --progress $(PROGRESS) -p $(DEMO_P) --report $(DEMO_DIR)/loaded.tsv $< -o $@
 
 $(DEMO_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-drive
-	$(RUN) $(BIN)/gr-drive --progress $(PROGRESS) -A $(DEMO_A) --omega $(DEMO_OMEGA) $< -o $@
+	$(RUN) $(BIN)/gr-drive --progress $(PROGRESS) --resume -A $(DEMO_A) --omega $(DEMO_OMEGA) $< -o $@
 
 $(DEMO_DIR)/eta.tsv: $(DEMO_DIR)/sweep.h5 $(BIN)/gr-spectrum
 	$(BIN)/gr-spectrum $< -o $@
@@ -32,7 +32,8 @@ $(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv $(BIN)/gr-fit
 	$(BIN)/gr-fit --peak $< --curve $(DEMO_DIR)/curve.tsv -o $@
 
 $(DEMO_DIR)/eta.png: $(PIPELINES)/demo.gp $(DEMO_DIR)/eta.tsv $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv
-	gnuplot -e "dir='$(DEMO_DIR)'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'; tsv='$(TSV_AWK)'" $(PIPELINES)/demo.gp
+	gnuplot -e "dir='$(DEMO_DIR)'; out='$(DEMO_DIR)/eta.part'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'; tsv='$(TSV_AWK)'" $(PIPELINES)/demo.gp
+	mv -f $(DEMO_DIR)/eta.part.png $@
 
 demo: $(DEMO_DIR)/eta.png
 	@$(TSV_AWK) 'data { printf "omega_0 = %.5g +- %.2g (Q = %.3g) at p = $(DEMO_P), A = $(DEMO_A), N = $(DEMO_N); figure: $(DEMO_DIR)/eta.png\n", v("omega0"), v("omega0_err"), v("Q") }' $(DEMO_DIR)/peak.tsv

@@ -1,8 +1,8 @@
 # Figure 5 from pipelines/figure5.mk: Delta omega_0 against p.
 set datafile columnheaders
 do for [term_name in "pngcairo pdfcairo"] {
-  if (term_name eq "pngcairo") { set terminal pngcairo size 800,600 font ",12"; set output dir."/figure5.png" }
-  else { set terminal pdfcairo size 8in,6in font ",12"; set output dir."/figure5.pdf" }
+  if (term_name eq "pngcairo") { set terminal pngcairo size 800,600 font ",12"; set output out.".png" }
+  else { set terminal pdfcairo size 8in,6in font ",12"; set output out.".pdf" }
   set title sprintf("{/Symbol D}{/Symbol w}_0 = {/Symbol w}_0(A = 0.005) - {/Symbol w}_0(A = 0.030) (preset %s, N = %s)", preset, n)
   set xlabel "p"; set ylabel "{/Symbol D}{/Symbol w}_0"
   set key off

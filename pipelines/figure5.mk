@@ -14,7 +14,7 @@ $(figure5_DIR)/delta-omega0.tsv: $$(foreach p,$$(figure5_P),$(figure5_DIR)/peak-
 	      END { if (w[1] == "nan" || w[2] == "nan") exit; \
 	        printf "%s\t%s\t%s\t%s\t%s\t%.8g\t%.3g\n", p, w[1], e[1], w[2], e[2], w[1] - w[2], sqrt(e[1] * e[1] + e[2] * e[2]) }' \
 	      $(figure5_DIR)/peak-$$p-$(figure5_LOW).tsv $(figure5_DIR)/peak-$$p-$(figure5_HIGH).tsv; \
-	  done; } > $@
+	  done; } $(TO_TARGET)
 
 $(eval $(call draw_figure,figure5,figure5,$(figure5_DIR)/delta-omega0.tsv,))
 figure5::

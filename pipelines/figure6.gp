@@ -1,8 +1,8 @@
 # Figure 6 from pipelines/figure6.mk.
 set datafile columnheaders
 do for [term_name in "pngcairo pdfcairo"] {
-  if (term_name eq "pngcairo") { set terminal pngcairo size 1500,500 font ",11"; set output dir."/figure6.png" }
-  else { set terminal pdfcairo size 15in,5in font ",11"; set output dir."/figure6.pdf" }
+  if (term_name eq "pngcairo") { set terminal pngcairo size 1500,500 font ",11"; set output out.".png" }
+  else { set terminal pdfcairo size 15in,5in font ",11"; set output out.".pdf" }
   set multiplot layout 1,3 title sprintf("Compressional driving: contacts (preset %s, N = %s)", preset, n)
   set key top right font ",9"
   set xlabel "{/Symbol w}"; set ylabel "{/Symbol h}"; set title "(a) {/Symbol h} vs {/Symbol w}, p = ".panel

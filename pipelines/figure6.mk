@@ -10,7 +10,7 @@ $(figure6_DIR)/zc-vs-a-%.tsv: $$(foreach a,$$(figure6_A),$(figure6_DIR)/peak-$$*
 	    w=$$($(TSV_AWK) 'data { print v("omega0"); exit }' $(figure6_DIR)/peak-$*-$$a.tsv); [ "$$w" = nan ] && continue; \
 	    $(TSV_AWK) -v w=$$w -v a=$$a -v p=$* 'data { d = v("omega") - w; if (d < 0) d = -d; if (!n++ || d < best) { best = d; z = v("z_mean") } } \
 	      END { printf "%s\t%s\t%s\t%s\n", a, p, w, z }' $(figure6_DIR)/contacts-$*-$$a.tsv; \
-	  done; } > $@
+	  done; } $(TO_TARGET)
 
 figure6_DATA = $(foreach a,$(figure6_A),$(figure6_DIR)/eta-$(figure6_PANEL)-$a.tsv $(figure6_DIR)/contacts-$(figure6_PANEL)-$a.tsv) \
                $(foreach p,$(figure6_P),$(figure6_DIR)/zc-vs-a-$p.tsv)

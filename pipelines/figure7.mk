@@ -12,7 +12,7 @@ $(figure7_DIR)/spots-%.tsv $(figure7_DIR)/map-%.tsv &: $(figure7_DIR)/sweep-%.h5
 # The number of soft spots against A.
 $(figure7_DIR)/spot-count.tsv: $(foreach a,$(figure7_A),$(figure7_DIR)/spots-$(figure7_PANEL)-$a.tsv)
 	{ echo "# units: amplitude [f0] p [f0] spots [1]"; printf 'amplitude\tp\tspots\n'; for a in $(figure7_A); do \
-	  echo "$$a	$(figure7_PANEL)	$$($(TSV_AWK) 'data { n++ } END { print n + 0 }' $(figure7_DIR)/spots-$(figure7_PANEL)-$$a.tsv)"; done; } > $@
+	  echo "$$a	$(figure7_PANEL)	$$($(TSV_AWK) 'data { n++ } END { print n + 0 }' $(figure7_DIR)/spots-$(figure7_PANEL)-$$a.tsv)"; done; } $(TO_TARGET)
 
 $(eval $(call draw_figure,figure7,figure7,$(figure7_DIR)/spot-count.tsv,alist='$(figure7_A)'; panel='$(figure7_PANEL)'))
 figure7::

@@ -1,5 +1,5 @@
 # The four panels of figures 2 and 4 from the TSVs of pipelines/study.mk
-# (powerlaw_figure). Called with dir, name, heading, plist, pamps, alist,
+# (powerlaw_figure). Called with dir, name, out, heading, plist, pamps, alist,
 # apress, panel_a, panel_c, preset and n set.
 # Columns by name: tables through set datafile columnheaders, single values
 # through the awk helper tsv (pipelines/tsv-awk, given by make).
@@ -25,9 +25,9 @@ set xlabel "{/Symbol w}"
 set key outside right font ",9"
 do for [term_name in "pngcairo pdfcairo"] {
   if (term_name eq "pngcairo") {
-    set terminal pngcairo size 1400,1000 font ",11"; set output dir."/".name.".png"
+    set terminal pngcairo size 1400,1000 font ",11"; set output out.".png"
   } else {
-    set terminal pdfcairo size 14in,10in font ",11"; set output dir."/".name.".pdf"
+    set terminal pdfcairo size 14in,10in font ",11"; set output out.".pdf"
   }
   set multiplot layout 2,2 title sprintf("%s (preset %s, N = %s)", heading, preset, n)
   unset logscale

@@ -26,6 +26,13 @@ omega_grid = $(shell awk -v p=$1 -v p0=$(P_REF_$2) -v w=$(OMEGA_REF_$2) -v n=$(O
 # sweeps FIGURE, P-LIST, A-LIST: the file stems of every pair.
 pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
 
+# A recipe's standard output goes to TARGET.part, renamed to the target only
+# when the whole recipe succeeded: make never takes a half-written file (a
+# kill -9, a power cut) for a result. The tools' own outputs (-o) are
+# all-or-nothing already, and gr-drive --resume goes on from the checkpoint a
+# killed sweep left (sweep-P-A.h5.partial).
+TO_TARGET = > $@.part && mv -f $@.part $@
+
 # Tables are read by column name through pipelines/tsv-awk (rules in tsv.awk).
 TSV_AWK = $(PIPELINES)/tsv-awk
 
@@ -33,7 +40,7 @@ TSV_AWK = $(PIPELINES)/tsv-awk
 # the comment lines of all (each once), one header, the rows.
 define join_peaks
 	$(TSV_AWK) 'comment && !seen[$$0]++ { c[++nc] = $$0 } header { h = $$0 } data && v("omega0") != "nan" { r[++nr] = $$0 } \
-	  END { for (i = 1; i <= nc; i++) print c[i]; print h; for (i = 1; i <= nr; i++) print r[i] }' $1 > $@
+	  END { for (i = 1; i <= nc; i++) print c[i]; print h; for (i = 1; i <= nr; i++) print r[i] }' $1 $(TO_TARGET)
 endef
 
 # A fit $1 (a command and its input) to $@, or where it fails the table of
@@ -52,10 +59,10 @@ $(STUDY)/$1/loaded-%.h5: $(STUDY)/$1/packed.h5 $(BIN)/gr-load
 	$$(RUN) $(BIN)/gr-load $$(STUDY_QUIET) -p $$* $$< -o $$@
 
 $(STUDY)/$1/sweep-%.h5: $(STUDY)/$1/loaded-$$$$(call p_of,$$$$*).h5 $(BIN)/gr-drive
-	$$(RUN) $(BIN)/gr-drive $$(STUDY_QUIET) --mode $2 -A $$(call a_of,$$*) --omega $$(call omega_grid,$$(call p_of,$$*),$1) $$< -o $$@
+	$$(RUN) $(BIN)/gr-drive $$(STUDY_QUIET) --resume --mode $2 -A $$(call a_of,$$*) --omega $$(call omega_grid,$$(call p_of,$$*),$1) $$< -o $$@
 
 $(STUDY)/$1/eta-%.tsv: $(STUDY)/$1/sweep-%.h5 $(BIN)/gr-spectrum
-	$(BIN)/gr-spectrum -q $$< | $$(FILTER_ETA) > $$@
+	$(BIN)/gr-spectrum -q $$< | $$(FILTER_ETA) $$(TO_TARGET)
 
 $(STUDY)/$1/contacts-%.tsv: $(STUDY)/$1/sweep-%.h5 $(BIN)/gr-contacts
 	$(BIN)/gr-contacts -q $$< -o $$@
@@ -68,11 +75,14 @@ endef
 
 
 # Figure $1 (PNG and PDF) drawn by pipelines/$2.gp from the data $3; gnuplot
-# gets dir, name, preset and n, and the assignments $4. `make $1` draws it and
-# prints where; a figure adds its summary with a `$1::` rule of its own.
+# gets dir, name, preset and n, the assignments $4, and out, the name of the
+# files it writes (less .png, .pdf), which are renamed when both are done.
+# `make $1` draws it and prints where; a figure adds its summary with a `$1::`
+# rule of its own.
 define draw_figure
 $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 $(PIPELINES)/$2.gp
-	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; preset='$(PRESET)'; n='$(STUDY_N)'; tsv='$(TSV_AWK)'; $4" $(PIPELINES)/$2.gp
+	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; out='$(STUDY)/$1/$1.part'; preset='$(PRESET)'; n='$(STUDY_N)'; tsv='$(TSV_AWK)'; $4" $(PIPELINES)/$2.gp
+	mv -f $(STUDY)/$1/$1.part.pdf $(STUDY)/$1/$1.pdf && mv -f $(STUDY)/$1/$1.part.png $(STUDY)/$1/$1.png
 $1:: $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf
 	@echo "$1 ($(PRESET)): $(STUDY)/$1/$1.png, $(STUDY)/$1/$1.pdf"
 .PHONY: $1

@@ -168,8 +168,9 @@ same_record() {
 @test "byte-flipped states and records (120 variants each) are refused or give the same numbers, and never crash" {
   small_state
   short_sweep r.h5
-  gr-contacts -q s.h5 > state-ref.tsv
-  gr-spectrum -q r.h5 > record-ref.tsv
+  # the numbers, not the comments (whose history names the file read)
+  gr-contacts -q s.h5 | grep -v '^#' > state-ref.tsv
+  gr-spectrum -q r.h5 | grep -v '^#' > record-ref.tsv
   for kind in state record; do
     if [ $kind = state ]; then file=s.h5; tool=gr-contacts; else file=r.h5; tool=gr-spectrum; fi
     size=$(stat -c %s "$file")
@@ -181,9 +182,9 @@ same_record() {
       byte=$(od -An -tu1 -j "$offset" -N1 v.h5 | tr -d ' ')
       printf "$(printf '\\%03o' $(( byte ^ (1 << bit) )))" | dd of=v.h5 bs=1 seek="$offset" conv=notrunc status=none
       status=0
-      $tool -q v.h5 > out.tsv 2> err.txt || status=$?
+      $tool -q v.h5 -o out.tsv 2> err.txt || status=$?
       if [ $status -eq 0 ]; then
-        cmp -s out.tsv "$kind-ref.tsv" || { echo "$kind offset $offset bit $bit: exit 0 with other numbers" >&2; false; }
+        grep -v '^#' out.tsv | cmp -s - "$kind-ref.tsv" || { echo "$kind offset $offset bit $bit: exit 0 with other numbers" >&2; false; }
         same=$((same + 1))
       else
         [ $status -eq 1 ] || { echo "$kind offset $offset bit $bit: exit $status: $(cat err.txt)" >&2; false; }
@@ -267,4 +268,28 @@ interrupt_sweep() {  # SIGNAL
   [ "$(grep -c . err.txt)" -eq 1 ]
   grep -q '^gr-drive: interrupted by SIGINT: during omega = 0.0003: 1 of 2 frequencies finished and kept in sweep.h5.partial; the same command with --resume goes on$' err.txt ||
     { cat err.txt >&2; false; }
+}
+
+# The data rows of the tables of a study (histories name the directory).
+study_rows() {
+  for f in "$1"/figure5/*.tsv; do echo "== ${f##*/}"; grep -v '^#' "$f"; done
+}
+
+@test "make never trusts a partial result: kill -9 of the whole make at several moments, then make again, gives the uninterrupted study" {
+  run_study() { make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure5 PRESET=tiny STUDY="$1" -j2 > /dev/null 2>> make.log; }
+  run_study "$BATS_TEST_TMPDIR/whole"
+  for delay in 0.3 0.8 1.5 2.5 4; do
+    # its own process group, killed whole, as a scheduler or the OOM killer would
+    setsid bash -c "make -s -C '$ROOT' ${GR_MAKEFLAGS:-} figure5 PRESET=tiny STUDY='$BATS_TEST_TMPDIR/killed' -j2 > /dev/null 2>&1" &
+    leader=$!
+    sleep "$delay"
+    kill -KILL -- "-$leader" 2> /dev/null || true
+    wait "$leader" 2> /dev/null || true
+  done
+  # what a killed run leaves is never taken for a result: make again finishes the study, the same numbers
+  run_study "$BATS_TEST_TMPDIR/killed"
+  [ -s "$BATS_TEST_TMPDIR/killed/figure5/figure5.png" ]
+  diff <(study_rows "$BATS_TEST_TMPDIR/whole") <(study_rows "$BATS_TEST_TMPDIR/killed")
+  # and nothing is left behind but the study's own files
+  [ -z "$(find "$BATS_TEST_TMPDIR/killed" -name '*.part' -o -name '.*gr-tmp*' -o -name '*.partial')" ]
 }
