@@ -225,7 +225,7 @@ void check_outputs(const std::vector<std::string>& outputs, const std::vector<st
   }
 }
 
-void write_outputs(const std::vector<OutputFile>& files) {
+void write_outputs(const std::vector<OutputFile>& files, const std::vector<std::string>& then_remove) {
   for (const auto& f : files)
     if (f.path == "-" && f.binary && isatty(STDOUT_FILENO))
       throw usage_error("", "refusing to write HDF5 to a terminal: give -o FILE or a pipe");
@@ -249,8 +249,9 @@ void write_outputs(const std::vector<OutputFile>& files) {
       for (size_t j = k; j < temporaries.size(); ++j) ::unlink(temporaries[j].c_str());
       throw data_error(targets[k], "cannot write: " + why);
     }
-    sync_directory(directory_of(targets[k]));
   }
+  for (const auto& path : then_remove) remove_file(path);
+  for (const auto& target : targets) sync_directory(directory_of(target));
 }
 
 void remove_file(const std::string& path) {

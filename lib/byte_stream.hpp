@@ -26,8 +26,11 @@ void check_outputs(const std::vector<std::string>& outputs, const std::vector<st
 
 // Writes every file under a temporary name in its target's directory
 // (synced to disk), then standard output, then renames the temporaries into
-// place: when anything fails before the renames, no output appears.
-void write_outputs(const std::vector<OutputFile>& files);
+// place: when anything fails before the renames, no output appears. Then
+// removes the files of then_remove (a checkpoint the outputs replace), at
+// once, before the directories are synced: a kill between the two leaves
+// both only for that instant.
+void write_outputs(const std::vector<OutputFile>& files, const std::vector<std::string>& then_remove = {});
 inline void write_atomic(const std::string& path, const std::string& bytes, bool binary) {
   write_outputs({{path, bytes, binary}});
 }

@@ -291,5 +291,6 @@ study_rows() {
   [ -s "$BATS_TEST_TMPDIR/killed/figure5/figure5.png" ]
   diff <(study_rows "$BATS_TEST_TMPDIR/whole") <(study_rows "$BATS_TEST_TMPDIR/killed")
   # and nothing is left behind but the study's own files
-  [ -z "$(find "$BATS_TEST_TMPDIR/killed" -name '*.part' -o -name '.*gr-tmp*' -o -name '*.partial')" ]
+  left=$(find "$BATS_TEST_TMPDIR/killed" -name '*.part' -o -name '.*gr-tmp*' -o -name '*.partial')
+  [ -z "$left" ] || { echo "left behind: $left" >&2; false; }
 }

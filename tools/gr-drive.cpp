@@ -221,8 +221,8 @@ int main(int argc, char** argv) {
                                              : " and kept in " + checkpoint + "; the same command with --resume goes on"));
     }
 
-    gr::write_atomic(output, gr::record_image(record), true);
-    if (!checkpoint.empty()) gr::remove_file(checkpoint);
+    gr::write_outputs({{output, gr::record_image(record), true}},
+                      checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
     if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), gr::sweep_summary(record, progress.elapsed()).c_str());
   });
 }
