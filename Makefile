@@ -13,9 +13,10 @@ override CPPFLAGS += -Ilib -I/usr/include/hdf5/serial -I/usr/include/eigen3
 LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lboost_program_options -lgsl -lgslcblas -lfftw3 -lm
 
 DEBIAN_PACKAGES = g++ make libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev \
-  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools
+  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools \
+  libspectra-dev
 
-TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots
+TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots gr-modes
 BINS = $(TOOLS:%=bin/%)
 LIB_OBJ = $(patsubst lib/%.cpp,build/lib/%.o,$(wildcard lib/*.cpp))
 PROBE = build/tests/gr-probe
@@ -53,6 +54,11 @@ build/lib/%.o: lib/%.cpp | $(DEPS_OK)
 # lets it treat a compare as data (neither changes a result).
 HOT_OBJ = build/lib/forces.o build/lib/integrator.o
 $(HOT_OBJ): override CXXFLAGS += -O3 -fno-trapping-math
+
+# GCC 12 sees uninitialised values inside Eigen's dense and sparse products
+# (a false positive); only for the units that use them.
+EIGEN_OBJ = build/lib/linearise.o build/lib/modes.o build/lib/response.o build/tests/probe.o
+$(EIGEN_OBJ): override CXXFLAGS += -Wno-maybe-uninitialized
 
 build/tools/%.o: tools/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)

@@ -17,6 +17,17 @@ struct ContactForce {
   double fn_elastic;
 };
 
+// The elastic normal force g delta^(3/2) and its tangent stiffness
+// d/d(delta) = (3/2) g delta^(1/2): the linearised contact (lib/linearise).
+inline double hertz_force(double g, double delta) { return g * delta * std::sqrt(delta); }
+inline double hertz_stiffness(double g, double delta) { return 1.5 * g * std::sqrt(delta); }
+
+// The damping coefficients of a contact at separation r (|r_ij|, not a unit
+// vector: DESIGN.md 1): the normal and tangential forces are minus these
+// times the normal and contact-point tangential relative speeds.
+inline double normal_damping(ContactLaw law, double meff, double r) { return law.gamma_n * meff * r; }
+inline double tangential_damping(ContactLaw law, double meff, double r) { return law.gamma_s * meff * r; }
+
 // Grain i at R_i, j at R_j; (rx, ry) = R_i - R_j, r its length, delta the
 // overlap, meff the reduced mass, (vx, vy) = v_i - v_j, and spin_arm =
 // R_i w_i + R_j w_j (0 for the centre-velocity reading).
@@ -29,9 +40,9 @@ inline ContactForce hertz_contact(ContactLaw law, double rx, double ry, double r
   const double nx = rx * inv_r, ny = ry * inv_r;
   const double vn = nx * vx + ny * vy;
   const double vt = nx * vy - ny * vx - spin_arm;
-  const double fel = law.g * delta * std::sqrt(delta);
-  const double fn = fel - law.gamma_n * meff * r * vn;
-  const double ft = -law.gamma_s * meff * r * vt;
+  const double fel = hertz_force(law.g, delta);
+  const double fn = fel - normal_damping(law, meff, r) * vn;
+  const double ft = -tangential_damping(law, meff, r) * vt;
   return {fn * nx - ft * ny, fn * ny + ft * nx, ft, fel};
 }
 

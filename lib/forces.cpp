@@ -49,16 +49,6 @@ inline ContactForce wall_contact(const ContactLaw& law, bool surface, const Stat
                        spin_arm);
 }
 
-// The distance of grain i's centre from a wall.
-inline double wall_distance(const State& s, int wall, int i) {
-  switch (wall) {
-    case left_wall: return s.x[i] - s.walls.left;
-    case right_wall: return s.walls.right - s.x[i];
-    case bottom_wall: return s.y[i] - s.walls.bottom;
-    default: return s.piston.y - s.y[i];
-  }
-}
-
 // Each pair's separation, relative velocity and spin arm R_i w_i + R_j w_j
 // (wr = R w of each grain), into contiguous arrays. The pairs come ordered by
 // their first grain, whose values are loaded once for all its pairs (7% of a
@@ -206,7 +196,6 @@ void ForceField::grain_forces(const State& s, const Neighbours& nl, Forces& out,
             out.pair_fy.data(), out.pair_ft.data(), radius_.data() + first, s.mass.data() + first,
             s.vx.data() + first, s.vy.data() + first, config_.gravity_x, config_.gravity_y, config_.drag,
             out.fx.data() + first, out.fy.data() + first, out.torque.data() + first);
-  static const double normal[4][2] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
   const int lo = static_cast<int>(first), hi = static_cast<int>(first + count);
   for (int w = 0; w < 4; ++w) {
     const std::vector<int>& near = nl.near(w);
@@ -218,7 +207,7 @@ void ForceField::grain_forces(const State& s, const Neighbours& nl, Forces& out,
       const int i = near[k];
       const double radius = radius_[i];
       const ContactForce f = wall_contact(config_.law, config_.surface_velocity, s, radius, i, wall_distance(s, w, i),
-                                          normal[w][0], normal[w][1], top ? s.piston.vx : 0.0,
+                                          wall_normal(w)[0], wall_normal(w)[1], top ? s.piston.vx : 0.0,
                                           top ? s.piston.vy : 0.0, c.delta[k]);
       out.fx[i] += f.fx;
       out.fy[i] += f.fy;
@@ -252,7 +241,7 @@ double Forces::max_overlap() const {
 
 double Forces::mean_contact_force() const {
   double sum = 0.0;
-  for (double d : pair_delta) sum += hertz_g * d * std::sqrt(d);
+  for (double d : pair_delta) sum += hertz_force(hertz_g, d);
   return contacts ? sum / static_cast<double>(contacts) : 0.0;
 }
 

@@ -40,6 +40,20 @@ struct WallForce {
 // The walls in the order their contacts are applied; top is the piston.
 enum Wall { left_wall, right_wall, bottom_wall, top_wall };
 
+// Each wall's inward unit normal, and the distance of grain i's centre from it.
+inline const double* wall_normal(int wall) {
+  static const double normal[4][2] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
+  return normal[wall];
+}
+inline double wall_distance(const State& s, int wall, int i) {
+  switch (wall) {
+    case left_wall: return s.x[i] - s.walls.left;
+    case right_wall: return s.walls.right - s.x[i];
+    case bottom_wall: return s.y[i] - s.walls.bottom;
+    default: return s.piston.y - s.y[i];
+  }
+}
+
 // The image-grain contacts of the grains listed near one wall
 // (Neighbours::near), in list order: force on the grain and overlap, 0 when
 // apart. Kept per grain so that the force on the wall is summed in list

@@ -238,7 +238,7 @@ double contact_period(const State& s, double min_overlap) {
   // The floor keeps the step finite for a state with no contact at all.
   const double delta = std::max({f.max_overlap(), min_overlap, 1e-6});
   const double m_small = *std::min_element(s.mass.begin(), s.mass.end());
-  const double stiffness = 1.5 * s.model.hertz_g * std::sqrt(delta);
+  const double stiffness = hertz_stiffness(s.model.hertz_g, delta);
   return 2.0 * M_PI * std::sqrt(0.5 * m_small / stiffness);
 }
 

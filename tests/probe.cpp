@@ -19,6 +19,10 @@
 //       f_b = 0.004 + AB sin(w t + PB) + 0.2 AB sin(3 w t), 50 cycles x 64 samples
 //   gr-probe bumps STATE OUT X1 Y1 X2 Y2   a one-frequency record whose delta r_i
 //       are two Gaussian bumps (width 2, heights 1 and 0.7) on 0.01, at the grains
+//   gr-probe jacobian STATE compress|shear   the linearisation of lib/linearise
+//       against central differences of the engine's forces (ForceField): the
+//       largest difference of K, C and the top and bottom wall functionals,
+//       each relative to the largest entry of what it checks
 //   gr-probe damage STATE OUT WHAT [VALUE]   a broken copy, for the error tests:
 //       WHAT = format (VALUE: the layout name), version (VALUE: a number) or
 //       drop (VALUE: a dataset path to remove)
@@ -39,6 +43,7 @@
 #include "error.hpp"
 #include "h5file.hpp"
 #include "integrator.hpp"
+#include "linearise.hpp"
 #include "record.hpp"
 #include "state_io.hpp"
 
@@ -256,6 +261,77 @@ int damage(const std::string& in, const std::string& out, const std::string& wha
   return 0;
 }
 
+// The generalised forces on every coordinate of lib/linearise (grains' x, y,
+// angle; piston y, and x when shearing) and the measured component of the
+// grains' force on the top and bottom walls.
+struct Generalised {
+  std::vector<double> q;
+  double top = 0.0, bottom = 0.0;
+};
+
+Generalised generalised(const gr::State& s, const gr::Linearised& L, bool damped) {
+  gr::ForceConfig config = gr::ForceConfig::of(s);
+  if (!damped) config = config.conservative();
+  gr::Neighbours nl(0.0);
+  nl.build(s, true);
+  gr::Forces f;
+  gr::ForceField(s, config).compute(s, nl, f);
+  Generalised g;
+  g.q.assign(static_cast<size_t>(L.size()), 0.0);
+  for (size_t i = 0; i < s.size(); ++i) {
+    g.q[3 * i] = f.fx[i];
+    g.q[3 * i + 1] = f.fy[i];
+    g.q[3 * i + 2] = f.torque[i];
+  }
+  g.q[static_cast<size_t>(L.piston_y)] = f.on_top.y;
+  if (L.piston_x >= 0) g.q[static_cast<size_t>(L.piston_x)] = f.on_top.x;
+  g.top = L.component == 0 ? f.on_top.x : f.on_top.y;
+  g.bottom = L.component == 0 ? f.on_bottom.x : f.on_bottom.y;
+  return g;
+}
+
+// The position (velocity) of coordinate a, for perturbing it.
+double& coordinate(gr::State& s, const gr::Linearised& L, int a, bool velocity) {
+  if (a == L.piston_y) return velocity ? s.piston.vy : s.piston.y;
+  if (a == L.piston_x) return velocity ? s.piston.vx : s.piston.x;
+  const size_t i = static_cast<size_t>(a) / 3;
+  switch (a % 3) {
+    case 0: return velocity ? s.vx[i] : s.x[i];
+    case 1: return velocity ? s.vy[i] : s.y[i];
+    default: return velocity ? s.spin[i] : s.angle[i];
+  }
+}
+
+int jacobian(gr::State s, const std::string& mode) {
+  const gr::Linearised L = gr::linearise(s, mode == "shear");
+  const Eigen::MatrixXd K(L.stiffness), C(L.damping);
+  const int n = static_cast<int>(L.size());
+  double dk = 0, dc = 0, dt = 0, db = 0;
+  const double h = 1e-7;
+  for (int a = 0; a < n; ++a)
+    for (bool velocity : {false, true}) {
+      double& x = coordinate(s, L, a, velocity);
+      const double x0 = x;
+      x = x0 + h;
+      const Generalised plus = generalised(s, L, velocity);
+      x = x0 - h;
+      const Generalised minus = generalised(s, L, velocity);
+      x = x0;
+      const Eigen::MatrixXd& M = velocity ? C : K;
+      double& d = velocity ? dc : dk;
+      for (int b = 0; b < n; ++b)
+        d = std::max(d, std::fabs(-(plus.q[b] - minus.q[b]) / (2 * h) - M(b, a)));
+      const gr::WallResponse& w = L.top;
+      dt = std::max(dt, std::fabs((plus.top - minus.top) / (2 * h) - (velocity ? w.c[a] : w.k[a])));
+      db = std::max(db, std::fabs((plus.bottom - minus.bottom) / (2 * h) - (velocity ? L.bottom.c[a] : L.bottom.k[a])));
+    }
+  const double ks = K.cwiseAbs().maxCoeff(), cs = C.cwiseAbs().maxCoeff();
+  const double ts = std::max(L.top.k.cwiseAbs().maxCoeff(), L.top.c.cwiseAbs().maxCoeff());
+  const double bs = std::max(L.bottom.k.cwiseAbs().maxCoeff(), L.bottom.c.cwiseAbs().maxCoeff());
+  std::printf("# k_error c_error top_error bottom_error\n%.3g\t%.3g\t%.3g\t%.3g\n", dk / ks, dc / cs, dt / ts, db / bs);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -281,6 +357,7 @@ int main(int argc, char** argv) {
     if (what == "forces" && argc == 6)
       return forces(gr::load_state(argv[2]), std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]),
                     std::atof(argv[5]));
+    if (what == "jacobian" && argc == 4) return jacobian(gr::load_state(argv[2]), argv[3]);
     std::cerr << "usage: see the comment at the top of tests/probe.cpp\n";
     return 2;
   } catch (const gr::Error& e) {

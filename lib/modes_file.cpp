@@ -1,0 +1,29 @@
+#include "modes_file.hpp"
+
+#include "h5file.hpp"
+#include "state_io.hpp"
+
+namespace gr {
+
+std::string modes_image(const State& s, const Linearised& L, const Modes& m, const std::vector<std::string>& history) {
+  H5File file = H5File::create();
+  hid_t root = file.id();
+  h5::write_attr(root, "format", std::string(modes_format));
+  h5::write_attr(root, "format_version", static_cast<double>(modes_format_version));
+  h5::write_attr(root, "mode", std::string(L.shear ? "shear" : "compress"));
+  h5::write_attr(root, "decoupled", static_cast<double>(m.decoupled));
+  h5::write_lines(root, "history", history);
+  {
+    H5Id state = h5::create_group(root, "state");
+    write_state(state.get(), s);
+  }
+  h5::write_doubles(root, "mass", L.mass.data(), static_cast<size_t>(L.size()), 0);
+  h5::write_doubles(root, "omega2", m.omega2.data(), static_cast<size_t>(m.omega2.size()), 0);
+  // Row k is mode k: Eigen stores columns one after another, which is the
+  // row-major array of the transpose.
+  h5::write_doubles(root, "shapes", m.shapes.data(), static_cast<size_t>(m.shapes.cols()),
+                    static_cast<size_t>(m.shapes.rows()));
+  return file.image();
+}
+
+}  // namespace gr

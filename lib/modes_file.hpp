@@ -1,0 +1,19 @@
+// The modes file (man/gr-modes.5): layout "gr-modes", version 1. The state
+// the modes belong to, their omega^2 and their mass-normalised shapes.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "linearise.hpp"
+#include "modes.hpp"
+#include "state.hpp"
+
+namespace gr {
+
+inline constexpr const char* modes_format = "gr-modes";
+inline constexpr int modes_format_version = 1;
+
+// The bytes of an HDF5 file holding the modes of s (linearised as L).
+std::string modes_image(const State& s, const Linearised& L, const Modes& m, const std::vector<std::string>& history);
+
+}  // namespace gr

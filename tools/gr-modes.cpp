@@ -1,0 +1,196 @@
+// gr-modes: the normal modes of a loaded packing and its linear response to
+// the piston's drive, from the equations of motion linearised about it.
+#include <cstdio>
+#include <stdexcept>
+
+#include "byte_stream.hpp"
+#include "diagnostics.hpp"
+#include "drive.hpp"
+#include "error.hpp"
+#include "linearise.hpp"
+#include "modes.hpp"
+#include "modes_file.hpp"
+#include "response.hpp"
+#include "state_io.hpp"
+#include "tool.hpp"
+#include "tsv.hpp"
+
+namespace {
+
+gr::ToolSpec spec() {
+  using gr::Bound;
+  using gr::OptionKind;
+  gr::ToolSpec t;
+  t.name = "gr-modes";
+  t.purpose = "normal modes and linear-response spectrum of a loaded packing, without driving it";
+  t.synopsis = "[options] [STATE] [-o MODES]  |  --response --omega LIST [options] [STATE] [-o TABLE]";
+  t.description = {
+      "gr-modes reads a state at rest (gr-state(5), normally from gr-load(1)) and linearises the equations of "
+      "motion about it: M q'' + C q' + K q = f, q the x, y and angle of every grain and the piston's free "
+      "coordinates: its y when compressing, its y and x when shearing (gr-drive(1) lets the piston move in "
+      "both then). The model is the engine's (see LINEARISATION): K holds the Hertz tangent stiffness of every "
+      "contact and the pre-stress term of the grain-grain contacts, C their normal and tangential damping.",
+      "By default it writes the undamped normal modes, K v = omega^2 M v, one row per mode with omega rising "
+      "(see COLUMNS). --vectors writes the mode shapes as HDF5 (gr-modes(5)), --dos the density of states. "
+      "All modes come from a dense symmetric eigensolver (LAPACK-style, Eigen), which takes about N^3 / 10^8 "
+      "seconds; with --count K only the K modes nearest --near are computed, by shift-invert Lanczos "
+      "(Spectra) on the sparse matrices, for large packings.",
+      "With --response it solves instead the damped system driven by the force F = (A/10) e^{i omega t} on "
+      "the piston (gr-drive(1)'s convention, along y, or x when shearing), (K - omega^2 M + i omega C) q = F, "
+      "by sparse LU at each frequency of --omega, and writes the dynamic forces of the grains on the top wall "
+      "f_t and on the bottom wall f_b as gr-spectrum(1) would from a driven record: eta = |f_b|^2 / |f_t|^2, "
+      "the component y when compressing and x when shearing, so that gr-fit --peak finds the resonance "
+      "omega_0 in the limit A -> 0 without any drive cycle.",
+      "A summary goes to standard error: the contacts, the rattlers, and the zero modes with where they come "
+      "from (see ZERO MODES)."};
+  t.options = {
+      {"mode", 0, OptionKind::text, "compress", "compress|shear",
+       "The piston's free coordinates and the drive: y (compress) or y and x with the drive along x (shear).",
+       Bound::none},
+      {"response", 0, OptionKind::flag, "", "", "Write the linear response eta(omega) instead of the modes.",
+       Bound::none},
+      {"omega", 0, OptionKind::text, "", "LIST",
+       "With --response: the frequencies, as gr-drive's: w1,w2,... or START:STOP:COUNT[:log]. Required there.",
+       Bound::none},
+      {"amplitude", 'A', OptionKind::real, "0.025", "A",
+       "With --response: the drive amplitude (force A/10). It scales S_t and S_b, not eta.", Bound::non_negative},
+      {"count", 0, OptionKind::integer, "0", "K",
+       "Only the K modes nearest --near, by shift-invert Lanczos; 0: all modes, dense.", Bound::non_negative},
+      {"near", 0, OptionKind::real, "0", "W",
+       "With --count: the modes whose omega^2 lie nearest W^2; 0: the lowest.", Bound::non_negative},
+      {"vectors", 0, OptionKind::text, "", "FILE", "Also write the mode shapes to FILE (HDF5, gr-modes(5)).",
+       Bound::none},
+      {"dos", 0, OptionKind::text, "", "FILE", "Also write the density of states to FILE (see COLUMNS).",
+       Bound::none},
+      {"bins", 0, OptionKind::integer, "50", "N", "Bins of the density of states, from 0 to the largest omega.",
+       Bound::positive},
+      gr::output_option("the modes or the response table"),
+      gr::quiet_option(),
+  };
+  t.sections = {
+      {"Linearisation",
+       {"About a state at rest, with overlap delta, separation r = |R_i - R_j|, unit normal n = (R_i - R_j)/r "
+        "and t = (-n_y, n_x), a grain-grain contact adds to K the Hessian of its elastic energy, "
+        "k_n n n^T - (f / r) t t^T in the relative displacement u_i - u_j, with k_n = 1.5 g delta^(1/2) the "
+        "Hertz tangent stiffness and f = g delta^(3/2) its force: the second term, from the turning of the "
+        "contact normal, softens the pre-stressed contact. It adds to C gamma_n m_eff r n n^T on the relative "
+        "velocity and gamma_s m_eff r b b^T, b the contact-point tangential velocity t . (v_i - v_j) - R_i w_i - "
+        "R_j w_j (spins included; only t . (v_i - v_j) for a state with the centre-velocity reading), as the "
+        "engine's contact law does, r not a unit vector.",
+        "A wall contact is the same law with the image grain: separation 2d, overlap 2(R - d), m_eff = m/2 and "
+        "twice the grain's slip against the wall, so that on the grain's own coordinates it adds "
+        "2 k_n(2(R - d)) along the wall's normal to K and 2 gamma_n (m/2)(2d) and 2 gamma_s (m/2)(2d) to C. "
+        "The wall is flat, so its normal does not turn: no pre-stress term. On the piston the same terms act "
+        "on the relative coordinate of grain and piston. The force of the grains on a wall is minus their "
+        "forces from it; its dynamic part is linear in q and q', and gives f_t and f_b. Gravity and the static "
+        "load p are constant forces: they enter only through the state they hold at rest.",
+        "No tangential spring means no stiffness on any angle: every angle is a zero mode of K, and the "
+        "rotations enter the response only through the tangential damping."}},
+      {"Zero modes",
+       {"Coordinates that no stiffness acts on are exact zero modes and are kept out of the eigensolver: the N "
+        "angles, and both translations of a grain with no contact. In the dense listing they appear as unit "
+        "modes of omega^2 = 0; with --count they are counted but not listed. The summary counts the zero modes "
+        "(|omega^2| below 1e-7 times the largest) and explains them: the N angles; the rattlers' translations, "
+        "2 for a grain with no contact and 1 for a grain with one (it can slide across its contact); when "
+        "shearing, the piston's x, which no stiffness holds (a flat wall); and what is left, if any, as "
+        "floppy modes of the backbone. Modes with omega^2 < 0 are unstable (a buckling chain, a state not at "
+        "rest): their omega is printed negative.",
+        "Rattlers (fewer than 2 contacts, walls included, as gr-contacts(1) counts them) are kept, with the "
+        "contacts they have: the response at omega > 0 is that of the state as it is, and a rattler without "
+        "contact simply does not move in it."}},
+      {"Columns",
+       {"Modes: mode (0, 1, ...), omega (sign(omega^2) |omega^2|^(1/2)), omega2, participation "
+        "(sum_i w_i)^2 / (N sum_i w_i^2) with w_i grain i's share of the mode's kinetic energy, x, y and angle: "
+        "1 when all grains move alike, 1/N for one grain), piston and rotation (the shares of the kinetic "
+        "energy in the piston and in the angles), drive (the mode's displacement of the driven piston "
+        "coordinate, with v^T M v = 1: its coupling to the drive), top and bottom (the elastic force of the "
+        "grains on the piston and on the bottom wall along the measured component per unit modal amplitude).",
+        "Response (--response): gr-spectrum(1)'s omega nu eta S_t S_b phase amplitude p, with "
+        "S = |a|^2 / 2 for the complex amplitude a of f_t or f_b and phase = arg(a_b / a_t).",
+        "Density of states (--dos): omega (bin centre), count (modes in the bin), dos (count divided by the "
+        "number of modes above zero and by the bin width, so that it integrates to 1)."}},
+      {"Speed",
+       {"bench/modes measures the response of N = 700 at 200 frequencies, all modes of N = 700, and the "
+        "response of a 10^4-grain packing at 36 frequencies."}}};
+  t.examples = {
+      {"gr-modes loaded.h5 --dos dos.tsv --vectors modes.h5 > modes.tsv", "All modes, their shapes, the DOS."},
+      {"gr-modes --response --omega 0.02:0.2:200 loaded.h5 | gr-fit --peak", "omega_0 at A -> 0."},
+      {"gr-modes --count 20 --near 0.1 big.h5", "The 20 modes nearest omega = 0.1 of a large packing."}};
+  t.see_also = {"gr-drive(1)", "gr-spectrum(1)", "gr-fit(1)", "gr-contacts(1)", "gr-modes(5)"};
+  return t;
+}
+
+// The summary line: contacts, rattlers and what the zero modes are.
+void report(const gr::ToolSpec& tool, const gr::State& s, const gr::Linearised& L, const gr::Modes* m) {
+  const gr::ContactCounts cc = gr::count_contacts(s);
+  long rattlers = 0, loose = 0;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (cc.rattler(i)) {
+      ++rattlers;
+      loose += 2 - cc.grains[i] - cc.walls[i];
+    }
+  std::fprintf(stderr, "%s: %zu grains, %ld grain and %ld wall contacts, %ld rattlers; %ld coordinates",
+               tool.name.c_str(), s.size(), L.pair_contacts, L.wall_contacts, rattlers,
+               static_cast<long>(L.size()));
+  if (m) {
+    const double largest = m->omega2.size() ? m->omega2.cwiseAbs().maxCoeff() : 0.0;
+    const gr::ZeroModes z = gr::count_zero_modes(m->omega2, largest);
+    const long listed_decoupled = m->omega2.size() == L.size() ? 0 : m->decoupled;
+    const long zero = z.zero + listed_decoupled;
+    const long piston = L.shear ? 1 : 0;
+    std::fprintf(stderr,
+                 "; %ld modes%s: %ld zero (%zu angles, %ld rattler translations, %ld piston x, %ld more), "
+                 "%ld unstable",
+                 static_cast<long>(m->omega2.size()), listed_decoupled ? " listed" : "", zero, s.size(), loose,
+                 piston, zero - static_cast<long>(s.size()) - loose - piston, z.unstable);
+  }
+  std::fprintf(stderr, "\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const gr::ToolSpec tool = spec();
+  return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
+    const std::string mode = args.text("mode");
+    if (mode != "compress" && mode != "shear") throw gr::usage_error("--mode", "must be compress or shear, got '" + mode + "'");
+    const bool response = args.flag("response");
+    std::vector<double> omegas;
+    if (response) {
+      if (!args.has("omega")) throw gr::usage_error("--omega", "is required with --response");
+      try {
+        omegas = gr::parse_frequencies(args.text("omega"));
+      } catch (const std::invalid_argument& e) {
+        throw gr::usage_error("--omega", e.what());
+      }
+      for (const char* o : {"count", "near", "vectors", "dos", "bins"})
+        if (args.given(o)) throw gr::usage_error(std::string("--") + o, "is for the modes, not with --response");
+    } else {
+      for (const char* o : {"omega", "amplitude"})
+        if (args.given(o)) throw gr::usage_error(std::string("--") + o, "is for --response");
+    }
+    if (args.given("near") && args.integer("count") == 0) throw gr::usage_error("--near", "needs --count");
+
+    gr::State s = gr::load_state(args.input());
+    s.history.push_back(gr::history_line(tool, args));
+    const gr::Linearised L = gr::linearise(s, mode == "shear");
+
+    if (response) {
+      const double amplitude = args.real("amplitude");
+      const auto points = gr::linear_response(L, gr::drive_force_per_amplitude * amplitude, omegas);
+      if (!args.flag("quiet")) report(tool, s, L, nullptr);
+      gr::write_atomic(args.text("output"),
+                       gr::format_tsv(gr::transmission_table(points, amplitude, s.piston.static_load)), false);
+      return;
+    }
+    const long count = args.integer("count");
+    const gr::Modes m = count > 0 ? gr::nearest_modes(L, count, args.real("near")) : gr::all_modes(L);
+    if (!args.flag("quiet")) report(tool, s, L, &m);
+    std::vector<gr::OutputFile> files = {{args.text("output"), gr::format_tsv(gr::modes_table(L, m)), false}};
+    if (args.has("dos"))
+      files.push_back(
+          {args.text("dos"), gr::format_tsv(gr::density_table(gr::density_of_states(m.omega2, args.integer("bins")))), false});
+    if (args.has("vectors")) files.push_back({args.text("vectors"), gr::modes_image(s, L, m, s.history), true});
+    gr::write_outputs(files);
+  });
+}
