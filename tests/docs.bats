@@ -9,11 +9,11 @@ load helpers
     "$tool" --man > generated.1
     diff -u "$page" generated.1
   done
-  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do [ -e "$ROOT/man/$tool.1" ]; done
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots gr-modes; do [ -e "$ROOT/man/$tool.1" ]; done
 }
 
 @test "--help lists every option the man page documents, and no other" {
-  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots gr-modes; do
     sed -n '/^\.SH OPTIONS/,/^\.SH [^O]/p' "$ROOT/man/$tool.1" | grep -A1 '^\.TP' | grep '^\.B' | sed 's/\\-/-/g' | grep -o -- '--[a-z][a-z-]*' | sort > man.txt
     "$tool" --help | grep -o '^  \(-., \)\?--[a-z][a-z-]*' | grep -o -- '--[a-z-]*' | sort > help.txt
     [ "$(wc -l < man.txt)" -ge 5 ]
@@ -38,6 +38,17 @@ load helpers
     case "$name" in /|0000) continue ;; esac
     grep -q "$name" "$ROOT/man/gr-record.5" || grep -q "$name" "$ROOT/man/gr-state.5" ||
       { echo "'$name' is in neither gr-record.5 nor gr-state.5" >&2; false; }
+  done
+}
+
+@test "gr-modes(5) names every dataset and attribute a modes file holds" {
+  gr-pack -q -n 10 | gr-load -q | gr-modes -q --vectors v.h5 > /dev/null
+  names=$(h5dump -H v.h5 | sed -n 's/.*\(DATASET\|ATTRIBUTE\|GROUP\) "\([^"]*\)".*/\2/p' | sort -u)
+  [ -n "$names" ]
+  for name in $names; do
+    [ "$name" = / ] && continue
+    grep -q "$name" "$ROOT/man/gr-modes.5" || grep -q "$name" "$ROOT/man/gr-state.5" ||
+      { echo "'$name' is in neither gr-modes.5 nor gr-state.5" >&2; false; }
   done
 }
 

@@ -58,6 +58,8 @@ gr::ToolSpec spec() {
        "Only the K modes nearest --near, by shift-invert Lanczos; 0: all modes, dense.", Bound::non_negative},
       {"near", 0, OptionKind::real, "0", "W",
        "With --count: the modes whose omega^2 lie nearest W^2; 0: the lowest.", Bound::non_negative},
+      {"piston-mass", 0, OptionKind::real, "0", "M",
+       "Linearise with piston mass M instead of the state's (0: the state's).", Bound::non_negative},
       {"vectors", 0, OptionKind::text, "", "FILE", "Also write the mode shapes to FILE (HDF5, gr-modes(5)).",
        Bound::none},
       {"dos", 0, OptionKind::text, "", "FILE", "Also write the density of states to FILE (see COLUMNS).",
@@ -109,6 +111,17 @@ gr::ToolSpec spec() {
         "S = |a|^2 / 2 for the complex amplitude a of f_t or f_b and phase = arg(a_b / a_t).",
         "Density of states (--dos): omega (bin centre), count (modes in the bin), dos (count divided by the "
         "number of modes above zero and by the bin width, so that it integrates to 1)."}},
+      {"Against a driven sweep",
+       {"The prediction is that of the state given, and the Hertz law makes it sensitive to the contacts that "
+        "carry almost no force: a contact's stiffness goes as f^(1/3), so a contact left by gr-load(1) with "
+        "f = 1e-4 of the mean contact force (its --ftol) still has a twentieth of a typical contact's "
+        "stiffness. The first cycles of any drive, even at A = 1e-7, open such contacts, and the packing "
+        "settles into a nearby state without them, which the sweep then measures. In a 60-grain packing at "
+        "p = 0.005 the prediction for the loaded state missed the driven eta (A = 1e-5) by up to 14% near the "
+        "peak (up to 3% after gr-load --ftol 1e-8); linearised about the state after ten drive cycles (the "
+        "/state of a drive record, which gr-modes reads) it agreed within 0.6% at every frequency, and the "
+        "fitted omega_0 within 0.1% (tests/modes.bats). Compare with a sweep through such a state, and drive "
+        "with a step small enough: gr-drive's default step left 1.5% in eta near the peak there."}},
       {"Speed",
        {"bench/modes measures the response of N = 700 at 200 frequencies, all modes of N = 700, and the "
         "response of a 10^4-grain packing at 36 frequencies."}}};
@@ -173,6 +186,7 @@ int main(int argc, char** argv) {
 
     gr::State s = gr::load_state(args.input());
     s.history.push_back(gr::history_line(tool, args));
+    if (args.real("piston-mass") > 0) s.piston.mass = args.real("piston-mass");
     const gr::Linearised L = gr::linearise(s, mode == "shear");
 
     if (response) {

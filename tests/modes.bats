@@ -1,0 +1,221 @@
+#!/usr/bin/env bats
+# gr-modes: the linearisation against the engine's forces, the modes and the
+# response of a chain against an independent transfer recurrence, the
+# response against a driven sweep, the piston mass, zero modes, the outputs'
+# promises and the errors.
+load helpers
+
+# chain N D P: N grains of diameter D stacked between the floor and the
+# piston of a box two diameters wide (no side-wall contact), loaded to P.
+chain() {
+  awk -v n="$1" -v d="$2" 'BEGIN { print "# x y diameter"; for (i = 0; i < n; i++) print d, d / 2 + i * d, d }' > chain.tsv
+  gr-pack -q --import chain.tsv --box "0,$(awk -v d="$2" 'BEGIN{print 2 * d}'),0,$(awk -v n="$1" -v d="$2" 'BEGIN{print n * d}')" \
+    --gravity 0 -o chain.h5
+  gr-load -q -p "$3" chain.h5 > loaded.h5
+}
+
+attr() { h5dump -m %.17g -a "$2" "$1" | awk '/\(0\)/ { print $2; exit }'; }
+
+# The longitudinal chain from the state's own numbers, solved apart from
+# lib/: grain i (bottom first) at y_i with mass D^2, contacts of the Hertz
+# tangent stiffness 1.5 g delta^(1/2) and damping gamma_n m_eff r (the floor
+# and the piston through the image grain: twice the stiffness of overlap
+# 2(R - d), damping 2 gamma_n (m/2)(2d)). chain_truth modes STATE prints the
+# n + 1 omega of K u = omega^2 M u (the zeros of the transfer recurrence's
+# residual on the piston, bisected); chain_truth response STATE W... prints
+# omega eta S_t phase for the drive A/10 = 0.0025 on the piston.
+chain_truth() {
+  local what=$1 s=$2; shift 2
+  gr-contacts -q "$s" | awk -v what="$what" -v ws="$*" -v yp="$(attr "$s" /walls/piston_y)" \
+    -v M="$(attr "$s" /walls/piston_mass)" -v g="$(attr "$s" /hertz_g)" -v gn="$(attr "$s" /gamma_n)" '
+    function cmul(ar, ai, br, bi) { RE = ar * br - ai * bi; IM = ar * bi + ai * br }
+    function cdiv(ar, ai, br, bi,  q) { q = br * br + bi * bi; RE = (ar * br + ai * bi) / q; IM = (ai * br - ar * bi) / q }
+    NR > 1 { n++; y[n] = $3; d[n] = $4; m[n] = $4 * $4 }
+    END {
+      # k[i], c[i]: the contact below grain i (k[1] the floor), k[n+1] the piston
+      k[1] = 2 * 1.5 * g * sqrt(2 * (d[1] / 2 - y[1])); c[1] = 2 * gn * (m[1] / 2) * (2 * y[1])
+      for (i = 2; i <= n; i++) {
+        r = y[i] - y[i - 1]; del = (d[i] + d[i - 1]) / 2 - r
+        k[i] = 1.5 * g * sqrt(del); c[i] = gn * m[i] * m[i - 1] / (m[i] + m[i - 1]) * r }
+      top = yp - y[n]; k[n + 1] = 2 * 1.5 * g * sqrt(2 * (d[n] / 2 - top)); c[n + 1] = 2 * gn * (m[n] / 2) * (2 * top)
+      m[n + 1] = M
+      if (what == "modes") {
+        hi = 0; for (i = 1; i <= n + 1; i++) hi += 4 * k[i] / m[(i <= n) ? i : n]
+        steps = 200000; prev = residual(0); found = 0
+        for (s = 1; s <= steps; s++) {
+          w2 = hi * s / steps; cur = residual(w2)
+          if (cur * prev < 0) { a = hi * (s - 1) / steps; b = w2; fa = prev
+            for (it = 0; it < 100; it++) { mid = (a + b) / 2; fm = residual(mid); if (fm * fa <= 0) b = mid; else { a = mid; fa = fm } }
+            printf "%.15g\n", sqrt((a + b) / 2); found++ }
+          prev = cur }
+        if (found != n + 1) { print "found " found " modes" > "/dev/stderr"; exit 1 }
+      } else {
+        nw = split(ws, w, " ")
+        for (q = 1; q <= nw; q++) {
+          om = w[q]
+          # u[0] = 0 (the floor), u[1] = 1; grain i: m w^2 u_i = z_i (u_i - u_{i-1}) - z_{i+1} (u_{i+1} - u_i)
+          ur[0] = 0; ui[0] = 0; ur[1] = 1; ui[1] = 0
+          for (i = 1; i <= n; i++) {
+            cmul(k[i], om * c[i], ur[i] - ur[i - 1], ui[i] - ui[i - 1]); fr = RE - m[i] * om * om * ur[i]; fi = IM - m[i] * om * om * ui[i]
+            cdiv(fr, fi, k[i + 1], om * c[i + 1]); ur[i + 1] = ur[i] + RE; ui[i + 1] = ui[i] + IM }
+          cmul(k[1], om * c[1], ur[1], ui[1]); br = RE; bi = IM                       # f_b = z_1 u_1
+          cmul(k[n + 1], om * c[n + 1], ur[n] - ur[n + 1], ui[n] - ui[n + 1]); tr = RE; ti = IM   # f_t = z_top (u_n - u_p)
+          # the piston: -M w^2 u_p = F + f_t fixes the scale of F = A/10
+          Fr = -M * om * om * ur[n + 1] - tr; Fi = -M * om * om * ui[n + 1] - ti
+          cdiv(0.0025, 0, Fr, Fi); sr = RE; si = IM
+          cmul(tr, ti, sr, si); St = (RE * RE + IM * IM) / 2
+          cdiv(br, bi, tr, ti)
+          printf "%.10g\t%.15g\t%.15g\t%.15g\n", om, (RE * RE + IM * IM), St, atan2(IM, RE) } } }
+    function residual(w2,  i, u0, u1, u2) {
+      u0 = 0; u1 = 1
+      for (i = 1; i <= n; i++) { u2 = u1 + (k[i] * (u1 - u0) - m[i] * w2 * u1) / k[i + 1]; u0 = u1; u1 = u2 }
+      return -M * w2 * u1 + k[n + 1] * (u1 - u0) }'
+}
+
+@test "the linearisation is the engine's: K, C and the wall forces against central differences of ForceField" {
+  gr-pack -q -n 40 --seed 4 | gr-load -q -p 0.01 > s.h5
+  for mode in compress shear; do
+    gr-probe jacobian s.h5 "$mode" > j.tsv
+    cat j.tsv >&2
+    less_than "$(col j.tsv k_error)" 1e-4      # finite differences of delta^1.5 at the smallest overlaps
+    less_than "$(col j.tsv c_error)" 1e-9      # the damping is linear in the velocities
+    less_than "$(col j.tsv top_error)" 1e-4
+    less_than "$(col j.tsv bottom_error)" 1e-4
+  done
+}
+
+@test "a chain of 5 grains: its modes against the transfer recurrence, to 1e-6" {
+  chain 5 1 0.005
+  chain_truth modes loaded.h5 > truth.txt
+  # above zero: the chain's uniform sideways slide has omega^2 ~ 1e-16; the
+  # other sideways modes buckle (omega^2 < 0: the pre-stress term)
+  gr-modes -q loaded.h5 | awk 'NR > 1 { w[NR] = $2; w2[NR] = $3; if ($3 > m) m = $3 }
+    END { for (r = 2; r <= NR; r++) if (w2[r] > 1e-7 * m) print w[r] }' > modes.txt
+  [ "$(wc -l < modes.txt)" -eq 6 ]
+  paste modes.txt truth.txt | while read -r a b; do close_to "$a" "$b" 1e-6; done
+}
+
+@test "a chain of 4 large grains: eta, S_t and the phase of the response against the damped transfer recurrence, to 1e-6" {
+  chain 4 1.4 0.02
+  w="0.05 0.2 0.3 0.35 0.4 0.45 0.6 1.2"
+  chain_truth response loaded.h5 $w > truth.tsv
+  gr-modes -q --response --omega "$(echo $w | tr ' ' ',')" loaded.h5 > r.tsv
+  for row in 1 2 3 4 5 6 7 8; do
+    close_to "$(col r.tsv eta "$row")" "$(awk -v r="$row" 'NR == r { print $2 }' truth.tsv)" 1e-6
+    close_to "$(col r.tsv S_t "$row")" "$(awk -v r="$row" 'NR == r { print $3 }' truth.tsv)" 1e-6
+    close_to "$(col r.tsv phase "$row")" "$(awk -v r="$row" 'NR == r { print $4 }' truth.tsv)" 1e-6
+  done
+}
+
+# The drive opens the near force-free contacts that gr-load leaves (Hertz
+# stiffness goes as f^(1/3): at f = 1e-4 of the mean force a contact keeps a
+# twentieth of a typical contact's stiffness), so the state the sweep measures
+# is the state after a few cycles: both sides start from it. The sweep runs
+# at 8 steps per sample (the default step leaves ~1.5% near the peak here).
+@test "a driven sweep at A = 1e-5 of 60 grains: omega_0 within 0.5% and eta within 2% of the prediction at every frequency" {
+  gr-pack -q -n 60 --seed 3 | gr-load -q -p 0.005 > l.h5
+  gr-drive -q -A 1e-5 --omega 0.1 --transient 0 --cycles 10 l.h5 -o state.h5
+  w0=$(gr-modes -q --response --omega 0.02:0.4:77 state.h5 | gr-fit --peak | col /dev/stdin omega0)
+  window=$(awk -v w="$w0" 'BEGIN { printf "%.6g:%.6g:13", 0.55 * w, 1.45 * w }')
+  gr-drive -q -A 1e-5 --steps-per-sample 8 --omega "$window" state.h5 | gr-spectrum > driven.tsv
+  gr-modes -q --response -A 1e-5 --omega "$window" state.h5 > predicted.tsv
+  for row in $(seq 1 13); do close_to "$(col driven.tsv eta "$row")" "$(col predicted.tsv eta "$row")" 0.02; done
+  close_to "$(gr-fit --peak driven.tsv | col /dev/stdin omega0)" "$(gr-fit --peak predicted.tsv | col /dev/stdin omega0)" 0.005
+}
+
+@test "compressional eta does not depend on the piston mass; shear eta does" {
+  gr-pack -q -n 50 --seed 6 | gr-load -q -p 0.01 > s.h5
+  for mode in compress shear; do
+    gr-modes -q --mode "$mode" --response --piston-mass 1 --omega 0.05:0.3:11 s.h5 > light-$mode.tsv
+    gr-modes -q --mode "$mode" --response --piston-mass 1000 --omega 0.05:0.3:11 s.h5 > heavy-$mode.tsv
+  done
+  for row in $(seq 1 11); do
+    close_to "$(col light-compress.tsv eta "$row")" "$(col heavy-compress.tsv eta "$row")" 1e-9
+    # the forces themselves do depend on it
+    ! close_to "$(col light-compress.tsv S_t "$row")" "$(col heavy-compress.tsv S_t "$row")" 0.1 2>/dev/null
+  done
+  # In shear the piston's y, free and undriven, moves with a mass-dependent amplitude.
+  ! close_to "$(col light-shear.tsv eta 6)" "$(col heavy-shear.tsv eta 6)" 0.01 2>/dev/null
+}
+
+@test "zero modes: one per angle and per free translation of the rattlers (gr-contacts' count), one more for the piston's x in shear" {
+  # Three grains in a row pressed into the floor and one far away: exactly
+  # zero, the 4 angles, the loose grain's 2 translations and the piston's y
+  # (it touches nothing); and the row's slide along the floor (no tangential
+  # spring, no side wall): 8 zero modes, 2 of them "more" than angles and rattlers.
+  printf '# x y diameter\n1 0.49 1\n1.99 0.49 1\n2.98 0.49 1\n8 3 1\n' > g.tsv
+  gr-pack -q --import g.tsv --box 0,10,0,5 --gravity 0 -o row.h5
+  gr-modes row.h5 2> err.txt > m.tsv
+  cat err.txt >&2
+  [ "$(awk 'NR > 1 && $3 == 0 { n++ } END { print n + 0 }' m.tsv)" -eq 7 ]
+  [[ "$(cat err.txt)" =~ "8 zero (4 angles, 2 rattler translations, 0 piston x, 2 more)" ]]
+  # A loaded packing: the angles plus the rattlers' missing contacts.
+  gr-pack -q -n 60 --seed 3 | gr-load -q -p 0.005 > l.h5
+  n=60
+  loose=$(gr-contacts -q l.h5 | awk 'NR > 1 && $7 == 1 { s += 2 - $5 - $6 } END { print s + 0 }')
+  for mode in compress shear; do
+    gr-modes --mode "$mode" l.h5 2> err.txt > m.tsv
+    largest=$(awk 'NR > 1 { v = $3 < 0 ? -$3 : $3; if (v > m) m = v } END { print m }' m.tsv)
+    zero=$(awk -v l="$largest" 'NR > 1 && ($3 < 0 ? -$3 : $3) <= 1e-7 * l { n++ } END { print n }' m.tsv)
+    piston=$([ "$mode" = shear ] && echo 1 || echo 0)
+    [ "$zero" -eq $((n + loose + piston)) ]
+    # every angle is a mode of its own: rotation share 1
+    [ "$(awk 'NR > 1 && $6 == 1 { n++ } END { print n }' m.tsv)" -eq "$n" ]
+    [[ "$(cat err.txt)" =~ "$zero zero ($n angles, $loose rattler translations, $piston piston x, 0 more)" ]]
+  done
+}
+
+@test "the modes' promises: v^T M v = 1 in the HDF5 shapes, the DOS integrates to 1, --count agrees with the dense modes" {
+  gr-pack -q -n 40 --seed 2 | gr-load -q -p 0.01 > s.h5
+  gr-modes -q s.h5 --vectors v.h5 --dos dos.tsv --bins 20 > m.tsv
+  [ "$(attr v.h5 /format)" = '"gr-modes"' ]
+  [ "$(attr v.h5 /format_version)" = 1 ]
+  coords=$((3 * 40 + 1))
+  k=$(awk 'NR > 1 && $2 > 0 { print $1; exit }' m.tsv)
+  for mode in "$k" $((coords - 1)); do
+    h5dump -m %.17g -d shapes -s "$mode,0" -c "1,$coords" -y -w 0 v.h5 | awk '/DATA \{/ { getline; print; exit }' | tr ',' '\n' | grep . > v.txt
+    h5dump -m %.17g -d mass -y -w 0 v.h5 | awk '/DATA \{/ { getline; print; exit }' | tr ',' '\n' | grep . > mass.txt
+    [ "$(wc -l < v.txt)" -eq "$coords" ]
+    close_to "$(paste v.txt mass.txt | awk '{ s += $1 * $1 * $2 } END { printf "%.15g", s }')" 1 1e-10
+  done
+  nonzero=$(awk 'NR > 1 && $2 > 0 { n++ } END { print n }' m.tsv)
+  [ "$(awk 'NR > 1 { n += $2 } END { print n }' dos.tsv)" -eq "$nonzero" ]
+  close_to "$(awk 'NR == 2 { w = 2 * $1 } NR > 1 { s += $3 * w } END { printf "%.12g", s }' dos.tsv)" 1 1e-9
+  # The 6 modes nearest omega = 0.5 by shift-invert, against the dense list.
+  gr-modes -q --count 6 --near 0.5 s.h5 > near.tsv
+  awk 'NR > 1 { d = $2 - 0.5; print (d < 0 ? -d : d), $2 }' m.tsv | sort -g | head -6 | awk '{ print $2 }' | sort -g > dense.txt
+  awk 'NR > 1 { print $2 }' near.tsv | sort -g > sparse.txt
+  paste dense.txt sparse.txt | while read -r a b; do close_to "$b" "$a" 1e-9; done
+}
+
+@test "gr-modes --response writes gr-spectrum's table: the same header, and gr-fit --peak reads it" {
+  gr-pack -q -n 30 --seed 5 | gr-load -q -p 0.01 > s.h5
+  gr-drive -q -A 0.001 --transient 1 --cycles 2 --omega 0.1 s.h5 | gr-spectrum > driven.tsv
+  gr-modes -q --response -A 0.001 --omega 0.02:0.4:60 s.h5 > predicted.tsv
+  [ "$(head -1 driven.tsv)" = "$(head -1 predicted.tsv)" ]
+  [ "$(col predicted.tsv amplitude)" = 0.001 ] && [ "$(col predicted.tsv p)" = 0.01 ]
+  gr-fit --peak predicted.tsv > fit.tsv
+  less_than 0.02 "$(col fit.tsv omega0)" && less_than "$(col fit.tsv omega0)" 0.4
+}
+
+@test "gr-modes errors: usage (exit 2), bad data (exit 1), one line each, no output" {
+  gr-pack -q -n 20 | gr-load -q > s.h5
+  run gr-modes --response s.h5 -o r.tsv
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--omega: is required with --response" ]]
+  run gr-modes --response --omega 0.1:0.2:0 s.h5 -o r.tsv
+  [ "$status" -eq 2 ] && [[ "$output" =~ "count must be a positive integer" ]]
+  run gr-modes --mode sideways s.h5 -o r.tsv
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--mode: must be compress or shear" ]]
+  run gr-modes --response --omega 0.1 --count 3 s.h5 -o r.tsv
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--count: is for the modes" ]]
+  run gr-modes --omega 0.1 s.h5 -o r.tsv
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--omega: is for --response" ]]
+  run gr-modes --near 0.1 s.h5 -o r.tsv
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--near: needs --count" ]]
+  run gr-modes --count 100000 s.h5 -o r.tsv
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--count: must be below" ]]
+  printf 'not hdf5\n' > bad.h5
+  run gr-modes bad.h5 -o r.tsv
+  [ "$status" -eq 1 ] && [ "${#lines[@]}" -eq 1 ]
+  only_files s.h5 bad.h5
+}
