@@ -57,7 +57,7 @@ $(HOT_OBJ): override CXXFLAGS += -O3 -fno-trapping-math
 
 # GCC 12 sees uninitialised values inside Eigen's dense and sparse products
 # (a false positive); only for the units that use them.
-EIGEN_OBJ = build/lib/linearise.o build/lib/modes.o build/lib/response.o build/tests/probe.o
+EIGEN_OBJ = build/lib/linearise.o build/lib/modes.o build/lib/response.o build/lib/symmetric_ldlt.o build/tests/probe.o
 $(EIGEN_OBJ): override CXXFLAGS += -Wno-maybe-uninitialized
 
 build/tools/%.o: tools/%.cpp | $(DEPS_OK)
