@@ -117,11 +117,13 @@ gr::ToolSpec spec() {
         "f = 1e-4 of the mean contact force (its --ftol) still has a twentieth of a typical contact's "
         "stiffness. The first cycles of any drive, even at A = 1e-7, open such contacts, and the packing "
         "settles into a nearby state without them, which the sweep then measures. In a 60-grain packing at "
-        "p = 0.005 the prediction for the loaded state missed the driven eta (A = 1e-5) by up to 14% near the "
-        "peak (up to 3% after gr-load --ftol 1e-8); linearised about the state after ten drive cycles (the "
-        "/state of a drive record, which gr-modes reads) it agreed within 0.6% at every frequency, and the "
-        "fitted omega_0 within 0.1% (tests/modes.bats). Compare with a sweep through such a state, and drive "
-        "with a step small enough: gr-drive's default step left 1.5% in eta near the peak there."}},
+        "p = 0.005 the prediction for the loaded state missed the driven eta (A = 1e-5, 8 steps per sample) by "
+        "up to 12% near the peak (3% after gr-load --ftol 1e-8); linearised about the state after ten drive "
+        "cycles (the /state of a drive record, which gr-modes reads) it agreed within 0.6% at every frequency, "
+        "and the fitted omega_0 within 0.1% (tests/modes.bats). In the 700-grain demo packing (seed 1, "
+        "p = 0.005) the prediction for the loaded state came within 3% of the driven eta at A = 1e-5 at every "
+        "frequency and within 0.1% in omega_0; for the state after that sweep, within 0.6%. gr-drive's default "
+        "step leaves up to 1.5% in eta near the peak (see its TIME STEP)."}},
       {"Speed",
        {"bench/modes measures the response of N = 700 at 200 frequencies, all modes of N = 700, and the "
         "response of a 10^4-grain packing at 36 frequencies."}}};
@@ -148,14 +150,17 @@ void report(const gr::ToolSpec& tool, const gr::State& s, const gr::Linearised& 
   if (m) {
     const double largest = m->omega2.size() ? m->omega2.cwiseAbs().maxCoeff() : 0.0;
     const gr::ZeroModes z = gr::count_zero_modes(m->omega2, largest);
-    const long listed_decoupled = m->omega2.size() == L.size() ? 0 : m->decoupled;
-    const long zero = z.zero + listed_decoupled;
-    const long piston = L.shear ? 1 : 0;
-    std::fprintf(stderr,
-                 "; %ld modes%s: %ld zero (%zu angles, %ld rattler translations, %ld piston x, %ld more), "
-                 "%ld unstable",
-                 static_cast<long>(m->omega2.size()), listed_decoupled ? " listed" : "", zero, s.size(), loose,
-                 piston, zero - static_cast<long>(s.size()) - loose - piston, z.unstable);
+    if (m->omega2.size() < L.size()) {  // --count: a few modes, the decoupled ones apart
+      std::fprintf(stderr, "; %ld modes listed, %ld zero and %ld unstable among them; %ld decoupled coordinates "
+                   "(exact zero modes, not listed)",
+                   static_cast<long>(m->omega2.size()), z.zero, z.unstable, m->decoupled);
+    } else {
+      const long piston = L.shear ? 1 : 0;
+      std::fprintf(stderr, "; %ld modes: %ld zero (%zu angles, %ld rattler translations, %ld piston x, %ld more), "
+                   "%ld unstable",
+                   static_cast<long>(m->omega2.size()), z.zero, s.size(), loose, piston,
+                   z.zero - static_cast<long>(s.size()) - loose - piston, z.unstable);
+    }
   }
   std::fprintf(stderr, "\n");
 }
