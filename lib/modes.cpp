@@ -183,6 +183,22 @@ Table modes_table(const Linearised& L, const Modes& m) {
   return t;
 }
 
+Table shapes_table(const State& s, const Linearised& L, const Modes& m, long count) {
+  Table t;
+  t.columns = {"mode", "omega", "i", "x", "y", "diameter", "dx", "dy"};
+  const double largest = m.omega2.size() ? m.omega2.cwiseAbs().maxCoeff() : 0.0;
+  long listed = 0;
+  for (Eigen::Index k = 0; k < m.omega2.size() && listed < count; ++k) {
+    if (m.omega2[k] <= zero_mode_tolerance * largest) continue;
+    ++listed;
+    for (size_t i = 0; i < L.grains; ++i)
+      t.rows.push_back({static_cast<double>(k), std::sqrt(m.omega2[k]), static_cast<double>(i), s.x[i], s.y[i],
+                        s.diameter[i], m.shapes(static_cast<Eigen::Index>(3 * i), k),
+                        m.shapes(static_cast<Eigen::Index>(3 * i + 1), k)});
+  }
+  return t;
+}
+
 Table density_table(const std::vector<DensityBin>& bins) {
   Table t;
   t.columns = {"omega", "count", "dos"};

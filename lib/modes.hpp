@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "linearise.hpp"
+#include "state.hpp"
 #include "tsv.hpp"
 
 namespace gr {
@@ -51,6 +52,9 @@ std::vector<DensityBin> density_of_states(const Eigen::VectorXd& omega2, long bi
 
 // One row per mode: mode omega omega2 participation piston rotation drive top bottom.
 Table modes_table(const Linearised& L, const Modes& m);
+// The grains' displacements in the count lowest modes above zero: mode omega
+// i x y diameter dx dy (dx, dy of the mass-normalised shape), for drawing.
+Table shapes_table(const State& s, const Linearised& L, const Modes& m, long count);
 // omega count dos.
 Table density_table(const std::vector<DensityBin>& bins);
 

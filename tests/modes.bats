@@ -219,3 +219,21 @@ chain_truth() {
   [ "$status" -eq 1 ] && [ "${#lines[@]}" -eq 1 ]
   only_files s.h5 bad.h5
 }
+
+@test "make modes: the figure as PNG and PDF, its tables with their columns and finite values, 4 shapes of N grains" {
+  make -s -C "$ROOT" modes DEMO_N=60 DEMO_DIR="$BATS_TEST_TMPDIR/demo" MODES_DIR="$BATS_TEST_TMPDIR/modes" > make.log 2>&1 ||
+    { cat make.log; false; }
+  dir="$BATS_TEST_TMPDIR/modes"
+  [ "$(head -c 8 "$dir/modes.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]
+  [ "$(head -c 5 "$dir/modes.pdf")" = "%PDF-" ]
+  [ "$(head -1 "$dir/modes.tsv")" = "# mode omega omega2 participation piston rotation drive top bottom" ]
+  [ "$(head -1 "$dir/dos.tsv")" = "# omega count dos" ]
+  [ "$(head -1 "$dir/shapes.tsv")" = "# mode omega i x y diameter dx dy" ]
+  [ "$(wc -l < "$dir/shapes.tsv")" -eq $((4 * 60 + 1)) ]
+  # the shapes are the 4 lowest modes above zero of the modes table
+  [ "$(awk 'NR > 1 { print $1 }' "$dir/shapes.tsv" | uniq | tr '\n' ' ')" = \
+    "$(awk 'NR > 1 { v = $3 < 0 ? -$3 : $3; if (v > m) m = v; w[NR] = $3; k[NR] = $1 } END { for (r = 2; r <= NR && n < 4; r++) if (w[r] > 1e-7 * m) { printf "%s ", k[r]; n++ } }' "$dir/modes.tsv")" ]
+  for f in modes dos shapes; do
+    awk 'NR > 1 { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }' "$dir/$f.tsv"
+  done
+}

@@ -62,6 +62,9 @@ gr::ToolSpec spec() {
        "Linearise with piston mass M instead of the state's (0: the state's).", Bound::non_negative},
       {"vectors", 0, OptionKind::text, "", "FILE", "Also write the mode shapes to FILE (HDF5, gr-modes(5)).",
        Bound::none},
+      {"shapes", 0, OptionKind::text, "", "FILE",
+       "Also write the grains' displacements in the lowest modes above zero to FILE (see COLUMNS).", Bound::none},
+      {"shape-count", 0, OptionKind::integer, "4", "K", "Modes in the --shapes table.", Bound::positive},
       {"dos", 0, OptionKind::text, "", "FILE", "Also write the density of states to FILE (see COLUMNS).",
        Bound::none},
       {"bins", 0, OptionKind::integer, "50", "N", "Bins of the density of states, from 0 to the largest omega.",
@@ -110,7 +113,9 @@ gr::ToolSpec spec() {
         "Response (--response): gr-spectrum(1)'s omega nu eta S_t S_b phase amplitude p, with "
         "S = |a|^2 / 2 for the complex amplitude a of f_t or f_b and phase = arg(a_b / a_t).",
         "Density of states (--dos): omega (bin centre), count (modes in the bin), dos (count divided by the "
-        "number of modes above zero and by the bin width, so that it integrates to 1)."}},
+        "number of modes above zero and by the bin width, so that it integrates to 1).",
+        "Shapes (--shapes): mode (its row in the modes table), omega, i, x, y, diameter (the grain), dx, dy "
+        "(its displacement in the mode, v^T M v = 1), one row per grain and mode."}},
       {"Against a driven sweep",
        {"The prediction is that of the state given, and the Hertz law makes it sensitive to the contacts that "
         "carry almost no force: a contact's stiffness goes as f^(1/3), so a contact left by gr-load(1) with "
@@ -181,7 +186,7 @@ int main(int argc, char** argv) {
       } catch (const std::invalid_argument& e) {
         throw gr::usage_error("--omega", e.what());
       }
-      for (const char* o : {"count", "near", "vectors", "dos", "bins"})
+      for (const char* o : {"count", "near", "vectors", "dos", "bins", "shapes", "shape-count"})
         if (args.given(o)) throw gr::usage_error(std::string("--") + o, "is for the modes, not with --response");
     } else {
       for (const char* o : {"omega", "amplitude"})
@@ -209,6 +214,8 @@ int main(int argc, char** argv) {
     if (args.has("dos"))
       files.push_back(
           {args.text("dos"), gr::format_tsv(gr::density_table(gr::density_of_states(m.omega2, args.integer("bins")))), false});
+    if (args.has("shapes"))
+      files.push_back({args.text("shapes"), gr::format_tsv(gr::shapes_table(s, L, m, args.integer("shape-count"))), false});
     if (args.has("vectors")) files.push_back({args.text("vectors"), gr::modes_image(s, L, m, s.history), true});
     gr::write_outputs(files);
   });

@@ -1,0 +1,15 @@
+# The normal modes of the demo's loaded packing (gr-modes): the density of
+# states, the participation ratio of every mode, and the shapes of the four
+# lowest modes above zero, drawn as arrows at the grains.
+MODES_DIR ?= out/modes
+
+$(MODES_DIR)/modes.tsv: $(DEMO_DIR)/loaded.h5 bin/gr-modes
+	@mkdir -p $(@D)
+	bin/gr-modes $< --dos $(MODES_DIR)/dos.tsv --shapes $(MODES_DIR)/shapes.tsv -o $@
+
+$(MODES_DIR)/modes.png: pipelines/modes.gp $(MODES_DIR)/modes.tsv
+	gnuplot -e "dir='$(MODES_DIR)'; p='$(DEMO_P)'; n='$(DEMO_N)'" pipelines/modes.gp
+
+.PHONY: modes
+modes: $(MODES_DIR)/modes.png
+	@echo "figure: $(MODES_DIR)/modes.png"
