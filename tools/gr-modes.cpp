@@ -32,8 +32,7 @@ gr::ToolSpec spec() {
       "contact and the pre-stress term of the grain-grain contacts, C their normal and tangential damping.",
       "By default it writes the undamped normal modes, K v = omega^2 M v, one row per mode with omega rising "
       "(see COLUMNS). --vectors writes the mode shapes as HDF5 (gr-modes(5)), --dos the density of states. "
-      "All modes come from a dense symmetric eigensolver (LAPACK-style, Eigen), which takes about N^3 / 10^8 "
-      "seconds; with --count K only the K modes nearest --near are computed, by shift-invert Lanczos "
+      "All modes come from a dense symmetric eigensolver (Eigen), whose cost grows as N^3 (see SPEED); with --count K only the K modes nearest --near are computed, by shift-invert Lanczos "
       "(Spectra) on the sparse matrices, for large packings.",
       "With --response it solves instead the damped system driven by the force F = (A/10) e^{i omega t} on "
       "the piston (gr-drive(1)'s convention, along y, or x when shearing), (K - omega^2 M + i omega C) q = F, "
