@@ -237,3 +237,20 @@ chain_truth() {
     awk 'NR > 1 { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }' "$dir/$f.tsv"
   done
 }
+
+# Shear through the tangential damping alone: two grains side by side
+# between the floor and the piston, walls on both sides (no buckling
+# direction, no weak contact). The engine's driven eta is the truth.
+@test "shear: a two-grain cell's predicted eta and phase agree with a driven shear sweep within 1%" {
+  printf '# x y diameter\n0.5 0.5 1\n1.49 0.5 1\n' > two.tsv
+  gr-pack -q --import two.tsv --box 0,1.99,0,1 --gravity 0 -o two.h5
+  gr-load -q -p 0.005 two.h5 > loaded.h5
+  w=0.05,0.2,0.5,1
+  gr-drive -q --mode shear -A 1e-5 --steps-per-sample 8 --transient 200 --omega "$w" loaded.h5 | gr-spectrum > driven.tsv
+  gr-modes -q --mode shear --response -A 1e-5 --omega "$w" loaded.h5 > predicted.tsv
+  for row in 1 2 3 4; do
+    close_to "$(col driven.tsv eta "$row")" "$(col predicted.tsv eta "$row")" 0.01
+    close_to "$(col driven.tsv S_t "$row")" "$(col predicted.tsv S_t "$row")" 0.01
+    close_to "$(col driven.tsv phase "$row")" "$(col predicted.tsv phase "$row")" 0.01
+  done
+}
