@@ -196,6 +196,12 @@ chain_truth() {
   [ "$(col predicted.tsv amplitude)" = 0.001 ] && [ "$(col predicted.tsv p)" = 0.01 ]
   gr-fit --peak predicted.tsv > fit.tsv
   less_than 0.02 "$(col fit.tsv omega0)" && less_than "$(col fit.tsv omega0)" 0.4
+  # A scales the forces, not eta: ten times A, a hundred times S_t
+  gr-modes -q --response -A 0.01 --omega 0.02:0.4:60 s.h5 > tenfold.tsv
+  for row in 1 30 60; do
+    close_to "$(col tenfold.tsv eta "$row")" "$(col predicted.tsv eta "$row")" 1e-12
+    close_to "$(col tenfold.tsv S_t "$row")" "$(awk -v s="$(col predicted.tsv S_t "$row")" 'BEGIN { printf "%.17g", 100 * s }')" 1e-12
+  done
 }
 
 @test "gr-modes errors: usage (exit 2), bad data (exit 1), one line each, no output" {
