@@ -36,7 +36,9 @@ gr::ToolSpec spec() {
       "(Spectra) on the sparse matrices, for large packings.",
       "With --response it solves instead the damped system driven by the force F = (A/10) e^{i omega t} on "
       "the piston (gr-drive(1)'s convention, along y, or x when shearing), (K - omega^2 M + i omega C) q = F, "
-      "by sparse LU at each frequency of --omega, and writes the dynamic forces of the grains on the top wall "
+      "at each frequency of --omega by a sparse LDL^T factorisation of that complex symmetric matrix (sparse "
+      "LU with pivoting where the residual says LDL^T went wrong), and writes the dynamic forces of the grains "
+      "on the top wall "
       "f_t and on the bottom wall f_b as gr-spectrum(1) would from a driven record: eta = |f_b|^2 / |f_t|^2, "
       "the component y when compressing and x when shearing, so that gr-fit --peak finds the resonance "
       "omega_0 in the limit A -> 0 without any drive cycle.",
