@@ -32,7 +32,7 @@ LDLIBS = $(LIB_LDLIBS) -lboost_program_options -lm
 
 DEBIAN_PACKAGES = g++ make libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev \
   libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools python3-pandas man-db \
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev libspectra-dev
 
 # SANITIZE=1 builds everything with AddressSanitizer and
 # UndefinedBehaviorSanitizer into build/san (tools in build/san/bin), and
@@ -47,7 +47,7 @@ else
   BIN = bin
 endif
 
-TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots
+TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots gr-modes
 BINS = $(TOOLS:%=$(BIN)/%)
 LIB_OBJ = $(patsubst lib/%.cpp,$(BUILD)/lib/%.o,$(wildcard lib/*.cpp))
 PROBE = $(BUILD)/tests/gr-probe
@@ -110,6 +110,11 @@ $(BUILD)/lib/%.o: lib/%.cpp | $(DEPS_OK)
 # lets it treat a compare as data (neither changes a result).
 HOT_OBJ = $(BUILD)/lib/forces.o $(BUILD)/lib/integrator.o
 $(HOT_OBJ): override CXXFLAGS += -O3 -fno-trapping-math
+
+# GCC 12 sees uninitialised values inside Eigen's dense and sparse products
+# (a false positive); only for the units that use them.
+EIGEN_OBJ = $(BUILD)/lib/linearise.o $(BUILD)/lib/modes.o $(BUILD)/lib/response.o $(BUILD)/lib/symmetric_ldlt.o $(BUILD)/tests/probe.o
+$(EIGEN_OBJ): override CXXFLAGS += -Wno-maybe-uninitialized
 
 $(BUILD)/tools/%.o: tools/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)
