@@ -172,37 +172,75 @@ std::vector<DensityBin> density_of_states(const Eigen::VectorXd& omega2, long bi
   return out;
 }
 
+const Columns& modes_columns() {
+  static const Columns c = {
+      {"mode", "1", "the mode's number, from the lowest omega^2"},
+      {"omega", "rad/t0", "sign(omega^2) |omega^2|^(1/2): negative for an unstable mode"},
+      {"omega2", "rad^2/t0^2", "the eigenvalue of K v = omega^2 M v"},
+      {"participation", "1",
+       "(sum_i w_i)^2 / (N sum_i w_i^2), w_i grain i's share of the kinetic energy: 1 all alike, 1/N one grain"},
+      {"piston", "1", "the share of the mode's kinetic energy in the piston"},
+      {"rotation", "1", "the share of the mode's kinetic energy in the grains' angles"},
+      {"drive", "a0/m0^(1/2)", "the mode's displacement of the driven piston coordinate (v^T M v = 1)"},
+      {"top", "f0/m0^(1/2)", "the elastic force of the grains on the piston, measured component, per unit amplitude"},
+      {"bottom", "f0/m0^(1/2)", "the same on the bottom wall"},
+  };
+  return c;
+}
+
+const Columns& shapes_columns() {
+  static const Columns c = {
+      {"mode", "1", "the mode's row in the modes table"},
+      {"omega", "rad/t0", "its frequency"},
+      {"i", "1", "the grain"},
+      {"x", "a0", "the grain's position"},
+      {"y", "a0", "the grain's position"},
+      {"diameter", "a0", "the grain's diameter"},
+      {"dx", "a0/m0^(1/2)", "its displacement in the mode (v^T M v = 1), along x"},
+      {"dy", "a0/m0^(1/2)", "the same along y"},
+  };
+  return c;
+}
+
+const Columns& density_columns() {
+  static const Columns c = {
+      {"omega", "rad/t0", "the bin's centre"},
+      {"count", "1", "modes in the bin"},
+      {"dos", "t0/rad", "count over the modes above zero and the bin width: it integrates to 1"},
+  };
+  return c;
+}
+
 Table modes_table(const Linearised& L, const Modes& m) {
-  Table t;
-  t.columns = {"mode", "omega", "omega2", "participation", "piston", "rotation", "drive", "top", "bottom"};
+  Table t(modes_columns());
   for (Eigen::Index k = 0; k < m.omega2.size(); ++k) {
     const ModeTraits r = traits(L, m, k);
-    t.rows.push_back({static_cast<double>(k), r.omega, r.omega2, r.participation, r.piston, r.rotation, r.drive,
-                      r.top, r.bottom});
+    t.add({{"mode", static_cast<double>(k)}, {"omega", r.omega}, {"omega2", r.omega2},
+           {"participation", r.participation}, {"piston", r.piston}, {"rotation", r.rotation}, {"drive", r.drive},
+           {"top", r.top}, {"bottom", r.bottom}});
   }
   return t;
 }
 
 Table shapes_table(const State& s, const Linearised& L, const Modes& m, long count) {
-  Table t;
-  t.columns = {"mode", "omega", "i", "x", "y", "diameter", "dx", "dy"};
+  Table t(shapes_columns());
   const double largest = m.omega2.size() ? m.omega2.cwiseAbs().maxCoeff() : 0.0;
   long listed = 0;
   for (Eigen::Index k = 0; k < m.omega2.size() && listed < count; ++k) {
     if (m.omega2[k] <= zero_mode_tolerance * largest) continue;
     ++listed;
     for (size_t i = 0; i < L.grains; ++i)
-      t.rows.push_back({static_cast<double>(k), std::sqrt(m.omega2[k]), static_cast<double>(i), s.x[i], s.y[i],
-                        s.diameter[i], m.shapes(static_cast<Eigen::Index>(3 * i), k),
-                        m.shapes(static_cast<Eigen::Index>(3 * i + 1), k)});
+      t.add({{"mode", static_cast<double>(k)}, {"omega", std::sqrt(m.omega2[k])}, {"i", static_cast<double>(i)},
+             {"x", s.x[i]}, {"y", s.y[i]}, {"diameter", s.diameter[i]},
+             {"dx", m.shapes(static_cast<Eigen::Index>(3 * i), k)},
+             {"dy", m.shapes(static_cast<Eigen::Index>(3 * i + 1), k)}});
   }
   return t;
 }
 
 Table density_table(const std::vector<DensityBin>& bins) {
-  Table t;
-  t.columns = {"omega", "count", "dos"};
-  for (const DensityBin& b : bins) t.rows.push_back({b.omega, b.count, b.density});
+  Table t(density_columns());
+  for (const DensityBin& b : bins) t.add({{"omega", b.omega}, {"count", b.count}, {"dos", b.density}});
   return t;
 }
 

@@ -51,6 +51,10 @@ struct DensityBin {
 std::vector<DensityBin> density_of_states(const Eigen::VectorXd& omega2, long bins);
 
 // One row per mode: mode omega omega2 participation piston rotation drive top bottom.
+// The columns of the three tables (man page COLUMNS sections).
+const Columns& modes_columns();
+const Columns& shapes_columns();
+const Columns& density_columns();
 Table modes_table(const Linearised& L, const Modes& m);
 // The grains' displacements in the count lowest modes above zero: mode omega
 // i x y diameter dx dy (dx, dy of the mass-normalised shape), for drawing.

@@ -1,5 +1,7 @@
 #include "response.hpp"
 
+#include "spectrum.hpp"
+
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
@@ -67,12 +69,12 @@ std::vector<ResponsePoint> linear_response(const Linearised& L, double force, co
 }
 
 Table transmission_table(const std::vector<ResponsePoint>& points, double amplitude, double static_load) {
-  Table t;
-  t.columns = {"omega", "nu", "eta", "S_t", "S_b", "phase", "amplitude", "p"};
+  // gr-spectrum's table: gr-fit --peak reads the prediction as a sweep.
+  Table t(transmission_columns());
   for (const ResponsePoint& p : points) {
     const double st = 0.5 * std::norm(p.top), sb = 0.5 * std::norm(p.bottom);
-    t.rows.push_back({p.omega, p.omega / (2 * M_PI), sb / st, st, sb, std::arg(p.bottom / p.top), amplitude,
-                      static_load});
+    t.add({{"omega", p.omega}, {"nu", p.omega / (2 * M_PI)}, {"eta", sb / st}, {"S_t", st}, {"S_b", sb},
+           {"phase", std::arg(p.bottom / p.top)}, {"amplitude", amplitude}, {"p", static_load}});
   }
   t.sort_by(0);
   return t;

@@ -1,10 +1,12 @@
 # The modes of a loaded packing (pipelines/modes.mk): the density of states,
 # the participation ratio against omega, and the four lowest modes above
 # zero as arrows at the grains (each mode scaled to its largest arrow).
-# Called with dir, p and n set; writes modes.png and modes.pdf.
+# Called with dir, out (the files less .png, .pdf), p and n set. The tables'
+# '#' lines are comments to gnuplot, their first line the column names.
+set datafile columnheaders
 do for [term in "png pdf"] {
-  if (term eq "png") { set terminal pngcairo size 1400,1000 font ",11"; set output dir.'/modes.png' } \
-  else { set terminal pdfcairo size 14in,10in font ",11"; set output dir.'/modes.pdf' }
+  if (term eq "png") { set terminal pngcairo size 1400,1000 font ",11"; set output out.'.png' } \
+  else { set terminal pdfcairo size 14in,10in font ",11"; set output out.'.pdf' }
   unset title
   set size noratio
   set multiplot layout 3,2 title sprintf("Normal modes: N = %s, p = %s (g = 10, a_0 = 1, m_{small} = 1)", n, p)
@@ -20,10 +22,10 @@ do for [term in "png pdf"] {
   set xlabel "x"
   set ylabel "y"
   set size ratio -1
-  modes = system("awk 'NR > 1 && !($1 in s) { s[$1]; printf \"%s \", $1 }' ".dir."/shapes.tsv")
+  modes = system("awk '!/^#/ && h++ && !($1 in s) { s[$1]; printf \"%s \", $1 }' ".dir."/shapes.tsv")
   do for [k in modes] {
-    big = real(system("awk -v k=".k." 'NR > 1 && $1 == k { a = sqrt($7 * $7 + $8 * $8); if (a > m) m = a } END { print m }' ".dir."/shapes.tsv"))
-    w = real(system("awk -v k=".k." 'NR > 1 && $1 == k { print $2; exit }' ".dir."/shapes.tsv"))
+    big = real(system("awk -v k=".k." '!/^#/ && h++ && $1 == k { a = sqrt($7 * $7 + $8 * $8); if (a > m) m = a } END { print m }' ".dir."/shapes.tsv"))
+    w = real(system("awk -v k=".k." '!/^#/ && h++ && $1 == k { print $2; exit }' ".dir."/shapes.tsv"))
     set title sprintf("mode %s, {/Symbol w} = %.4g", k, w)
     plot dir.'/shapes.tsv' using ($1 == k ? $4 : NaN):5:($6 / 2) with circles lc rgb "gray70", \
          '' using ($1 == k ? $4 : NaN):5:(2.5 * $7 / big):(2.5 * $8 / big) with vectors head filled size 0.15,20 lc rgb "#1f77b4"

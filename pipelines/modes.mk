@@ -3,12 +3,13 @@
 # lowest modes above zero, drawn as arrows at the grains.
 MODES_DIR ?= out/modes
 
-$(MODES_DIR)/modes.tsv: $(DEMO_DIR)/loaded.h5 bin/gr-modes
+$(MODES_DIR)/modes.tsv: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-modes
 	@mkdir -p $(@D)
-	bin/gr-modes $< --dos $(MODES_DIR)/dos.tsv --shapes $(MODES_DIR)/shapes.tsv -o $@
+	$(BIN)/gr-modes -q $< --dos $(MODES_DIR)/dos.tsv --shapes $(MODES_DIR)/shapes.tsv -o $@
 
-$(MODES_DIR)/modes.png: pipelines/modes.gp $(MODES_DIR)/modes.tsv
-	gnuplot -e "dir='$(MODES_DIR)'; p='$(DEMO_P)'; n='$(DEMO_N)'" pipelines/modes.gp
+$(MODES_DIR)/modes.png: $(PIPELINES)/modes.gp $(MODES_DIR)/modes.tsv
+	gnuplot -e "dir='$(MODES_DIR)'; out='$(MODES_DIR)/modes.part'; p='$(DEMO_P)'; n='$(DEMO_N)'" $(PIPELINES)/modes.gp
+	mv -f $(MODES_DIR)/modes.part.pdf $(MODES_DIR)/modes.pdf && mv -f $(MODES_DIR)/modes.part.png $@
 
 .PHONY: modes
 modes: $(MODES_DIR)/modes.png

@@ -4,7 +4,7 @@
 load helpers
 
 @test "make figure2 PRESET=tiny: PNG, PDF and TSVs with named columns and finite values" {
-  make -s -C "$ROOT" figure2 PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" -j2 > make.log 2>&1 || { cat make.log; false; }
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure2 PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" -j2 > make.log 2>&1 || { cat make.log; false; }
   dir="$BATS_TEST_TMPDIR/out/figure2"
   [ "$(head -c 8 "$dir/figure2.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]
   [ "$(head -c 5 "$dir/figure2.pdf")" = "%PDF-" ]
@@ -46,7 +46,7 @@ is_png_pdf() {
 }
 
 @test "make figure4 figure5 figure6 figure7 PRESET=tiny: each figure and its tables" {
-  make -s -C "$ROOT" figure4 figure5 figure6 figure7 PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" -j2 > make.log 2>&1 || { cat make.log; false; }
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure4 figure5 figure6 figure7 PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" -j2 > make.log 2>&1 || { cat make.log; false; }
   out="$BATS_TEST_TMPDIR/out"
   for k in 4 5 6 7; do is_png_pdf "$out/figure$k/figure$k"; done
   # Shear: the drive and the analysis along x.
@@ -62,7 +62,7 @@ is_png_pdf() {
 }
 
 @test "examples/smooth-eta inserted between gr-spectrum and gr-fit by FILTER_ETA smooths the eta tables" {
-  make -s -C "$ROOT" "$BATS_TEST_TMPDIR/out/figure2/eta-0.005-0.025.tsv" PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" \
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$BATS_TEST_TMPDIR/out/figure2/eta-0.005-0.025.tsv" PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" \
     FILTER_ETA="$ROOT/examples/smooth-eta" > make.log 2>&1 || { cat make.log; false; }
   dir="$BATS_TEST_TMPDIR/out/figure2"
   gr-spectrum -q "$dir/sweep-0.005-0.025.h5" > raw.tsv

@@ -7,7 +7,7 @@ load helpers
 @test "make install DESTDIR=... PREFIX=...: tools, man pages, completions, a study outside the source tree; uninstall leaves nothing" {
   dest="$BATS_TEST_TMPDIR/stage"
   prefix="$dest/opt/gr"
-  make -s -C "$ROOT" install DESTDIR="$dest" PREFIX=/opt/gr > install.log 2>&1 || { cat install.log; false; }
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} install DESTDIR="$dest" PREFIX=/opt/gr > install.log 2>&1 || { cat install.log; false; }
   for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots; do
     [ -x "$prefix/bin/$tool" ]
     cmp "$prefix/share/man/man1/$tool.1" "$ROOT/man/$tool.1"
@@ -26,7 +26,7 @@ load helpers
   done
   [ "$(rows out/tiny/figure2/peak-0.005-0.025.tsv)" -eq 1 ]
   cd ..
-  make -s -C "$ROOT" uninstall DESTDIR="$dest" PREFIX=/opt/gr
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} uninstall DESTDIR="$dest" PREFIX=/opt/gr
   left=$(find "$dest" -type f)
   [ -z "$left" ] || { echo "left behind: $left" >&2; false; }
   [ ! -e "$prefix/share/gr-tools" ]

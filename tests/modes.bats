@@ -14,6 +14,9 @@ chain() {
   gr-load -q -p "$3" chain.h5 > loaded.h5
 }
 
+# A table's header and rows, its '#' comments (histories, units) left out.
+body() { grep -v '^#' "$@"; }
+
 attr() { h5dump -m %.17g -a "$2" "$1" | awk '/\(0\)/ { print $2; exit }'; }
 
 # The longitudinal chain from the state's own numbers, solved apart from
@@ -89,7 +92,7 @@ chain_truth() {
   chain_truth modes loaded.h5 > truth.txt
   # above zero: the chain's uniform sideways slide has omega^2 ~ 1e-16; the
   # other sideways modes buckle (omega^2 < 0: the pre-stress term)
-  gr-modes -q loaded.h5 | awk 'NR > 1 { w[NR] = $2; w2[NR] = $3; if ($3 > m) m = $3 }
+  gr-modes -q loaded.h5 | grep -v '^#' | awk 'NR > 1 { w[NR] = $2; w2[NR] = $3; if ($3 > m) m = $3 }
     END { for (r = 2; r <= NR; r++) if (w2[r] > 1e-7 * m) print w[r] }' > modes.txt
   [ "$(wc -l < modes.txt)" -eq 6 ]
   paste modes.txt truth.txt | while read -r a b; do close_to "$a" "$b" 1e-6; done
@@ -147,20 +150,20 @@ chain_truth() {
   gr-pack -q --import g.tsv --box 0,10,0,5 --gravity 0 -o row.h5
   gr-modes row.h5 2> err.txt > m.tsv
   cat err.txt >&2
-  [ "$(awk 'NR > 1 && $3 == 0 { n++ } END { print n + 0 }' m.tsv)" -eq 7 ]
+  [ "$(body m.tsv | awk 'NR > 1 && $3 == 0 { n++ } END { print n + 0 }')" -eq 7 ]
   [[ "$(cat err.txt)" =~ "8 zero (4 angles, 2 rattler translations, 0 piston x, 2 more)" ]]
   # A loaded packing: the angles plus the rattlers' missing contacts.
   gr-pack -q -n 60 --seed 3 | gr-load -q -p 0.005 > l.h5
   n=60
-  loose=$(gr-contacts -q l.h5 | awk 'NR > 1 && $7 == 1 { s += 2 - $5 - $6 } END { print s + 0 }')
+  loose=$(gr-contacts -q l.h5 | grep -v '^#' | awk 'NR > 1 && $7 == 1 { s += 2 - $5 - $6 } END { print s + 0 }')
   for mode in compress shear; do
     gr-modes --mode "$mode" l.h5 2> err.txt > m.tsv
-    largest=$(awk 'NR > 1 { v = $3 < 0 ? -$3 : $3; if (v > m) m = v } END { print m }' m.tsv)
-    zero=$(awk -v l="$largest" 'NR > 1 && ($3 < 0 ? -$3 : $3) <= 1e-7 * l { n++ } END { print n }' m.tsv)
+    largest=$(body m.tsv | awk 'NR > 1 { v = $3 < 0 ? -$3 : $3; if (v > m) m = v } END { print m }')
+    zero=$(body m.tsv | awk -v l="$largest" 'NR > 1 && ($3 < 0 ? -$3 : $3) <= 1e-7 * l { n++ } END { print n }')
     piston=$([ "$mode" = shear ] && echo 1 || echo 0)
     [ "$zero" -eq $((n + loose + piston)) ]
     # every angle is a mode of its own: rotation share 1
-    [ "$(awk 'NR > 1 && $6 == 1 { n++ } END { print n }' m.tsv)" -eq "$n" ]
+    [ "$(body m.tsv | awk 'NR > 1 && $6 == 1 { n++ } END { print n }')" -eq "$n" ]
     [[ "$(cat err.txt)" =~ "$zero zero ($n angles, $loose rattler translations, $piston piston x, 0 more)" ]]
   done
 }
@@ -171,20 +174,20 @@ chain_truth() {
   [ "$(attr v.h5 /format)" = '"gr-modes"' ]
   [ "$(attr v.h5 /format_version)" = 1 ]
   coords=$((3 * 40 + 1))
-  k=$(awk 'NR > 1 && $2 > 0 { print $1; exit }' m.tsv)
+  k=$(body m.tsv | awk 'NR > 1 && $2 > 0 { print $1; exit }')
   for mode in "$k" $((coords - 1)); do
     h5dump -m %.17g -d shapes -s "$mode,0" -c "1,$coords" -y -w 0 v.h5 | awk '/DATA \{/ { getline; print; exit }' | tr ',' '\n' | grep . > v.txt
     h5dump -m %.17g -d mass -y -w 0 v.h5 | awk '/DATA \{/ { getline; print; exit }' | tr ',' '\n' | grep . > mass.txt
     [ "$(wc -l < v.txt)" -eq "$coords" ]
     close_to "$(paste v.txt mass.txt | awk '{ s += $1 * $1 * $2 } END { printf "%.15g", s }')" 1 1e-10
   done
-  nonzero=$(awk 'NR > 1 && $2 > 0 { n++ } END { print n }' m.tsv)
-  [ "$(awk 'NR > 1 { n += $2 } END { print n }' dos.tsv)" -eq "$nonzero" ]
-  close_to "$(awk 'NR == 2 { w = 2 * $1 } NR > 1 { s += $3 * w } END { printf "%.12g", s }' dos.tsv)" 1 1e-9
+  nonzero=$(body m.tsv | awk 'NR > 1 && $2 > 0 { n++ } END { print n }')
+  [ "$(body dos.tsv | awk 'NR > 1 { n += $2 } END { print n }')" -eq "$nonzero" ]
+  close_to "$(body dos.tsv | awk 'NR == 2 { w = 2 * $1 } NR > 1 { s += $3 * w } END { printf "%.12g", s }')" 1 1e-9
   # The 6 modes nearest omega = 0.5 by shift-invert, against the dense list.
   gr-modes -q --count 6 --near 0.5 s.h5 > near.tsv
-  awk 'NR > 1 { d = $2 - 0.5; print (d < 0 ? -d : d), $2 }' m.tsv | sort -g | head -6 | awk '{ print $2 }' | sort -g > dense.txt
-  awk 'NR > 1 { print $2 }' near.tsv | sort -g > sparse.txt
+  body m.tsv | awk 'NR > 1 { d = $2 - 0.5; print (d < 0 ? -d : d), $2 }' | sort -g | head -6 | awk '{ print $2 }' | sort -g > dense.txt
+  body near.tsv | awk 'NR > 1 { print $2 }' | sort -g > sparse.txt
   paste dense.txt sparse.txt | while read -r a b; do close_to "$b" "$a" 1e-9; done
 }
 
@@ -227,7 +230,7 @@ chain_truth() {
 }
 
 @test "make modes: the figure as PNG and PDF, its tables with their columns and finite values, 4 shapes of N grains" {
-  make -s -C "$ROOT" modes DEMO_N=60 DEMO_DIR="$BATS_TEST_TMPDIR/demo" MODES_DIR="$BATS_TEST_TMPDIR/modes" > make.log 2>&1 ||
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} modes DEMO_N=60 DEMO_DIR="$BATS_TEST_TMPDIR/demo" MODES_DIR="$BATS_TEST_TMPDIR/modes" > make.log 2>&1 ||
     { cat make.log; false; }
   dir="$BATS_TEST_TMPDIR/modes"
   [ "$(head -c 8 "$dir/modes.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]
@@ -235,12 +238,12 @@ chain_truth() {
   [ "$(grep -v '^#' "$dir/modes.tsv" | head -1 | tr '\t' ' ')" = "mode omega omega2 participation piston rotation drive top bottom" ]
   [ "$(grep -v '^#' "$dir/dos.tsv" | head -1 | tr '\t' ' ')" = "omega count dos" ]
   [ "$(grep -v '^#' "$dir/shapes.tsv" | head -1 | tr '\t' ' ')" = "mode omega i x y diameter dx dy" ]
-  [ "$(wc -l < "$dir/shapes.tsv")" -eq $((4 * 60 + 1)) ]
+  [ "$(body "$dir/shapes.tsv" | wc -l)" -eq $((4 * 60 + 1)) ]
   # the shapes are the 4 lowest modes above zero of the modes table
-  [ "$(awk 'NR > 1 { print $1 }' "$dir/shapes.tsv" | uniq | tr '\n' ' ')" = \
-    "$(awk 'NR > 1 { v = $3 < 0 ? -$3 : $3; if (v > m) m = v; w[NR] = $3; k[NR] = $1 } END { for (r = 2; r <= NR && n < 4; r++) if (w[r] > 1e-7 * m) { printf "%s ", k[r]; n++ } }' "$dir/modes.tsv")" ]
+  [ "$(body "$dir/shapes.tsv" | awk 'NR > 1 { print $1 }' | uniq | tr '\n' ' ')" = \
+    "$(body "$dir/modes.tsv" | awk 'NR > 1 { v = $3 < 0 ? -$3 : $3; if (v > m) m = v; w[NR] = $3; k[NR] = $1 } END { for (r = 2; r <= NR && n < 4; r++) if (w[r] > 1e-7 * m) { printf "%s ", k[r]; n++ } }')" ]
   for f in modes dos shapes; do
-    awk 'NR > 1 { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }' "$dir/$f.tsv"
+    body "$dir/$f.tsv" | awk 'NR > 1 { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }'
   done
 }
 

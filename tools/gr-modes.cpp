@@ -11,6 +11,7 @@
 #include "modes.hpp"
 #include "modes_file.hpp"
 #include "response.hpp"
+#include "spectrum.hpp"
 #include "state_io.hpp"
 #include "tool.hpp"
 #include "tsv.hpp"
@@ -62,12 +63,13 @@ gr::ToolSpec spec() {
       {"piston-mass", 0, OptionKind::real, "0", "M",
        "Linearise with piston mass M instead of the state's (0: the state's).", Bound::non_negative},
       {"vectors", 0, OptionKind::text, "", "FILE", "Also write the mode shapes to FILE (HDF5, gr-modes(5)).",
-       Bound::none},
+       Bound::none, gr::FileRole::output},
       {"shapes", 0, OptionKind::text, "", "FILE",
-       "Also write the grains' displacements in the lowest modes above zero to FILE (see COLUMNS).", Bound::none},
+       "Also write the grains' displacements in the lowest modes above zero to FILE (see COLUMNS).", Bound::none,
+       gr::FileRole::output},
       {"shape-count", 0, OptionKind::integer, "4", "K", "Modes in the --shapes table.", Bound::positive},
       {"dos", 0, OptionKind::text, "", "FILE", "Also write the density of states to FILE (see COLUMNS).",
-       Bound::none},
+       Bound::none, gr::FileRole::output},
       {"bins", 0, OptionKind::integer, "50", "N", "Bins of the density of states, from 0 to the largest omega.",
        Bound::positive},
       gr::output_option("the modes or the response table"),
@@ -104,19 +106,13 @@ gr::ToolSpec spec() {
         "Rattlers (fewer than 2 contacts, walls included, as gr-contacts(1) counts them) are kept, with the "
         "contacts they have: the response at omega > 0 is that of the state as it is, and a rattler without "
         "contact simply does not move in it."}},
-      {"Columns",
-       {"Modes: mode (0, 1, ...), omega (sign(omega^2) |omega^2|^(1/2)), omega2, participation "
-        "(sum_i w_i)^2 / (N sum_i w_i^2) with w_i grain i's share of the mode's kinetic energy, x, y and angle: "
-        "1 when all grains move alike, 1/N for one grain), piston and rotation (the shares of the kinetic "
-        "energy in the piston and in the angles), drive (the mode's displacement of the driven piston "
-        "coordinate, with v^T M v = 1: its coupling to the drive), top and bottom (the elastic force of the "
-        "grains on the piston and on the bottom wall along the measured component per unit modal amplitude).",
-        "Response (--response): gr-spectrum(1)'s omega nu eta S_t S_b phase amplitude p, with "
-        "S = |a|^2 / 2 for the complex amplitude a of f_t or f_b and phase = arg(a_b / a_t).",
-        "Density of states (--dos): omega (bin centre), count (modes in the bin), dos (count divided by the "
-        "number of modes above zero and by the bin width, so that it integrates to 1).",
-        "Shapes (--shapes): mode (its row in the modes table), omega, i, x, y, diameter (the grain), dx, dy "
-        "(its displacement in the mode, v^T M v = 1), one row per grain and mode."}},
+      gr::columns_section("Columns", "The modes, one row per mode:", gr::modes_columns()),
+      gr::columns_section("Columns with --response",
+                          "gr-spectrum(1)'s table, one row per frequency, with S = |a|^2 / 2 for the complex "
+                          "amplitude a of f_t or f_b and phase = arg(a_b / a_t):",
+                          gr::transmission_columns()),
+      gr::columns_section("Columns of --dos", "One row per bin:", gr::density_columns()),
+      gr::columns_section("Columns of --shapes", "One row per grain and mode:", gr::shapes_columns()),
       {"Against a driven sweep",
        {"The prediction is that of the state given, and the Hertz law makes it sensitive to the contacts that "
         "carry almost no force: a contact's stiffness goes as f^(1/3), so a contact left by gr-load(1) with "
@@ -204,19 +200,24 @@ int main(int argc, char** argv) {
       const double amplitude = args.real("amplitude");
       const auto points = gr::linear_response(L, gr::drive_force_per_amplitude * amplitude, omegas);
       if (!args.flag("quiet")) report(tool, s, L, nullptr);
-      gr::write_atomic(args.text("output"),
-                       gr::format_tsv(gr::transmission_table(points, amplitude, s.piston.static_load)), false);
+      gr::Table table = gr::transmission_table(points, amplitude, s.piston.static_load);
+      table.add_history(s.history);
+      gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
       return;
     }
     const long count = args.integer("count");
     const gr::Modes m = count > 0 ? gr::nearest_modes(L, count, args.real("near")) : gr::all_modes(L);
     if (!args.flag("quiet")) report(tool, s, L, &m);
-    std::vector<gr::OutputFile> files = {{args.text("output"), gr::format_tsv(gr::modes_table(L, m)), false}};
+    auto text = [&](gr::Table t) {
+      t.add_history(s.history);
+      return gr::format_tsv(t);
+    };
+    std::vector<gr::OutputFile> files = {{args.text("output"), text(gr::modes_table(L, m)), false}};
     if (args.has("dos"))
-      files.push_back(
-          {args.text("dos"), gr::format_tsv(gr::density_table(gr::density_of_states(m.omega2, args.integer("bins")))), false});
+      files.push_back({args.text("dos"), text(gr::density_table(gr::density_of_states(m.omega2, args.integer("bins")))),
+                       false});
     if (args.has("shapes"))
-      files.push_back({args.text("shapes"), gr::format_tsv(gr::shapes_table(s, L, m, args.integer("shape-count"))), false});
+      files.push_back({args.text("shapes"), text(gr::shapes_table(s, L, m, args.integer("shape-count"))), false});
     if (args.has("vectors")) files.push_back({args.text("vectors"), gr::modes_image(s, L, m, s.history), true});
     gr::write_outputs(files);
   });
