@@ -1,4 +1,4 @@
-// The contact law of the paper (DESIGN.md 1) as one stateless kernel, used
+// The contact law of the paper (doc/design.md 1) as one stateless kernel, used
 // for grain-grain pairs and, with the image grain, for walls.
 #pragma once
 #include <cmath>
@@ -23,7 +23,7 @@ inline double hertz_force(double g, double delta) { return g * delta * std::sqrt
 inline double hertz_stiffness(double g, double delta) { return 1.5 * g * std::sqrt(delta); }
 
 // The damping coefficients of a contact at separation r (|r_ij|, not a unit
-// vector: DESIGN.md 1): the normal and tangential forces are minus these
+// vector: doc/design.md 1): the normal and tangential forces are minus these
 // times the normal and contact-point tangential relative speeds.
 inline double normal_damping(ContactLaw law, double meff, double r) { return law.gamma_n * meff * r; }
 inline double tangential_damping(ContactLaw law, double meff, double r) { return law.gamma_s * meff * r; }

@@ -113,7 +113,7 @@ FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progres
   if (std::all_of(drive_line.begin(), drive_line.end(), [](double v) { return v == 0.0; }))
     throw simulation_error("the piston lost the packing: no force of the grains on it over the measured cycles");
 
-  // delta r_i = max_t |r_i(t) - r_i(0)|, r_i(0) the mean position (DESIGN.md 2.6).
+  // delta r_i = max_t |r_i(t) - r_i(0)|, r_i(0) the mean position (doc/design.md 2.6).
   f.mean_x.assign(n, 0.0);
   f.mean_y.assign(n, 0.0);
   f.max_displacement.assign(n, 0.0);

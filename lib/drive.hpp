@@ -1,4 +1,4 @@
-// The frequency sweep (DESIGN.md 2 step 3): a sinusoidal load added to the
+// The frequency sweep (doc/design.md 2 step 3): a sinusoidal load added to the
 // static one, a transient discarded, the wall forces sampled over whole
 // cycles, frequency after frequency.
 #pragma once

@@ -1,5 +1,5 @@
 // Errors carry the exit code a tool ends with; the tool wrapper prints them as
-// one line "tool: subject: message" (DESIGN.md 3).
+// one line "tool: subject: message" (doc/design.md 3).
 #pragma once
 #include <cstdio>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // All forces on the grains at one instant: grain-grain contacts, image-grain
-// walls (DESIGN.md 1), gravity, and an optional background drag used only
+// walls (doc/design.md 1), gravity, and an optional background drag used only
 // while preparing packings. Also the force the grains exert on each wall.
 #pragma once
 #include <vector>
@@ -15,7 +15,7 @@ struct ForceConfig {
   bool surface_velocity = true;
   double gravity_x = 0.0, gravity_y = 0.0;
   double drag = 0.0;       // background drag rate: force -drag * m * v (preparation only)
-  bool left_wall = true;   // false while the packing is poured (DESIGN.md 2, step 1)
+  bool left_wall = true;   // false while the packing is poured (doc/design.md 2, step 1)
   // Grains from which Integrator::step runs on OpenMP threads: below it
   // forking and the barriers cost more than they save (2 threads on this
   // 2-core VM: 0.7x at N = 700, 1.0x at 2100, 1.16x at 3500; bench/scaling:

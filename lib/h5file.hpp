@@ -1,5 +1,5 @@
 // HDF5 files held in memory (file images), so that the same code reads and
-// writes files and pipes (DESIGN.md 3). Read errors name the source.
+// writes files and pipes (doc/design.md 3). Read errors name the source.
 #pragma once
 #include <hdf5.h>
 

@@ -17,7 +17,7 @@
 
 namespace gr {
 
-// The load on the piston (DESIGN.md 1): -p y_hat + F sin(omega (t - t0)) alpha_hat,
+// The load on the piston (doc/design.md 1): -p y_hat + F sin(omega (t - t0)) alpha_hat,
 // F the force amplitude, t0 the start of the drive.
 struct PistonLoad {
   double p = 0.0;

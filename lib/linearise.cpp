@@ -71,7 +71,7 @@ Linearised linearise(const State& s, bool shear) {
   // f(delta) n has the Hessian k_n n n^T - (f / r) t t^T in the relative
   // displacement (the second term from the turning of n); the damping acts
   // on the normal relative velocity and on the tangential one at the contact
-  // point, t . (v_i - v_j) - R_i w_i - R_j w_j (DESIGN.md 1).
+  // point, t . (v_i - v_j) - R_i w_i - R_j w_j (doc/design.md 1).
   for (size_t p = 0; p < nl.pair_i.size(); ++p) {
     const int i = nl.pair_i[p], j = nl.pair_j[p];
     const double rx = s.x[i] - s.x[j], ry = s.y[i] - s.y[j];

@@ -1,6 +1,6 @@
 // The equations of motion linearised about a packing at rest (gr-modes(1)):
 // M q'' + C q' + K q = f, q the grains' x, y and angle and the piston's free
-// coordinates, from the contact law of the engine (DESIGN.md 1); and the
+// coordinates, from the contact law of the engine (doc/design.md 1); and the
 // forces of the grains on the top and bottom walls as linear functionals of
 // q and q'.
 #pragma once

@@ -1,4 +1,4 @@
-// Loading a packing to the static pressure p (DESIGN.md 2 step 2).
+// Loading a packing to the static pressure p (doc/design.md 2 step 2).
 #pragma once
 #include "minimise.hpp"
 #include "progress.hpp"

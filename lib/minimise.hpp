@@ -1,6 +1,6 @@
 // FIRE (Bitzek et al., PRL 97, 170201, 2006): brings a packing to rest under
 // its conservative forces (contacts, gravity, the static load on a free
-// piston). Used only in preparation and loading (DESIGN.md 2).
+// piston). Used only in preparation and loading (doc/design.md 2).
 #pragma once
 #include <algorithm>
 #include <string>

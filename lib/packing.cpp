@@ -92,7 +92,7 @@ State pour(const PackSettings& ps, Progress& progress) {
   const double gas_width = std::ceil(static_cast<double>(n) / static_cast<double>(rows)) * spacing;
 
   // The step resolves a head-on impact of two small grains at twice the
-  // terminal speed (DESIGN.md 5: delta_max = (5 m v^2 / 4k)^(2/5)).
+  // terminal speed (doc/design.md 5: delta_max = (5 m v^2 / 4k)^(2/5)).
   const double v = 2 * std::max(pour_terminal_speed, ps.gas_speed);
   const double impact = std::pow(5 * 0.5 * v * v / (4 * s.model.hertz_g), 0.4);
   s.dt = stable_dt(s, impact);

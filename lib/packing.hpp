@@ -1,4 +1,4 @@
-// Making an unloaded packing: the pouring protocol of DESIGN.md 2 step 1, or
+// Making an unloaded packing: the pouring protocol of doc/design.md 2 step 1, or
 // an import of given positions.
 #pragma once
 #include <string>

@@ -35,7 +35,7 @@ struct FrequencyRecord {
   std::vector<double> top_x, top_y, bottom_x, bottom_y;  // forces of the grains on the walls
   std::vector<double> piston_x, piston_y;
   std::vector<double> contacts;  // mean grain-grain contacts per grain, <Z_c>
-  // Per grain, over the measured cycles (DESIGN.md 2.6).
+  // Per grain, over the measured cycles (doc/design.md 2.6).
   std::vector<double> mean_x, mean_y, max_displacement;
 };
 

@@ -1,4 +1,4 @@
-// Soft spots (DESIGN.md 2 step 6): the map of the grains' largest
+// Soft spots (doc/design.md 2 step 6): the map of the grains' largest
 // displacements delta r_i over the box, and its local maxima.
 #pragma once
 #include <vector>

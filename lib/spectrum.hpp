@@ -1,5 +1,5 @@
 // Power spectra of sampled wall forces (FFTW), and the transmission at the
-// drive frequency (DESIGN.md 2 step 4).
+// drive frequency (doc/design.md 2 step 4).
 #pragma once
 #include <complex>
 #include <vector>

@@ -1,12 +1,12 @@
 // The simulated system: grains (structure of arrays, for the hot loop), the
-// box walls, the piston and the model parameters (DESIGN.md 1 and 3).
+// box walls, the piston and the model parameters (doc/design.md 1 and 3).
 #pragma once
 #include <string>
 #include <vector>
 
 namespace gr {
 
-// How the tangential damping sees the relative velocity (DESIGN.md 1).
+// How the tangential damping sees the relative velocity (doc/design.md 1).
 enum class TangentialVelocity {
   surface,  // of the two surfaces at the contact point, spins included (default)
   centre,   // of the two centres, the paper's literal reading
@@ -43,7 +43,7 @@ struct State {
   std::vector<std::string> history;  // one line per tool invocation, oldest first
 
   size_t size() const { return x.size(); }
-  // Appends a grain at rest with the mass and inertia of DESIGN.md 1.
+  // Appends a grain at rest with the mass and inertia of doc/design.md 1.
   void add_grain(double px, double py, double d);
 };
 

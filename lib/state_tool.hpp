@@ -1,5 +1,5 @@
 // What the tools that write a state share: the options of the contact model
-// (DESIGN.md 1), the summary report, and writing state and report together.
+// (doc/design.md 1), the summary report, and writing state and report together.
 #pragma once
 #include <vector>
 

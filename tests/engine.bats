@@ -11,7 +11,7 @@ hertz_wall() {
   gr-probe collide one.h5 "$4" 60 > hit.tsv
 }
 
-# The image pair of DESIGN.md 5: m = m_i/2 = D^2/2, v = 2 V, k = G.
+# The image pair of doc/design.md 5: m = m_i/2 = D^2/2, v = 2 V, k = G.
 hertz_expect() {
   awk -v d="$1" -v v="$2" -v k="$3" 'BEGIN {
     m = d * d / 2; u = 2 * v

@@ -73,7 +73,7 @@ gr::ToolSpec spec() {
   t.sections = {gr::summary_section(),
                 {"Departures",
                  {"The paper gives no gravity, gas speed or piston mass; the defaults above are ours. The "
-                  "pour uses a background drag and FIRE to come to rest in reasonable time, as the team design (DESIGN.md) "
+                  "pour uses a background drag and FIRE to come to rest in reasonable time, as doc/design.md "
                   "allows for preparation."}}};
   t.examples = {{"gr-pack -n 700 -o packed.h5", "The paper's packing."},
                 {"gr-pack -n 60 | gr-load -p 0.005 > loaded.h5", "A small packing, loaded, through a pipe."},
