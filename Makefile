@@ -142,8 +142,11 @@ test: $(BINS) $(PROBE) | $(TEST_DEPS_OK)
 
 # What CI runs (the README's test command): the tests, then the same tests
 # on the sanitized build (the fuzz smoke test runs in the first only).
+# (Each build on all cores first; the tests themselves run one at a time.)
 check:
+	$(MAKE) --no-print-directory -j$(shell nproc) all build/tests/gr-probe
 	$(MAKE) --no-print-directory test
+	$(MAKE) --no-print-directory -j$(shell nproc) all build/san/tests/gr-probe SANITIZE=1
 	$(MAKE) --no-print-directory test SANITIZE=1
 
 # libFuzzer harnesses over the readers of states, records and tables
