@@ -41,12 +41,15 @@ const char* units_text =
     "of time; frequencies omega are angular, in radians per time unit.";
 
 const char* exit_text =
-    "0 on success; 1 when an input cannot be read or is not what it should be, "
-    "or the output cannot be written; 2 for a usage error (unknown, repeated or "
-    "malformed option, value out of range); 3 when the simulation itself fails "
-    "(no convergence, an unstable run). On any error a single line naming the "
-    "tool, the input and the fault is printed on standard error, and no output "
-    "file is left behind.";
+    "0 on success; 1 when an input cannot be read or is not what it should be "
+    "(damaged, not finite, out of range), or the output cannot be written; 2 for a "
+    "usage error (unknown, repeated or malformed option, value out of range, an "
+    "output that is a device, a directory, an input or another output); 3 when the "
+    "simulation itself fails (no convergence, an unstable run); 130 or 143 when "
+    "SIGINT or SIGTERM ended the run (gr-drive keeps the frequencies it finished "
+    "in its checkpoint). On any error a single line naming the tool, the input and "
+    "the fault is printed on standard error, and no output file is left behind: "
+    "an existing one stays as it was.";
 
 std::string dashed(const OptionSpec& o) {
   std::string s;
