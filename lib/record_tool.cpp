@@ -20,18 +20,20 @@ OptionSpec mix_option() {
           Bound::none};
 }
 
-DriveRecord read_record(const H5File& file, const Args& args, const std::string& tool) {
-  DriveRecord r = record_of(file, args.flag("allow-incomplete"));
-  if (!r.complete && !args.flag("quiet"))
-    std::cerr << tool << ": " << file.source() << ": incomplete record (an interrupted sweep), " << r.sweep.size()
+DriveRecord SweepRecords::read(const H5File& file) {
+  DriveRecord r = record_of(file, args_.flag("allow-incomplete"));
+  if (!r.complete && !args_.flag("quiet"))
+    std::cerr << tool_ << ": " << file.source() << ": incomplete record (an interrupted sweep), " << r.sweep.size()
               << " frequencies\n";
+  if (!have_first_) {
+    first_ = r;
+    first_.sweep.clear();
+    have_first_ = true;
+  } else if (!args_.flag("mix")) {
+    const std::string why = mismatch(first_, r);
+    if (!why.empty()) throw data_error(file.source(), why + ": not the same sweep (--mix reads them together anyway)");
+  }
   return r;
-}
-
-void check_same_sweep(const DriveRecord& first, const DriveRecord& next, const std::string& source, const Args& args) {
-  if (args.flag("mix")) return;
-  const std::string why = mismatch(first, next);
-  if (!why.empty()) throw data_error(source, why + ": not the same sweep (--mix reads them together anyway)");
 }
 
 }  // namespace gr

@@ -14,12 +14,20 @@ namespace gr {
 OptionSpec allow_incomplete_option();
 OptionSpec mix_option();
 
-// Reads a record under the rules of --allow-incomplete; the checkpoint of
-// an interrupted sweep is reported on stderr (unless --quiet) when allowed.
-DriveRecord read_record(const H5File& file, const Args& args, const std::string& tool);
+// The records of one sweep, read one file after another: each under the
+// rules of --allow-incomplete (the checkpoint of an interrupted sweep, when
+// allowed, reported on stderr unless --quiet), and each after the first
+// refused (data_error) when it belongs to another sweep, unless --mix.
+class SweepRecords {
+ public:
+  SweepRecords(const Args& args, std::string tool) : args_(args), tool_(std::move(tool)) {}
+  DriveRecord read(const H5File& file);
 
-// Refuses (data_error) a record that does not belong to the same sweep as
-// the first, unless --mix.
-void check_same_sweep(const DriveRecord& first, const DriveRecord& next, const std::string& source, const Args& args);
+ private:
+  const Args& args_;
+  std::string tool_;
+  bool have_first_ = false;
+  DriveRecord first_;  // its settings and state, without its frequencies
+};
 
 }  // namespace gr

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     if (inputs.empty()) inputs.push_back("-");
 
     gr::Table table(gr::frequency_contact_columns());
-    gr::DriveRecord first;
+    gr::SweepRecords records(args, tool.name);
     for (const auto& path : inputs) {
       const gr::H5File file = gr::H5File::read(path);
       if (file.format() == gr::state_format) {
@@ -75,13 +75,7 @@ int main(int argc, char** argv) {
         table = per_grain(s, tool, args.flag("quiet"));
         table.add_history(s.history);
       } else {
-        const gr::DriveRecord r = gr::read_record(file, args, tool.name);
-        if (&path == &inputs.front()) {
-          first = r;
-          first.sweep.clear();
-        } else {
-          gr::check_same_sweep(first, r, file.source(), args);
-        }
+        const gr::DriveRecord r = records.read(file);
         gr::add_frequency_contact_rows(table, r);
         table.add_history(r.history);
       }

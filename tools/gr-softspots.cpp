@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
     }
 
     const gr::H5File file = gr::H5File::read(args.input());
-    const gr::DriveRecord r = gr::read_record(file, args, tool.name);
+    const gr::DriveRecord r = gr::SweepRecords(args, tool.name).read(file);
     const std::string& source = file.source();
     if (r.sweep.empty()) throw gr::data_error(source, "the record holds no frequency");
 

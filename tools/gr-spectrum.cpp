@@ -62,16 +62,9 @@ int main(int argc, char** argv) {
     if (inputs.empty()) inputs.push_back("-");
 
     gr::Table table(full ? gr::spectrum_columns() : gr::transmission_columns());
-    gr::DriveRecord first;
+    gr::SweepRecords records(args, tool.name);
     for (const auto& path : inputs) {
-      const gr::H5File file = gr::H5File::read(path);
-      const gr::DriveRecord r = gr::read_record(file, args, tool.name);
-      if (&path == &inputs.front()) {
-        first = r;
-        first.sweep.clear();
-      } else {
-        gr::check_same_sweep(first, r, file.source(), args);
-      }
+      const gr::DriveRecord r = records.read(gr::H5File::read(path));
       const int c = component == "x" ? 0 : component == "y" ? 1 : (r.mode == "shear" ? 0 : 1);
       for (const auto& f : r.sweep) (full ? gr::add_spectrum_rows : gr::add_transmission_row)(table, r, f, c);
       table.add_history(r.history);
