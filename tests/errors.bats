@@ -73,10 +73,10 @@ load helpers
 @test "HDF5 is not written to a terminal, and a terminal is not read as input" {
   command -v script >/dev/null || skip "script(1) not installed"
   gr-pack -q -n 20 -o good.h5
-  run script -qec "$ROOT/bin/gr-load -q good.h5" /dev/null
+  run script -qec "${GR_BIN:-$ROOT/bin}/gr-load -q good.h5" /dev/null
   [ "$status" -eq 2 ]
   [[ "$output" =~ "refusing to write HDF5 to a terminal" ]]
-  run script -qec "$ROOT/bin/gr-load -q -o out.h5" /dev/null
+  run script -qec "${GR_BIN:-$ROOT/bin}/gr-load -q -o out.h5" /dev/null
   [ "$status" -eq 2 ]
   [[ "$output" =~ "no input file given and standard input is a terminal" ]]
 }

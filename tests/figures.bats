@@ -26,7 +26,7 @@ load helpers
   # Every table starts with the history of its inputs: the peaks name the whole chain.
   for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit; do grep -q "^# $tool " "$dir/omega0-vs-p-0.025.tsv"; done
   # The history of a sweep names the commands that made it.
-  h5dump -a /history "$dir/sweep-0.005-0.025.h5" | grep -q 'gr-drive 0.1.0 (commit .*): bin/gr-drive -q --resume --mode compress -A 0.025'
+  h5dump -a /history "$dir/sweep-0.005-0.025.h5" | grep -q 'gr-drive 0.1.0 (commit .*): [^ ]*bin/gr-drive -q --resume --mode compress -A 0.025'
 }
 
 # all_finite FILE: every field of every row of a table is a finite number.

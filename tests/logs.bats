@@ -5,7 +5,7 @@ load helpers
 
 setup_file() {
   cd "$BATS_FILE_TMPDIR" || return 1
-  PATH="$ROOT/bin:$PATH"
+  PATH="${GR_BIN:-$ROOT/bin}:$PATH"
   gr-pack -q -n 30 --seed 2 -o packed.h5
   gr-load -q packed.h5 -o loaded.h5
 }

@@ -7,7 +7,7 @@ load helpers
 
 setup_file() {
   cd "$BATS_FILE_TMPDIR" || return 1
-  PATH="$ROOT/bin:$PATH"
+  PATH="${GR_BIN:-$ROOT/bin}:$PATH"
   gr-pack -q -n 30 --seed 2 --report packed.tsv -o packed.h5
   gr-load -q -p 0.005 --report loaded.tsv packed.h5 -o loaded.h5
   gr-drive -q -A 0.02 --omega 0.1:0.4:8 --cycles 4 --transient 2 loaded.h5 -o sweep.h5
