@@ -138,7 +138,7 @@ $(PROBE): $(BUILD)/tests/probe.o $(BUILD)/libgr.a
 # studies they run, so that SANITIZE=1 tests the sanitized tools throughout.
 test: $(BINS) $(PROBE) | $(TEST_DEPS_OK)
 	GR_BIN=$(CURDIR)/$(BIN) GR_PROBE_DIR=$(CURDIR)/$(BUILD)/tests GR_MAKEFLAGS="$(if $(SANITIZE),SANITIZE=$(SANITIZE))" \
-	  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
+	  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1 \
 	  bats --tap tests
 
 # What CI runs (the README's test command): the tests, then the same tests
