@@ -60,6 +60,21 @@ std::string temporary_prefix(const std::string& target) {
   return "." + base_of(target) + ".gr-tmp-" + host_name() + "-";
 }
 
+// A writer is gone when no process has its number, or when it has been
+// killed and not yet reaped: a zombie still answers kill(pid, 0), and in a
+// container whose first process never reaps, it stays one for good.
+bool process_gone(long pid) {
+  if (kill(static_cast<pid_t>(pid), 0) != 0) return errno == ESRCH;
+  std::FILE* f = std::fopen(("/proc/" + std::to_string(pid) + "/stat").c_str(), "r");
+  if (!f) return false;
+  char buf[512];
+  const size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  buf[n] = '\0';
+  const char* paren = std::strrchr(buf, ')');  // the name in parentheses may hold anything
+  return paren && paren[1] == ' ' && (paren[2] == 'Z' || paren[2] == 'X');
+}
+
 void remove_stale_temporaries(const std::string& target) {
   const std::string dir = directory_of(target), prefix = temporary_prefix(target);
   DIR* d = opendir(dir.c_str());
@@ -68,7 +83,7 @@ void remove_stale_temporaries(const std::string& target) {
     const std::string name = e->d_name;
     if (name.compare(0, prefix.size(), prefix) != 0) continue;
     const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    if (pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) unlink((dir + "/" + name).c_str());
+    if (pid > 0 && process_gone(pid)) unlink((dir + "/" + name).c_str());
   }
   closedir(d);
 }

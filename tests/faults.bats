@@ -77,7 +77,19 @@ same_record() {
   : > ".out.h5.gr-tmp-$host-4194303-Ab12Cd"
   : > ".out.h5.gr-tmp-$host-$$-Ef34Gh"
   : > ".other.h5.gr-tmp-$host-4194303-Ij56Kl"
+  # a writer killed and not yet reaped is gone too: a zombie, its parent asleep
+  python3 -c 'import os, sys, time
+pid = os.fork()
+if pid == 0: os._exit(0)
+print(pid, flush=True); time.sleep(60)' > zombie.pid &
+  parent=$!
+  for _ in $(seq 1 100); do [ -s zombie.pid ] && break; sleep 0.05; done
+  zombie=$(cat zombie.pid)
+  for _ in $(seq 1 100); do [ "$(ps -o stat= -p "$zombie")" = Z ] && break; sleep 0.05; done
+  [ "$(ps -o stat= -p "$zombie")" = Z ]
+  : > ".out.h5.gr-tmp-$host-$zombie-Mn78Op"
   gr-pack -q -n 20 -o out.h5
+  kill "$parent"; rm zombie.pid
   only_files out.h5 ".out.h5.gr-tmp-$host-$$-Ef34Gh" ".other.h5.gr-tmp-$host-4194303-Ij56Kl"
 }
 
