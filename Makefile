@@ -93,11 +93,13 @@ $(TEST_DEPS_OK): | $(DEPS_OK)
 	@touch $@
 
 # The commit the tools are built from, for --version and the history lines;
-# build/commit.h is rewritten only when the commit (or its dirty mark) changes.
-build/commit.h: FORCE
-	@mkdir -p $(@D)
-	@c=$$(git describe --always --dirty 2>/dev/null || echo "none: not built from a git checkout"); \
-	echo "#define GR_COMMIT \"$$c\"" > $@.new; cmp -s $@.new $@ && rm $@.new || mv $@.new $@
+# build/commit.h is rewritten, as make starts, only when the commit (or its
+# dirty mark) changes: no rule that always runs, so `make -n` of an
+# unchanged study plans nothing.
+COMMIT_LINE := \#define GR_COMMIT "$(shell git describe --always --dirty 2>/dev/null || echo "none: not built from a git checkout")"
+ifneq ($(file <build/commit.h),$(COMMIT_LINE))
+  $(shell mkdir -p build)$(file >build/commit.h,$(COMMIT_LINE))
+endif
 $(BUILD)/lib/version.o: build/commit.h
 $(BUILD)/lib/version.o: override CPPFLAGS += -Ibuild
 FORCE:

@@ -2,7 +2,8 @@
 # amplitude across the resonance, fit the peak, draw eta(omega).
 # Every simulation runs through $(RUN) (empty by default: a batch scheduler's
 # launcher goes there). Override DEMO_* to change the study; PROGRESS
-# (auto, always or never: study.mk) is passed to the long runs.
+# (auto, always or never: study.mk) is passed to the long runs. Each DEMO_*
+# is tracked (study.mk's parameter files): a change remakes what it enters.
 
 DEMO_DIR   ?= out/demo
 DEMO_N     ?= 700
@@ -12,14 +13,14 @@ DEMO_A     ?= 0.025
 DEMO_OMEGA ?= 0.010:0.040:31
 RUN        ?=
 
-$(DEMO_DIR)/packed.h5: $(BIN)/gr-pack
+$(DEMO_DIR)/packed.h5: $(BIN)/gr-pack $(call tracked,$(DEMO_DIR),DEMO_N DEMO_SEED)
 	@mkdir -p $(@D)
 	$(RUN) $(BIN)/gr-pack --progress $(PROGRESS) -n $(DEMO_N) --seed $(DEMO_SEED) --report $(DEMO_DIR)/packed.tsv -o $@
 
-$(DEMO_DIR)/loaded.h5: $(DEMO_DIR)/packed.h5 $(BIN)/gr-load
+$(DEMO_DIR)/loaded.h5: $(DEMO_DIR)/packed.h5 $(BIN)/gr-load $(call tracked,$(DEMO_DIR),DEMO_P)
 	$(RUN) $(BIN)/gr-load --progress $(PROGRESS) -p $(DEMO_P) --report $(DEMO_DIR)/loaded.tsv $< -o $@
 
-$(DEMO_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-drive
+$(DEMO_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-drive $(call tracked,$(DEMO_DIR),DEMO_A DEMO_OMEGA)
 	$(RUN) $(BIN)/gr-drive --progress $(PROGRESS) --resume -A $(DEMO_A) --omega $(DEMO_OMEGA) $< -o $@
 
 $(DEMO_DIR)/eta.tsv: $(DEMO_DIR)/sweep.h5 $(BIN)/gr-spectrum

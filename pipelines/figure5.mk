@@ -6,7 +6,8 @@ figure5_LOW = 0.005
 figure5_HIGH = 0.030
 
 # p, omega_0 at both amplitudes with errors, and their difference with its error.
-$(figure5_DIR)/delta-omega0.tsv: $$(foreach p,$$(figure5_P),$(figure5_DIR)/peak-$$p-$(figure5_LOW).tsv $(figure5_DIR)/peak-$$p-$(figure5_HIGH).tsv)
+$(figure5_DIR)/delta-omega0.tsv: $$(foreach p,$$(figure5_P),$(figure5_DIR)/peak-$$p-$(figure5_LOW).tsv $(figure5_DIR)/peak-$$p-$(figure5_HIGH).tsv) \
+  $(call tracked,$(figure5_DIR),figure5_P)
 	{ echo "# units: p [f0] omega0_low [rad/t0] omega0_low_err [rad/t0] omega0_high [rad/t0] omega0_high_err [rad/t0] delta [rad/t0] delta_err [rad/t0]"; \
 	  printf 'p\tomega0_low\tomega0_low_err\tomega0_high\tomega0_high_err\tdelta\tdelta_err\n'; \
 	  for p in $(figure5_P); do \

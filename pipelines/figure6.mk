@@ -4,7 +4,8 @@ $(eval $(call study_rules,figure6,compress))
 figure6_DIR = $(STUDY)/figure6
 
 # <Z_c> at the recorded frequency nearest omega_0, for every A at load p.
-$(figure6_DIR)/zc-vs-a-%.tsv: $$(foreach a,$$(figure6_A),$(figure6_DIR)/peak-$$*-$$a.tsv $(figure6_DIR)/contacts-$$*-$$a.tsv)
+$(figure6_DIR)/zc-vs-a-%.tsv: $$(foreach a,$$(figure6_A),$(figure6_DIR)/peak-$$*-$$a.tsv $(figure6_DIR)/contacts-$$*-$$a.tsv) \
+  $(call tracked,$(figure6_DIR),figure6_A)
 	{ echo "# units: amplitude [f0] p [f0] omega0 [rad/t0] z_c [1]"; printf 'amplitude\tp\tomega0\tz_c\n'; \
 	  for a in $(figure6_A); do \
 	    w=$$($(TSV_AWK) 'data { print v("omega0"); exit }' $(figure6_DIR)/peak-$*-$$a.tsv); [ "$$w" = nan ] && continue; \

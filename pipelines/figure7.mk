@@ -5,12 +5,13 @@
 $(eval $(call study_rules,figure7,compress))
 figure7_DIR = $(STUDY)/figure7
 
-$(figure7_DIR)/spots-%.tsv $(figure7_DIR)/map-%.tsv &: $(figure7_DIR)/sweep-%.h5 $(figure7_DIR)/peak-%.tsv $(BIN)/gr-softspots
+$(figure7_DIR)/spots-%.tsv $(figure7_DIR)/map-%.tsv &: $$(call sweep_of,figure7,compress,$$*) $(figure7_DIR)/peak-%.tsv $(BIN)/gr-softspots \
+  $(call tracked,$(figure7_DIR),$(figure7_SELECT) figure7_THRESHOLD)
 	if [ "$$($(TSV_AWK) 'data { print v("omega0"); exit }' $(figure7_DIR)/peak-$*.tsv)" = nan ]; then sel=; else sel="--peak $(figure7_DIR)/peak-$*.tsv"; fi; \
 	$(BIN)/gr-softspots -q $$sel --threshold $(figure7_THRESHOLD) --map $(figure7_DIR)/map-$*.tsv $< -o $(figure7_DIR)/spots-$*.tsv
 
 # The number of soft spots against A.
-$(figure7_DIR)/spot-count.tsv: $(foreach a,$(figure7_A),$(figure7_DIR)/spots-$(figure7_PANEL)-$a.tsv)
+$(figure7_DIR)/spot-count.tsv: $(foreach a,$(figure7_A),$(figure7_DIR)/spots-$(figure7_PANEL)-$a.tsv) $(call tracked,$(figure7_DIR),figure7_A figure7_PANEL)
 	{ echo "# units: amplitude [f0] p [f0] spots [1]"; printf 'amplitude\tp\tspots\n'; for a in $(figure7_A); do \
 	  echo "$$a	$(figure7_PANEL)	$$($(TSV_AWK) 'data { n++ } END { print n + 0 }' $(figure7_DIR)/spots-$(figure7_PANEL)-$$a.tsv)"; done; } $(TO_TARGET)
 

@@ -1,7 +1,11 @@
-# The data flow every figure shares: one unloaded packing per figure, loaded
-# at each p; a sweep per (p, A) from that same packing (as the paper does);
-# its eta(omega), <Z_c>(omega) and fitted peak. Files are named by p and A:
-#   out/PRESET/FIGURE/sweep-P-A.h5, eta-P-A.tsv, contacts-P-A.tsv, peak-P-A.tsv
+# The data flow every figure shares. The simulations live in one store per
+# study, named by everything that enters them, so that a sweep the same
+# (packing, p, A, mode, grid) is simulated once whichever figures use it:
+#   out/PRESET/runs/nN-sSEED/packed.h5                    the packing
+#   out/PRESET/runs/nN-sSEED/pP/loaded.h5                 loaded at p
+#   out/PRESET/runs/nN-sSEED/pP/MODE-aA-wLO_HI_COUNT.sweep.h5   a sweep
+# Each figure's tables are in its own directory, named by p and A:
+#   out/PRESET/FIGURE/eta-P-A.tsv, contacts-P-A.tsv, peak-P-A.tsv
 # Every simulation runs through $(RUN). A step can be replaced by overriding
 # its command variable (examples/ shows one), e.g. FIT_PEAK, or inserted with
 # FILTER_ETA, a command that reads and writes an eta table (default: cat).
@@ -18,13 +22,63 @@ FILTER_ETA ?= cat
 PROGRESS ?= auto
 STUDY_QUIET = $(if $(filter always,$(PROGRESS)),--progress always,-q)
 
+# No stale results. A parameter that a file's name does not say (a command,
+# a list, a reference frequency) has a parameter file, DIR/.params/NAME,
+# holding NAME=value. The files made with it depend on it, and it is
+# rewritten when a file that depends on it is considered and the value
+# changed: so they are remade exactly when it changes (and when it changes
+# back), and a make of one figure leaves the others' parameter files alone.
+# `make -n` writes nothing: a changed value stands for a prerequisite that is
+# always out of date. $(call tracked,DIR,VARIABLES) in a rule's
+# prerequisites: it makes the missing files as make starts (a file made
+# later would be missed by make's cache of directories), and leaves for the
+# second expansion the check of the values.
+differs = $(subst x$1x,,x$2x)$(subst x$2x,,x$1x)
+DRY_RUN = $(findstring n,$(firstword -$(MAKEFLAGS)))
+param_line = $1=$(strip $($1))
+define param
+$(strip $(if $(call differs,$(file <$1/.params/$2),$(call param_line,$2)),\
+  $(if $(DRY_RUN),params-changed,$(file >$1/.params/$2,$(call param_line,$2))$1/.params/$2),\
+  $1/.params/$2))
+endef
+define tracked
+$(if $(DRY_RUN),,$(foreach v,$2,$(if $(file <$1/.params/$v),,$(shell mkdir -p $1/.params)$(file >$1/.params/$v,$(call param_line,$v)))))$$(foreach v,$2,$$(call param,$1,$$v))
+endef
+.PHONY: params-changed
+params-changed: ;
+
 p_of = $(word 1,$(subst -, ,$1))
 a_of = $(word 2,$(subst -, ,$1))
 # The sweep of figure $2 at load p = $1: around OMEGA_REF_$2 (p / P_REF_$2)^(1/3),
 # from 0.35 to 2.2 times it, OMEGA_COUNT frequencies.
 omega_grid = $(shell awk -v p=$1 -v p0=$(P_REF_$2) -v w=$(OMEGA_REF_$2) -v n=$(OMEGA_COUNT) 'BEGIN { s = w * (p / p0) ^ (1 / 3); printf "%.6g:%.6g:%d", 0.35 * s, 2.2 * s, n }')
-# sweeps FIGURE, P-LIST, A-LIST: the file stems of every pair.
+# pairs FIGURE, P-LIST, A-LIST: the file stems of every pair.
 pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
+
+# The store. $(call sweep_of,FIGURE,MODE,P-A): the sweep file of figure
+# FIGURE's pair P-A; its name holds the packing, p, mode, A and grid, and the
+# rules below read them back from it.
+RUNS = $(STUDY)/runs/n$(STUDY_N)-s$(STUDY_SEED)
+sweep_of = $(RUNS)/p$(call p_of,$3)/$2-a$(call a_of,$3)-w$(subst :,_,$(call omega_grid,$(call p_of,$3),$1)).sweep.h5
+# Of a store stem (nN-sSEED, nN-sSEED/pP, or nN-sSEED/pP/MODE-aA-wGRID): the
+# packing's N and seed, p, and the sweep's mode, A and grid.
+store_n    = $(patsubst n%,%,$(word 1,$(subst -, ,$(word 1,$(subst /, ,$1)))))
+store_seed = $(patsubst s%,%,$(word 2,$(subst -, ,$(word 1,$(subst /, ,$1)))))
+store_p    = $(patsubst p%,%,$(word 2,$(subst /, ,$1)))
+store_mode = $(word 1,$(subst -, ,$(notdir $1)))
+store_a    = $(patsubst a%,%,$(word 2,$(subst -, ,$(notdir $1))))
+store_grid = $(subst _,:,$(patsubst w%,%,$(word 3,$(subst -, ,$(notdir $1)))))
+
+$(STUDY)/runs/%/packed.h5: $(BIN)/gr-pack
+	@mkdir -p $(@D)
+	$(RUN) $(BIN)/gr-pack $(STUDY_QUIET) -n $(call store_n,$*) --seed $(call store_seed,$*) -o $@
+
+$(STUDY)/runs/%/loaded.h5: $(STUDY)/runs/$$(word 1,$$(subst /, ,$$*))/packed.h5 $(BIN)/gr-load
+	@mkdir -p $(@D)
+	$(RUN) $(BIN)/gr-load $(STUDY_QUIET) -p $(call store_p,$*) $< -o $@
+
+$(STUDY)/runs/%.sweep.h5: $(STUDY)/runs/$$(dir $$*)loaded.h5 $(BIN)/gr-drive
+	$(RUN) $(BIN)/gr-drive $(STUDY_QUIET) --resume --mode $(call store_mode,$*) -A $(call store_a,$*) --omega $(call store_grid,$*) $< -o $@
 
 # A recipe's standard output goes to TARGET.part, renamed to the target only
 # when the whole recipe succeeded: make never takes a half-written file (a
@@ -50,26 +104,21 @@ define fit_or_nan
 	$1 -o $@ || { echo "warning: $3" >&2; $(BIN)/gr-fit $2 --columns -o $@; }
 endef
 
+# The tables of figure $1 (mode $2) from the store. What selects a sweep
+# besides p and A (the packing, the grid) is tracked for the tables made
+# from it, so that a table follows its sweep when the grid changes back.
 define study_rules
-$(STUDY)/$1/packed.h5: $(BIN)/gr-pack
-	@mkdir -p $$(@D)
-	$$(RUN) $(BIN)/gr-pack $$(STUDY_QUIET) -n $(STUDY_N) --seed $(STUDY_SEED) -o $$@
+$1_SELECT = STUDY_N STUDY_SEED OMEGA_COUNT OMEGA_REF_$1 P_REF_$1
 
-$(STUDY)/$1/loaded-%.h5: $(STUDY)/$1/packed.h5 $(BIN)/gr-load
-	$$(RUN) $(BIN)/gr-load $$(STUDY_QUIET) -p $$* $$< -o $$@
-
-$(STUDY)/$1/sweep-%.h5: $(STUDY)/$1/loaded-$$$$(call p_of,$$$$*).h5 $(BIN)/gr-drive
-	$$(RUN) $(BIN)/gr-drive $$(STUDY_QUIET) --resume --mode $2 -A $$(call a_of,$$*) --omega $$(call omega_grid,$$(call p_of,$$*),$1) $$< -o $$@
-
-$(STUDY)/$1/eta-%.tsv: $(STUDY)/$1/sweep-%.h5 $(BIN)/gr-spectrum
+$(STUDY)/$1/eta-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*) $(BIN)/gr-spectrum $$(call tracked,$(STUDY)/$1,$$($1_SELECT) FILTER_ETA)
 	$(BIN)/gr-spectrum -q $$< | $$(FILTER_ETA) $$(TO_TARGET)
 
-$(STUDY)/$1/contacts-%.tsv: $(STUDY)/$1/sweep-%.h5 $(BIN)/gr-contacts
+$(STUDY)/$1/contacts-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*) $(BIN)/gr-contacts $$(call tracked,$(STUDY)/$1,$$($1_SELECT))
 	$(BIN)/gr-contacts -q $$< -o $$@
 
 # A sweep whose peak cannot be fitted (at an edge, or not resolved) gives a
 # row of nan and a warning, not a failed study.
-$(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv $(BIN)/gr-fit
+$(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv $(BIN)/gr-fit $$(call tracked,$(STUDY)/$1,FIT_PEAK)
 	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted for $$*)
 endef
 
@@ -80,7 +129,8 @@ endef
 # `make $1` draws it and prints where; a figure adds its summary with a `$1::`
 # rule of its own.
 define draw_figure
-$(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 $(PIPELINES)/$2.gp
+$1_DRAW = $(PRESET) $(STUDY_N) $4
+$(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 $(PIPELINES)/$2.gp $$(call tracked,$(STUDY)/$1,$1_DRAW)
 	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; out='$(STUDY)/$1/$1.part'; preset='$(PRESET)'; n='$(STUDY_N)'; tsv='$(TSV_AWK)'; $4" $(PIPELINES)/$2.gp
 	mv -f $(STUDY)/$1/$1.part.pdf $(STUDY)/$1/$1.pdf && mv -f $(STUDY)/$1/$1.part.png $(STUDY)/$1/$1.png
 $1:: $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf
@@ -97,10 +147,10 @@ $(eval $(call study_rules,$1,$2))
 $1_DIR = $(STUDY)/$1
 $1_SWEEPS = $$(sort $$(call pairs,,$$($1_P),$$($1_P_AMPS) $$($1_PANEL_A)) $$(call pairs,,$$($1_A_PRESS) $$($1_PANEL_C),$$($1_A)))
 
-$$($1_DIR)/omega0-vs-p-%.tsv: $$$$(foreach p,$$$$($1_P),$$($1_DIR)/peak-$$$$p-$$$$*.tsv)
-	$$(call join_peaks,$$^)
-$$($1_DIR)/omega0-vs-a-%.tsv: $$$$(foreach a,$$$$($1_A),$$($1_DIR)/peak-$$$$*-$$$$a.tsv)
-	$$(call join_peaks,$$^)
+$$($1_DIR)/omega0-vs-p-%.tsv: $$$$(foreach p,$$$$($1_P),$$($1_DIR)/peak-$$$$p-$$$$*.tsv) $$(call tracked,$$($1_DIR),$1_P)
+	$$(call join_peaks,$$(filter %.tsv,$$^))
+$$($1_DIR)/omega0-vs-a-%.tsv: $$$$(foreach a,$$$$($1_A),$$($1_DIR)/peak-$$$$*-$$$$a.tsv) $$(call tracked,$$($1_DIR),$1_A)
+	$$(call join_peaks,$$(filter %.tsv,$$^))
 $$($1_DIR)/fit-p-%.tsv: $$($1_DIR)/omega0-vs-p-%.tsv $(BIN)/gr-fit
 	$$(call fit_or_nan,$(BIN)/gr-fit --power-law --x p --y omega0 $$<,--power-law --x p --y omega0 $$<,no power law fitted to $$<)
 $$($1_DIR)/fit-a-%.tsv: $$($1_DIR)/omega0-vs-a-%.tsv $(BIN)/gr-fit
@@ -113,6 +163,6 @@ $1_DATA = $$(foreach s,$$($1_SWEEPS),$$($1_DIR)/eta-$$s.tsv) \
 $$(eval $$(call draw_figure,$1,powerlaw,$$($1_DATA),heading='$3'; plist='$$($1_P)'; pamps='$$($1_P_AMPS)'; \
   alist='$$($1_A)'; apress='$$($1_A_PRESS)'; panel_a='$$($1_PANEL_A)'; panel_c='$$($1_PANEL_C)'))
 $1::
-	@for f in $$($1_DIR)/fit-p-*.tsv; do $(TSV_AWK) -v f="$$$$f" 'data { printf "  %s: omega_0 ~ p^%.3f +- %.3f\n", f, v("beta"), v("beta_err") }' $$$$f; done
-	@for f in $$($1_DIR)/fit-a-*.tsv; do $(TSV_AWK) -v f="$$$$f" 'data { printf "  %s: omega_0 ~ A^%.3f +- %.3f\n", f, v("beta"), v("beta_err") }' $$$$f; done
+	@for f in $$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv); do $(TSV_AWK) -v f="$$$$f" 'data { printf "  %s: omega_0 ~ p^%.3f +- %.3f\n", f, v("beta"), v("beta_err") }' $$$$f; done
+	@for f in $$(foreach p,$$($1_A_PRESS),$$($1_DIR)/fit-a-$$p.tsv); do $(TSV_AWK) -v f="$$$$f" 'data { printf "  %s: omega_0 ~ A^%.3f +- %.3f\n", f, v("beta"), v("beta_err") }' $$$$f; done
 endef

@@ -1,11 +1,26 @@
 #!/usr/bin/env bats
 # The figure pipelines at PRESET=tiny, end to end, in a fresh directory: the
-# figure as PNG and PDF, and its TSVs with the right columns and finite values.
+# figure as PNG and PDF, and its TSVs with the right columns and finite values;
+# and the plans make makes of a finished study (nothing stale, nothing twice).
 load helpers
 
+FIGURES="figure2 figure4 figure5 figure6 figure7"
+
+# One study of every figure, made once for the file (the tests below read it,
+# or plan on it with make -n, or copy it before they change it).
+setup_file() {
+  export STUDY_DIR="$BATS_FILE_TMPDIR/out"
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} $FIGURES PRESET=tiny STUDY="$STUDY_DIR" -j2 > "$BATS_FILE_TMPDIR/make.log" 2>&1 ||
+    { cat "$BATS_FILE_TMPDIR/make.log" >&2; return 1; }
+}
+
+# sweep_file P A [MODE]: the store's sweep of the tiny study at load P, amplitude A.
+sweep_file() {
+  ls "$STUDY_DIR"/runs/n40-s1/p$1/${3:-compress}-a$2-w*.sweep.h5
+}
+
 @test "make figure2 PRESET=tiny: PNG, PDF and TSVs with named columns and finite values" {
-  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure2 PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" -j2 > make.log 2>&1 || { cat make.log; false; }
-  dir="$BATS_TEST_TMPDIR/out/figure2"
+  dir="$STUDY_DIR/figure2"
   [ "$(head -c 8 "$dir/figure2.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]
   [ "$(head -c 5 "$dir/figure2.pdf")" = "%PDF-" ]
   # Every eta table of a sweep: its columns, one row per frequency, finite.
@@ -26,7 +41,7 @@ load helpers
   # Every table starts with the history of its inputs: the peaks name the whole chain.
   for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit; do grep -q "^# $tool " "$dir/omega0-vs-p-0.025.tsv"; done
   # The history of a sweep names the commands that made it.
-  h5dump -a /history "$dir/sweep-0.005-0.025.h5" | grep -q 'gr-drive 0.1.0 (commit .*): [^ ]*bin/gr-drive -q --resume --mode compress -A 0.025'
+  h5dump -a /history "$(sweep_file 0.005 0.025)" | grep -q 'gr-drive 0.1.0 (commit .*): [^ ]*bin/gr-drive -q --resume --mode compress -A 0.025'
 }
 
 # all_finite FILE: every field of every row of a table is a finite number.
@@ -46,11 +61,10 @@ is_png_pdf() {
 }
 
 @test "make figure4 figure5 figure6 figure7 PRESET=tiny: each figure and its tables" {
-  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure4 figure5 figure6 figure7 PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" -j2 > make.log 2>&1 || { cat make.log; false; }
-  out="$BATS_TEST_TMPDIR/out"
+  out="$STUDY_DIR"
   for k in 4 5 6 7; do is_png_pdf "$out/figure$k/figure$k"; done
   # Shear: the drive and the analysis along x.
-  h5dump -a /mode "$out/figure4/sweep-0.5-3.0.h5" | grep -q '"shear"'
+  h5dump -a /mode "$(sweep_file 0.5 3.0 shear)" | grep -q '"shear"'
   for f in "$out"/figure4/eta-*.tsv; do finite_table "$f" '^omega nu eta S_t S_b phase amplitude p$'; done
   finite_table "$out/figure5/delta-omega0.tsv" '^p omega0_low omega0_low_err omega0_high omega0_high_err delta delta_err$'
   finite_table "$out/figure6/zc-vs-a-0.005.tsv" '^amplitude p omega0 z_c$'
@@ -65,10 +79,69 @@ is_png_pdf() {
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$BATS_TEST_TMPDIR/out/figure2/eta-0.005-0.025.tsv" PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" \
     FILTER_ETA="$ROOT/examples/smooth-eta" > make.log 2>&1 || { cat make.log; false; }
   dir="$BATS_TEST_TMPDIR/out/figure2"
-  gr-spectrum -q "$dir/sweep-0.005-0.025.h5" > raw.tsv
+  gr-spectrum -q "$BATS_TEST_TMPDIR"/out/runs/n40-s1/p0.005/compress-a0.025-w*.sweep.h5 > raw.tsv
   # Row 5 of the smoothed table is the mean of rows 4 to 6 of the raw one; row 1 is untouched.
   want=$(column raw.tsv eta | awk 'NR >= 4 && NR <= 6 { s += $1 } END { printf "%.12g", s / 3 }')
   close_to "$(col "$dir/eta-0.005-0.025.tsv" eta 5)" "$want" 1e-9
   [ "$(col "$dir/eta-0.005-0.025.tsv" eta 1)" = "$(col raw.tsv eta 1)" ]
   [ "$(col "$dir/eta-0.005-0.025.tsv" omega 5)" = "$(col raw.tsv omega 5)" ]
+}
+
+# plan [MAKE ARGS]: the tool runs make -n plans for the tiny study's figures,
+# one line per run: the tool and its output (gnuplot: its figure; a fit's
+# fallback to a row of nan, on the same line, is the same run).
+plan() {
+  make -n -C "$ROOT" ${GR_MAKEFLAGS:-} $FIGURES PRESET=tiny STUDY="$STUDY_DIR" "$@" |
+    awk '/bin\/gr-[a-z]+ / { for (i = 1; i <= NF; i++) { if ($i ~ /bin\/gr-[a-z]+$/ && t == "") t = $i; if (($i == "-o" || $i == ">") && o == "") o = $(i + 1) }
+           sub(/.*\//, "", t); print t, o; t = o = "" }
+         /^gnuplot / { match($0, /name=\047[a-z0-9]+/); print "gnuplot", substr($0, RSTART + 6, RLENGTH - 6) }'
+}
+# count TOOL: how many runs of TOOL a plan on standard input holds.
+count() { awk -v t="$1" '$1 == t { n++ } END { print n + 0 }'; }
+
+@test "an unchanged study plans no run; a changed parameter plans exactly the files made with it" {
+  [ -z "$(plan)" ] || { plan >&2; false; }
+  # The command between gr-spectrum and gr-fit: every eta table and what follows, no simulation.
+  plan FILTER_ETA="$ROOT/examples/smooth-eta" > p.txt
+  [ "$(count gr-spectrum < p.txt)" -eq "$(ls "$STUDY_DIR"/figure*/eta-*.tsv | wc -l)" ]
+  [ "$(count gr-fit < p.txt)" -eq "$(ls "$STUDY_DIR"/figure*/peak-*.tsv "$STUDY_DIR"/figure*/fit-*.tsv | wc -l)" ]
+  [ "$(count gnuplot < p.txt)" -eq 5 ]
+  for t in gr-pack gr-load gr-drive gr-contacts; do [ "$(count $t < p.txt)" -eq 0 ]; done
+  # The grid: every sweep again (each once), nothing loaded again.
+  plan OMEGA_COUNT=12 > p.txt
+  [ "$(count gr-drive < p.txt)" -eq "$(ls "$STUDY_DIR"/runs/*/*/*.sweep.h5 | wc -l)" ]
+  [ "$(count gr-load < p.txt)" -eq 0 ]
+  # One list of one figure: its tables of omega_0 against p and their fits, and its figure.
+  plan figure2_P="0.005 0.010" > p.txt
+  [ "$(sort p.txt)" = "$(printf '%s\n' "gnuplot figure2" "gr-fit $STUDY_DIR/figure2/fit-p-0.005.tsv" "gr-fit $STUDY_DIR/figure2/fit-p-0.025.tsv" | sort)" ] ||
+    { cat p.txt >&2; false; }
+  # The soft-spot threshold: the spots and figure 7 only.
+  plan figure7_THRESHOLD=0.03 > p.txt
+  [ "$(count gr-softspots < p.txt)" -eq 2 ]
+  [ "$(wc -l < p.txt)" -eq 3 ]
+  grep -q "gnuplot figure7" p.txt
+  # A new packing: everything.
+  plan STUDY_SEED=2 > p.txt
+  [ "$(count gr-pack < p.txt)" -eq 1 ]
+  [ "$(count gr-drive < p.txt)" -eq "$(ls "$STUDY_DIR"/runs/*/*/*.sweep.h5 | wc -l)" ]
+  # make -n wrote nothing: the study still plans nothing.
+  [ -z "$(plan)" ]
+}
+
+@test "a parameter changed and changed back remakes its files both times; each sweep is simulated once for all figures" {
+  cp -a "$STUDY_DIR" study
+  STUDY_DIR=$PWD/study
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure2 PRESET=tiny STUDY="$STUDY_DIR" FILTER_ETA="$ROOT/examples/smooth-eta" > /dev/null 2>&1
+  [ -z "$(plan figure2 FILTER_ETA="$ROOT/examples/smooth-eta" | grep figure2)" ]
+  # back to the default: the smoothed tables are remade (their sweeps are not)
+  plan > p.txt
+  [ "$(count gr-spectrum < p.txt)" -eq 10 ]
+  [ "$(count gr-drive < p.txt)" -eq 0 ]
+  # A study planned from nothing: each sweep once, the union of what each figure alone would run.
+  STUDY_DIR=$PWD/fresh
+  for f in $FIGURES; do make -n -C "$ROOT" ${GR_MAKEFLAGS:-} $f PRESET=tiny STUDY="$STUDY_DIR" | grep -o -- '-o [^ ]*\.sweep\.h5'; done | sort > alone.txt
+  plan | awk '$1 == "gr-drive" { print "-o", $2 }' | sort > together.txt
+  [ "$(uniq -d together.txt)" = "" ]
+  [ "$(sort -u alone.txt)" = "$(cat together.txt)" ]
+  [ "$(wc -l < together.txt)" -lt "$(wc -l < alone.txt)" ]
 }
