@@ -1,0 +1,76 @@
+#!/usr/bin/env bats
+# gr-ensemble: one row per packing, the mean of a column and its standard
+# error, against the same statistics computed by awk from the inputs.
+load helpers
+
+# peak_table FILE OMEGA0 P: a one-row table of gr-fit --peak's columns (the
+# nan row of --columns, with omega0 and p set).
+peak_table() {
+  printf '# units: omega [rad/t0] eta [1] amplitude [f0] p [f0]\nomega\teta\tamplitude\tp\n0.1\t1\t0.02\t1\n0.2\t2\t0.02\t1\n' | gr-fit --peak --columns |
+    awk -v w="$2" -v p="$3" -F '\t' 'BEGIN { OFS = "\t" } /^#/ { print; next }
+      !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; print; next }
+      { $c["omega0"] = w; if ("p" in c) $c["p"] = p; print }' > "$1"
+}
+
+@test "gr-ensemble: every packing's row, its label, and the mean, sd and standard error of the column" {
+  peak_table a.tsv 0.0213 0.005
+  peak_table b.tsv 0.0198 0.005
+  peak_table c.tsv 0.0224 0.005
+  peak_table d.tsv 0.0201 0.005
+  gr-ensemble -q --of omega0 --labels 3,5,7,11 a.tsv b.tsv c.tsv d.tsv -o e.tsv
+  [ "$(rows e.tsv)" -eq 4 ]
+  # each row is its packing's, unchanged, with its label
+  for k in 1 2 3 4; do
+    f=$(echo a b c d | cut -d' ' -f$k).tsv
+    [ "$(col e.tsv omega0 $k)" = "$(col $f omega0)" ]
+    [ "$(col e.tsv seed $k)" = "$(echo 3 5 7 11 | cut -d' ' -f$k)" ]
+  done
+  read -r mean sd < <(for f in a b c d; do col $f.tsv omega0; done |
+    awk '{ x[NR] = $1; s += $1 } END { m = s / NR; for (i = 1; i <= NR; i++) q += (x[i] - m) ^ 2; printf "%.17g %.17g\n", m, sqrt(q / (NR - 1)) }')
+  close_to "$(col e.tsv omega0_mean 4)" "$mean" 1e-12
+  close_to "$(col e.tsv omega0_sd 2)" "$sd" 1e-10
+  close_to "$(col e.tsv omega0_sem 3)" "$(awk -v s="$sd" 'BEGIN { printf "%.17g", s / 2 }')" 1e-10
+  [ "$(col e.tsv packings)" -eq 4 ]
+  # the summary: one row, the columns common to all (p), the same statistics
+  gr-ensemble -q --of omega0 --summary a.tsv b.tsv c.tsv d.tsv -o s.tsv
+  [ "$(rows s.tsv)" -eq 1 ]
+  [ "$(col s.tsv p)" = 0.005 ]
+  [ "$(col s.tsv omega0_mean)" = "$(col e.tsv omega0_mean)" ]
+  ! header s.tsv | grep -qw omega0
+  # the statistics in the unit of the column
+  unit=$(grep '^# units:' a.tsv | grep -o 'omega0 \[[^]]*\]' | cut -d' ' -f2)
+  for c in omega0_mean omega0_sem omega0_sd; do grep '^# units:' s.tsv | grep -qF "$c $unit"; done
+}
+
+@test "gr-ensemble: a packing with no fitted peak is named, kept in the table and left out of the mean" {
+  peak_table a.tsv 0.0213 0.005
+  peak_table b.tsv nan 0.005
+  peak_table c.tsv 0.0224 0.005
+  run gr-ensemble -q --of omega0 --labels 1,2,3 a.tsv b.tsv c.tsv -o e.tsv
+  [ "$status" -eq 0 ]
+  [ "$output" = "gr-ensemble: b.tsv (seed 2): omega0 is nan: not in the mean" ]
+  [ "$(rows e.tsv)" -eq 3 ]
+  [ "$(col e.tsv omega0 2)" = nan ]
+  [ "$(col e.tsv packings)" -eq 2 ]
+  close_to "$(col e.tsv omega0_mean)" 0.02185 1e-12
+  # one packing: a mean, no standard error
+  gr-ensemble -q --of omega0 a.tsv b.tsv -o one.tsv 2> /dev/null
+  [ "$(col one.tsv omega0_mean)" = "$(col a.tsv omega0)" ]
+  [ "$(col one.tsv omega0_sem)" = nan ]
+}
+
+@test "gr-ensemble: tables that do not make an ensemble are refused" {
+  peak_table a.tsv 0.0213 0.005
+  peak_table b.tsv 0.0198 0.010
+  printf 'x\tomega0\n1\t2\n' > other.tsv
+  cat a.tsv > two.tsv; grep -v '^#' a.tsv | tail -1 >> two.tsv
+  fails 2 '^gr-ensemble: --of: is required' gr-ensemble a.tsv b.tsv
+  fails 1 '^gr-ensemble: other.tsv: its columns differ from those of a.tsv$' gr-ensemble --of omega0 a.tsv other.tsv
+  fails 1 '^gr-ensemble: two.tsv: has 2 rows: an ensemble takes one row per packing$' gr-ensemble --of omega0 a.tsv two.tsv
+  fails 2 '^gr-ensemble: --labels: gives 1 labels for 2 tables$' gr-ensemble --of omega0 --labels 1 a.tsv b.tsv
+  fails 2 "^gr-ensemble: --labels: 'x' is not a number$" gr-ensemble --of omega0 --labels 1,x a.tsv b.tsv
+  fails 1 '^gr-ensemble: a.tsv: .*eta_max' gr-ensemble --of eta_max a.tsv b.tsv
+  # p differs: the summary leaves it out, the rows keep it
+  gr-ensemble -q --of omega0 --summary a.tsv b.tsv -o s.tsv
+  ! header s.tsv | grep -qw p
+}

@@ -1,0 +1,89 @@
+// gr-ensemble: the same table from several packings, with the mean of one
+// column over them and its standard error.
+#include <cstdio>
+#include <sstream>
+
+#include "byte_stream.hpp"
+#include "ensemble.hpp"
+#include "error.hpp"
+#include "tool.hpp"
+#include "tsv.hpp"
+
+namespace {
+
+gr::ToolSpec spec() {
+  using gr::Bound;
+  using gr::OptionKind;
+  gr::ToolSpec t;
+  t.name = "gr-ensemble";
+  t.purpose = "combine one table per packing into an ensemble: a column's mean and its standard error";
+  t.synopsis = "--of COLUMN [options] TABLE... [-o TABLE]";
+  t.description = {
+      "gr-ensemble reads K tables of one row each, made the same way from K packings (the gr-fit(1) tables of "
+      "the peaks of one (p, A) for K seeds, say), all with the same columns, and writes them as one table: "
+      "each packing's row, a column naming the packing (--label, from --labels), and the mean of column "
+      "COLUMN over the packings with its standard error, standard deviation and the number of packings that "
+      "entered them. With --summary it writes one row instead: the columns whose value is the same in every "
+      "packing (p and A of a sweep), then the mean, standard error, standard deviation and count.",
+      "A packing whose COLUMN is not a finite number (nan: gr-fit found no peak) is left out of the mean and "
+      "counted out of `packings`; its row stays in the table, and standard error names it, one line each, "
+      "even with -q. The standard error is the sample standard deviation (K - 1 in the denominator) over "
+      "sqrt(K); with fewer than two packings it is nan.",
+      gr::table_format};
+  t.options = {
+      {"of", 0, OptionKind::text, "", "COLUMN", "The column to average over the packings. Required.", Bound::none},
+      {"labels", 0, OptionKind::text, "", "L1,L2,...",
+       "The packings' labels (numbers), one per table in order; default 1, 2, ..., K.", Bound::none},
+      {"label", 0, OptionKind::text, "seed", "NAME", "The name of the labels' column.", Bound::none},
+      {"summary", 0, OptionKind::flag, "", "", "One row: the columns common to all packings and the statistics.",
+       Bound::none},
+      gr::output_option("the ensemble table"),
+      gr::quiet_option(),
+  };
+  t.max_inputs = -1;
+  t.sections = {gr::columns_section("Columns",
+                                    "Each packing's columns, then the label column (not with --summary), then:",
+                                    gr::ensemble_columns("COLUMN", "COLUMN's"))};
+  t.examples = {{"gr-ensemble --of omega0 --labels 1,2,3 s1/peak.tsv s2/peak.tsv s3/peak.tsv > peak.tsv",
+                 "The peaks of three packings, with omega0_mean and omega0_sem."}};
+  t.see_also = {"gr-fit(1)", "gr-spectrum(1)"};
+  return t;
+}
+
+std::vector<std::string> split_labels(const std::string& text) {
+  std::vector<std::string> labels;
+  std::stringstream s(text);
+  for (std::string l; std::getline(s, l, ',');) labels.push_back(l);
+  return labels;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const gr::ToolSpec tool = spec();
+  return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
+    if (!args.has("of")) throw gr::usage_error("--of", "is required: the column to average");
+    const std::vector<std::string>& inputs = args.inputs();
+    if (inputs.empty()) throw gr::usage_error("", "no tables: give one per packing");
+    std::vector<std::string> labels = args.has("labels") ? split_labels(args.text("labels")) : std::vector<std::string>{};
+    if (args.has("labels") && labels.size() != inputs.size())
+      throw gr::usage_error("--labels", "gives " + std::to_string(labels.size()) + " labels for " +
+                                            std::to_string(inputs.size()) + " tables");
+    for (size_t k = labels.size(); k < inputs.size(); ++k) labels.push_back(std::to_string(k + 1));
+
+    std::vector<gr::Member> members;
+    for (size_t k = 0; k < inputs.size(); ++k) members.push_back({inputs[k], labels[k], gr::read_table(inputs[k], tool.name)});
+    const std::string& of = args.text("of");
+    gr::Table out = args.flag("summary") ? gr::ensemble_summary(members, of)
+                                         : gr::ensemble_rows(members, of, args.text("label"));
+    out.add_history({gr::history_line(tool, args)});
+    for (const auto& line : gr::members_left_out(members, of, args.text("label")))
+      std::fprintf(stderr, "%s: %s: not in the mean\n", tool.name.c_str(), line.c_str());
+    gr::write_outputs({{args.text("output"), gr::format_tsv(out), false}});
+    if (!args.flag("quiet")) {
+      const gr::EnsembleStats s = gr::ensemble_stats(members, of);
+      std::fprintf(stderr, "%s: %s = %.6g +- %.2g over %zu of %zu packings\n", tool.name.c_str(), of.c_str(), s.mean,
+                   s.sem, s.members, members.size());
+    }
+  });
+}
