@@ -1,5 +1,8 @@
 #include "softspots.hpp"
 
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -50,22 +53,107 @@ double map_threshold(const DisplacementMap& m, double k) {
   return mean + k * std::sqrt(std::max(0.0, s2 / n - mean * mean));
 }
 
+FrequencyRecord shuffled_displacements(const FrequencyRecord& f, unsigned long seed) {
+  FrequencyRecord out = f;
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, seed);
+  if (!out.max_displacement.empty())
+    gsl_ran_shuffle(rng, out.max_displacement.data(), out.max_displacement.size(), sizeof(double));
+  gsl_rng_free(rng);
+  return out;
+}
+
+namespace {
+
+size_t find_root(std::vector<size_t>& parent, size_t k) {
+  while (parent[k] != k) k = parent[k] = parent[parent[k]];
+  return k;
+}
+
+}  // namespace
+
+// Nodes join from the highest down; a node none of whose neighbours has
+// joined yet starts a component (a local maximum). Where components meet, at
+// a node of value v, all but the one with the highest maximum end there:
+// their maxima's prominence is their height above v.
+std::vector<SoftSpot> local_maxima(const DisplacementMap& m) {
+  const size_t n = m.value.size();
+  std::vector<size_t> order(n);
+  for (size_t k = 0; k < n; ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return m.value[a] > m.value[b]; });
+  const size_t none = n;
+  std::vector<size_t> parent(n, none), top(n, none);  // top: a root's maximum
+  std::vector<double> prominence(n, NAN);
+  for (size_t u : order) {
+    const int i = static_cast<int>(u % m.nx), j = static_cast<int>(u / m.nx);
+    size_t best = none;
+    std::vector<size_t> roots;
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        if ((!di && !dj) || i + di < 0 || i + di >= m.nx || j + dj < 0 || j + dj >= m.ny) continue;
+        const size_t w = static_cast<size_t>(j + dj) * m.nx + (i + di);
+        if (parent[w] == none) continue;
+        const size_t r = find_root(parent, w);
+        if (std::find(roots.begin(), roots.end(), r) != roots.end()) continue;
+        roots.push_back(r);
+        if (best == none || m.value[top[r]] > m.value[top[best]]) best = r;
+      }
+    if (best == none) {
+      parent[u] = u;
+      top[u] = u;
+      continue;
+    }
+    parent[u] = best;
+    for (size_t r : roots)
+      if (r != best) {
+        prominence[top[r]] = m.value[top[r]] - m.value[u];
+        parent[r] = best;
+      }
+  }
+  std::vector<SoftSpot> spots;
+  if (n == 0) return spots;
+  const double lowest = m.value[order.back()];
+  for (size_t k = 0; k < n; ++k)
+    if (top[k] == k) {
+      const double p = std::isnan(prominence[k]) ? m.value[k] - lowest : prominence[k];
+      spots.push_back({m.x0 + static_cast<double>(k % m.nx) * m.spacing,
+                       m.y0 + static_cast<double>(k / m.nx) * m.spacing, m.value[k], p});
+    }
+  std::stable_sort(spots.begin(), spots.end(), [](const SoftSpot& a, const SoftSpot& b) { return a.value > b.value; });
+  return spots;
+}
+
+double robust_spread(const DisplacementMap& m) {
+  if (m.value.empty()) return 0;
+  auto median = [](std::vector<double> v) {
+    const size_t h = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + h, v.end());
+    const double upper = v[h];
+    if (v.size() % 2) return upper;
+    return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + h));
+  };
+  const double mid = median(m.value);
+  std::vector<double> deviation;
+  for (double v : m.value) deviation.push_back(std::fabs(v - mid));
+  return 1.4826 * median(deviation);
+}
+
+std::vector<SoftSpot> prominent_spots(const DisplacementMap& m, double k) {
+  // A map flat but for rounding has a spread of rounding: its maxima are
+  // not spots, whatever K.
+  double largest = 0;
+  for (double v : m.value) largest = std::max(largest, std::fabs(v));
+  const double least = std::max(k * robust_spread(m), 1e-9 * largest);
+  std::vector<SoftSpot> spots;
+  for (const auto& s : local_maxima(m))
+    if (s.prominence > least) spots.push_back(s);
+  return spots;
+}
+
 std::vector<SoftSpot> soft_spots(const DisplacementMap& m, double threshold) {
   std::vector<SoftSpot> spots;
-  for (int j = 0; j < m.ny; ++j)
-    for (int i = 0; i < m.nx; ++i) {
-      const double v = m.at(i, j);
-      if (!(v > threshold)) continue;
-      bool peak = true;
-      for (int dj = -1; dj <= 1 && peak; ++dj)
-        for (int di = -1; di <= 1 && peak; ++di) {
-          if ((di || dj) && i + di >= 0 && i + di < m.nx && j + dj >= 0 && j + dj < m.ny)
-            // Ties go to the first node in scan order, so a plateau counts once.
-            peak = (dj < 0 || (dj == 0 && di < 0)) ? v > m.at(i + di, j + dj) : v >= m.at(i + di, j + dj);
-        }
-      if (peak) spots.push_back({m.x0 + i * m.spacing, m.y0 + j * m.spacing, v});
-    }
-  std::sort(spots.begin(), spots.end(), [](const SoftSpot& a, const SoftSpot& b) { return a.value > b.value; });
+  for (const auto& s : local_maxima(m))
+    if (s.value > threshold) spots.push_back(s);
   return spots;
 }
 
@@ -74,6 +162,7 @@ const Columns& spot_columns() {
       {"x", "a0", "position of the soft spot, a node of the map"},
       {"y", "a0", "position of the soft spot, a node of the map"},
       {"delta_r", "a0", "the map's value there"},
+      {"prominence", "a0", "how far the map descends from it before it reaches a higher maximum"},
       {"omega", "rad/t0", "the frequency mapped"},
       amplitude_column(),
       load_column(),
@@ -84,7 +173,7 @@ const Columns& spot_columns() {
 Table spot_table(const std::vector<SoftSpot>& spots, const DriveRecord& r, const FrequencyRecord& f) {
   Table t(spot_columns());
   for (const auto& s : spots)
-    t.add({{"x", s.x}, {"y", s.y}, {"delta_r", s.value}, {"omega", f.omega}, {"amplitude", r.amplitude},
+    t.add({{"x", s.x}, {"y", s.y}, {"delta_r", s.value}, {"prominence", s.prominence}, {"omega", f.omega}, {"amplitude", r.amplitude},
            {"p", r.state.piston.static_load}});
   return t;
 }

@@ -20,14 +20,35 @@ struct DisplacementMap {
 // r_i(0) the mean positions, grains beyond 3 sigma left out.
 DisplacementMap displacement_map(const State& box, const FrequencyRecord& f, double spacing, double sigma);
 
+// The map of the same displacements dealt out to the grains in a random
+// order (GSL's mt19937, seeded): a null model with the map's distribution
+// of values and no spatial structure, to calibrate a criterion against.
+FrequencyRecord shuffled_displacements(const FrequencyRecord& f, unsigned long seed);
+
 struct SoftSpot {
   double x, y, value;
+  // How far the map descends from this maximum before it can reach a
+  // higher one (the topographic prominence, over the 8-neighbour grid); for
+  // the highest maximum, its height above the map's lowest node.
+  double prominence;
 };
 
-// Nodes higher than their 8 neighbours and above threshold, highest first.
+// Every local maximum of the map (a node higher than its 8 neighbours; of a
+// plateau, its first node in scan order), with its prominence, highest first.
+std::vector<SoftSpot> local_maxima(const DisplacementMap& m);
+
+// The map's robust spread: 1.4826 times the median absolute deviation of
+// its nodes from their median (the standard deviation, for Gaussian values).
+double robust_spread(const DisplacementMap& m);
+
+// The soft spots by prominence: the local maxima whose prominence exceeds k
+// times the map's robust spread (and 1e-9 of the map's largest value, so
+// that rounding is no spot), highest first.
+std::vector<SoftSpot> prominent_spots(const DisplacementMap& m, double k);
+// The soft spots by height: the local maxima above threshold, highest first.
 std::vector<SoftSpot> soft_spots(const DisplacementMap& m, double threshold);
 
-// The default threshold: the map's mean plus k standard deviations.
+// A threshold of height: the map's mean plus k standard deviations.
 double map_threshold(const DisplacementMap& m, double k);
 
 // gr-softspots' tables: the spots found at frequency f of record r, and the

@@ -42,3 +42,55 @@ load helpers
   run gr-softspots --index 1 --omega 0.1 r.h5
   [ "$status" -eq 2 ]
 }
+
+@test "prominence: of two bumps, the lower's is its height above the saddle the map's level sets give; the highest's, above the lowest node" {
+  gr-pack -q -n 300 --seed 4 -o s.h5
+  gr-probe bumps s.h5 r.h5 8 6 20 9
+  gr-softspots -q --prominence 0 r.h5 --map map.tsv > spots.tsv
+  [ "$(rows spots.tsv)" -eq 2 ]
+  # A second method: the saddle is the highest level t at which the lower peak's
+  # node still reaches a higher node through nodes above t (bisection, flood fill).
+  saddle=$("$ROOT/pipelines/tsv-awk" -v px="$(col spots.tsv x 2)" -v py="$(col spots.tsv y 2)" '
+    data { k = n++; X[k] = v("x"); Y[k] = v("y"); V[k] = v("delta_r"); if (X[k] == px && Y[k] == py) start = k }
+    END {
+      h = X[1] - X[0]; lo = 0; hi = V[start]
+      for (it = 0; it < 50; it++) {
+        t = (lo + hi) / 2; delete seen; delete q; qh = qt = 0; q[qt++] = start; seen[start] = 1; up = 0
+        while (qh < qt && !up) {
+          k = q[qh++]
+          for (j = 0; j < n; j++)
+            if (!(j in seen) && V[j] > t && (X[j] - X[k]) ^ 2 + (Y[j] - Y[k]) ^ 2 < 2.5 * h * h) {
+              seen[j] = 1; q[qt++] = j; if (V[j] > V[start]) up = 1 }
+        }
+        if (up) lo = t; else hi = t
+      }
+      printf "%.12g\n", lo }' map.tsv)
+  close_to "$(col spots.tsv prominence 2)" "$(awk -v a="$(col spots.tsv delta_r 2)" -v s="$saddle" 'BEGIN { printf "%.12g", a - s }')" 1e-6
+  lowest=$(column map.tsv delta_r | sort -g | head -1)
+  close_to "$(col spots.tsv prominence 1)" "$(awk -v a="$(col spots.tsv delta_r 1)" -v s="$lowest" 'BEGIN { printf "%.12g", a - s }')" 1e-9
+  # a criterion above the lower's prominence keeps the higher only
+  spread=$(gr-softspots --prominence 0 r.h5 2>&1 > /dev/null | sed -n 's/.*the spread \([0-9.e+-]*\)).*/\1/p')
+  k=$(awk -v p="$(col spots.tsv prominence 2)" -v s="$spread" 'BEGIN { print 1.01 * p / s }')
+  gr-softspots -q --prominence "$k" r.h5 > one.tsv
+  [ "$(rows one.tsv)" -eq 1 ]
+  [ "$(col one.tsv x)" = "$(col spots.tsv x 1)" ]
+  # a field flat but for rounding has none at any K
+  gr-probe bumps s.h5 flat.h5 1000 1000 2000 2000
+  gr-softspots -q --prominence 0 flat.h5 > flat.tsv
+  [ "$(rows flat.tsv)" -eq 0 ]
+}
+
+@test "--null: the same displacements dealt out at random, reproducibly; one criterion at a time" {
+  gr-pack -q -n 300 --seed 4 -o s.h5
+  gr-probe bumps s.h5 r.h5 8 6 20 9
+  gr-softspots -q --null 1 --map a.tsv r.h5 > /dev/null
+  gr-softspots -q --null 1 --map b.tsv r.h5 > /dev/null
+  gr-softspots -q --null 2 --map c.tsv r.h5 > /dev/null
+  gr-softspots -q --map real.tsv r.h5 > /dev/null
+  cmp <(data_of a.tsv) <(data_of b.tsv)
+  ! cmp -s <(data_of a.tsv) <(data_of c.tsv)
+  # the bumps are spread out: the null map's largest value is below the real one's
+  less_than "$(column a.tsv delta_r | sort -g | tail -1)" "$(column real.tsv delta_r | sort -g | tail -1)"
+  fails 2 '^gr-softspots: give at most one of --sigmas, --threshold and --prominence$' gr-softspots --prominence 2 --threshold 1 r.h5
+  fails 2 '^gr-softspots: give at most one of --sigmas, --threshold and --prominence$' gr-softspots --prominence 2 --sigmas 1 r.h5
+}

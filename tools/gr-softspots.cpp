@@ -28,8 +28,17 @@ gr::ToolSpec spec() {
       "the measured cycles, r_i(0) its mean position.",
       "The map is a Gaussian kernel average of delta r_i on a regular grid of spacing GRID over the box: "
       "m(x) = sum_i w_i delta r_i / sum_i w_i with w_i = exp(-|x - r_i(0)|^2 / 2 KERNEL^2), grains farther "
-      "than 3 KERNEL left out. The soft spots are the grid nodes higher than their 8 neighbours and above "
-      "the threshold: --threshold, or by default the map's mean plus SIGMAS standard deviations.",
+      "than 3 KERNEL left out. The soft spots are local maxima of the map (grid nodes higher than their 8 "
+      "neighbours) that stand out of it: by default those above the map's mean plus SIGMAS standard "
+      "deviations (--sigmas); or those above an absolute height (--threshold); or, with --prominence K, "
+      "those whose prominence (how far the map descends from the maximum before it can reach a higher one; "
+      "for the highest, its height above the lowest node) exceeds K times the map's robust spread (1.4826 "
+      "times the median absolute deviation of its nodes). Prominence over spread does not change when every "
+      "delta r_i is scaled, so that one K could serve every A, p and N, where a height threshold rises with "
+      "the drive; K is not fixed yet (see CALIBRATION).",
+      "With --null SEED the map is made from the same delta r_i dealt out to the grains in a random order "
+      "(GSL's mt19937 seeded with SEED): the same distribution of values without spatial structure, whose "
+      "spots are noise; the number of spots a criterion finds there is its false-alarm rate.",
       "The output lists the spots, highest first; their number goes to standard error. --map writes the "
       "map, one block of rows per grid row separated by blank lines (gnuplot's pm3d and contour read it as "
       "is).",
@@ -42,9 +51,13 @@ gr::ToolSpec spec() {
        Bound::none, gr::FileRole::input},
       {"grid", 0, OptionKind::real, "0.5", "H", "Spacing of the map's grid.", Bound::positive},
       {"kernel", 0, OptionKind::real, "1", "SIGMA", "Width of the Gaussian kernel.", Bound::positive},
-      {"sigmas", 0, OptionKind::real, "1.5", "K", "Default threshold: mean + K standard deviations of the map.",
+      {"sigmas", 0, OptionKind::real, "1.5", "K", "Spots above the map's mean + K standard deviations (the default).",
        Bound::non_negative},
-      {"threshold", 0, OptionKind::real, "", "T", "Absolute threshold for a soft spot, instead.",
+      {"prominence", 0, OptionKind::real, "", "K",
+       "Instead: spots whose prominence exceeds K times the map's robust spread.", Bound::non_negative},
+      {"threshold", 0, OptionKind::real, "", "T", "Instead: spots above an absolute height T.",
+       Bound::non_negative},
+      {"null", 0, OptionKind::integer, "", "SEED", "Map the displacements shuffled among the grains (a null model).",
        Bound::non_negative},
       {"map", 0, OptionKind::text, "", "FILE", "Also write the map to FILE.", Bound::none,
        gr::FileRole::output},
@@ -52,7 +65,16 @@ gr::ToolSpec spec() {
       gr::output_option("the soft spots"),
       gr::quiet_option(),
   };
-  t.sections = {gr::columns_section("Columns", "The soft spots, highest first:", gr::spot_columns()),
+  t.sections = {{"Calibration",
+                 {"bench/softspots compares real maps (N = 150 and 700, p = 0.005, A = 0.010 and 0.030, near the "
+                  "resonance) with null maps of their own delta r_i shuffled (--null): the largest prominence of a "
+                  "null map is 7 to 27 times its robust spread (median over 40 seeds; 95th percentile 12 to 46), "
+                  "that of the real maps 4 to 29 times. The highest peaks of a map of delta r_i are made by single "
+                  "grains that move far (rattlers), which the shuffle keeps: against this null model no real map's "
+                  "maximum stands out, and a K fixed from it would find no spot. So K has no default yet; the "
+                  "figures keep their absolute threshold until a map that discounts single grains (rattlers left "
+                  "out, or a median kernel) is calibrated the same way."}},
+                gr::columns_section("Columns", "The soft spots, highest first:", gr::spot_columns()),
                 gr::columns_section("Columns of --map", "One row per node of the grid:", gr::map_columns())};
   t.examples = {{"gr-softspots --peak peak.tsv --map map.tsv sweep.h5 > spots.tsv",
                  "Soft spots at the resonance, and the map to draw."}};
@@ -102,9 +124,24 @@ int main(int argc, char** argv) {
     }
     const gr::FrequencyRecord& f = r.sweep[k];
 
-    const gr::DisplacementMap map = gr::displacement_map(r.state, f, args.real("grid"), args.real("kernel"));
-    const double threshold = args.has("threshold") ? args.real("threshold") : gr::map_threshold(map, args.real("sigmas"));
-    const std::vector<gr::SoftSpot> spots = gr::soft_spots(map, threshold);
+    if (args.has("prominence") + args.given("sigmas") + args.has("threshold") > 1)
+      throw gr::usage_error("", "give at most one of --sigmas, --threshold and --prominence");
+    const gr::FrequencyRecord mapped =
+        args.has("null") ? gr::shuffled_displacements(f, static_cast<unsigned long>(args.integer("null"))) : f;
+    const gr::DisplacementMap map = gr::displacement_map(r.state, mapped, args.real("grid"), args.real("kernel"));
+    std::vector<gr::SoftSpot> spots;
+    std::string criterion;
+    char text[128];
+    if (!args.has("prominence")) {
+      const double t = args.has("threshold") ? args.real("threshold") : gr::map_threshold(map, args.real("sigmas"));
+      spots = gr::soft_spots(map, t);
+      std::snprintf(text, sizeof text, "above %.4g", t);
+    } else {
+      spots = gr::prominent_spots(map, args.real("prominence"));
+      std::snprintf(text, sizeof text, "of prominence above %.4g (%g x the spread %.4g)",
+                    args.real("prominence") * gr::robust_spread(map), args.real("prominence"), gr::robust_spread(map));
+    }
+    criterion = text;
 
     gr::Table out = gr::spot_table(spots, r, f);
     out.add_history(r.history);
@@ -118,7 +155,7 @@ int main(int argc, char** argv) {
     }
     gr::write_outputs(files);
     if (!args.flag("quiet"))
-      std::fprintf(stderr, "%s: omega = %.6g (frequency %zu of %zu): %zu soft spots above %.4g (map %d x %d)\n",
-                   tool.name.c_str(), f.omega, k, r.sweep.size(), spots.size(), threshold, map.nx, map.ny);
+      std::fprintf(stderr, "%s: omega = %.6g (frequency %zu of %zu): %zu soft spots %s (map %d x %d)\n",
+                   tool.name.c_str(), f.omega, k, r.sweep.size(), spots.size(), criterion.c_str(), map.nx, map.ny);
   });
 }
