@@ -144,7 +144,8 @@ test: $(BINS) $(PROBE) | $(TEST_DEPS_OK)
 	  bats --tap tests
 
 # What CI runs (the README's test command): the tests, then the same tests
-# on the sanitized build (the fuzz smoke test runs in the first only).
+# on the sanitized build (tests marked plain_pass_only, the studies, the fuzz
+# smoke test and the long integrations, run in the first only).
 # (Each build on all cores first; the tests themselves run one at a time.)
 check:
 	$(MAKE) --no-print-directory -j$(shell nproc) all build/tests/gr-probe

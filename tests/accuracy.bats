@@ -20,6 +20,7 @@ eta_of() {
 # at the peak, where the old half-step damping (first order in dt) was off by
 # 1 to 2% at the default step.
 @test "time step: eta at the default step lies within 0.5% of its dt -> 0 limit from half to twice the peak" {
+  plain_pass_only "long integrations of the engine, which engine.bats runs sanitized"
   gr-pack -q -n 60 --seed 11 | gr-load -q -p 0.005 > s.h5
   gr-drive -q --independent --cycles 10 -A 1e-5 --omega 0.06:0.30:25 s.h5 | gr-spectrum > coarse.tsv
   peak=$(for row in $(seq 25); do echo "$(col coarse.tsv omega "$row") $(col coarse.tsv eta "$row")"; done |

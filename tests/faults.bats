@@ -288,6 +288,7 @@ study_rows() {
 }
 
 @test "make never trusts a partial result: kill -9 of the whole make at several moments, then make again, gives the uninterrupted study" {
+  plain_pass_only "studies killed and made again: the tools' interrupts are tested sanitized above"
   run_study() { make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure5 PRESET=tiny STUDY="$1" -j2 > /dev/null 2>> make.log; }
   run_study "$BATS_TEST_TMPDIR/whole"
   for delay in 0.3 0.8 1.5 2.5 4; do

@@ -6,9 +6,15 @@ load helpers
 
 FIGURES="figure2 figure4 figure5 figure6 figure7"
 
+setup() {
+  cd "$BATS_TEST_TMPDIR" || return 1
+  plain_pass_only "the studies run the tools the other tests run sanitized"
+}
+
 # One study of every figure, made once for the file (the tests below read it,
 # or plan on it with make -n, or copy it before they change it).
 setup_file() {
+  [ -z "${GR_MAKEFLAGS:-}" ] || return 0  # each test skips (plain_pass_only)
   export STUDY_DIR="$BATS_FILE_TMPDIR/out"
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} $FIGURES PRESET=tiny STUDY="$STUDY_DIR" -j2 > "$BATS_FILE_TMPDIR/make.log" 2>&1 ||
     { cat "$BATS_FILE_TMPDIR/make.log" >&2; return 1; }

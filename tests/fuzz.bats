@@ -5,7 +5,7 @@
 load helpers
 
 @test "fuzzing the state, record and table readers for 20 s each finds no crash and no sanitizer report" {
-  [ -z "${GR_MAKEFLAGS:-}" ] || skip "the sanitized pass: the harnesses are sanitized builds already"
+  plain_pass_only "the harnesses are sanitized builds already"
   command -v clang++ > /dev/null || skip "clang++ is not installed (make deps installs it)"
   make -s -C "$ROOT" fuzz > build.log 2>&1 || { cat build.log; false; }
   "$ROOT/bench/fuzz" 20 > fuzz.tsv 2> fuzz.log || { cat fuzz.log; false; }

@@ -10,6 +10,13 @@ setup() {
   cd "$BATS_TEST_TMPDIR" || return 1
 }
 
+# plain_pass_only WHY: skipped in the sanitized pass (make test SANITIZE=1,
+# which sets GR_MAKEFLAGS), for a test that runs long, or runs the studies,
+# on code paths the other tests run under the sanitizers already: CI's time.
+plain_pass_only() {
+  [ -z "${GR_MAKEFLAGS:-}" ] || skip "in the plain pass only: $1"
+}
+
 # col FILE NAME [ROW]: the value in column NAME of a gr-tools table (row 1 by
 # default), read by name with the pipelines' awk helper.
 col() {

@@ -5,6 +5,7 @@
 load helpers
 
 @test "make install DESTDIR=... PREFIX=...: tools, man pages, completions, a study outside the source tree; uninstall leaves nothing" {
+  plain_pass_only "a study of the pipelines: the tools it runs are tested sanitized elsewhere"
   dest="$BATS_TEST_TMPDIR/stage"
   prefix="$dest/opt/gr"
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} install DESTDIR="$dest" PREFIX=/opt/gr > install.log 2>&1 || { cat install.log; false; }
