@@ -211,28 +211,44 @@ H5Id open_group(hid_t loc, const std::string& name, const std::string& source) {
   return g;
 }
 
-void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols) {
+void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols,
+                   const std::string& units, Compression compression) {
   hsize_t dims[2] = {rows, cols};
   H5Id space(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose);
   H5Id dcpl = dataset_properties();
-  // One chunk with a Fletcher32 checksum, verified by every read.
+  // One chunk with a Fletcher32 checksum, verified by every read; last in
+  // the pipeline, so that it checks the bytes as stored, before zlib sees them.
   if (rows > 0) {
     H5Pset_chunk(dcpl.get(), cols ? 2 : 1, dims);
+    if (compression == Compression::deflate) {
+      H5Pset_shuffle(dcpl.get());
+      H5Pset_deflate(dcpl.get(), 6);
+    }
     H5Pset_fletcher32(dcpl.get());
   }
   H5Id set(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
            H5Dclose);
   if (!set.valid() || (rows > 0 && H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
     throw std::runtime_error("cannot write dataset " + name);
+  if (!units.empty()) write_attr(set.get(), "units", units);
 }
 
-void write_pairs(hid_t loc, const std::string& name, const std::vector<double>& a, const std::vector<double>& b) {
+void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols) {
+  write_doubles(loc, name, data, rows, cols, "");
+}
+
+void write_pairs(hid_t loc, const std::string& name, const std::vector<double>& a, const std::vector<double>& b,
+                 const std::string& units, Compression compression) {
   std::vector<double> out(2 * a.size());
   for (size_t i = 0; i < a.size(); ++i) {
     out[2 * i] = a[i];
     out[2 * i + 1] = b[i];
   }
-  write_doubles(loc, name, out.data(), a.size(), 2);
+  write_doubles(loc, name, out.data(), a.size(), 2, units, compression);
+}
+
+void write_pairs(hid_t loc, const std::string& name, const std::vector<double>& a, const std::vector<double>& b) {
+  write_pairs(loc, name, a, b, "");
 }
 
 void read_pairs(hid_t loc, const std::string& name, size_t rows, const std::string& source, std::vector<double>& a,
@@ -291,6 +307,15 @@ void write_attr(hid_t loc, const std::string& name, const std::vector<double>& v
     throw std::runtime_error("cannot write attribute " + name);
 }
 
+void write_attr(hid_t loc, const std::string& name, double value, const std::string& units) {
+  write_attr(loc, name, std::vector<double>{value}, units);
+}
+
+void write_attr(hid_t loc, const std::string& name, const std::vector<double>& values, const std::string& units) {
+  write_attr(loc, name, values);
+  write_attr(loc, name + "_units", units);
+}
+
 void write_count(hid_t loc, const std::string& name, long value) {
   H5Id space(H5Screate(H5S_SCALAR), H5Sclose);
   H5Id attr(H5Acreate2(loc, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
@@ -298,14 +323,18 @@ void write_count(hid_t loc, const std::string& name, long value) {
     throw std::runtime_error("cannot write attribute " + name);
 }
 
+// A variable-length UTF-8 string: h5py reads it as str (a fixed-length one
+// as bytes). Its characters lie in the file's global heap, which carries no
+// checksum (the attribute that points there does): readers check every
+// string they act on against what it may be.
 void write_attr(hid_t loc, const std::string& name, const std::string& value) {
   H5Id type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), value.empty() ? 1 : value.size());
-  H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
   H5Id space(H5Screate(H5S_SCALAR), H5Sclose);
   H5Id attr(H5Acreate2(loc, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  std::string padded = value.empty() ? std::string(1, '\0') : value;
-  if (!attr.valid() || H5Awrite(attr.get(), type.get(), padded.data()) < 0)
+  const char* text = value.c_str();
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), &text) < 0)
     throw std::runtime_error("cannot write attribute " + name);
 }
 
@@ -355,6 +384,7 @@ std::string read_attr_string(hid_t loc, const std::string& name, const std::stri
     char* s = nullptr;
     H5Id mem(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mem.get(), H5T_VARIABLE);
+    H5Tset_cset(mem.get(), H5Tget_cset(type.get()));
     if (H5Aread(attr.get(), mem.get(), &s) < 0) throw data_error(source, "cannot read attribute " + name);
     std::string out = s ? s : "";
     H5free_memory(s);

@@ -56,26 +56,48 @@ class H5File {
 
 // Reading and writing inside a file or group; every read throws data_error
 // naming source and path when the object is missing or has the wrong shape.
+//
+// Units: a dataset carries its unit in a text attribute "units", a physical
+// attribute NAME in a text attribute NAME_units beside it (HDF5 attributes
+// have no attributes). The writers that take a unit give it with the name,
+// so each is defined once, where the name is. Units are written as in the
+// tables (a0, t0, m0, f0, rad, 1; products with '.', powers with '^').
 namespace h5 {
+
+// How a dataset's one chunk is stored: always under a Fletcher32 checksum,
+// with Compression::deflate compressed first (bytes shuffled, then zlib
+// level 6). Either way the same data give the same bytes.
+enum class Compression { none, deflate };
 
 bool exists(hid_t loc, const std::string& path);
 H5Id create_group(hid_t loc, const std::string& name);
 H5Id open_group(hid_t loc, const std::string& name, const std::string& source);
 
-// rows x cols doubles, row-major; cols == 0 writes a 1-D dataset of rows.
+// rows x cols doubles, row-major; cols == 0 writes a 1-D dataset of rows;
+// with its "units" attribute.
+void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols,
+                   const std::string& units, Compression compression = Compression::none);
+// Without a unit (the dataset then has no "units" attribute).
 void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols);
 // Reads a dataset, which must be 1-D of length rows (cols == 0) or rows x cols.
 std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t rows, size_t cols,
                                  const std::string& source);
 // Two columns of equal length as one n x 2 dataset, and back.
+void write_pairs(hid_t loc, const std::string& name, const std::vector<double>& a, const std::vector<double>& b,
+                 const std::string& units, Compression compression = Compression::none);
 void write_pairs(hid_t loc, const std::string& name, const std::vector<double>& a, const std::vector<double>& b);
 void read_pairs(hid_t loc, const std::string& name, size_t rows, const std::string& source, std::vector<double>& a,
                 std::vector<double>& b);
 // The first dimension of a dataset.
 size_t length(hid_t loc, const std::string& name, const std::string& source);
 
+// A physical quantity, with its unit in NAME_units.
+void write_attr(hid_t loc, const std::string& name, double value, const std::string& units);
+void write_attr(hid_t loc, const std::string& name, const std::vector<double>& values, const std::string& units);
+// Without a unit.
 void write_attr(hid_t loc, const std::string& name, double value);
 void write_attr(hid_t loc, const std::string& name, const std::vector<double>& values);
+// Text, as a variable-length UTF-8 string (h5py reads it as str).
 void write_attr(hid_t loc, const std::string& name, const std::string& value);
 // A count, as a 64-bit integer.
 void write_count(hid_t loc, const std::string& name, long value);

@@ -138,6 +138,14 @@ OptionSpec output_option(const std::string& what) {
           Bound::none, FileRole::output};
 }
 
+OptionSpec compress_option(const std::string& what) {
+  return {"compress", 0, OptionKind::flag, "", "",
+          "Compress every dataset of " + what + " (bytes shuffled, then deflated by zlib at level 6), each "
+          "still under its Fletcher32 checksum. The same run writes the same bytes, compressed or not, and "
+          "every reader (HDF5 1.10 or later, h5py, h5dump) decompresses as it reads.",
+          Bound::none};
+}
+
 OptionSpec quiet_option() {
   return {"quiet", 'q', OptionKind::flag, "", "",
           "No progress and no summary on standard error; errors are still printed.", Bound::none};

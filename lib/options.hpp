@@ -48,6 +48,8 @@ struct ToolSpec {
 // Options every tool shares; defined here once.
 OptionSpec output_option(const std::string& what);
 OptionSpec quiet_option();
+// --compress: deflate the datasets of the HDF5 file named by what (tool.hpp compression_of).
+OptionSpec compress_option(const std::string& what);
 // --progress auto|always|never, for the long-running tools (tool.hpp progress_mode).
 OptionSpec progress_option();
 

@@ -18,37 +18,41 @@ std::string group_name(size_t k) {
   return buf;
 }
 
-void write_sweep(hid_t root, const DriveRecord& r) {
+void write_sweep(hid_t root, const DriveRecord& r, h5::Compression c) {
   H5Id sweep = h5::create_group(root, "sweep");
+  std::vector<double> omegas;
   for (size_t k = 0; k < r.sweep.size(); ++k) {
     const FrequencyRecord& f = r.sweep[k];
+    omegas.push_back(f.omega);
     H5Id g = h5::create_group(sweep.get(), group_name(k));
     hid_t id = g.get();
     const size_t ns = f.time.size(), n = f.mean_x.size();
-    h5::write_attr(id, "omega", f.omega);
-    h5::write_attr(id, "dt", f.dt);
+    h5::write_attr(id, "omega", f.omega, "rad/t0");
+    h5::write_attr(id, "dt", f.dt, "t0");
     h5::write_count(id, "steps_per_sample", f.steps_per_sample);
-    h5::write_attr(id, "start_time", f.start_time);
-    h5::write_doubles(id, "time", f.time.data(), ns, 0);
-    h5::write_pairs(id, "top_force", f.top_x, f.top_y);
-    h5::write_pairs(id, "bottom_force", f.bottom_x, f.bottom_y);
-    h5::write_pairs(id, "piston", f.piston_x, f.piston_y);
-    h5::write_doubles(id, "contacts", f.contacts.data(), ns, 0);
-    h5::write_pairs(id, "mean_position", f.mean_x, f.mean_y);
-    h5::write_doubles(id, "max_displacement", f.max_displacement.data(), n, 0);
+    h5::write_attr(id, "start_time", f.start_time, "t0");
+    h5::write_doubles(id, "time", f.time.data(), ns, 0, "t0", c);
+    h5::write_pairs(id, "top_force", f.top_x, f.top_y, "f0", c);
+    h5::write_pairs(id, "bottom_force", f.bottom_x, f.bottom_y, "f0", c);
+    h5::write_pairs(id, "piston", f.piston_x, f.piston_y, "a0", c);
+    h5::write_doubles(id, "contacts", f.contacts.data(), ns, 0, "1", c);
+    h5::write_pairs(id, "mean_position", f.mean_x, f.mean_y, "a0", c);
+    h5::write_doubles(id, "max_displacement", f.max_displacement.data(), n, 0, "a0", c);
   }
+  // The frequencies as one vector, in the order driven (the groups' omega).
+  h5::write_doubles(sweep.get(), "omega", omegas.data(), omegas.size(), 0, "rad/t0", c);
 }
 
 }  // namespace
 
-std::string record_image(const DriveRecord& r) {
+std::string record_image(const DriveRecord& r, h5::Compression compression) {
   H5File file = H5File::create();
   hid_t root = file.id();
   h5::write_attr(root, "format", std::string(record_format));
   h5::write_count(root, "format_version", record_format_version);
   h5::write_attr(root, "mode", r.mode);
-  h5::write_attr(root, "amplitude", r.amplitude);
-  h5::write_attr(root, "drive_force", r.drive_force);
+  h5::write_attr(root, "amplitude", r.amplitude, "f0");
+  h5::write_attr(root, "drive_force", r.drive_force, "f0");
   h5::write_count(root, "transient_cycles", r.transient);
   h5::write_count(root, "measured_cycles", r.cycles);
   h5::write_count(root, "samples_per_cycle", r.samples_per_cycle);
@@ -60,9 +64,9 @@ std::string record_image(const DriveRecord& r) {
   h5::write_lines(root, "history", r.history);
   {
     H5Id state = h5::create_group(root, "state");
-    write_state(state.get(), r.state);
+    write_state(state.get(), r.state, compression);
   }
-  write_sweep(root, r);
+  write_sweep(root, r, compression);
   return file.image();
 }
 
@@ -137,6 +141,13 @@ DriveRecord record_of(const H5File& file, bool allow_incomplete) {
   }
   if (version >= 2 && h5::exists(sweep.get(), group_name(static_cast<size_t>(count))))
     throw data_error(source, "/sweep holds more frequencies than its count says");
+  if (version >= 3) {
+    const std::vector<double> omegas = h5::read_doubles(sweep.get(), "omega", r.sweep.size(), 0, source);
+    for (size_t k = 0; k < omegas.size(); ++k)
+      if (omegas[k] != r.sweep[k].omega)
+        throw data_error(source, "/sweep/omega[" + std::to_string(k) + "] differs from the omega of /sweep/" +
+                                     group_name(k));
+  }
   return r;
 }
 

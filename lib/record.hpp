@@ -1,5 +1,6 @@
-// The drive record (man/gr-record.5): layout "gr-record", version 2 (version
-// 1, without checksums or a count of its frequencies, is read too). Per
+// The drive record (man/gr-record.5): layout "gr-record", version 3 (version
+// 1, without checksums or a count of its frequencies, and 2, with
+// fixed-length ASCII text, no units and no /sweep/omega, are read too). Per
 // frequency the sampled wall forces, piston position and contact number,
 // and per grain the mean position and largest displacement; the state the
 // sweep ended in at /state.
@@ -13,7 +14,7 @@
 namespace gr {
 
 inline constexpr const char* record_format = "gr-record";
-inline constexpr int record_format_version = 2;
+inline constexpr int record_format_version = 3;
 
 // What a record (and a sweep) may hold: enough for any study, and small
 // enough that no product of these overflows.
@@ -53,7 +54,7 @@ struct DriveRecord {
   std::vector<std::string> history;
 };
 
-std::string record_image(const DriveRecord& r);
+std::string record_image(const DriveRecord& r, h5::Compression compression = h5::Compression::none);
 // Reads and checks a record; a state file is refused with a message that
 // says so, and so is an incomplete record (an interrupted sweep's
 // checkpoint) unless allow_incomplete.

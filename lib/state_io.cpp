@@ -8,40 +8,41 @@
 
 namespace gr {
 
-void write_state(hid_t loc, const State& s) {
+void write_state(hid_t loc, const State& s, h5::Compression compression) {
   const size_t n = s.size();
   h5::write_attr(loc, "format", std::string(state_format));
   h5::write_count(loc, "format_version", state_format_version);
-  h5::write_attr(loc, "hertz_g", s.model.hertz_g);
-  h5::write_attr(loc, "gamma_n", s.model.gamma_n);
-  h5::write_attr(loc, "gamma_s", s.model.gamma_s);
-  h5::write_attr(loc, "gravity", std::vector<double>{s.model.gravity_x, s.model.gravity_y});
+  // F = g delta^(3/2); the damping multiplies r_ij . v_ij, r_ij not a unit vector.
+  h5::write_attr(loc, "hertz_g", s.model.hertz_g, "f0/a0^(3/2)");
+  h5::write_attr(loc, "gamma_n", s.model.gamma_n, "1/(a0.t0)");
+  h5::write_attr(loc, "gamma_s", s.model.gamma_s, "1/(a0.t0)");
+  h5::write_attr(loc, "gravity", std::vector<double>{s.model.gravity_x, s.model.gravity_y}, "a0/t0^2");
   h5::write_attr(loc, "tangential_velocity", to_string(s.model.tangential));
-  h5::write_attr(loc, "time", s.time);
-  h5::write_attr(loc, "dt", s.dt);
+  h5::write_attr(loc, "time", s.time, "t0");
+  h5::write_attr(loc, "dt", s.dt, "t0");
   h5::write_lines(loc, "history", s.history);
 
   H5Id grains = h5::create_group(loc, "grains");
   hid_t g = grains.get();
-  h5::write_pairs(g, "position", s.x, s.y);
-  h5::write_pairs(g, "velocity", s.vx, s.vy);
-  h5::write_doubles(g, "angle", s.angle.data(), n, 0);
-  h5::write_doubles(g, "spin", s.spin.data(), n, 0);
-  h5::write_doubles(g, "diameter", s.diameter.data(), n, 0);
-  h5::write_doubles(g, "mass", s.mass.data(), n, 0);
-  h5::write_doubles(g, "inertia", s.inertia.data(), n, 0);
+  h5::write_pairs(g, "position", s.x, s.y, "a0", compression);
+  h5::write_pairs(g, "velocity", s.vx, s.vy, "a0/t0", compression);
+  h5::write_doubles(g, "angle", s.angle.data(), n, 0, "rad", compression);
+  h5::write_doubles(g, "spin", s.spin.data(), n, 0, "rad/t0", compression);
+  h5::write_doubles(g, "diameter", s.diameter.data(), n, 0, "a0", compression);
+  h5::write_doubles(g, "mass", s.mass.data(), n, 0, "m0", compression);
+  h5::write_doubles(g, "inertia", s.inertia.data(), n, 0, "m0.a0^2", compression);
 
   H5Id walls = h5::create_group(loc, "walls");
   hid_t w = walls.get();
-  h5::write_attr(w, "left", s.walls.left);
-  h5::write_attr(w, "right", s.walls.right);
-  h5::write_attr(w, "bottom", s.walls.bottom);
-  h5::write_attr(w, "piston_y", s.piston.y);
-  h5::write_attr(w, "piston_x", s.piston.x);
-  h5::write_attr(w, "piston_vy", s.piston.vy);
-  h5::write_attr(w, "piston_vx", s.piston.vx);
-  h5::write_attr(w, "piston_mass", s.piston.mass);
-  h5::write_attr(w, "static_load", s.piston.static_load);
+  h5::write_attr(w, "left", s.walls.left, "a0");
+  h5::write_attr(w, "right", s.walls.right, "a0");
+  h5::write_attr(w, "bottom", s.walls.bottom, "a0");
+  h5::write_attr(w, "piston_y", s.piston.y, "a0");
+  h5::write_attr(w, "piston_x", s.piston.x, "a0");
+  h5::write_attr(w, "piston_vy", s.piston.vy, "a0/t0");
+  h5::write_attr(w, "piston_vx", s.piston.vx, "a0/t0");
+  h5::write_attr(w, "piston_mass", s.piston.mass, "m0");
+  h5::write_attr(w, "static_load", s.piston.static_load, "f0");
 }
 
 State read_state(hid_t loc, const std::string& source) {

@@ -6,6 +6,7 @@
 #include "h5file.hpp"
 #include "state_io.hpp"
 #include "error.hpp"
+#include "tool.hpp"
 #include "tsv.hpp"
 
 namespace gr {
@@ -46,7 +47,7 @@ OptionSpec report_option() {
 void write_state_outputs(const ToolSpec& tool, const Args& args, State& s) {
   s.history.push_back(history_line(tool, args));
   H5File file = H5File::create();
-  write_state(file.id(), s);
+  write_state(file.id(), s, compression_of(args));
   const PackingSummary m = summarise(s);
   std::vector<OutputFile> outputs = {{args.text("output"), file.image(), true}};
   if (args.has("report")) {

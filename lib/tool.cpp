@@ -41,6 +41,10 @@ ProgressMode progress_mode(const Args& args) {
   return p == "always" ? ProgressMode::lines : ProgressMode::off;
 }
 
+h5::Compression compression_of(const Args& args) {
+  return args.flag("compress") ? h5::Compression::deflate : h5::Compression::none;
+}
+
 std::string history_line(const ToolSpec& tool, const Args& args) {
   return tool.name + " " + build_version() + ": " + args.command_line() + " [effective: " + args.effective() + "]";
 }

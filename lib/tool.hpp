@@ -3,6 +3,7 @@
 #pragma once
 #include <functional>
 
+#include "h5file.hpp"
 #include "options.hpp"
 #include "progress.hpp"
 
@@ -13,6 +14,9 @@ int run_tool(const ToolSpec& tool, int argc, char** argv, const std::function<vo
 // The progress of --progress and --quiet (usage_error for a bad value, or
 // --progress with --quiet).
 ProgressMode progress_mode(const Args& args);
+
+// How to store the datasets of an HDF5 output: --compress.
+h5::Compression compression_of(const Args& args);
 
 // "tool version (commit; libraries): command line [effective: ...]", one line
 // of a file's history.

@@ -26,6 +26,7 @@ load helpers
   names=$(h5dump -H s.h5 | sed -n 's/.*\(DATASET\|ATTRIBUTE\|GROUP\) "\([^"]*\)".*/\2/p' | sort -u)
   [ -n "$names" ]
   for name in $names; do
+    name=${name%_units}  # the unit of attribute NAME (the pages say so once)
     [ "$name" = / ] && continue
     grep -q "$name" "$ROOT/man/gr-state.5" || { echo "'$name' is not in gr-state.5" >&2; false; }
   done
@@ -35,6 +36,7 @@ load helpers
   gr-pack -q -n 10 | gr-load -q | gr-drive -q --omega 0.2 --cycles 2 --transient 1 -o r.h5
   names=$(h5dump -H r.h5 | sed -n 's/.*\(DATASET\|ATTRIBUTE\|GROUP\) "\([^"]*\)".*/\2/p' | sort -u)
   for name in $names; do
+    name=${name%_units}  # the unit of attribute NAME (the pages say so once)
     case "$name" in /|0000) continue ;; esac
     grep -q "$name" "$ROOT/man/gr-record.5" || grep -q "$name" "$ROOT/man/gr-state.5" ||
       { echo "'$name' is in neither gr-record.5 nor gr-state.5" >&2; false; }
@@ -46,6 +48,7 @@ load helpers
   names=$(h5dump -H v.h5 | sed -n 's/.*\(DATASET\|ATTRIBUTE\|GROUP\) "\([^"]*\)".*/\2/p' | sort -u)
   [ -n "$names" ]
   for name in $names; do
+    name=${name%_units}  # the unit of attribute NAME (the pages say so once)
     [ "$name" = / ] && continue
     grep -q "$name" "$ROOT/man/gr-modes.5" || grep -q "$name" "$ROOT/man/gr-state.5" ||
       { echo "'$name' is in neither gr-modes.5 nor gr-state.5" >&2; false; }

@@ -172,7 +172,7 @@ chain_truth() {
   gr-pack -q -n 40 --seed 2 | gr-load -q -p 0.01 > s.h5
   gr-modes -q s.h5 --vectors v.h5 --dos dos.tsv --bins 20 > m.tsv
   [ "$(attr v.h5 /format)" = '"gr-modes"' ]
-  [ "$(attr v.h5 /format_version)" = 1 ]
+  [ "$(attr v.h5 /format_version)" = 2 ]
   coords=$((3 * 40 + 1))
   k=$(body m.tsv | awk 'NR > 1 && $2 > 0 { print $1; exit }')
   for mode in "$k" $((coords - 1)); do

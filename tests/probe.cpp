@@ -30,7 +30,11 @@
 //       format NAME (the layout's name), version NUMBER, drop PATH (remove a
 //       dataset or group), attr PATH NUMBER[,NUMBER...] (an attribute, e.g.
 //       /hertz_g or /walls/piston_mass, set to doubles), text PATH STRING, element
-//       DATASET INDEX=NUMBER (one element of a dataset, flattened)
+//       DATASET INDEX=NUMBER (one element of a dataset, flattened), legacy
+//       VERSION (a state or record as older tools wrote it, to test that
+//       they still read: 2, texts fixed-length ASCII and neither units nor
+//       /sweep/omega; 1, also counts and format_version as doubles and no
+//       frequencies, input_digest or sweep_settings; a modes file to 1)
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
@@ -244,6 +248,72 @@ int bumps(const std::string& in, const std::string& out, double x1, double y1, d
   return 0;
 }
 
+// The older layouts' text: a fixed-length ASCII string, NUL-padded.
+void write_fixed_text(hid_t loc, const std::string& name, const std::string& value) {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t attr = H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const std::string padded = value.empty() ? std::string(1, '\0') : value;
+  H5Awrite(attr, type, padded.data());
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+herr_t collect_attribute(hid_t, const char* name, const H5A_info_t*, void* names) {
+  static_cast<std::vector<std::string>*>(names)->push_back(name);
+  return 0;
+}
+
+// Rewrites the attributes of the object at loc, and of everything below
+// it, as layout version had them.
+void to_legacy(hid_t loc, const std::string& in, int version) {
+  std::vector<std::string> names;
+  H5Aiterate2(loc, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_attribute, &names);
+  const bool root = H5Aexists(loc, "format") > 0;
+  for (const std::string& name : names) {
+    const bool units = name == "units" || (name.size() > 6 && name.compare(name.size() - 6, 6, "_units") == 0);
+    hid_t attr = H5Aopen(loc, name.c_str(), H5P_DEFAULT);
+    hid_t type = H5Aget_type(attr);
+    const H5T_class_t kind = H5Tget_class(type);
+    H5Tclose(type);
+    H5Aclose(attr);
+    if (units || (version < 2 && (name == "frequencies" || name == "input_digest" || name == "sweep_settings"))) {
+      H5Adelete(loc, name.c_str());
+    } else if (kind == H5T_STRING) {
+      const std::string text = gr::h5::read_attr_string(loc, name, in);
+      H5Adelete(loc, name.c_str());
+      write_fixed_text(loc, name, text);
+    } else if (kind == H5T_INTEGER && (version < 2 || (root && name == "format_version"))) {
+      // Version 1 stored every count as a double.
+      const double v = root && name == "format_version" ? version : gr::h5::read_attr_double(loc, name, in);
+      H5Adelete(loc, name.c_str());
+      if (version < 2) gr::h5::write_attr(loc, name, v);
+      else gr::h5::write_count(loc, name, static_cast<long>(v));
+    }
+  }
+  if (H5Iget_type(loc) != H5I_GROUP && H5Iget_type(loc) != H5I_FILE) return;
+  H5G_info_t info;
+  H5Gget_info(loc, &info);
+  std::vector<std::string> children;
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    char buf[256];
+    H5Lget_name_by_idx(loc, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
+    children.push_back(buf);
+  }
+  for (const std::string& child : children) {
+    if (child == "omega" && H5Aexists(loc, "omega") <= 0) {  // /sweep/omega, new in version 3
+      H5Ldelete(loc, child.c_str(), H5P_DEFAULT);
+      continue;
+    }
+    hid_t object = H5Oopen(loc, child.c_str(), H5P_DEFAULT);
+    to_legacy(object, in, version);
+    H5Oclose(object);
+  }
+}
+
 // Opens a copy of in as out, read-write, on disk (the library's image of a
 // file open for writing has a wrong superblock checksum), and applies what.
 int damage(const std::string& in, const std::string& out, const std::string& what, const std::string& a,
@@ -275,6 +345,8 @@ int damage(const std::string& in, const std::string& out, const std::string& wha
       gr::h5::write_attr(loc, name, numbers);
     }
     H5Oclose(loc);
+  } else if (what == "legacy") {
+    to_legacy(file, in, std::atoi(a.c_str()));
   } else if (what == "drop") {
     if (H5Ldelete(file, a.c_str(), H5P_DEFAULT) < 0) throw gr::data_error(in, "no " + a);
   } else if (what == "element") {

@@ -87,6 +87,7 @@ gr::ToolSpec spec() {
       {"resume", 0, OptionKind::flag, "", "",
        "Go on from the checkpoint of an interrupted run of the same command, if there is one.", Bound::none},
       gr::output_option("the drive record"),
+      gr::compress_option("the record and its checkpoint"),
       gr::progress_option(),
       gr::quiet_option(),
   };
@@ -206,7 +207,7 @@ int main(int argc, char** argv) {
     gr::catch_interrupts();
     gr::Progress progress(tool.name, gr::progress_mode(args));
     auto keep = [&](const gr::DriveRecord& partial) {
-      if (!checkpoint.empty()) gr::write_atomic(checkpoint, gr::record_image(partial), true);
+      if (!checkpoint.empty()) gr::write_atomic(checkpoint, gr::record_image(partial, gr::compression_of(args)), true);
     };
     try {
       gr::run_sweep(record, loaded, ds, progress, keep);
@@ -221,7 +222,7 @@ int main(int argc, char** argv) {
                                              : " and kept in " + checkpoint + "; the same command with --resume goes on"));
     }
 
-    gr::write_outputs({{output, gr::record_image(record), true}},
+    gr::write_outputs({{output, gr::record_image(record, gr::compression_of(args)), true}},
                       checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
     if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), gr::sweep_summary(record, progress.elapsed()).c_str());
   });

@@ -40,6 +40,7 @@ gr::ToolSpec spec() {
        Bound::positive},
       gr::report_option(),
       gr::output_option("the loaded state"),
+      gr::compress_option("the state"),
       gr::progress_option(),
       gr::quiet_option(),
   };

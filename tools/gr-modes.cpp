@@ -73,6 +73,7 @@ gr::ToolSpec spec() {
       {"bins", 0, OptionKind::integer, "50", "N", "Bins of the density of states, from 0 to the largest omega.",
        Bound::positive},
       gr::output_option("the modes or the response table"),
+      gr::compress_option("the --vectors file"),
       gr::quiet_option(),
   };
   t.sections = {
@@ -183,13 +184,15 @@ int main(int argc, char** argv) {
       } catch (const std::invalid_argument& e) {
         throw gr::usage_error("--omega", e.what());
       }
-      for (const char* o : {"count", "near", "vectors", "dos", "bins", "shapes", "shape-count"})
+      for (const char* o : {"count", "near", "vectors", "compress", "dos", "bins", "shapes", "shape-count"})
         if (args.given(o)) throw gr::usage_error(std::string("--") + o, "is for the modes, not with --response");
     } else {
       for (const char* o : {"omega", "amplitude"})
         if (args.given(o)) throw gr::usage_error(std::string("--") + o, "is for --response");
     }
     if (args.given("near") && args.integer("count") == 0) throw gr::usage_error("--near", "needs --count");
+    if (args.flag("compress") && !args.has("vectors"))
+      throw gr::usage_error("--compress", "needs --vectors (the only HDF5 file gr-modes writes)");
 
     gr::State s = gr::load_state(args.input());
     s.history.push_back(gr::history_line(tool, args));
@@ -218,7 +221,7 @@ int main(int argc, char** argv) {
                        false});
     if (args.has("shapes"))
       files.push_back({args.text("shapes"), text(gr::shapes_table(s, L, m, args.integer("shape-count"))), false});
-    if (args.has("vectors")) files.push_back({args.text("vectors"), gr::modes_image(s, L, m, s.history), true});
+    if (args.has("vectors")) files.push_back({args.text("vectors"), gr::modes_image(s, L, m, s.history, gr::compression_of(args)), true});
     gr::write_outputs(files);
   });
 }

@@ -68,6 +68,7 @@ gr::ToolSpec spec() {
   for (auto& o : gr::model_options()) t.options.push_back(o);
   t.options.push_back(gr::report_option());
   t.options.push_back(gr::output_option("the state"));
+  t.options.push_back(gr::compress_option("the state"));
   t.options.push_back(gr::progress_option());
   t.options.push_back(gr::quiet_option());
   t.sections = {gr::summary_section(),
