@@ -31,7 +31,7 @@ override CPPFLAGS += -Ilib $(LIB_CPPFLAGS)
 LDLIBS = $(LIB_LDLIBS) -lboost_program_options -lm
 
 DEBIAN_PACKAGES = g++ make libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev \
-  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools python3-pandas man-db \
+  libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools python3-pandas python3-h5py man-db \
   clang libclang-rt-14-dev libspectra-dev
 
 # SANITIZE=1 builds everything with AddressSanitizer and
@@ -84,11 +84,11 @@ $(DEPS_OK):
 	  $(MAKE) --no-print-directory deps; fi
 	@rm -f build/.library-check; touch $@
 
-# The tests' tools (bats, gnuplot, h5dump, man, pandas), checked the same way.
+# The tests' tools (bats, gnuplot, h5dump, man, pandas, h5py), checked the same way.
 TEST_DEPS_OK = build/.test-deps-ok
 $(TEST_DEPS_OK): | $(DEPS_OK)
 	@if [ -z "$(NO_DEPS)" ] && ! { command -v bats && command -v gnuplot && command -v h5dump && command -v man && \
-	    /usr/bin/python3 -c 'import pandas' && [ -e /usr/lib/bats/bats-assert/load.bash ]; } > /dev/null 2>&1; then \
+	    /usr/bin/python3 -c 'import pandas, h5py' && [ -e /usr/lib/bats/bats-assert/load.bash ]; } > /dev/null 2>&1; then \
 	  $(MAKE) --no-print-directory deps; fi
 	@touch $@
 

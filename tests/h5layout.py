@@ -40,7 +40,7 @@ def main():
     path, pages = sys.argv[1], sys.argv[2:]
     documented = page_units(pages)
     faults = []
-    seen = {"datasets": 0, "physical": 0, "texts": 0, "counts": 0}
+    seen = {"datasets": 0, "attributes": 0}
 
     def unit_agrees(where, name, unit):
         if unit not in documented.get(name, set()):
@@ -50,19 +50,17 @@ def main():
         for name, value in obj.attrs.items():
             where = f"{obj.name} attribute {name}"
             kind = obj.attrs.get_id(name).dtype
+            seen["attributes"] += 1
             if kind.kind in ("S", "O", "U"):
-                seen["texts"] += 1
                 if not isinstance(value, str):
                     faults.append(f"{where}: {type(value).__name__}, not str")
                 elif h5py.check_string_dtype(kind) is None or h5py.check_string_dtype(kind).encoding != "utf-8" \
                         or h5py.check_string_dtype(kind).length is not None:
                     faults.append(f"{where}: not a variable-length UTF-8 string")
             elif name in COUNTS:
-                seen["counts"] += 1
                 if not numpy.issubdtype(kind, numpy.integer):
                     faults.append(f"{where}: a count stored as {kind}")
             elif numpy.issubdtype(kind, numpy.floating):
-                seen["physical"] += 1
                 unit = obj.attrs.get(name + "_units")
                 if not isinstance(unit, str) or not unit:
                     faults.append(f"{where}: no {name}_units text")
@@ -86,8 +84,8 @@ def main():
         f.visititems(visit)
     for fault in faults:
         print(f"{path}: {fault}")
-    # Something of each kind was looked at (a file with no attributes passes nothing).
-    print(" ".join(f"{k}={v}" for k, v in seen.items()))
+    # What it looked at, for a test to compare with h5dump's list.
+    print(f"datasets={seen['datasets']} attributes={seen['attributes']}")
     sys.exit(1 if faults else 0)
 
 
