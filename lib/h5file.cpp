@@ -138,12 +138,56 @@ H5File H5File::create() {
   return f;
 }
 
+namespace {
+
+uint64_t little_endian(const std::string& bytes, size_t at, int width) {
+  uint64_t v = 0;
+  for (int k = width - 1; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(bytes[at + static_cast<size_t>(k)]);
+  return v;
+}
+
+// Whether the global heap collections of an image, where the texts lie,
+// hang together. HDF5 keeps no checksum on them and (1.10) reads an
+// object's size and index as they stand: a damaged one makes it read past
+// its buffer. So every object must end inside its collection, the free
+// space fill the rest, and the indices be 1 .. n, each once (as a file
+// written in one go has them), so that a damaged index leaves a gap.
+bool heaps_intact(const std::string& bytes) {
+  static const std::string signature = "GCOL\x01";
+  for (size_t at = bytes.find(signature); at != std::string::npos; at = bytes.find(signature, at + 1)) {
+    if (bytes.size() - at < 16) return false;
+    const uint64_t size = little_endian(bytes, at + 8, 8);
+    if (size < 16 || size > bytes.size() - at) return false;
+    const size_t end = at + static_cast<size_t>(size);
+    std::vector<bool> seen;
+    size_t count = 0;
+    for (size_t p = at + 16; end - p >= 16;) {
+      const uint64_t index = little_endian(bytes, p, 2), length = little_endian(bytes, p + 8, 8);
+      if (index == 0) {  // free space, header included: the rest of the collection
+        if (length != end - p) return false;
+        break;
+      }
+      if (length > end - p - 16 || ((length + 7) & ~uint64_t{7}) > end - p - 16) return false;
+      if (seen.size() <= index) seen.resize(index + 1, false);
+      if (seen[index]) return false;
+      seen[index] = true;
+      ++count;
+      p += 16 + static_cast<size_t>((length + 7) & ~uint64_t{7});
+    }
+    if (seen.size() > count + 1) return false;  // an index above the count: a gap
+  }
+  return true;
+}
+
+}  // namespace
+
 H5File H5File::open_image(const std::string& bytes, const std::string& source) {
   silence_hdf5();
   static const char signature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
   if (bytes.empty()) throw data_error(source, "empty input, expected an HDF5 file");
   if (bytes.size() < 8 || std::memcmp(bytes.data(), signature, 8) != 0)
     throw data_error(source, "not an HDF5 file");
+  if (!heaps_intact(bytes)) throw data_error(source, "HDF5 file is damaged (its texts' global heap)");
   H5File f;
   f.source_ = source;
   // The core driver takes a copy of the image (H5LTopen_file_image leaks a

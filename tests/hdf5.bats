@@ -138,3 +138,16 @@ with open(sys.argv[1], "r+b") as f:
     diff <(h5dump -d /sweep/0000/top_force again.h5 | tail -n +2) <(h5dump -d /sweep/0000/top_force again$v.h5 | tail -n +2)
   done
 }
+
+@test "a damaged size or index in the texts' global heap (no checksum there) is an error, not a crash" {
+  gr-pack -q -n 20 --seed 3 -o s.h5
+  heap=$(grep -abo GCOL s.h5 | head -1 | cut -d: -f1)
+  # the first object's header follows the collection's 16: index (2 bytes), 6 more, size (8)
+  flip() { cp s.h5 "$1"; printf "$(printf '\\%03o' $(( $(od -An -tu1 -j "$2" -N1 s.h5) ^ $3 )))" | dd of="$1" bs=1 seek="$2" conv=notrunc status=none; }
+  flip size.h5 $((heap + 16 + 8 + 3)) 16
+  flip index.h5 $((heap + 16)) 4
+  for f in size index; do
+    fails 1 "^gr-load: $f.h5: HDF5 file is damaged \\(its texts' global heap\\)$" gr-load $f.h5 -o out.h5
+  done
+  gr-load -q s.h5 -o out.h5
+}
