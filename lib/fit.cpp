@@ -1,6 +1,7 @@
 #include "fit.hpp"
 
 #include <gsl/gsl_blas.h>
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_fit.h>
 #include <gsl/gsl_multifit_nlinear.h>
 
@@ -26,6 +27,7 @@ struct Points {
 };
 
 enum { P_OMEGA0, P_LEFT, P_RIGHT, P_HEIGHT, P_BASELINE, P_COUNT };
+static_assert(P_COUNT == peak_parameters);
 
 PeakFit from_parameters(const gsl_vector* p) {
   PeakFit f;
@@ -61,13 +63,39 @@ int jacobian(const gsl_vector* p, void* data, gsl_matrix* j) {
   }
   return GSL_SUCCESS;
 }
+// Whether sigma weights the points [a, b] (see Sigmas), and 1 / sigma^2
+// there, or 1 for an unweighted fit.
+bool weighted(const Sigmas& sigma, size_t a, size_t b) {
+  if (sigma.empty()) return false;
+  for (size_t i = a; i <= b; ++i)
+    if (!std::isfinite(sigma[i]) || !(sigma[i] > 0)) return false;
+  return true;
+}
+std::vector<double> weights(const Sigmas& sigma, size_t a, size_t b, bool use) {
+  std::vector<double> w(b - a + 1, 1.0);
+  if (use)
+    for (size_t i = a; i <= b; ++i) w[i - a] = 1 / (sigma[i] * sigma[i]);
+  return w;
+}
 
+// The factor of the covariance (J^T W J)^-1 that gives the parameters'
+// errors, from the sum of the weighted squared residuals (see Sigmas).
+struct ErrorScale {
+  double covariance, chi2_dof;
+};
+ErrorScale error_scale(double chi2, size_t points, size_t parameters, bool use) {
+  const double per_dof = points > parameters ? chi2 / static_cast<double>(points - parameters) : std::nan("");
+  if (!use) return {points > parameters ? per_dof : 0.0, std::nan("")};
+  return {1.0, per_dof};
+}
 
 }  // namespace
 
-PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, const std::string& source) {
+PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, const Sigmas& sigma,
+                 const std::string& source) {
   const size_t n = x.size();
   if (n < 6) throw data_error(source, "no peak resolved: " + std::to_string(n) + " points, at least 6 are needed");
+  if (!sigma.empty() && sigma.size() != n) throw std::invalid_argument("one sigma a point");
   for (size_t i = 0; i < n; ++i)
     if (!std::isfinite(x[i]) || !std::isfinite(y[i])) throw data_error(source, "a value is not finite");
   for (size_t i = 1; i < n; ++i)
@@ -108,7 +136,10 @@ PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, con
   double start[P_COUNT] = {x[top], std::max(x[top] - half_lo, 0.5 * spacing), std::max(half_hi - x[top], 0.5 * spacing),
                            y[top] - low, low};
   gsl_vector_view p0 = gsl_vector_view_array(start, P_COUNT);
-  gsl_multifit_nlinear_init(&p0.vector, &fdf, w);
+  const bool use = weighted(sigma, a, b);
+  std::vector<double> wts = weights(sigma, a, b, use);
+  gsl_vector_view wv = gsl_vector_view_array(wts.data(), m);
+  gsl_multifit_nlinear_winit(&p0.vector, &wv.vector, &fdf, w);
   int info = 0;
   const int status = gsl_multifit_nlinear_driver(500, 1e-10, 1e-10, 1e-10, nullptr, nullptr, &info, w);
 
@@ -123,9 +154,11 @@ PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, con
   gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
   double chi2 = 0;
   gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &chi2);
-  // Errors from the scatter about the fit (the data carry no error bars).
-  const double scale = m > P_COUNT ? chi2 / static_cast<double>(m - P_COUNT) : 0.0;
-  auto cov = [&](int i, int k) { return scale * gsl_matrix_get(covar, i, k); };
+  // The residuals and the Jacobian are weighted: covar is (J^T W J)^-1.
+  const ErrorScale scale = error_scale(chi2, m, P_COUNT, use);
+  f.weighted = use;
+  f.chi2_dof = scale.chi2_dof;
+  auto cov = [&](int i, int k) { return scale.covariance * gsl_matrix_get(covar, i, k); };
   f.omega0_err = std::sqrt(cov(P_OMEGA0, P_OMEGA0));
   f.width_err = std::sqrt(std::max(0.0, cov(P_LEFT, P_LEFT) + cov(P_RIGHT, P_RIGHT) + 2 * cov(P_LEFT, P_RIGHT)));
   const double cov_w0 = cov(P_OMEGA0, P_LEFT) + cov(P_OMEGA0, P_RIGHT);
@@ -143,9 +176,11 @@ PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, con
   return f;
 }
 
-PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y, const std::string& source) {
+PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y, const Sigmas& sigma,
+                          const std::string& source) {
   const size_t n = x.size();
   if (n < 3) throw data_error(source, "a power law needs at least 3 points, got " + std::to_string(n));
+  if (!sigma.empty() && sigma.size() != n) throw std::invalid_argument("one sigma a point");
   std::vector<double> lx(n), ly(n);
   for (size_t i = 0; i < n; ++i) {
     if (!(x[i] > 0) || !(y[i] > 0) || !std::isfinite(x[i]) || !std::isfinite(y[i]))
@@ -154,15 +189,54 @@ PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double
     lx[i] = std::log(x[i]);
     ly[i] = std::log(y[i]);
   }
-  double c0, c1, cov00, cov01, cov11, sumsq;
-  gsl_fit_linear(lx.data(), 1, ly.data(), 1, n, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  const bool use = weighted(sigma, 0, n - 1);
+  std::vector<double> w = weights(sigma, 0, n - 1, use);
+  for (size_t i = 0; i < n && use; ++i) w[i] *= y[i] * y[i];  // sigma of log y: sigma / y
+  double c0, c1, cov00, cov01, cov11, chi2;
+  gsl_fit_wlinear(lx.data(), 1, w.data(), 1, ly.data(), 1, n, &c0, &c1, &cov00, &cov01, &cov11, &chi2);
+  const ErrorScale scale = error_scale(chi2, n, power_law_parameters, use);
   PowerLawFit f;
   f.beta = c1;
-  f.beta_err = std::sqrt(cov11);
+  f.beta_err = std::sqrt(scale.covariance * cov11);
   f.c = std::exp(c0);
-  f.c_err = f.c * std::sqrt(cov00);
+  f.c_err = f.c * std::sqrt(scale.covariance * cov00);
   f.points = n;
+  f.weighted = use;
+  f.chi2_dof = scale.chi2_dof;
   return f;
+}
+
+namespace {
+
+Column chi2_column() {
+  return {"chi2_dof", "1",
+          "chi^2 per degree of freedom of a weighted fit (near 1 when the errors of Y describe its scatter); nan "
+          "when unweighted"};
+}
+
+}  // namespace
+
+std::string error_column(const Table& in, const std::string& y, const std::string& given) {
+  if (given == "none") return "";
+  if (!given.empty()) return given;
+  for (const char* suffix : {"_sem", "_err"})
+    if (in.has_column(y + suffix)) return y + suffix;
+  return "";
+}
+
+std::string errors_used(const std::string& column, bool weighted, double chi2_dof, size_t dof) {
+  if (column.empty()) return "unweighted (no errors of Y); errors from the scatter about the fit";
+  if (!weighted)
+    return "unweighted (" + column + " is not a finite positive number at every point fitted); errors from the "
+           "scatter about the fit";
+  std::string s = "weighted by 1 / " + column + "^2; errors from " + column + " (chi2_dof " +
+                  message_number(chi2_dof) + ", " + std::to_string(dof) + " degrees of freedom)";
+  const double q = gsl_cdf_chisq_Q(chi2_dof * static_cast<double>(dof), static_cast<double>(dof));
+  if (q < 1e-3)
+    s += "; the points scatter more than " + column + " says (chi^2 this large has probability " +
+         message_number(q) + "), or the model does not describe them: the errors are too small by about sqrt(" +
+         "chi2_dof) = " + message_number(std::sqrt(chi2_dof));
+  return s;
 }
 
 const Columns& peak_columns() {
@@ -180,6 +254,7 @@ const Columns& peak_columns() {
       {"lo", "X", "lowest X of the fitted window"},
       {"hi", "X", "highest X of the fitted window"},
       {"points", "1", "number of points fitted"},
+      chi2_column(),
   };
   return c;
 }
@@ -188,7 +263,7 @@ void add_peak_row(Table& t, const PeakFit& f) {
   t.add({{"omega0", f.omega0}, {"omega0_err", f.omega0_err}, {"width", f.width}, {"width_err", f.width_err},
          {"Q", f.q}, {"Q_err", f.q_err}, {"half_left", f.half_left}, {"half_right", f.half_right},
          {"height", f.height}, {"baseline", f.baseline}, {"lo", f.lo}, {"hi", f.hi},
-         {"points", static_cast<double>(f.points)}});
+         {"points", static_cast<double>(f.points)}, {"chi2_dof", f.chi2_dof}});
 }
 
 const Columns& power_law_columns() {
@@ -198,6 +273,7 @@ const Columns& power_law_columns() {
       {"c", "Y/X^beta", "prefactor c"},
       {"c_err", "Y/X^beta", "standard error of c"},
       {"points", "1", "number of points fitted"},
+      chi2_column(),
   };
   return c;
 }
@@ -212,7 +288,7 @@ void resolve_units(Table& t, const std::string& x_unit, const std::string& y_uni
 
 void add_power_law_row(Table& t, const PowerLawFit& f) {
   t.add({{"beta", f.beta}, {"beta_err", f.beta_err}, {"c", f.c}, {"c_err", f.c_err},
-         {"points", static_cast<double>(f.points)}});
+         {"points", static_cast<double>(f.points)}, {"chi2_dof", f.chi2_dof}});
 }
 
 }  // namespace gr

@@ -41,30 +41,70 @@ Spectrum power_spectrum(const std::vector<double>& samples, double interval) {
 
 namespace {
 
-// The spectra of the forces on the top and bottom walls at one frequency.
-std::pair<Spectrum, Spectrum> wall_spectra(const DriveRecord& r, const FrequencyRecord& f, int component) {
+// The spectra of the forces on the top and bottom walls at one frequency,
+// over the samples [begin, end).
+std::pair<Spectrum, Spectrum> wall_spectra(const DriveRecord& r, const FrequencyRecord& f, int component, size_t begin,
+                                           size_t end) {
   const double interval = 2 * M_PI / f.omega / static_cast<double>(r.samples_per_cycle);
-  return {power_spectrum(component == 0 ? f.top_x : f.top_y, interval),
-          power_spectrum(component == 0 ? f.bottom_x : f.bottom_y, interval)};
+  auto part = [&](const std::vector<double>& v) {
+    return std::vector<double>(v.begin() + static_cast<long>(begin), v.begin() + static_cast<long>(end));
+  };
+  return {power_spectrum(part(component == 0 ? f.top_x : f.top_y), interval),
+          power_spectrum(part(component == 0 ? f.bottom_x : f.bottom_y), interval)};
+}
+
+struct DriveLine {
+  double nu, s_top, s_bottom;
+  std::complex<double> x_top, x_bottom;
+};
+
+// The drive line of the samples [begin, end) of each wall force, which hold
+// `cycles` whole cycles: bin `cycles` of their spectra.
+DriveLine drive_line(const DriveRecord& r, const FrequencyRecord& f, int component, size_t begin, size_t end,
+                     long cycles) {
+  const auto [top, bottom] = wall_spectra(r, f, component, begin, end);
+  const size_t k = static_cast<size_t>(cycles);
+  if (k + 1 >= top.power.size()) throw std::invalid_argument("the drive line lies at or above the Nyquist frequency");
+  return {top.nu[k], top.power[k], bottom.power[k], top.coefficient[k], bottom.coefficient[k]};
 }
 
 }  // namespace
 
 Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int component) {
-  const auto [top, bottom] = wall_spectra(r, f, component);
-  const size_t k = static_cast<size_t>(r.cycles);
-  if (k + 1 >= top.power.size()) throw std::invalid_argument("the drive line lies at or above the Nyquist frequency");
+  const DriveLine line = drive_line(r, f, component, 0, f.top_y.size(), r.cycles);
   Transmission t;
   t.omega = f.omega;
-  t.nu = top.nu[k];
-  t.s_top = top.power[k];
-  t.s_bottom = bottom.power[k];
+  t.nu = line.nu;
+  t.s_top = line.s_top;
+  t.s_bottom = line.s_bottom;
   t.eta = t.s_bottom / t.s_top;
   if (!std::isfinite(t.eta))
     throw data_error("", "eta is not finite at omega = " + message_number(f.omega) +
                              ": no force on the top wall at the drive frequency");
-  t.phase = std::arg(bottom.coefficient[k] / top.coefficient[k]);
+  t.phase = std::arg(line.x_bottom / line.x_top);
   return t;
+}
+
+bool blocks_resolved(const DriveRecord& r, long blocks) { return blocks >= 2 && r.cycles >= 2 * blocks; }
+
+double eta_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
+  if (!blocks_resolved(r, blocks)) return std::nan("");
+  const size_t per_cycle = static_cast<size_t>(r.samples_per_cycle);
+  std::vector<double> etas;
+  for (long j = 0; j < blocks; ++j) {
+    // Block j: cycles floor(j C / B) to floor((j + 1) C / B), whole cycles.
+    const long c0 = j * r.cycles / blocks, c1 = (j + 1) * r.cycles / blocks;
+    const DriveLine line = drive_line(r, f, component, static_cast<size_t>(c0) * per_cycle,
+                                      static_cast<size_t>(c1) * per_cycle, c1 - c0);
+    const double eta = line.s_bottom / line.s_top;
+    if (!std::isfinite(eta)) return std::nan("");
+    etas.push_back(eta);
+  }
+  const double b = static_cast<double>(blocks);
+  double mean = 0, var = 0;
+  for (double e : etas) mean += e / b;
+  for (double e : etas) var += (e - mean) * (e - mean) / (b - 1);
+  return std::sqrt(var / b);
 }
 
 const Columns& transmission_columns() {
@@ -77,14 +117,18 @@ const Columns& transmission_columns() {
       {"phase", "rad", "phase of f_b relative to f_t at nu_d, in (-pi, pi]"},
       amplitude_column(),
       load_column(),
+      {"eta_sem", "1",
+       "standard error of eta: the standard deviation of eta over B contiguous blocks of whole measured cycles, "
+       "over sqrt(B) (--blocks); nan with fewer than 2 cycles a block, or where no cycles were measured"},
   };
   return c;
 }
 
-void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component) {
+void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
   const Transmission x = transmission(r, f, component);
   t.add({{"omega", x.omega}, {"nu", x.nu}, {"eta", x.eta}, {"S_t", x.s_top}, {"S_b", x.s_bottom},
-         {"phase", x.phase}, {"amplitude", r.amplitude}, {"p", r.state.piston.static_load}});
+         {"phase", x.phase}, {"amplitude", r.amplitude}, {"p", r.state.piston.static_load},
+         {"eta_sem", eta_standard_error(r, f, component, blocks)}});
 }
 
 const Columns& spectrum_columns() {
@@ -98,7 +142,7 @@ const Columns& spectrum_columns() {
 }
 
 void add_spectrum_rows(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component) {
-  const auto [top, bottom] = wall_spectra(r, f, component);
+  const auto [top, bottom] = wall_spectra(r, f, component, 0, f.top_y.size());
   for (size_t k = 0; k < top.nu.size(); ++k)
     t.add({{"omega", f.omega}, {"nu", top.nu[k]}, {"S_t", top.power[k]}, {"S_b", bottom.power[k]}});
 }

@@ -29,9 +29,26 @@ struct Transmission {
 // component: 0 for x, 1 for y.
 Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int component);
 
+// The standard error of eta from the spread of the measured cycles: they are
+// split into `blocks` contiguous blocks of whole cycles (floor(j C / B) to
+// floor((j + 1) C / B)), so that the drive line is bin (cycles of the block)
+// of each block's spectrum; eta is found in each block as in the whole, and
+// the standard error is that of the mean of the block values. To first order
+// in the noise the eta of the whole is that mean. nan unless
+// blocks_resolved (at least 2 blocks of at least 2 cycles each: a block of
+// one cycle puts the drive line next to the DC bin), or if a block's eta is
+// not finite.
+bool blocks_resolved(const DriveRecord& r, long blocks);
+double eta_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
+// Blocks of eta_sem unless told otherwise: 50 cycles (gr-drive's default)
+// give blocks of 5, long against the ring-down of a resonance with Q of a
+// few (Q / pi cycles), and the standard error itself to about 1 / sqrt(2 (B
+// - 1)), 24%.
+inline constexpr long default_blocks = 10;
+
 // gr-spectrum's table, one row per frequency of a record.
 const Columns& transmission_columns();
-void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component);
+void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
 // With --full, the whole spectra: one row per bin and frequency.
 const Columns& spectrum_columns();
 void add_spectrum_rows(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component);

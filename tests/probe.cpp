@@ -17,6 +17,22 @@
 //   gr-probe tones STATE OUT OMEGA AT PT AB PB   a drive record of known sinusoids:
 //       f_t = 0.005 + AT sin(w t + PT) + 0.3 AT sin(2 w t) + 0.1 AT cos(5 w t),
 //       f_b = 0.004 + AB sin(w t + PB) + 0.2 AB sin(3 w t), 50 cycles x 64 samples
+//   gr-probe noisy STATE OUT OMEGA AT AB SIGMA SEED COUNT CYCLES   COUNT
+//       frequencies OMEGA (1 + k / 1000), each CYCLES cycles x 16 samples of
+//       f_t = AT sin(w t) + n_t, f_b = AB sin(w t + 0.7) + n_b, n_t and n_b
+//       independent Gaussian white noise of standard deviation SIGMA (GSL's
+//       generator, seeded): eta = (AB / AT)^2 at each, with standard deviation
+//       eta sqrt(8 / n) sqrt(SIGMA^2 / AT^2 + SIGMA^2 / AB^2) for n samples
+//   gr-probe fits peak|power-law SEED COUNT SCALE [TABLE]   COUNT replicas of
+//       data of known truth and known Gaussian noise sigma (GSL's generator,
+//       seeded), each fitted by lib/fit weighted by SCALE sigma (the errors
+//       the table states): one line a replica, the two fitted parameters and
+//       their errors (omega0, width of a split Lorentzian with both half
+//       widths 0.009 at 0.0937, height 12 on 0.8, sampled every 0.002 from
+//       0.05 to 0.15, sigma = 0.1 + 0.03 y; or beta, c of y = 2.5 p^0.35 at
+//       p = 0.002 1.5^i, i < 8, sigma = y (0.01 + 0.005 i)); with TABLE, the
+//       first replica's table too (omega, eta, eta_sem or p, omega0,
+//       omega0_err) for gr-fit to fit
 //   gr-probe bumps STATE OUT X1 Y1 X2 Y2   a one-frequency record whose delta r_i
 //       are two Gaussian bumps (width 2, heights 1 and 0.7) on 0.01, at the grains
 //   gr-probe row CASE   a table of columns a, b, c and one row given by name
@@ -47,6 +63,7 @@
 #include "byte_stream.hpp"
 #include "drive.hpp"
 #include "error.hpp"
+#include "fit.hpp"
 #include "h5file.hpp"
 #include "integrator.hpp"
 #include "linearise.hpp"
@@ -192,10 +209,11 @@ int forces(gr::State s, unsigned long seed, double shift, double speed) {
   return 0;
 }
 
-int tones(const std::string& in, const std::string& out, double w, double at, double pt, double ab, double pb) {
-  gr::DriveRecord r;
-  r.state = gr::load_state(in);
-  r.complete = true;
+// A synthetic frequency of a record: samples of f_t = top(t) and f_b =
+// bottom(t) (y components; top first at each sample) over the record's
+// cycles, the grains at rest where the state has them.
+template <class Top, class Bottom>
+gr::FrequencyRecord synthetic(const gr::DriveRecord& r, double w, Top top, Bottom bottom) {
   gr::FrequencyRecord f;
   f.omega = w;
   f.steps_per_sample = 1;
@@ -206,18 +224,84 @@ int tones(const std::string& in, const std::string& out, double w, double at, do
     f.time.push_back(t);
     f.top_x.push_back(0.0);
     f.bottom_x.push_back(0.0);
-    f.top_y.push_back(0.005 + at * std::sin(w * t + pt) + 0.3 * at * std::sin(2 * w * t) + 0.1 * at * std::cos(5 * w * t));
-    f.bottom_y.push_back(0.004 + ab * std::sin(w * t + pb) + 0.2 * ab * std::sin(3 * w * t));
+    f.top_y.push_back(top(t));
+    f.bottom_y.push_back(bottom(t));
     f.piston_x.push_back(0.0);
     f.piston_y.push_back(0.0);
     f.contacts.push_back(4.0);
   }
-  const size_t n = r.state.size();
   f.mean_x = r.state.x;
   f.mean_y = r.state.y;
-  f.max_displacement.assign(n, 0.0);
-  r.sweep.push_back(f);
+  f.max_displacement.assign(r.state.size(), 0.0);
+  return f;
+}
+
+int tones(const std::string& in, const std::string& out, double w, double at, double pt, double ab, double pb) {
+  gr::DriveRecord r;
+  r.state = gr::load_state(in);
+  r.complete = true;
+  r.sweep.push_back(synthetic(
+      r, w,
+      [&](double t) { return 0.005 + at * std::sin(w * t + pt) + 0.3 * at * std::sin(2 * w * t) + 0.1 * at * std::cos(5 * w * t); },
+      [&](double t) { return 0.004 + ab * std::sin(w * t + pb) + 0.2 * ab * std::sin(3 * w * t); }));
   gr::write_atomic(out, gr::record_image(r), true);
+  return 0;
+}
+
+int noisy(const std::string& in, const std::string& out, double w0, double at, double ab, double sigma,
+          unsigned long seed, long count, long cycles) {
+  gr::DriveRecord r;
+  r.state = gr::load_state(in);
+  r.complete = true;
+  r.cycles = cycles;
+  r.samples_per_cycle = 16;
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, seed);
+  for (long k = 0; k < count; ++k) {
+    const double w = w0 * (1 + static_cast<double>(k) / 1000);
+    r.sweep.push_back(synthetic(
+        r, w, [&](double t) { return at * std::sin(w * t) + gsl_ran_gaussian(rng, sigma); },
+        [&](double t) { return ab * std::sin(w * t + 0.7) + gsl_ran_gaussian(rng, sigma); }));
+  }
+  gsl_rng_free(rng);
+  gr::write_atomic(out, gr::record_image(r), true);
+  return 0;
+}
+
+int fits(const std::string& kind, unsigned long seed, long count, double scale, const std::string& table) {
+  const bool peak = kind == "peak";
+  if (!peak && kind != "power-law") throw gr::usage_error("fits", "peak or power-law, got '" + kind + "'");
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, seed);
+  gr::PeakFit truth;
+  truth.omega0 = 0.0937;
+  truth.half_left = truth.half_right = 0.009;
+  truth.height = 12;
+  truth.baseline = 0.8;
+  for (long k = 0; k < count; ++k) {
+    std::vector<double> x, y, sigma, stated;
+    for (int i = 0; i < (peak ? 51 : 8); ++i) {
+      x.push_back(peak ? 0.05 + 0.002 * i : 0.002 * std::pow(1.5, i));
+      const double exact = peak ? gr::lorentzian(truth, x.back()) : 2.5 * std::pow(x.back(), 0.35);
+      sigma.push_back(peak ? 0.1 + 0.03 * exact : exact * (0.01 + 0.005 * i));
+      y.push_back(exact + gsl_ran_gaussian(rng, sigma.back()));
+      stated.push_back(scale * sigma.back());
+    }
+    if (k == 0 && !table.empty()) {
+      gr::Table t({{peak ? "omega" : "p", "", ""}, {peak ? "eta" : "omega0", "", ""},
+                   {peak ? "eta_sem" : "omega0_err", "", ""}});
+      for (size_t i = 0; i < x.size(); ++i) t.rows.push_back({x[i], y[i], stated[i]});
+      gr::write_atomic(table, gr::format_tsv(t), false);
+    }
+    if (peak) {
+      const gr::PeakFit f = gr::fit_peak(x, y, stated, "replica");
+      std::printf("%.17g\t%.17g\t%.17g\t%.17g\n", f.omega0, f.omega0_err, f.width, f.width_err);
+    } else {
+      const gr::PowerLawFit f = gr::fit_power_law(x, y, stated, "replica");
+      std::printf("%.17g\t%.17g\t%.17g\t%.17g\n", f.beta, f.beta_err, f.c, f.c_err);
+    }
+  }
+  gsl_rng_free(rng);
   return 0;
 }
 
@@ -400,6 +484,12 @@ int main(int argc, char** argv) {
     if (what == "tones" && argc == 9)
       return tones(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]),
                    std::atof(argv[8]));
+    if (what == "noisy" && argc == 11)
+      return noisy(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]),
+                   std::strtoul(argv[8], nullptr, 10), std::atol(argv[9]), std::atol(argv[10]));
+    if (what == "fits" && (argc == 6 || argc == 7))
+      return fits(argv[2], std::strtoul(argv[3], nullptr, 10), std::atol(argv[4]), std::atof(argv[5]),
+                  argc == 7 ? argv[6] : "");
     if (what == "bumps" && argc == 8)
       return bumps(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]));
     if (what == "damage" && (argc == 6 || argc == 7))

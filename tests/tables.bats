@@ -157,7 +157,8 @@ old_layout() {
   old_layout lorentz.tsv > old.tsv
   run gr-fit --peak old.tsv -o oldpeak.tsv
   assert_success
-  assert_output "gr-fit: old.tsv: warning: old table layout ('# name ...' header), read for this version only; write the names as a plain first line instead"
+  assert_output "gr-fit: old.tsv: warning: old table layout ('# name ...' header), read for this version only; write the names as a plain first line instead
+gr-fit: old.tsv: unweighted (no errors of Y); errors from the scatter about the fit"
   cmp <(data_of oldpeak.tsv) <(data_of peak.tsv)
   # gr-softspots --peak and gr-pack --import read it too.
   old_layout peak.tsv > oldfit.tsv

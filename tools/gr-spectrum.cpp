@@ -31,10 +31,22 @@ gr::ToolSpec spec() {
       "The component is y for a compressional record and x for a shear one, unless --component says "
       "otherwise. S(nu_k) = 2 |X_k|^2 / n^2 for n samples: a sine of amplitude a has power a^2 / 2 in its "
       "bin (the DC and Nyquist bins carry |X_k|^2 / n^2).",
+      "eta_sem, the standard error of eta, comes from the spread of the measured cycles: they are split into "
+      "B contiguous blocks of whole cycles (--blocks; block j holds cycles floor(j CYCLES / B) to "
+      "floor((j + 1) CYCLES / B), so the drive line is a bin of each block's spectrum too), eta is found in "
+      "each block as in the whole, and eta_sem is the standard deviation of the B values over sqrt(B). To "
+      "first order in the noise eta is the mean of the block values, so eta_sem is its standard error as "
+      "long as the blocks are independent: a block must be long against the correlation time of the "
+      "forces (the ring-down of the resonance, about Q / pi cycles). B = 10 splits gr-drive's default 50 "
+      "cycles into blocks of 5 and gives eta_sem to about 1 / sqrt(2 (B - 1)), 24%. A record of fewer than "
+      "2B cycles (a block needs 2, or its drive line lies next to the DC bin) gets eta_sem nan and a "
+      "warning.",
       "With --full it writes the whole spectra instead, one row per bin and frequency.", gr::table_format};
   t.options = {
       {"component", 0, OptionKind::text, "auto", "auto|x|y",
        "Force component analysed; auto: y when compressing, x when shearing.", Bound::none},
+      {"blocks", 0, OptionKind::integer, std::to_string(gr::default_blocks), "B",
+       "Blocks of cycles for eta_sem, at least 2.", Bound::positive},
       {"full", 0, OptionKind::flag, "", "", "Write whole spectra rather than the drive line.", Bound::none},
       gr::allow_incomplete_option(),
       gr::mix_option(),
@@ -58,6 +70,8 @@ int main(int argc, char** argv) {
     if (component != "auto" && component != "x" && component != "y")
       throw gr::usage_error("--component", "must be auto, x or y, got '" + component + "'");
     const bool full = args.flag("full");
+    const long blocks = args.integer("blocks");
+    if (blocks < 2) throw gr::usage_error("--blocks", "must be at least 2, got " + std::to_string(blocks));
     std::vector<std::string> inputs = args.inputs();
     if (inputs.empty()) inputs.push_back("-");
 
@@ -66,7 +80,13 @@ int main(int argc, char** argv) {
     for (const auto& path : inputs) {
       const gr::DriveRecord r = records.read(gr::H5File::read(path));
       const int c = component == "x" ? 0 : component == "y" ? 1 : (r.mode == "shear" ? 0 : 1);
-      for (const auto& f : r.sweep) (full ? gr::add_spectrum_rows : gr::add_transmission_row)(table, r, f, c);
+      if (!full && !gr::blocks_resolved(r, blocks) && !args.flag("quiet"))
+        std::cerr << tool.name << ": warning: " << path << ": " << r.cycles << " cycles make fewer than " << blocks
+                  << " blocks of 2: eta_sem is nan (record at least " << 2 * blocks << " cycles, or lower --blocks)\n";
+      for (const auto& f : r.sweep) {
+        if (full) gr::add_spectrum_rows(table, r, f, c);
+        else gr::add_transmission_row(table, r, f, c, blocks);
+      }
       table.add_history(r.history);
     }
     table.add_history({gr::history_line(tool, args)});
