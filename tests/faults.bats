@@ -216,7 +216,7 @@ print(pid, flush=True); time.sleep(60)' > zombie.pid &
   fails 1 '^gr-spectrum: part.h5: an incomplete record \(the checkpoint of an interrupted sweep\): resume it with gr-drive --resume, or read it anyway with --allow-incomplete$' gr-spectrum part.h5 -o eta.tsv
   fails 1 '^gr-contacts: part.h5: an incomplete record' gr-contacts part.h5 -o z.tsv
   fails 1 '^gr-softspots: part.h5: an incomplete record' gr-softspots part.h5 -o spots.tsv
-  run gr-spectrum --allow-incomplete part.h5 -o eta.tsv
+  run gr-spectrum --allow-incomplete --blocks 2 part.h5 -o eta.tsv   # 4 cycles: 2 blocks for eta_sem
   assert_success
   assert_output "gr-spectrum: part.h5: incomplete record (an interrupted sweep), 2 frequencies"
   gr-softspots -q --allow-incomplete part.h5 -o spots.tsv

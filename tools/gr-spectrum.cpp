@@ -77,12 +77,14 @@ int main(int argc, char** argv) {
 
     gr::Table table(full ? gr::spectrum_columns() : gr::transmission_columns());
     gr::SweepRecords records(args, tool.name);
+    std::vector<std::string> warnings;  // said once every record has been read
     for (const auto& path : inputs) {
       const gr::DriveRecord r = records.read(gr::H5File::read(path));
       const int c = component == "x" ? 0 : component == "y" ? 1 : (r.mode == "shear" ? 0 : 1);
-      if (!full && !gr::blocks_resolved(r, blocks) && !args.flag("quiet"))
-        std::cerr << tool.name << ": warning: " << path << ": " << r.cycles << " cycles make fewer than " << blocks
-                  << " blocks of 2: eta_sem is nan (record at least " << 2 * blocks << " cycles, or lower --blocks)\n";
+      if (!full && !gr::blocks_resolved(r, blocks))
+        warnings.push_back(path + ": " + std::to_string(r.cycles) + " cycles make fewer than " + std::to_string(blocks) +
+                           " blocks of 2: eta_sem is nan (record at least " + std::to_string(2 * blocks) +
+                           " cycles, or lower --blocks)");
       for (const auto& f : r.sweep) {
         if (full) gr::add_spectrum_rows(table, r, f, c);
         else gr::add_transmission_row(table, r, f, c, blocks);
@@ -90,6 +92,8 @@ int main(int argc, char** argv) {
       table.add_history(r.history);
     }
     table.add_history({gr::history_line(tool, args)});
+    if (!args.flag("quiet"))
+      for (const auto& w : warnings) std::cerr << tool.name << ": warning: " << w << "\n";
     table.sort_by(0);
     gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
   });
