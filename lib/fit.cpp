@@ -86,10 +86,15 @@ struct ErrorScale {
 ErrorScale error_scale(double chi2, size_t points, size_t parameters, bool use) {
   const double per_dof = points > parameters ? chi2 / static_cast<double>(points - parameters) : std::nan("");
   if (!use) return {points > parameters ? per_dof : 0.0, std::nan("")};
-  return {1.0, per_dof};
+  return {chi2_improbable(per_dof, points - parameters) ? per_dof : 1.0, per_dof};
 }
 
 }  // namespace
+
+bool chi2_improbable(double chi2_dof, size_t dof) {
+  return dof > 0 && std::isfinite(chi2_dof) &&
+         gsl_cdf_chisq_Q(chi2_dof * static_cast<double>(dof), static_cast<double>(dof)) < improbable_chi2;
+}
 
 PeakFit fit_peak(const std::vector<double>& x, const std::vector<double>& y, const Sigmas& sigma,
                  const std::string& source) {
@@ -229,14 +234,12 @@ std::string errors_used(const std::string& column, bool weighted, double chi2_do
   if (!weighted)
     return "unweighted (" + column + " is not a finite positive number at every point fitted); errors from the "
            "scatter about the fit";
-  std::string s = "weighted by 1 / " + column + "^2; errors from " + column + " (chi2_dof " +
-                  message_number(chi2_dof) + ", " + std::to_string(dof) + " degrees of freedom)";
-  const double q = gsl_cdf_chisq_Q(chi2_dof * static_cast<double>(dof), static_cast<double>(dof));
-  if (q < 1e-3)
-    s += "; the points scatter more than " + column + " says (chi^2 this large has probability " +
-         message_number(q) + "), or the model does not describe them: the errors are too small by about sqrt(" +
-         "chi2_dof) = " + message_number(std::sqrt(chi2_dof));
-  return s;
+  const std::string chi2 = "chi2_dof " + message_number(chi2_dof) + ", " + std::to_string(dof) + " degrees of freedom";
+  if (!chi2_improbable(chi2_dof, dof)) return "weighted by 1 / " + column + "^2; errors from " + column + " (" + chi2 + ")";
+  return "weighted by 1 / " + column + "^2; errors from the scatter about the fit, " + column + "'s scaled up by sqrt(" +
+         "chi2_dof) = " + message_number(std::sqrt(chi2_dof)) + " (" + chi2 + "; chi^2 this large has probability " +
+         message_number(gsl_cdf_chisq_Q(chi2_dof * static_cast<double>(dof), static_cast<double>(dof))) +
+         ": the points scatter more than " + column + " says, or the model does not describe them)";
 }
 
 const Columns& peak_columns() {

@@ -31,10 +31,16 @@ inline constexpr size_t peak_parameters = 5, power_law_parameters = 2;
 // is weighted (each point by 1 / sigma^2) when every point it fits has a
 // finite sigma > 0, and unweighted otherwise. Weighted, the errors of the
 // parameters are those the sigmas give, (J^T W J)^-1 unscaled, so that they
-// cover the truth at their stated rate when the sigmas are right; chi2_dof
-// says whether they are. Unweighted, the errors come from the scatter about
-// the fit.
+// cover the truth at their stated rate when the sigmas are right, unless
+// chi^2 rejects the sigmas (chi2_improbable): then the scatter about the fit
+// says they are too small, or the model does not describe the points, and
+// the errors are scaled up by sqrt(chi2_dof), to those of the scatter.
+// Unweighted, the errors come from the scatter about the fit.
 using Sigmas = std::vector<double>;
+// chi^2 = chi2_dof dof this large or larger has probability below
+// improbable_chi2 when the sigmas are right.
+inline constexpr double improbable_chi2 = 1e-3;
+bool chi2_improbable(double chi2_dof, size_t dof);
 
 // Fits around the maximum of y(x) (x rising): the contiguous points above a
 // quarter of the peak's height over the lowest value, one more on each side,
@@ -59,8 +65,8 @@ PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double
 // else the first of Y_sem and Y_err the table has ("" when neither).
 std::string error_column(const Table& in, const std::string& y, const std::string& given);
 // What a fit weighted by, in words, for standard error and the history:
-// column the error column ("" none), weighted whether the fit used it; with
-// a word of warning when chi^2 is improbably large (probability < 0.001).
+// column the error column ("" none), weighted whether the fit used it, and
+// whether chi^2 scaled its errors up.
 std::string errors_used(const std::string& column, bool weighted, double chi2_dof, size_t dof);
 
 // gr-fit's tables: one row of the fitted parameters. Units written "X" and

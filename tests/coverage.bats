@@ -3,7 +3,9 @@
 # truth and known Gaussian noise, over many replicas, the truth lies within
 # one stated error at the rate of a normal variable (68.3%) and within two at
 # 95.4%, to within three binomial standard deviations of those rates; and
-# errors scaled by 0.5 or 2 fail the same check.
+# errors scaled by 0.5 or 2 fail the same check. (gr-fit scales errors up
+# only where chi^2 has probability below 0.001: one replica in a thousand
+# when the stated errors are right.)
 load helpers
 
 # covers FILE COLUMN TRUTH ERROR_COLUMN P1 P2 [SCALE]: over the lines of FILE,
@@ -91,14 +93,20 @@ covers() {
   fails 1 "^gr-fit: table.tsv: no column 'spread'" gr-fit --peak --y-err spread table.tsv -o x.tsv
 }
 
-@test "gr-fit says when chi^2 is improbably large: the stated errors are too small" {
-  gr-probe fits peak 4 1 0.5 table.tsv > /dev/null
-  run gr-fit --peak table.tsv -o peak.tsv
-  assert_output --regexp 'the points scatter more than eta_sem says .*too small by about sqrt\(chi2_dof\)'
-  less_than 2.5 "$(col peak.tsv chi2_dof)"
-  gr-probe fits peak 4 1 1 table.tsv > /dev/null
-  run gr-fit --peak table.tsv -o peak.tsv
-  refute_output --partial 'scatter more'
+@test "gr-fit scales its errors up by sqrt(chi2_dof) where chi^2 rejects the stated errors, and says so" {
+  gr-probe fits peak 4 1 1 right.tsv > /dev/null
+  gr-probe fits peak 4 1 0.5 half.tsv > /dev/null   # the same points, errors stated half the noise
+  run gr-fit --peak right.tsv -o right-peak.tsv
+  refute_output --partial 'scaled up'
+  run gr-fit --peak half.tsv -o half-peak.tsv
+  assert_output --regexp "^gr-fit: half.tsv: weighted by 1 / eta_sem\^2; errors from the scatter about the fit, eta_sem's scaled up by sqrt\(chi2_dof\) = [0-9.]+ \(chi2_dof [0-9.]+, [0-9]+ degrees of freedom; chi\^2 this large has probability [0-9.e-]+: the points scatter more than eta_sem says, or the model does not describe them\)$"
+  grep -q "^# errors of gr-fit --peak: .*eta_sem's scaled up" half-peak.tsv
+  # The same fit; chi2_dof four times as large, and the error of the scatter:
+  # half the stated errors, times twice the root of chi2_dof.
+  close_to "$(col half-peak.tsv omega0)" "$(col right-peak.tsv omega0)" 1e-9
+  close_to "$(col half-peak.tsv chi2_dof)" "$(awk -v c="$(col right-peak.tsv chi2_dof)" 'BEGIN { print 4 * c }')" 1e-6
+  close_to "$(col half-peak.tsv omega0_err)" \
+    "$(awk -v e="$(col right-peak.tsv omega0_err)" -v c="$(col right-peak.tsv chi2_dof)" 'BEGIN { printf "%.12g", e * sqrt(c) }')" 1e-6
 }
 
 # The eta of a drive record of known sinusoids and white noise (gr-probe

@@ -40,9 +40,10 @@ gr::ToolSpec spec() {
       "has a finite sigma > 0: weighted least squares, by 1 / sigma^2. The standard errors are then those "
       "the sigmas give (the covariance (J^T W J)^-1, not scaled by the scatter), which cover the truth at "
       "their stated rate when the sigmas are right; chi2_dof, the chi^2 per degree of freedom, says whether "
-      "they are: near 1 within about sqrt(2 / dof). Well above 1, the points scatter more than their errors "
-      "say or the model does not describe them, and the errors are too small by about sqrt(chi2_dof); "
-      "gr-fit says so when chi^2 is that large with probability below 0.001. Otherwise (no such column, as "
+      "they are: near 1 within about sqrt(2 / dof). Where chi^2 is so large that it has probability below "
+      "0.001 with the sigmas right, the points scatter more than their errors say or the model does not "
+      "describe them: the errors are then scaled up by sqrt(chi2_dof), to those the scatter about the fit "
+      "gives, and gr-fit says so. Otherwise (no such column, as "
       "in tables of older gr-spectrum, or a sigma that is nan or 0, as in gr-modes --response) the fit is "
       "unweighted and the errors come from the scatter of the points about the fit; chi2_dof is nan. Which "
       "errors were used is said on standard error (unless --quiet) and in the history of the output.",

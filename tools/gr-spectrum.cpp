@@ -40,7 +40,9 @@ gr::ToolSpec spec() {
       "forces (the ring-down of the resonance, about Q / pi cycles). B = 10 splits gr-drive's default 50 "
       "cycles into blocks of 5 and gives eta_sem to about 1 / sqrt(2 (B - 1)), 24%. A record of fewer than "
       "2B cycles (a block needs 2, or its drive line lies next to the DC bin) gets eta_sem nan and a "
-      "warning.",
+      "warning. eta_sem is the statistical error of the measured window only: a slow drift of eta across "
+      "it, a transient not yet decayed, shows as a trend of the block values and is not covered (it moves "
+      "eta against a later window by more than eta_sem); a longer TRANSIENT of gr-drive removes it.",
       "With --full it writes the whole spectra instead, one row per bin and frequency.", gr::table_format};
   t.options = {
       {"component", 0, OptionKind::text, "auto", "auto|x|y",
