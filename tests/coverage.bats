@@ -90,6 +90,14 @@ covers() {
   "$ROOT/pipelines/tsv-awk" 'header { print $0 "\tsigma"; next } data { print $0 "\t" v("eta_sem") }' table.tsv > named.tsv
   gr-fit -q --peak --y-err sigma named.tsv -o named-peak.tsv
   [ "$(col named-peak.tsv omega0_err)" = "$(col weighted.tsv omega0_err)" ]
+  # Y_sem before Y_err: a column eta_err of other numbers is not taken.
+  "$ROOT/pipelines/tsv-awk" 'header { print $0 "\teta_err"; next } data { print $0 "\t1" }' table.tsv > both.tsv
+  gr-fit -q --peak both.tsv -o both-peak.tsv
+  [ "$(col both-peak.tsv omega0_err)" = "$(col weighted.tsv omega0_err)" ]
+  # --quiet: nothing said on standard error, the history still says it.
+  run gr-fit -q --peak table.tsv -o quiet.tsv
+  assert_output ""
+  grep -q '^# errors of gr-fit --peak: weighted by 1 / eta_sem^2' quiet.tsv
   fails 1 "^gr-fit: table.tsv: no column 'spread'" gr-fit --peak --y-err spread table.tsv -o x.tsv
 }
 

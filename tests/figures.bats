@@ -11,7 +11,7 @@ load helpers
   # Every eta table of a sweep: its columns, one row per frequency, finite.
   n=0
   for f in "$dir"/eta-*.tsv; do
-    [ "$(header "$f")" = "omega nu eta S_t S_b phase amplitude p" ]
+    [ "$(header "$f")" = "omega nu eta S_t S_b phase amplitude p eta_sem" ]
     [ "$(rows "$f")" -eq 10 ]
     all_finite "$f"
     n=$((n + 1))
@@ -51,7 +51,7 @@ is_png_pdf() {
   for k in 4 5 6 7; do is_png_pdf "$out/figure$k/figure$k"; done
   # Shear: the drive and the analysis along x.
   h5dump -a /mode "$out/figure4/sweep-0.5-3.0.h5" | grep -q '"shear"'
-  for f in "$out"/figure4/eta-*.tsv; do finite_table "$f" '^omega nu eta S_t S_b phase amplitude p$'; done
+  for f in "$out"/figure4/eta-*.tsv; do finite_table "$f" '^omega nu eta S_t S_b phase amplitude p eta_sem$'; done
   finite_table "$out/figure5/delta-omega0.tsv" '^p omega0_low omega0_low_err omega0_high omega0_high_err delta delta_err$'
   finite_table "$out/figure6/zc-vs-a-0.005.tsv" '^amplitude p omega0 z_c$'
   for f in "$out"/figure6/contacts-*.tsv; do finite_table "$f" '^omega z_mean z_min z_max amplitude p$'; done

@@ -197,7 +197,10 @@ chain_truth() {
   gr-modes -q --response -A 0.001 --omega 0.02:0.4:60 s.h5 > predicted.tsv
   [ "$(grep -v '^#' driven.tsv | head -1)" = "$(grep -v '^#' predicted.tsv | head -1)" ]
   [ "$(col predicted.tsv amplitude)" = 0.001 ] && [ "$(col predicted.tsv p)" = 0.01 ]
-  gr-fit --peak predicted.tsv > fit.tsv
+  # A prediction has no measured cycles: eta_sem nan, and gr-fit fits it unweighted.
+  [ "$(column predicted.tsv eta_sem | sort -u)" = nan ]
+  gr-fit --peak predicted.tsv 2> said.txt > fit.tsv
+  grep -q 'unweighted (eta_sem is not a finite positive number' said.txt
   less_than 0.02 "$(col fit.tsv omega0)" && less_than "$(col fit.tsv omega0)" 0.4
   # A scales the forces, not eta: ten times A, a hundred times S_t
   gr-modes -q --response -A 0.01 --omega 0.02:0.4:60 s.h5 > tenfold.tsv
