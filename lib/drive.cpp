@@ -101,6 +101,8 @@ FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progres
       dx[j * n + i] = static_cast<float>(s.x[i] - x0[i]);
       dy[j * n + i] = static_cast<float>(s.y[i] - y0[i]);
     }
+    if (ds.frame_every > 0 && (j + 1) % static_cast<size_t>(ds.frame_every) == 0)
+      ds.on_frame(frame_of(s, run.forces(), run.neighbours(), omega));
     check_interrupt(omega);
     if ((j + 1) % static_cast<size_t>(ds.samples) == 0) {
       check_bounded(s, true);

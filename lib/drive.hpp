@@ -5,6 +5,7 @@
 #include <functional>
 #include <vector>
 
+#include "frame.hpp"
 #include "progress.hpp"
 #include "record.hpp"
 #include "state.hpp"
@@ -25,6 +26,11 @@ struct DriveSettings {
   bool independent = false;  // every frequency from the input state
   double dt = 0.0;           // largest step; 0: the state's
   long steps_per_sample = 0; // > 0: exactly this many steps per sample, overriding dt
+  // Trajectories (gr-drive --trajectory): on_frame is called with the frame
+  // at the end of every frame_every-th sample of the measured cycles,
+  // counted from the first of each frequency; 0: never.
+  long frame_every = 0;
+  std::function<void(const Frame&)> on_frame;
 };
 
 // Refuses settings that cannot give a meaningful record for this state,

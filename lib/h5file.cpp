@@ -211,7 +211,11 @@ H5Id open_group(hid_t loc, const std::string& name, const std::string& source) {
   return g;
 }
 
-void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols) {
+namespace {
+
+// One dataset of rows x cols (cols == 0: 1-D), stored as file_type.
+void write_array(hid_t loc, const std::string& name, hid_t file_type, hid_t memory_type, const void* data,
+                 size_t rows, size_t cols) {
   hsize_t dims[2] = {rows, cols};
   H5Id space(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose);
   H5Id dcpl = dataset_properties();
@@ -220,10 +224,19 @@ void write_doubles(hid_t loc, const std::string& name, const double* data, size_
     H5Pset_chunk(dcpl.get(), cols ? 2 : 1, dims);
     H5Pset_fletcher32(dcpl.get());
   }
-  H5Id set(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-           H5Dclose);
-  if (!set.valid() || (rows > 0 && H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
+  H5Id set(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
+  if (!set.valid() || (rows > 0 && H5Dwrite(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
     throw std::runtime_error("cannot write dataset " + name);
+}
+
+}  // namespace
+
+void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols) {
+  write_array(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, rows, cols);
+}
+
+void write_longs(hid_t loc, const std::string& name, const long* data, size_t rows) {
+  write_array(loc, name, H5T_STD_I64LE, H5T_NATIVE_LONG, data, rows, 0);
 }
 
 void write_pairs(hid_t loc, const std::string& name, const std::vector<double>& a, const std::vector<double>& b) {

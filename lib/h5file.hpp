@@ -64,6 +64,8 @@ H5Id open_group(hid_t loc, const std::string& name, const std::string& source);
 
 // rows x cols doubles, row-major; cols == 0 writes a 1-D dataset of rows.
 void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols);
+// A 1-D dataset of 64-bit integers (indices, for readers that want integers).
+void write_longs(hid_t loc, const std::string& name, const long* data, size_t rows);
 // Reads a dataset, which must be 1-D of length rows (cols == 0) or rows x cols.
 std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t rows, size_t cols,
                                  const std::string& source);

@@ -1,5 +1,6 @@
 // gr-drive: sweep a sinusoidal piston drive across frequencies and record
 // the wall forces (the paper's measurement).
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -9,6 +10,8 @@
 #include "interrupt.hpp"
 #include "record.hpp"
 #include "state_io.hpp"
+#include "trajectory.hpp"
+#include "xdmf.hpp"
 #include "tool.hpp"
 
 namespace {
@@ -86,6 +89,13 @@ gr::ToolSpec spec() {
        Bound::none, gr::FileRole::output},
       {"resume", 0, OptionKind::flag, "", "",
        "Go on from the checkpoint of an interrupted run of the same command, if there is one.", Bound::none},
+      {"trajectory", 0, OptionKind::text, "", "FILE",
+       "Also write frames of the measured cycles to FILE (gr-trajectory(5)) and the XDMF sidecar that ParaView "
+       "opens beside it (FILE with its extension replaced by .xdmf); see TRAJECTORY.",
+       Bound::none, gr::FileRole::output},
+      {"every", 0, OptionKind::integer, "64", "K",
+       "With --trajectory: a frame at the end of every K-th sample of the measured cycles.", Bound::positive,
+       gr::FileRole::none, static_cast<double>(gr::max_samples)},
       gr::output_option("the drive record"),
       gr::progress_option(),
       gr::quiet_option(),
@@ -144,6 +154,19 @@ gr::ToolSpec spec() {
                   "cores, ran 30x slower than serial), the run goes on alone for a while and tries again later, "
                   "with the same results. Smaller packings run on one thread, and `make -j` runs sweeps side by "
                   "side instead."}},
+                {"Trajectory",
+                 {"With --trajectory FILE the sweep also keeps frames: at the end of every K-th sample (--every) "
+                  "of the measured cycles of each frequency, counted from the first measured sample of that "
+                  "frequency (so the transient gives none, and with K = SAMPLES one frame ends each cycle), each "
+                  "grain's position, velocity, contacts with other grains and the sum of the magnitudes of its "
+                  "contact forces (walls included), and the piston's position and velocity, at that instant. "
+                  "They go to FILE, an HDF5 file of layout gr-trajectory(5), one group per frame, with the state "
+                  "driven; the XDMF sidecar beside it (a Temporal collection of Polyvertex grids, the radius and "
+                  "the per-grain fields as point attributes) opens in ParaView (File, Open, the .xdmf, the "
+                  "XDMF reader; glyphs scaled by radius draw the grains). gr-export(1) writes the frames as "
+                  "extended XYZ for OVITO or ASE. The frames are held in memory, 48 bytes per grain and frame, "
+                  "and written with the record, all at once: an interrupted sweep writes no trajectory, and "
+                  "--trajectory does not combine with --resume (the checkpoint keeps no frames)."}},
                 {"Departures",
                  {"The paper does not say whether gravity stays on while driving; we follow gr-load(1), which "
                   "removes it by default so that p alone loads the packing. The A/10 convention is ours, chosen "
@@ -182,7 +205,15 @@ int main(int argc, char** argv) {
         args.has("checkpoint") ? args.text("checkpoint") : output == "-" ? "" : output + ".partial";
     if (args.flag("resume") && checkpoint.empty())
       throw gr::usage_error("--resume", "needs a checkpoint to go on from: give -o FILE or --checkpoint");
-    if (!checkpoint.empty()) gr::check_outputs({output, checkpoint}, args.input_files());
+    const std::string trajectory = args.has("trajectory") ? args.text("trajectory") : "";
+    if (trajectory == "-") throw gr::usage_error("--trajectory", "needs a file name (the XDMF sidecar points to it)");
+    if (!trajectory.empty() && args.flag("resume"))
+      throw gr::usage_error("--trajectory", "does not combine with --resume: a checkpoint keeps no frames");
+    if (args.given("every") && trajectory.empty()) throw gr::usage_error("--every", "needs --trajectory");
+    std::vector<std::string> outputs = {output};
+    for (const std::string& o : {checkpoint, trajectory, trajectory.empty() ? "" : gr::xdmf_path(trajectory)})
+      if (!o.empty()) outputs.push_back(o);
+    gr::check_outputs(outputs, args.input_files());
     const bool quiet = args.flag("quiet");
 
     gr::State loaded = gr::load_state(args.input());
@@ -192,6 +223,18 @@ int main(int argc, char** argv) {
                            "packing for part of each cycle\n",
                    tool.name.c_str(), gr::drive_force_per_amplitude * ds.amplitude, loaded.piston.static_load);
     loaded.history.push_back(gr::history_line(tool, args));
+    gr::Trajectory frames;
+    if (!trajectory.empty()) {
+      ds.frame_every = args.integer("every");
+      const double count = static_cast<double>(ds.omegas.size()) *
+                           std::floor(static_cast<double>(ds.cycles * ds.samples) / static_cast<double>(ds.frame_every));
+      if (gr::trajectory_bytes(count, static_cast<double>(loaded.size())) > 8e9)
+        throw gr::usage_error("--every", "the trajectory's " + gr::message_number(count) + " frames would need more than 8 GB");
+      ds.on_frame = [&](const gr::Frame& f) { frames.frames.push_back(f); };
+      frames.input = loaded;
+      frames.every = ds.frame_every;
+      frames.history = loaded.history;
+    }
 
     gr::DriveRecord record = gr::start_record(loaded, ds);
     if (args.flag("resume") && gr::file_exists(checkpoint)) {
@@ -218,11 +261,16 @@ int main(int argc, char** argv) {
       throw gr::Error(e.code(), "", e.what() + (": " + kept) +
                                         (checkpoint.empty() || record.sweep.empty()
                                              ? ", none kept"
-                                             : " and kept in " + checkpoint + "; the same command with --resume goes on"));
+                                             : " and kept in " + checkpoint + "; the same command with --resume" +
+                                                   (trajectory.empty() ? "" : " (and without --trajectory)") + " goes on"));
     }
 
-    gr::write_outputs({{output, gr::record_image(record), true}},
-                      checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
+    std::vector<gr::OutputFile> files = {{output, gr::record_image(record), true}};
+    if (!trajectory.empty()) {
+      files.push_back({trajectory, gr::trajectory_image(frames), true});
+      files.push_back({gr::xdmf_path(trajectory), gr::xdmf_text(frames, trajectory), false});
+    }
+    gr::write_outputs(files, checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
     if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), gr::sweep_summary(record, progress.elapsed()).c_str());
   });
 }
