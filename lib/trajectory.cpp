@@ -100,6 +100,15 @@ Trajectory read_trajectory(const H5File& file) {
   return t;
 }
 
+Trajectory frames_of(const H5File& file) {
+  if (file.format() == trajectory_format) return read_trajectory(file);
+  Trajectory t;
+  t.input = state_of(file);
+  t.history = t.input.history;
+  t.frames.push_back(frame_of(t.input));
+  return t;
+}
+
 State state_at(const State& s, const Frame& f) {
   State out = s;
   out.x = f.x;

@@ -26,6 +26,9 @@ struct Trajectory {
 std::string trajectory_image(const Trajectory& t);
 // Reads and validates a trajectory; source names it in errors.
 Trajectory read_trajectory(const H5File& file);
+// The frames of any file with grains: a trajectory's, or a state's (or a
+// drive record's /state) as one frame (lib/frame's one force evaluation).
+Trajectory frames_of(const H5File& file);
 
 // The name of frame k's group, e.g. "/frames/000012".
 std::string frame_group(size_t k);

@@ -11,9 +11,10 @@
 //   gr-probe steps STATE STEPS [OMEGA A [PARALLEL_MIN]]   microseconds per step,
 //       loaded piston (driven at OMEGA with amplitude A, the tools' A/10
 //       convention, if given; threads from PARALLEL_MIN grains up)
-//   gr-probe forces STATE SEED SHIFT SPEED   one force evaluation,
+//   gr-probe forces STATE SEED SHIFT SPEED [OUT]   one force evaluation,
 //       per grain, after moving the grains by Gaussian steps of scale SHIFT and
-//       setting Gaussian velocities and spins of scale SPEED (0: none)
+//       setting Gaussian velocities and spins of scale SPEED (0: none); the
+//       state so moved to OUT, if given (for gr-export to hand it to LAMMPS)
 //   gr-probe tones STATE OUT OMEGA AT PT AB PB   a drive record of known sinusoids:
 //       f_t = 0.005 + AT sin(w t + PT) + 0.3 AT sin(2 w t) + 0.1 AT cos(5 w t),
 //       f_b = 0.004 + AB sin(w t + PB) + 0.2 AB sin(3 w t), 50 cycles x 64 samples
@@ -171,8 +172,13 @@ int time_steps(gr::State s, long steps, double omega, double amplitude, long par
   return 0;
 }
 
-int forces(gr::State s, unsigned long seed, double shift, double speed) {
+int forces(gr::State s, unsigned long seed, double shift, double speed, const std::string& out) {
   perturb(s, seed, shift, speed);
+  if (!out.empty()) {
+    gr::H5File file = gr::H5File::create();
+    gr::write_state(file.id(), s);
+    gr::write_atomic(out, file.image(), true);
+  }
   gr::Neighbours nl(gr::default_skin);
   nl.build(s, true);
   gr::Forces f;
@@ -407,9 +413,9 @@ int main(int argc, char** argv) {
     if (what == "steps" && argc >= 4 && argc <= 7 && argc != 5)
       return time_steps(gr::load_state(argv[2]), std::atol(argv[3]), argc >= 6 ? std::atof(argv[4]) : 0.0,
                         argc >= 6 ? std::atof(argv[5]) : 0.0, argc == 7 ? std::atol(argv[6]) : -1);
-    if (what == "forces" && argc == 6)
+    if (what == "forces" && (argc == 6 || argc == 7))
       return forces(gr::load_state(argv[2]), std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]),
-                    std::atof(argv[5]));
+                    std::atof(argv[5]), argc == 7 ? argv[6] : "");
     if (what == "jacobian" && argc == 4) return jacobian(gr::load_state(argv[2]), argv[3]);
     std::cerr << "usage: see the comment at the top of tests/probe.cpp\n";
     return 2;

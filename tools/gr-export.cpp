@@ -1,0 +1,119 @@
+// gr-export: a state or trajectory in the formats of other programs:
+// extended XYZ (OVITO, ASE) and LAMMPS' data file with an input that
+// reproduces our forces.
+#include <cstdio>
+
+#include "byte_stream.hpp"
+#include "error.hpp"
+#include "extxyz.hpp"
+#include "lammps_data.hpp"
+#include "tool.hpp"
+#include "trajectory.hpp"
+
+namespace {
+
+gr::ToolSpec spec() {
+  using gr::Bound;
+  using gr::OptionKind;
+  gr::ToolSpec t;
+  t.name = "gr-export";
+  t.purpose = "write a state or trajectory as extended XYZ or as a LAMMPS data file and input";
+  t.synopsis = "[options] [STATE|RECORD|TRAJECTORY] [-o FILE]";
+  t.description = {
+      "gr-export reads a state (gr-state(5)), the final state of a drive record (gr-record(5)) or a trajectory "
+      "(gr-trajectory(5), from gr-drive --trajectory) and writes it for other programs.",
+      "--format xyz (the default) writes extended XYZ, which OVITO and ASE (ase.io.read) read: one block per "
+      "frame (every frame of a trajectory, or --frame K alone; a state is one frame), its second line "
+      "Lattice (the box from the walls to the piston, with its corner as Origin), Properties, Time, omega "
+      "(the drive frequency, 0 for a state) and piston (its x and y); then per grain: type (1, 2, ... by "
+      "ascending diameter), pos and velo (z = 0), radius, contacts (with other grains) and force (the sum of "
+      "the magnitudes of its contact forces, walls included). The contacts and forces of a state come from one "
+      "force evaluation of its model; those of a trajectory were taken during the drive.",
+      "--format lammps writes a LAMMPS data file (atom_style sphere: id type diameter density x y z, and the "
+      "Velocities, the spin as wz) of one state or frame (--frame K, default the last), and with --lammps-input "
+      "FILE the LAMMPS input that sets up our model and reads it: units lj, dimension 2, one atom type per "
+      "diameter, pair_style granular and the walls as wall/gran fixes, the coefficients chosen so that LAMMPS' "
+      "forces are ours (see LAMMPS). Append a run and a dump to it and run lmp -in FILE. The data file's title "
+      "line names the walls, so that gr-pack --import reads it back into the same box."};
+  t.options = {
+      {"format", 0, OptionKind::text, "xyz", "xyz|lammps", "Extended XYZ, or a LAMMPS data file.", Bound::none},
+      {"frame", 0, OptionKind::integer, "", "K",
+       "Only frame K of a trajectory (0 the first); default: all for xyz, the last for lammps.",
+       Bound::non_negative},
+      {"lammps-input", 0, OptionKind::text, "", "FILE",
+       "With --format lammps: also write the LAMMPS input for the data file to FILE; it reads the data file by "
+       "the name given to -o.",
+       Bound::none, gr::FileRole::output},
+      gr::output_option("the export"),
+      gr::quiet_option(),
+  };
+  t.sections = {
+      {"Lammps",
+       {"LAMMPS' granular hertz law is F = k_n sqrt(R_eff) delta^1.5 with R_eff = R_i R_j / (R_i + R_j), so each "
+        "pair of sizes has k_n = g / sqrt(R_eff). Its mass_velocity damping is -eta m_eff v_n, ours is -gamma_n "
+        "m_eff |r_ij| v_n with r_ij not a unit vector (gr-drive(1)), so eta = gamma_n (R_i + R_j): exact at "
+        "contact, off by delta / (R_i + R_j) (below 1e-2 in a loaded packing) while the grains overlap and move. "
+        "The tangential damping is linear_nohistory with x_gamma_t = gamma_s / gamma_n and mu = 1e10 (our "
+        "model has no Coulomb limit), on the surface velocities, spins included, as ours; a state made with "
+        "--tangential centre is refused (exit 1). Each wall is our image grain: a flat wall/gran with "
+        "k_n = 2^1.5 g / sqrt(R_i) and eta = 2 gamma_n R_i per size; gravity, when the state has any, is a "
+        "fix gravity. fix nve/sphere disc (I = m R^2 / 2, as ours) and enforce2d integrate, with the state's "
+        "step and our neighbour skin, 0.2.",
+        "At rest the forces agree to rounding: tests/exchange.bats runs LAMMPS for zero steps on an exported "
+        "packing and compares its forces with ours grain by grain (1e-6 of the mean force; bench/engine does "
+        "the same for 700 grains). What LAMMPS cannot hold: the piston is a wall at rest at its position "
+        "(LAMMPS' walls carry no mass and no load p), and nve/sphere evaluates the damping with the half-step "
+        "velocity, so a run drifts from ours at order dt.",
+        "LAMMPS takes a sphere's density per volume even in 2D; the data file gives 6 / (pi D), whose sphere "
+        "has our mass D^2, and the input sets the masses per type exactly."}}};
+  t.examples = {{"gr-export sweep-frames.h5 -o sweep.xyz", "The frames of gr-drive --trajectory, for OVITO."},
+                {"gr-export --format lammps loaded.h5 -o grains.data --lammps-input in.lmp",
+                 "A loaded packing for LAMMPS: echo 'run 1000' >> in.lmp; lmp -in in.lmp."}};
+  t.see_also = {"gr-drive(1)", "gr-pack(1)", "gr-trajectory(5)", "gr-state(5)"};
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const gr::ToolSpec tool = spec();
+  return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
+    const std::string format = args.text("format");
+    if (format != "xyz" && format != "lammps") throw gr::usage_error("--format", "must be xyz or lammps, got '" + format + "'");
+    const std::string output = args.text("output");
+    if (args.has("lammps-input") && format != "lammps") throw gr::usage_error("--lammps-input", "needs --format lammps");
+    if (args.has("lammps-input") && output == "-")
+      throw gr::usage_error("--lammps-input", "reads the data file by its name: give -o FILE");
+    const bool quiet = args.flag("quiet");
+
+    const gr::H5File file = gr::H5File::read(args.input());
+    gr::Trajectory t = gr::frames_of(file);
+    if (t.frames.empty()) throw gr::data_error(file.source(), "the trajectory holds no frames");
+    if (args.has("frame")) {
+      const long k = args.integer("frame");
+      if (k >= static_cast<long>(t.frames.size()))
+        throw gr::usage_error("--frame", std::to_string(k) + " is past the last frame, " + std::to_string(t.frames.size() - 1));
+      t.frames = {t.frames[static_cast<size_t>(k)]};
+    } else if (format == "lammps") {
+      t.frames = {t.frames.back()};
+    }
+
+    std::vector<gr::OutputFile> files;
+    if (format == "xyz") {
+      files.push_back({output, gr::extxyz(t.input, t.frames), false});
+    } else {
+      const gr::State s = gr::state_at(t.input, t.frames.front());
+      files.push_back({output, gr::lammps_data(s, file.source()), false});
+      if (args.has("lammps-input")) {
+        std::string input;
+        for (const auto& line : t.history) input += "# " + line + "\n";
+        input += "# " + gr::history_line(tool, args) + "\n" + gr::lammps_input(s, output);
+        files.push_back({args.text("lammps-input"), input, false});
+      }
+    }
+    gr::write_outputs(files);
+    if (!quiet)
+      std::fprintf(stderr, "%s: %zu frame%s of %zu grains as %s\n", tool.name.c_str(), t.frames.size(),
+                   t.frames.size() == 1 ? "" : "s", t.input.size(), format == "xyz" ? "extended XYZ" : "a LAMMPS data file");
+  });
+}
