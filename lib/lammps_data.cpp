@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "byte_stream.hpp"
 #include "error.hpp"
 
 namespace gr {
@@ -226,6 +227,11 @@ Table parse_lammps_data(const std::string& text, const std::string& source, Impo
   if (velocity.size() > atom.size() || std::any_of(velocity.begin(), velocity.end(), [&](const auto& e) { return !atom.count(e.first); }))
     throw data_error(source, "the Velocities section names an atom the Atoms section does not");
   return t;
+}
+
+Table read_import(const std::string& path, const std::string& tool, ImportBox& box) {
+  const std::string text = read_all(path), source = path == "-" ? "standard input" : path;
+  return is_lammps_data(text) ? parse_lammps_data(text, source, box) : table_of_text(text, source, tool);
 }
 
 }  // namespace gr

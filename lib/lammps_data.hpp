@@ -35,4 +35,8 @@ bool is_lammps_data(const std::string& text);
 // gets the walls of a gr-export title line unless already given.
 Table parse_lammps_data(const std::string& text, const std::string& source, ImportBox& box);
 
+// The grains gr-pack --import reads from path: a LAMMPS data file, or else
+// a table (lib/tsv).
+Table read_import(const std::string& path, const std::string& tool, ImportBox& box);
+
 }  // namespace gr

@@ -190,8 +190,11 @@ Table parse_tsv(const std::string& text, const std::string& source) {
 }
 
 Table read_table(const std::string& path, const std::string& tool) {
-  const std::string source = path == "-" ? "standard input" : path;
-  Table t = parse_tsv(read_all(path), source);
+  return table_of_text(read_all(path), path == "-" ? "standard input" : path, tool);
+}
+
+Table table_of_text(const std::string& text, const std::string& source, const std::string& tool) {
+  Table t = parse_tsv(text, source);
   if (t.old_layout)
     std::cerr << tool << ": " << source
               << ": warning: old table layout ('# name ...' header), read for this version only; "

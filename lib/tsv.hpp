@@ -66,6 +66,8 @@ Table parse_tsv(const std::string& text, const std::string& source);
 // Reads and parses path ("-": standard input), with a one-line warning on
 // standard error, naming tool and path, for the first layout.
 Table read_table(const std::string& path, const std::string& tool);
+// The same for text already read from source.
+Table table_of_text(const std::string& text, const std::string& source, const std::string& tool);
 
 // The layout, in words, for the man page of a tool that writes tables.
 extern const char* const table_format;

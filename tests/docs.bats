@@ -104,3 +104,14 @@ complete_words() {
   [ -z "$(complete_words gr-load -p '')" ]
   [ -z "$(complete_words gr-pack sw)" ]
 }
+
+@test "gr-trajectory(5) names every dataset and attribute a trajectory holds" {
+  gr-pack -q -n 10 | gr-load -q | gr-drive -q --omega 0.2 --cycles 2 --transient 1 --samples 8 --every 8 --trajectory t.h5 > /dev/null
+  names=$(h5dump -H t.h5 | sed -n 's/.*\(DATASET\|ATTRIBUTE\|GROUP\) "\([^"]*\)".*/\2/p' | sort -u)
+  [ -n "$names" ]
+  for name in $names; do
+    case "$name" in /|0000*) continue ;; esac
+    grep -q "$name" "$ROOT/man/gr-trajectory.5" || grep -q "$name" "$ROOT/man/gr-state.5" ||
+      { echo "'$name' is in neither gr-trajectory.5 nor gr-state.5" >&2; false; }
+  done
+}

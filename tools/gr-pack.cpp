@@ -4,6 +4,7 @@
 
 #include "byte_stream.hpp"
 #include "error.hpp"
+#include "lammps_data.hpp"
 #include "state_tool.hpp"
 #include "packing.hpp"
 #include "state_io.hpp"
@@ -36,7 +37,12 @@ gr::ToolSpec spec() {
       "With --import FILE the protocol is skipped: the grains are read from a table (a line of column names, "
       "then one line of numbers per grain; '#' lines are comments) with columns x, y and diameter "
       "(optionally vx, vy and spin) in any order, and the box is --box or the tightest box around the grains. "
-      "Gravity is then (0, -GRAVITY)."};
+      "Gravity is then (0, -GRAVITY).",
+      "FILE may also be a LAMMPS data file (recognised by its header line 'N atoms'): the Atoms section of "
+      "atom_style sphere (id type diameter density x y z), and Velocities if there are any (vx, vy and wz as "
+      "the spin), grains ordered by atom ID; other sections (Masses aside) are refused. The masses, inertia "
+      "and contact model are ours (the data file's densities and types are not read), and the box is --box, "
+      "else the walls named by the title line of a file written by gr-export(1), else the tightest box."};
   t.options = {
       {"grains", 'n', OptionKind::integer, "700", "N", "Number of grains.", Bound::positive, gr::FileRole::none,
        static_cast<double>(gr::max_grains)},
@@ -60,7 +66,7 @@ gr::ToolSpec spec() {
       {"ftol", 0, OptionKind::real, "1e-4", "TOL",
        "At rest when every grain's net force is below TOL times the mean grain-grain contact force.",
        Bound::positive},
-      {"import", 0, OptionKind::text, "", "FILE", "Read the grains from a TSV instead of pouring them.",
+      {"import", 0, OptionKind::text, "", "FILE", "Read the grains from a TSV or a LAMMPS data file instead of pouring them.",
        Bound::none, gr::FileRole::input},
       {"box", 0, OptionKind::text, "", "L,R,B,T",
        "With --import: left, right and bottom walls and the piston height.", Bound::none},
@@ -79,7 +85,7 @@ gr::ToolSpec spec() {
                 {"gr-pack -n 60 | gr-load -p 0.005 > loaded.h5", "A small packing, loaded, through a pipe."},
                 {"gr-pack --import column.tsv --box 0,1,0,10.2 --gravity 0 -o column.h5",
                  "An exact configuration from a table."}};
-  t.see_also = {"gr-load(1)", "gr-state(5)"};
+  t.see_also = {"gr-load(1)", "gr-export(1)", "gr-state(5)"};
   return t;
 }
 
@@ -106,7 +112,8 @@ int main(int argc, char** argv) {
       const std::string path = args.text("import");
       gr::ImportBox box = args.has("box") ? parse_box(args.text("box")) : gr::ImportBox{};
       model.gravity_y = -args.real("gravity");
-      s = gr::import_packing(gr::read_table(path, tool.name), path, box, model, args.real("piston-mass"));
+      const gr::Table grains = gr::read_import(path, tool.name, box);
+      s = gr::import_packing(grains, path, box, model, args.real("piston-mass"));
     } else {
       if (args.has("box")) throw gr::usage_error("--box", "needs --import");
       if (args.real("large-fraction") > 1) throw gr::usage_error("--large-fraction", "must be at most 1");
