@@ -32,7 +32,7 @@ LDLIBS = $(LIB_LDLIBS) -lboost_program_options -lm
 
 DEBIAN_PACKAGES = g++ make libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev \
   libboost-program-options-dev bats bats-support bats-assert gnuplot-nox hdf5-tools python3-pandas man-db \
-  clang libclang-rt-14-dev libspectra-dev
+  clang libclang-rt-14-dev libspectra-dev python3-meshio python3-h5py python3-ase lammps
 
 # SANITIZE=1 builds everything with AddressSanitizer and
 # UndefinedBehaviorSanitizer into build/san (tools in build/san/bin), and
@@ -84,11 +84,13 @@ $(DEPS_OK):
 	  $(MAKE) --no-print-directory deps; fi
 	@rm -f build/.library-check; touch $@
 
-# The tests' tools (bats, gnuplot, h5dump, man, pandas), checked the same way.
+# The tests' tools (bats, gnuplot, h5dump, man, pandas; meshio, h5py, ASE and
+# LAMMPS, the independent readers of tests/exchange.bats), checked the same way.
 TEST_DEPS_OK = build/.test-deps-ok
 $(TEST_DEPS_OK): | $(DEPS_OK)
 	@if [ -z "$(NO_DEPS)" ] && ! { command -v bats && command -v gnuplot && command -v h5dump && command -v man && \
-	    /usr/bin/python3 -c 'import pandas' && [ -e /usr/lib/bats/bats-assert/load.bash ]; } > /dev/null 2>&1; then \
+	    /usr/bin/python3 -c 'import pandas, meshio, h5py, ase' && command -v lmp && \
+	    [ -e /usr/lib/bats/bats-assert/load.bash ]; } > /dev/null 2>&1; then \
 	  $(MAKE) --no-print-directory deps; fi
 	@touch $@
 
