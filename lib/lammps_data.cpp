@@ -128,14 +128,8 @@ std::vector<std::string> words(const std::string& line) {
 }
 
 double to_number(const std::string& w, const std::string& source, size_t line) {
-  size_t used = 0;
   double v = 0;
-  try {
-    v = std::stod(w, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != w.size() || !std::isfinite(v))
+  if (!parse_number(w, v) || !std::isfinite(v))
     throw data_error(source, "line " + std::to_string(line) + ": '" + w + "' is not a number");
   return v;
 }

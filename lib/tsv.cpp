@@ -26,10 +26,8 @@ std::vector<std::string> words(const std::string& line) {
 }
 
 bool is_number(const std::string& w) {
-  errno = 0;
-  char* end = nullptr;
-  std::strtod(w.c_str(), &end);
-  return end != w.c_str() && *end == '\0' && errno != ERANGE;
+  double v;
+  return parse_number(w, v);
 }
 
 // "# units: omega [rad/t0] nu [1/t0] ..." -> unit of each named column.
@@ -99,6 +97,13 @@ void Table::sort_by(size_t c) {
                    [c](const std::vector<double>& a, const std::vector<double>& b) { return a[c] < b[c]; });
 }
 
+bool parse_number(const std::string& w, double& v) {
+  errno = 0;
+  char* end = nullptr;
+  v = std::strtod(w.c_str(), &end);
+  return end != w.c_str() && *end == '\0' && errno != ERANGE;
+}
+
 std::string format_tsv(const Table& t) {
   std::string s;
   for (std::string line : t.history) {
@@ -163,11 +168,8 @@ Table parse_tsv(const std::string& text, const std::string& source) {
     }
     std::vector<double> row;
     for (const std::string& w : fields) {
-      errno = 0;
-      char* end = nullptr;
-      double v = std::strtod(w.c_str(), &end);
-      if (end == w.c_str() || *end != '\0' || errno == ERANGE)
-        throw data_error(source, "line " + std::to_string(number) + ": '" + w + "' is not a number");
+      double v = 0;
+      if (!parse_number(w, v)) throw data_error(source, "line " + std::to_string(number) + ": '" + w + "' is not a number");
       row.push_back(v);
     }
     if (row.size() != t.columns.size())

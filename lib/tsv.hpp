@@ -58,6 +58,9 @@ struct Table {
   void sort_by(size_t column);
 };
 
+// A whole word as a number (strtod, in range); false when it is not one.
+bool parse_number(const std::string& w, double& v);
+
 std::string format_tsv(const Table& t);
 // Parses text; source names it in errors (line numbers included). The first
 // layout (no plain header line, the first comment line naming the columns)
