@@ -35,7 +35,7 @@ std::string trajectory_image(const Trajectory& t) {
       radius[i] = 0.5 * t.input.diameter[i];
       index[i] = static_cast<long>(i);
     }
-    h5::write_doubles(grains.get(), "radius", radius.data(), n, 0);
+    h5::write_doubles(grains.get(), "radius", radius.data(), n, 0, "a0");
     h5::write_longs(grains.get(), "index", index.data(), n);
   }
   std::vector<double> time(count), omega(count), px(count), py(count), pvx(count), pvy(count);
@@ -48,18 +48,18 @@ std::string trajectory_image(const Trajectory& t) {
     pvx[k] = f.piston_vx;
     pvy[k] = f.piston_vy;
   }
-  h5::write_doubles(root, "time", time.data(), count, 0);
-  h5::write_doubles(root, "omega", omega.data(), count, 0);
-  h5::write_pairs(root, "piston_position", px, py);
-  h5::write_pairs(root, "piston_velocity", pvx, pvy);
+  h5::write_doubles(root, "time", time.data(), count, 0, "t0");
+  h5::write_doubles(root, "omega", omega.data(), count, 0, "rad/t0");
+  h5::write_pairs(root, "piston_position", px, py, "a0");
+  h5::write_pairs(root, "piston_velocity", pvx, pvy, "a0/t0");
   H5Id frames = h5::create_group(root, "frames");
   for (size_t k = 0; k < count; ++k) {
     const Frame& f = t.frames[k];
     H5Id g = h5::create_group(root, frame_group(k));
-    h5::write_pairs(g.get(), "position", f.x, f.y);
-    h5::write_pairs(g.get(), "velocity", f.vx, f.vy);
-    h5::write_doubles(g.get(), "contacts", f.contacts.data(), n, 0);
-    h5::write_doubles(g.get(), "force", f.force.data(), n, 0);
+    h5::write_pairs(g.get(), "position", f.x, f.y, "a0");
+    h5::write_pairs(g.get(), "velocity", f.vx, f.vy, "a0/t0");
+    h5::write_doubles(g.get(), "contacts", f.contacts.data(), n, 0, "1");
+    h5::write_doubles(g.get(), "force", f.force.data(), n, 0, "f0");
   }
   return file.image();
 }

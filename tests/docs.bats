@@ -113,6 +113,7 @@ complete_words() {
   names=$(h5dump -H t.h5 | sed -n 's/.*\(DATASET\|ATTRIBUTE\|GROUP\) "\([^"]*\)".*/\2/p' | sort -u)
   [ -n "$names" ]
   for name in $names; do
+    name=${name%_units}
     case "$name" in /|0000*) continue ;; esac
     grep -q "$name" "$ROOT/man/gr-trajectory.5" || grep -q "$name" "$ROOT/man/gr-state.5" ||
       { echo "'$name' is in neither gr-trajectory.5 nor gr-state.5" >&2; false; }
