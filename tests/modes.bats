@@ -263,3 +263,46 @@ chain_truth() {
     close_to "$(col driven.tsv phase "$row")" "$(col predicted.tsv phase "$row")" 0.01
   done
 }
+
+# gr-drive --omega auto: N frequencies from 0.4 to 1.6 times the peak that
+# gr-modes --response predicts (here fitted on a grid of its own), the grid
+# in the record's history to 17 digits, and the driven peak inside the
+# window, away from its ends, at a small and at a paper amplitude.
+@test "gr-drive --omega auto:N sweeps N frequencies around the predicted peak, and the driven peak lies inside at A = 1e-5 and 0.025" {
+  gr-pack -q -n 60 --seed 1 | gr-load -q -p 0.005 > l.h5
+  w0=$(gr-modes -q --response --omega 0.02:0.4:77 l.h5 | gr-fit --peak | col /dev/stdin omega0)
+  for A in 1e-5 0.025; do
+    gr-drive -A "$A" --omega auto:13 --transient 10 --cycles 20 l.h5 -o sweep.h5 2> err.txt
+    grep -q '^gr-drive: --omega auto: the linear response predicts omega_0 = ' err.txt
+    gr-spectrum sweep.h5 > eta.tsv
+    [ "$(rows eta.tsv)" -eq 13 ]
+    close_to "$(col eta.tsv omega 1)" "$(awk -v w="$w0" 'BEGIN { print 0.4 * w }')" 0.01
+    close_to "$(col eta.tsv omega 13)" "$(awk -v w="$w0" 'BEGIN { print 1.6 * w }')" 0.01
+    # evenly spaced, and the grid the history names (gr-spectrum prints 12 digits)
+    column eta.tsv omega | awk 'NR > 1 { d = $1 - p; if (NR > 2 && (d - d0 > 1e-9 * $1 || d0 - d > 1e-9 * $1)) exit 1; d0 = d } { p = $1 }'
+    h5dump -a /history sweep.h5 | grep -o 'omega auto:13 = [^]]*' | sed 's/.*= //' | tr ',' '\n' > grid.txt
+    [ "$(wc -l < grid.txt)" -eq 13 ]
+    paste grid.txt <(column eta.tsv omega) | awk '{ d = $1 - $2; if (d < 0) d = -d; if (d > 1e-10 * $1) exit 1 }'
+    # the driven peak: fitted (gr-fit refuses a maximum at an end), inside the second to the twelfth frequency
+    peak=$(gr-fit --peak eta.tsv | col /dev/stdin omega0)
+    less_than "$(col eta.tsv omega 2)" "$peak"
+    less_than "$peak" "$(col eta.tsv omega 12)"
+  done
+  # --omega auto alone gives the documented default count, 31
+  gr-drive -q -A 1e-5 --omega auto --transient 0 --cycles 1 l.h5 | gr-spectrum > all.tsv
+  [ "$(rows all.tsv)" -eq 31 ]
+}
+
+@test "gr-drive --omega auto: bad forms are usage errors (exit 2); a state whose response has no peak is bad data (exit 1)" {
+  gr-pack -q -n 20 --seed 1 | gr-load -q -p 0.005 > l.h5
+  for form in auto:0 auto:x auto: auto:-3 auto:2.5 autox auto:13:log; do
+    fails 2 "^gr-drive: --omega: expected auto or auto:N, N from 1 to 100000, got '$form'\$" gr-drive -q --omega "$form" l.h5 -o out.h5
+  done
+  # two grains side by side between the floor and the piston: in shear their eta rises up to the contact frequency
+  printf 'x\ty\tdiameter\n0.5\t0.5\t1\n1.49\t0.5\t1\n' > two.tsv
+  gr-pack -q --import two.tsv --box 0,1.99,0,1 --gravity 0 -o two.h5
+  gr-load -q -p 0.005 two.h5 > two-l.h5
+  fails 1 '^gr-drive: two-l.h5: its linear response has no peak between omega = .* and .* \(the largest eta is at omega = .*\): no resonance to sweep around$' \
+    gr-drive -q --mode shear --omega auto:5 two-l.h5 -o out.h5
+  only_files l.h5 two.tsv two.h5 two-l.h5
+}

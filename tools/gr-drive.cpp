@@ -7,6 +7,7 @@
 #include "drive.hpp"
 #include "error.hpp"
 #include "interrupt.hpp"
+#include "predicted_peak.hpp"
 #include "record.hpp"
 #include "state_io.hpp"
 #include "tool.hpp"
@@ -59,8 +60,9 @@ gr::ToolSpec spec() {
       "the frequency (exit 3)."};
   t.options = {
       {"omega", 0, OptionKind::text, "", "LIST",
-       "Angular drive frequencies: w1,w2,... or START:STOP:COUNT (evenly spaced) or START:STOP:COUNT:log. "
-       "Required.",
+       "Angular drive frequencies: w1,w2,... or START:STOP:COUNT (evenly spaced) or START:STOP:COUNT:log, or "
+       "auto[:N]: N (default 31) evenly spaced from 0.4 to 1.6 times the omega_0 that the linear response of the "
+       "input state predicts (see AUTOMATIC WINDOW). Required.",
        Bound::none},
       {"amplitude", 'A', OptionKind::real, "0.025", "A", "Drive amplitude A; the force on the piston is A/10.",
        Bound::non_negative},
@@ -90,7 +92,27 @@ gr::ToolSpec spec() {
       gr::progress_option(),
       gr::quiet_option(),
   };
-  t.sections = {{"Noise",
+  t.sections = {{"Automatic window",
+                 {"With --omega auto[:N] the frequencies come from the state: the tool linearises it and solves its "
+                  "damped linear response to the drive, as gr-modes --response does (the same code; --mode shear "
+                  "gives the shear response), first at 81 frequencies log-spaced over the 4 decades below the "
+                  "contact frequency 2 pi / T of its stiffest contact, then at 41 evenly spaced over the two scan "
+                  "steps either side of the highest eta, and fits that peak as gr-fit --peak does: omega_0, the "
+                  "resonance at A -> 0. It sweeps N frequencies (default 31) evenly spaced from 0.4 omega_0 to "
+                  "1.6 omega_0, rising, and says so on standard error. A state whose response has no peak in "
+                  "the scan (the highest eta at one of its ends, a response that is not finite, no contact at "
+                  "all) is refused as bad data (exit 1), before any step. The grid swept is in the record's "
+                  "sweep_settings and, every omega to 17 digits, at the end of its history line; --resume "
+                  "computes it again from the same input state, so it resumes the same sweep.",
+                  "Why this width: a finite drive moves the peak, and by more than its width. In five 60-grain "
+                  "packings (seeds 1-5, p = 0.005) swept over this window (31 frequencies, the default cycles) at "
+                  "A = 1e-5, 0.01, 0.025 and 0.04, the driven eta was highest at a frequency between 0.60 and "
+                  "1.40 omega_0, and at both ends of the window below 0.78 of that highest value. Softer (a packing whose A = 0.025 peak "
+                  "lay at 0.6 omega_0) because the drive softens the contacts; harder (up to 1.4 omega_0) where "
+                  "the drive opens the nearly force-free contacts a loading leaves and the sweep measures a "
+                  "stiffer state than the one linearised (see gr-modes(1), AGAINST A DRIVEN SWEEP). A sweep "
+                  "that finds its peak at an end of the window needs a wider one, given as START:STOP:COUNT."}},
+                {"Noise",
                  {"Without gravity (gr-load's default) a driven packing keeps its rattlers and, at the paper's "
                   "amplitudes, is often chaotic or settles in one of several states: eta of one frequency then "
                   "depends on any small change of the run. Changing omega by 1e-6 of itself (a phase of 4e-4 "
@@ -151,7 +173,7 @@ gr::ToolSpec spec() {
   t.examples = {{"gr-drive -A 0.025 --omega 0.02:0.08:25 loaded.h5 -o sweep.h5", "A compressional sweep."},
                 {"gr-pack -n 60 | gr-load | gr-drive --omega 0.05:0.2:16 | gr-spectrum | gr-fit --peak",
                  "The whole measurement through pipes."}};
-  t.see_also = {"gr-load(1)", "gr-spectrum(1)", "gr-contacts(1)", "gr-record(5)"};
+  t.see_also = {"gr-load(1)", "gr-modes(1)", "gr-spectrum(1)", "gr-contacts(1)", "gr-record(5)"};
   return t;
 }
 
@@ -162,8 +184,10 @@ int main(int argc, char** argv) {
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
     gr::DriveSettings ds;
     if (!args.has("omega")) throw gr::usage_error("--omega", "is required: give the frequencies to sweep");
+    long auto_count = 0;
     try {
-      ds.omegas = gr::parse_frequencies(args.text("omega"));
+      auto_count = gr::parse_auto_count(args.text("omega"));
+      if (auto_count == 0) ds.omegas = gr::parse_frequencies(args.text("omega"));
     } catch (const std::invalid_argument& e) {
       throw gr::usage_error("--omega", e.what());
     }
@@ -186,12 +210,19 @@ int main(int argc, char** argv) {
     const bool quiet = args.flag("quiet");
 
     gr::State loaded = gr::load_state(args.input());
+    std::string history = gr::history_line(tool, args);
+    if (auto_count > 0) {
+      const gr::AutoSweep a = gr::auto_sweep(loaded, ds.shear, auto_count, args.input());
+      ds.omegas = a.omegas;
+      history += " " + a.history_note();
+      if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), a.summary().c_str());
+    }
     gr::check_settings(ds, loaded);
     if (!ds.shear && gr::drive_force_per_amplitude * ds.amplitude > loaded.piston.static_load && !quiet)
       std::fprintf(stderr, "%s: the drive force A/10 = %.4g exceeds the static load p = %.4g: the piston leaves the "
                            "packing for part of each cycle\n",
                    tool.name.c_str(), gr::drive_force_per_amplitude * ds.amplitude, loaded.piston.static_load);
-    loaded.history.push_back(gr::history_line(tool, args));
+    loaded.history.push_back(history);
 
     gr::DriveRecord record = gr::start_record(loaded, ds);
     if (args.flag("resume") && gr::file_exists(checkpoint)) {
