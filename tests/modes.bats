@@ -229,7 +229,7 @@ chain_truth() {
   only_files s.h5 bad.h5
 }
 
-@test "make modes: the figure as PNG and PDF, its tables with their columns and finite values, 4 shapes of N grains" {
+@test "make modes: the figure as PNG and PDF, its tables with their columns and finite values, the low modes' shapes, the localised modes and the soft spots" {
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} modes DEMO_N=60 DEMO_DIR="$BATS_TEST_TMPDIR/demo" MODES_DIR="$BATS_TEST_TMPDIR/modes" > make.log 2>&1 ||
     { cat make.log; false; }
   dir="$BATS_TEST_TMPDIR/modes"
@@ -238,13 +238,25 @@ chain_truth() {
   [ "$(grep -v '^#' "$dir/modes.tsv" | head -1 | tr '\t' ' ')" = "mode omega omega2 participation piston rotation drive top bottom" ]
   [ "$(grep -v '^#' "$dir/dos.tsv" | head -1 | tr '\t' ' ')" = "omega count dos" ]
   [ "$(grep -v '^#' "$dir/shapes.tsv" | head -1 | tr '\t' ' ')" = "mode omega i x y diameter dx dy" ]
-  [ "$(body "$dir/shapes.tsv" | wc -l)" -eq $((4 * 60 + 1)) ]
-  # the shapes are the 4 lowest modes above zero of the modes table
+  [ "$(header "$dir/localised.tsv")" = "i x y diameter share" ]
+  [ "$(header "$dir/spots.tsv")" = "x y delta_r omega amplitude p" ]
+  # the shapes are the N/5 = 12 lowest modes above zero of the modes table
+  [ "$(body "$dir/shapes.tsv" | wc -l)" -eq $((12 * 60 + 1)) ]
   [ "$(body "$dir/shapes.tsv" | awk 'NR > 1 { print $1 }' | uniq | tr '\n' ' ')" = \
-    "$(body "$dir/modes.tsv" | awk 'NR > 1 { v = $3 < 0 ? -$3 : $3; if (v > m) m = v; w[NR] = $3; k[NR] = $1 } END { for (r = 2; r <= NR && n < 4; r++) if (w[r] > 1e-7 * m) { printf "%s ", k[r]; n++ } }')" ]
-  for f in modes dos shapes; do
+    "$(body "$dir/modes.tsv" | awk 'NR > 1 { v = $3 < 0 ? -$3 : $3; if (v > m) m = v; w[NR] = $3; k[NR] = $1 } END { for (r = 2; r <= NR && n < 12; r++) if (w[r] > 1e-7 * m) { printf "%s ", k[r]; n++ } }')" ]
+  for f in modes dos shapes localised; do
     body "$dir/$f.tsv" | awk 'NR > 1 { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }'
   done
+  # the localised modes: the 5 of those 12 with the lowest participation ratio (from the modes table), and
+  # every grain's share of each mode's energy summing to 1 over the grains: to 5 in all
+  [ "$(grep '^# localised mode' "$dir/localised.tsv" | awk '{ sub(":", "", $4); print $4 }' | sort -n | tr '\n' ' ')" = \
+    "$(body "$dir/shapes.tsv" | awk 'NR > 1 { print $1 }' | uniq | awk 'NR == FNR { low[$1]; next } FNR > 1 && ($1 in low) { print $4, $1 }' - <(body "$dir/modes.tsv") | sort -g | head -5 | awk '{ print $2 }' | sort -n | tr '\n' ' ')" ]
+  [ "$(rows "$dir/localised.tsv")" -eq 60 ]
+  close_to "$(column "$dir/localised.tsv" share | awk '{ s += $1 } END { print s }')" 5 1e-4
+  # the soft spots of a sweep of the same loaded state around its predicted peak (--omega auto:9), at its largest eta
+  [ "$(gr-spectrum "$dir/sweep.h5" | rows /dev/stdin)" -eq 9 ]
+  [ "$(rows "$dir/spots.tsv")" -ge 1 ]
+  close_to "$(col "$dir/spots.tsv" omega)" "$(gr-spectrum "$dir/sweep.h5" | "$ROOT/pipelines/tsv-awk" 'data && v("eta") > m { m = v("eta"); w = v("omega") } END { print w }')" 1e-9
 }
 
 # Shear through the tangential damping alone: two grains side by side
