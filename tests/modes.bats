@@ -318,3 +318,24 @@ chain_truth() {
     gr-drive -q --mode shear --omega auto:5 two-l.h5 -o out.h5
   only_files l.h5 two.tsv two.h5 two-l.h5
 }
+
+# Which state a shear prediction linearises: the first shear cycles, even at
+# A = 1e-5, open weak contacts that the loading left (60 grains, seed 1: 98 + 24
+# contacts -> 96 + 23) and the piston slides; linearised about the state
+# they leave, the prediction is the driven sweep's; about the loaded state
+# it is not.
+@test "shear, 60 grains at A = 1e-5: linearised about the state after 10 shear cycles, eta within 2% and omega_0 within 0.5% of the driven sweep; about the loaded state not" {
+  gr-pack -q -n 60 --seed 1 | gr-load -q -p 0.005 > l.h5
+  gr-drive -q --mode shear -A 1e-5 --omega 0.05 --transient 0 --cycles 10 l.h5 -o settled.h5
+  gr-drive -q --mode shear -A 1e-5 --steps-per-sample 8 --transient 10 --cycles 20 --omega auto:13 settled.h5 | gr-spectrum > driven.tsv
+  w=$(column driven.tsv omega | paste -sd,)
+  gr-modes -q --mode shear --response -A 1e-5 --omega "$w" settled.h5 > predicted.tsv
+  gr-modes -q --mode shear --response -A 1e-5 --omega "$w" l.h5 > loaded.tsv
+  worst=0
+  for row in $(seq 1 13); do
+    close_to "$(col predicted.tsv eta "$row")" "$(col driven.tsv eta "$row")" 0.02
+    worst=$(awk -v a="$(col loaded.tsv eta "$row")" -v b="$(col driven.tsv eta "$row")" -v w="$worst" 'BEGIN { d = a / b - 1; if (d < 0) d = -d; print (d > w ? d : w) }')
+  done
+  close_to "$(gr-fit --peak predicted.tsv | col /dev/stdin omega0)" "$(gr-fit --peak driven.tsv | col /dev/stdin omega0)" 0.005
+  less_than 0.1 "$worst"
+}

@@ -111,7 +111,10 @@ gr::ToolSpec spec() {
                   "lay at 0.6 omega_0) because the drive softens the contacts; harder (up to 1.4 omega_0) where "
                   "the drive opens the nearly force-free contacts a loading leaves and the sweep measures a "
                   "stiffer state than the one linearised (see gr-modes(1), AGAINST A DRIVEN SWEEP). A sweep "
-                  "that finds its peak at an end of the window needs a wider one, given as START:STOP:COUNT."}},
+                  "that finds its peak at an end of the window needs a wider one, given as START:STOP:COUNT. In shear the "
+                  "loaded state's omega_0 lay 3% and 9% above the driven peak at A = 1e-5 (seeds 1 and 3): "
+                  "the first shear cycles open weak contacts; the state after ten of them predicts it to 0.2% "
+                  "(gr-modes(1), AGAINST A DRIVEN SWEEP)."}},
                 {"Noise",
                  {"Without gravity (gr-load's default) a driven packing keeps its rattlers and, at the paper's "
                   "amplitudes, is often chaotic or settles in one of several states: eta of one frequency then "

@@ -125,7 +125,17 @@ gr::ToolSpec spec() {
         "and the fitted omega_0 within 0.1% (tests/modes.bats). In the 700-grain demo packing (seed 1, "
         "p = 0.005) the prediction for the loaded state came within 3% of the driven eta at A = 1e-5 at every "
         "frequency and within 0.1% in omega_0; for the state after that sweep, within 0.6%. gr-drive's default "
-        "step leaves up to 1.5% in eta near the peak (see its TIME STEP)."}},
+        "step leaves up to 1.5% in eta near the peak (see its TIME STEP).",
+        "In shear the loaded state is further from the state a sweep measures, and a shear prediction "
+        "linearises the state after a few shear cycles. The first cycles of a shear drive at A = 1e-5 open more "
+        "of the weak contacts (a 60-grain packing, seed 1, p = 0.005: 98 grain and 24 wall contacts, 96 and 23 "
+        "after ten cycles, against 97 and 24 after ten compressional ones). Against a driven shear sweep from the "
+        "loaded state (A = 1e-5, 8 steps per sample, 13 frequencies around the peak), the prediction for the "
+        "loaded state missed eta by up to 36% (seed 1) and a factor 2 (seed 3), and omega_0 by +5% and +13%; "
+        "for the /state of a record of ten shear cycles at A = 1e-5 (gr-drive --mode shear -A 1e-5 --transient 0 "
+        "--cycles 10) it agreed within 0.23% and 0.64% at every frequency and 0.01% and 0.14% in omega_0 "
+        "(tests/modes.bats checks seed 1). gr-drive --omega auto linearises its input as given: give it that "
+        "state for a shear sweep."}},
       {"Speed",
        {"bench/modes measures the response of N = 700 at 200 frequencies, all modes of N = 700, and the "
         "response of a 10^4-grain packing at 36 frequencies."}}};
