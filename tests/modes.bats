@@ -300,6 +300,13 @@ chain_truth() {
     less_than "$(col eta.tsv omega 2)" "$peak"
     less_than "$peak" "$(col eta.tsv omega 12)"
   done
+  # the history's 17-digit grid, given as a list, sweeps the same record (settings, every number)
+  gr-drive -q -A 0.025 --omega auto:5 --transient 0 --cycles 2 l.h5 -o auto.h5
+  list=$(h5dump -a /history auto.h5 | grep -o 'omega auto:5 = [^]]*' | sed 's/.*= //')
+  [ "$(echo "$list" | tr , "\n" | wc -l)" -eq 5 ]
+  gr-drive -q -A 0.025 --omega "$list" --transient 0 --cycles 2 l.h5 -o list.h5
+  [ "$(h5dump -a /sweep_settings auto.h5 | grep '(0)')" = "$(h5dump -a /sweep_settings list.h5 | grep '(0)')" ]
+  [ "$(data_of <(gr-spectrum auto.h5))" = "$(data_of <(gr-spectrum list.h5))" ]
   # --omega auto alone gives the documented default count, 31
   gr-drive -q -A 1e-5 --omega auto --transient 0 --cycles 1 l.h5 | gr-spectrum > all.tsv
   [ "$(rows all.tsv)" -eq 31 ]
