@@ -14,7 +14,7 @@ namespace gr {
 // contact frequency 2 pi / T of the state's stiffest contact, then
 // refine_points evenly spaced over the two scan steps either side of the
 // scan's highest eta, fitted. Throws data_error naming source when the
-// response has no peak inside the scan (its highest eta at an end, or a
+// response has no peak inside the scan (its highest eta at or next to an end, or a
 // value not finite: no contact, a piston touching nothing).
 inline constexpr int scan_decades = 4, scan_per_decade = 20, refine_points = 41;
 PeakFit predicted_peak(const State& s, bool shear, const std::string& source);

@@ -100,7 +100,7 @@ gr::ToolSpec spec() {
                   "steps either side of the highest eta, and fits that peak as gr-fit --peak does: omega_0, the "
                   "resonance at A -> 0. It sweeps N frequencies (default 31) evenly spaced from 0.4 omega_0 to "
                   "1.6 omega_0, rising, and says so on standard error. A state whose response has no peak in "
-                  "the scan (the highest eta at one of its ends, a response that is not finite, no contact at "
+                  "the scan (the highest eta at or next to one of its ends, a response that is not finite, no contact at "
                   "all) is refused as bad data (exit 1), before any step. The grid swept is in the record's "
                   "sweep_settings and, every omega to 17 digits, at the end of its history line; --resume "
                   "computes it again from the same input state, so it resumes the same sweep.",
