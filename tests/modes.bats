@@ -232,7 +232,7 @@ chain_truth() {
   only_files s.h5 bad.h5
 }
 
-@test "make modes: the figure as PNG and PDF, its tables with their columns and finite values, 4 shapes of N grains" {
+@test "make modes: the figure as PNG and PDF, its tables with their columns and finite values, the low modes' shapes, the localised modes and the soft spots" {
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} modes DEMO_N=60 DEMO_DIR="$BATS_TEST_TMPDIR/demo" MODES_DIR="$BATS_TEST_TMPDIR/modes" > make.log 2>&1 ||
     { cat make.log; false; }
   dir="$BATS_TEST_TMPDIR/modes"
@@ -241,13 +241,25 @@ chain_truth() {
   [ "$(grep -v '^#' "$dir/modes.tsv" | head -1 | tr '\t' ' ')" = "mode omega omega2 participation piston rotation drive top bottom" ]
   [ "$(grep -v '^#' "$dir/dos.tsv" | head -1 | tr '\t' ' ')" = "omega count dos" ]
   [ "$(grep -v '^#' "$dir/shapes.tsv" | head -1 | tr '\t' ' ')" = "mode omega i x y diameter dx dy" ]
-  [ "$(body "$dir/shapes.tsv" | wc -l)" -eq $((4 * 60 + 1)) ]
-  # the shapes are the 4 lowest modes above zero of the modes table
+  [ "$(header "$dir/localised.tsv")" = "i x y diameter share" ]
+  [ "$(header "$dir/spots.tsv")" = "x y delta_r omega amplitude p" ]
+  # the shapes are the N/5 = 12 lowest modes above zero of the modes table
+  [ "$(body "$dir/shapes.tsv" | wc -l)" -eq $((12 * 60 + 1)) ]
   [ "$(body "$dir/shapes.tsv" | awk 'NR > 1 { print $1 }' | uniq | tr '\n' ' ')" = \
-    "$(body "$dir/modes.tsv" | awk 'NR > 1 { v = $3 < 0 ? -$3 : $3; if (v > m) m = v; w[NR] = $3; k[NR] = $1 } END { for (r = 2; r <= NR && n < 4; r++) if (w[r] > 1e-7 * m) { printf "%s ", k[r]; n++ } }')" ]
-  for f in modes dos shapes; do
+    "$(body "$dir/modes.tsv" | awk 'NR > 1 { v = $3 < 0 ? -$3 : $3; if (v > m) m = v; w[NR] = $3; k[NR] = $1 } END { for (r = 2; r <= NR && n < 12; r++) if (w[r] > 1e-7 * m) { printf "%s ", k[r]; n++ } }')" ]
+  for f in modes dos shapes localised; do
     body "$dir/$f.tsv" | awk 'NR > 1 { for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }'
   done
+  # the localised modes: the 5 of those 12 with the lowest participation ratio (from the modes table), and
+  # every grain's share of each mode's energy summing to 1 over the grains: to 5 in all
+  [ "$(grep '^# localised mode' "$dir/localised.tsv" | awk '{ sub(":", "", $4); print $4 }' | sort -n | tr '\n' ' ')" = \
+    "$(body "$dir/shapes.tsv" | awk 'NR > 1 { print $1 }' | uniq | awk 'NR == FNR { low[$1]; next } FNR > 1 && ($1 in low) { print $4, $1 }' - <(body "$dir/modes.tsv") | sort -g | head -5 | awk '{ print $2 }' | sort -n | tr '\n' ' ')" ]
+  [ "$(rows "$dir/localised.tsv")" -eq 60 ]
+  close_to "$(column "$dir/localised.tsv" share | awk '{ s += $1 } END { print s }')" 5 1e-4
+  # the soft spots of a sweep of the same loaded state around its predicted peak (--omega auto:9), at its largest eta
+  [ "$(gr-spectrum "$dir/sweep.h5" | rows /dev/stdin)" -eq 9 ]
+  [ "$(rows "$dir/spots.tsv")" -ge 1 ]
+  close_to "$(col "$dir/spots.tsv" omega)" "$(gr-spectrum "$dir/sweep.h5" | "$ROOT/pipelines/tsv-awk" 'data && v("eta") > m { m = v("eta"); w = v("omega") } END { print w }')" 1e-9
 }
 
 # Shear through the tangential damping alone: two grains side by side
@@ -265,4 +277,75 @@ chain_truth() {
     close_to "$(col driven.tsv S_t "$row")" "$(col predicted.tsv S_t "$row")" 0.01
     close_to "$(col driven.tsv phase "$row")" "$(col predicted.tsv phase "$row")" 0.01
   done
+}
+
+# gr-drive --omega auto: N frequencies from 0.4 to 1.6 times the peak that
+# gr-modes --response predicts (here fitted on a grid of its own), the grid
+# in the record's history to 17 digits, and the driven peak inside the
+# window, away from its ends, at a small and at a paper amplitude.
+@test "gr-drive --omega auto:N sweeps N frequencies around the predicted peak, and the driven peak lies inside at A = 1e-5 and 0.025" {
+  gr-pack -q -n 60 --seed 1 | gr-load -q -p 0.005 > l.h5
+  w0=$(gr-modes -q --response --omega 0.02:0.4:77 l.h5 | gr-fit --peak | col /dev/stdin omega0)
+  for A in 1e-5 0.025; do
+    gr-drive -A "$A" --omega auto:13 --transient 10 --cycles 20 l.h5 -o sweep.h5 2> err.txt
+    grep -q '^gr-drive: --omega auto: the linear response predicts omega_0 = ' err.txt
+    gr-spectrum sweep.h5 > eta.tsv
+    [ "$(rows eta.tsv)" -eq 13 ]
+    close_to "$(col eta.tsv omega 1)" "$(awk -v w="$w0" 'BEGIN { print 0.4 * w }')" 0.01
+    close_to "$(col eta.tsv omega 13)" "$(awk -v w="$w0" 'BEGIN { print 1.6 * w }')" 0.01
+    # evenly spaced, and the grid the history names (gr-spectrum prints 12 digits)
+    column eta.tsv omega | awk 'NR > 1 { d = $1 - p; if (NR > 2 && (d - d0 > 1e-9 * $1 || d0 - d > 1e-9 * $1)) exit 1; d0 = d } { p = $1 }'
+    h5dump -a /history sweep.h5 | grep -o 'omega auto:13 = [^]]*' | sed 's/.*= //' | tr ',' '\n' > grid.txt
+    [ "$(wc -l < grid.txt)" -eq 13 ]
+    paste grid.txt <(column eta.tsv omega) | awk '{ d = $1 - $2; if (d < 0) d = -d; if (d > 1e-10 * $1) exit 1 }'
+    # the driven peak: fitted (gr-fit refuses a maximum at an end), inside the second to the twelfth frequency
+    peak=$(gr-fit --peak eta.tsv | col /dev/stdin omega0)
+    less_than "$(col eta.tsv omega 2)" "$peak"
+    less_than "$peak" "$(col eta.tsv omega 12)"
+  done
+  # the history's 17-digit grid, given as a list, sweeps the same record (settings, every number)
+  gr-drive -q -A 0.025 --omega auto:5 --transient 0 --cycles 2 l.h5 -o auto.h5
+  list=$(h5dump -a /history auto.h5 | grep -o 'omega auto:5 = [^]]*' | sed 's/.*= //')
+  [ "$(echo "$list" | tr , "\n" | wc -l)" -eq 5 ]
+  gr-drive -q -A 0.025 --omega "$list" --transient 0 --cycles 2 l.h5 -o list.h5
+  [ "$(h5dump -a /sweep_settings auto.h5 | grep '(0)')" = "$(h5dump -a /sweep_settings list.h5 | grep '(0)')" ]
+  [ "$(data_of <(gr-spectrum auto.h5))" = "$(data_of <(gr-spectrum list.h5))" ]
+  # --omega auto alone gives the documented default count, 31
+  gr-drive -q -A 1e-5 --omega auto --transient 0 --cycles 1 l.h5 | gr-spectrum > all.tsv
+  [ "$(rows all.tsv)" -eq 31 ]
+}
+
+@test "gr-drive --omega auto: bad forms are usage errors (exit 2); a state whose response has no peak is bad data (exit 1)" {
+  gr-pack -q -n 20 --seed 1 | gr-load -q -p 0.005 > l.h5
+  for form in auto:0 auto:x auto: auto:-3 auto:2.5 autox auto:13:log; do
+    fails 2 "^gr-drive: --omega: expected auto or auto:N, N from 1 to 100000, got '$form'\$" gr-drive -q --omega "$form" l.h5 -o out.h5
+  done
+  # two grains side by side between the floor and the piston: in shear their eta rises up to the contact frequency
+  printf 'x\ty\tdiameter\n0.5\t0.5\t1\n1.49\t0.5\t1\n' > two.tsv
+  gr-pack -q --import two.tsv --box 0,1.99,0,1 --gravity 0 -o two.h5
+  gr-load -q -p 0.005 two.h5 > two-l.h5
+  fails 1 '^gr-drive: two-l.h5: its linear response has no peak between omega = .* and .* \(the largest eta is at omega = .*\): no resonance to sweep around$' \
+    gr-drive -q --mode shear --omega auto:5 two-l.h5 -o out.h5
+  only_files l.h5 two.tsv two.h5 two-l.h5
+}
+
+# Which state a shear prediction linearises: the first shear cycles, even at
+# A = 1e-5, open weak contacts that the loading left (60 grains, seed 1: 98 + 24
+# contacts -> 96 + 23) and the piston slides; linearised about the state
+# they leave, the prediction is the driven sweep's; about the loaded state
+# it is not.
+@test "shear, 60 grains at A = 1e-5: linearised about the state after 10 shear cycles, eta within 2% and omega_0 within 0.5% of the driven sweep; about the loaded state not" {
+  gr-pack -q -n 60 --seed 1 | gr-load -q -p 0.005 > l.h5
+  gr-drive -q --mode shear -A 1e-5 --omega 0.05 --transient 0 --cycles 10 l.h5 -o settled.h5
+  gr-drive -q --mode shear -A 1e-5 --steps-per-sample 8 --transient 10 --cycles 20 --omega auto:13 settled.h5 | gr-spectrum > driven.tsv
+  w=$(column driven.tsv omega | paste -sd,)
+  gr-modes -q --mode shear --response -A 1e-5 --omega "$w" settled.h5 > predicted.tsv
+  gr-modes -q --mode shear --response -A 1e-5 --omega "$w" l.h5 > loaded.tsv
+  worst=0
+  for row in $(seq 1 13); do
+    close_to "$(col predicted.tsv eta "$row")" "$(col driven.tsv eta "$row")" 0.02
+    worst=$(awk -v a="$(col loaded.tsv eta "$row")" -v b="$(col driven.tsv eta "$row")" -v w="$worst" 'BEGIN { d = a / b - 1; if (d < 0) d = -d; print (d > w ? d : w) }')
+  done
+  close_to "$(gr-fit --peak predicted.tsv | col /dev/stdin omega0)" "$(gr-fit --peak driven.tsv | col /dev/stdin omega0)" 0.005
+  less_than 0.1 "$worst"
 }
