@@ -242,7 +242,7 @@ chain_truth() {
   [ "$(grep -v '^#' "$dir/dos.tsv" | head -1 | tr '\t' ' ')" = "omega count dos" ]
   [ "$(grep -v '^#' "$dir/shapes.tsv" | head -1 | tr '\t' ' ')" = "mode omega i x y diameter dx dy" ]
   [ "$(header "$dir/localised.tsv")" = "i x y diameter share" ]
-  [ "$(header "$dir/spots.tsv")" = "x y delta_r omega amplitude p" ]
+  [ "$(header "$dir/spots.tsv")" = "x y delta_r prominence omega amplitude p" ]
   # the shapes are the N/5 = 12 lowest modes above zero of the modes table
   [ "$(body "$dir/shapes.tsv" | wc -l)" -eq $((12 * 60 + 1)) ]
   [ "$(body "$dir/shapes.tsv" | awk 'NR > 1 { print $1 }' | uniq | tr '\n' ' ')" = \
@@ -346,6 +346,7 @@ chain_truth() {
     close_to "$(col predicted.tsv eta "$row")" "$(col driven.tsv eta "$row")" 0.02
     worst=$(awk -v a="$(col loaded.tsv eta "$row")" -v b="$(col driven.tsv eta "$row")" -v w="$worst" 'BEGIN { d = a / b - 1; if (d < 0) d = -d; print (d > w ? d : w) }')
   done
-  close_to "$(gr-fit --peak predicted.tsv | col /dev/stdin omega0)" "$(gr-fit --peak driven.tsv | col /dev/stdin omega0)" 0.005
+  # the same fit of both: unweighted (the prediction has no eta_sem)
+  close_to "$(gr-fit --peak predicted.tsv | col /dev/stdin omega0)" "$(gr-fit --peak --y-err none driven.tsv | col /dev/stdin omega0)" 0.005
   less_than 0.1 "$worst"
 }
