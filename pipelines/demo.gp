@@ -1,21 +1,30 @@
-# eta(omega) of the demo sweep, the fitted Lorentzian, omega_0 marked, and
-# <Z_c> on the right axis. Called with dir, out (the file less .png), A, p, n
-# and tsv set (pipelines/demo.mk).
-set terminal pngcairo size 900,600 font ",12"
+# eta(omega) of the demo sweep with its fitted split Lorentzian and omega_0,
+# beside the linear response of the same loaded state (the A -> 0 limit,
+# gr-modes --response) with its omega_0, and <Z_c> on the right axis.
+# Called with dir, out (the file less .png), A, p, n and tsv set
+# (pipelines/demo.mk).
+load system("dirname '".ARG0."'")."/style.gp"
+set terminal pngcairo size 1000,750 font ",12"
 set output out.'.png'
 set datafile columnheaders
-column_of(f, name) = system(sprintf("%s 'data { print v(\"%s\"); exit }' %s", tsv, name, f))
-omega0 = real(column_of(dir.'/peak.tsv', "omega0"))
-err = real(column_of(dir.'/peak.tsv', "omega0_err"))
-set title sprintf("Compressional sweep: N = %s, p = %s, A = %s", n, p, A)
-set xlabel "{/Symbol w} (rad per time unit; g = 10, a_0 = 1, m_{small} = 1)"
-set ylabel "{/Symbol h} = S_b / S_t at the drive frequency"
-set y2label "<Z_c>"
+read(f, name) = (column_of(f, name) eq "nan") ? NaN : real(column_of(f, name))
+omega0 = read(dir.'/peak.tsv', "omega0"); err = read(dir.'/peak.tsv', "omega0_err")
+lin0 = read(dir.'/linear-peak.tsv', "omega0"); lin_err = read(dir.'/linear-peak.tsv', "omega0_err")
+c_eta = "#3b528b"; c_lin = "#21918c"; c_z = "#5ec962"
+set title sprintf("Compressional sweep: N = %s, p = %s, A = %s\n{/*0.8 %s}", n, p, A, L_units)
+set xlabel L_omega
+set ylabel L_eta
+set y2label L_zc
 set ytics nomirror
 set y2tics
-set arrow from omega0, graph 0 to omega0, graph 1 nohead dt 2 lc rgb "gray40"
-set label sprintf("{/Symbol w}_0 = %.4f ± %.1g", omega0, err) at omega0, graph 0.95 offset 1,0
-set key at graph 0.98, graph 0.62 right
-plot dir.'/eta.tsv' using "omega":"eta" with points pt 7 ps 1.2 lc rgb "#1f77b4" title "{/Symbol h} (gr-spectrum)", \
-     dir.'/curve.tsv' using "omega":"eta" with lines lw 2 lc rgb "#d62728" title "split Lorentzian fit (gr-fit --peak)", \
-     dir.'/contacts.tsv' using "omega":"z_mean" axes x1y2 with linespoints pt 6 lc rgb "#2ca02c" title "<Z_c> (gr-contacts)"
+set yrange [0:*]
+if (!is_nan(omega0)) { set arrow 1 from omega0, graph 0 to omega0, graph 1 nohead lw 1.5 lc rgb c_eta }
+if (!is_nan(lin0)) { set arrow 2 from lin0, graph 0 to lin0, graph 1 nohead dt 2 lw 1.5 lc rgb c_lin }
+set key outside below center Left reverse maxcols 2 font ",11"
+plot dir.'/eta.tsv' using "omega":"eta" with points pt 7 ps 1.2 lc rgb c_eta \
+       title sprintf("{/Symbol h} at A = %s (gr-spectrum)", A), \
+     dir.'/curve.tsv' using "omega":"eta" with lines lw 2 lc rgb c_eta \
+       title sprintf("split Lorentzian fit (gr-fit --peak): {/Symbol w}_0 = %s", pm(omega0, err)), \
+     dir.'/linear-eta.tsv' using "omega":"eta" with lines dt 2 lw 2 lc rgb c_lin \
+       title sprintf("linear response, A {/Symbol \256} 0 (gr-modes --response): {/Symbol w}_0 = %s", pm(lin0, lin_err)), \
+     dir.'/contacts.tsv' using "omega":"z_mean" axes x1y2 with linespoints pt 6 lc rgb c_z title "<Z_c> (gr-contacts), right axis"

@@ -31,9 +31,22 @@ $(DEMO_DIR)/contacts.tsv: $(DEMO_DIR)/sweep.h5 $(BIN)/gr-contacts
 $(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv $(BIN)/gr-fit
 	$(BIN)/gr-fit --peak $< --curve $(DEMO_DIR)/curve.tsv -o $@
 
-$(DEMO_DIR)/eta.png: $(PIPELINES)/demo.gp $(DEMO_DIR)/eta.tsv $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv
+# The linear response of the same loaded state (gr-modes --response), the
+# A -> 0 limit of the sweep, and its peak; at four times the sweep's
+# frequencies when DEMO_OMEGA is LO:HI:N[:log], else at the same.
+DEMO_LINEAR_OMEGA ?= $(shell echo '$(DEMO_OMEGA)' | awk -F: -v OFS=: 'NF >= 3 { $$3 = 4 * ($$3 - 1) + 1 } 1')
+
+$(DEMO_DIR)/linear-eta.tsv: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-modes
+	$(BIN)/gr-modes -q --response --omega $(DEMO_LINEAR_OMEGA) $< -o $@
+
+$(DEMO_DIR)/linear-peak.tsv: $(DEMO_DIR)/linear-eta.tsv $(BIN)/gr-fit
+	$(call fit_or_nan,$(BIN)/gr-fit --peak $<,--peak $<,no peak fitted to the linear response)
+
+$(DEMO_DIR)/eta.png: $(PIPELINES)/demo.gp $(PIPELINES)/style.gp $(DEMO_DIR)/eta.tsv $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv \
+  $(DEMO_DIR)/linear-eta.tsv $(DEMO_DIR)/linear-peak.tsv
 	gnuplot -e "dir='$(DEMO_DIR)'; out='$(DEMO_DIR)/eta.part'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'; tsv='$(TSV_AWK)'" $(PIPELINES)/demo.gp
 	mv -f $(DEMO_DIR)/eta.part.png $@
 
 demo: $(DEMO_DIR)/eta.png
 	@$(TSV_AWK) 'data { printf "omega_0 = %.5g +- %.2g (Q = %.3g) at p = $(DEMO_P), A = $(DEMO_A), N = $(DEMO_N); figure: $(DEMO_DIR)/eta.png\n", v("omega0"), v("omega0_err"), v("Q") }' $(DEMO_DIR)/peak.tsv
+	@$(TSV_AWK) 'data { printf "linear response (A -> 0, gr-modes --response): omega_0 = %.5g +- %.2g (Q = %.3g)\n", v("omega0"), v("omega0_err"), v("Q") }' $(DEMO_DIR)/linear-peak.tsv

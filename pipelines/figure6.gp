@@ -1,16 +1,36 @@
-# Figure 6 from pipelines/figure6.mk.
+# Figure 6 from pipelines/figure6.mk: (a) eta(omega) with the fitted curves
+# and omega_0, (b) <Z_c>(omega), at p = panel for each A; (c) <Z_c> at
+# omega_0 against A for each p. An A has one colour in every panel.
+load system("dirname '".ARG0."'")."/style.gp"
 set datafile columnheaders
+sweep(what, a) = sprintf("%s/%s-%s-%s.tsv", dir, what, panel, a)
+a_lo = list_min(alist); a_hi = list_max(alist)
+p_lo = list_min(plist); p_hi = list_max(plist)
+a_tics = ""; do for [a in alist] { a_tics = a_tics.(a_tics eq "" ? "" : ", ").sprintf("\"%s\" %s", a, a) }
+read(f, name) = (column_of(f, name) eq "nan") ? NaN : real(column_of(f, name))
+array W[words(alist)]; array WE[words(alist)]
+do for [i = 1:words(alist)] { W[i] = read(sweep("peak", word(alist, i)), "omega0"); WE[i] = read(sweep("peak", word(alist, i)), "omega0_err") }
+unset colorbox
 do for [term_name in "pngcairo pdfcairo"] {
-  if (term_name eq "pngcairo") { set terminal pngcairo size 1500,500 font ",11"; set output out.".png" }
-  else { set terminal pdfcairo size 15in,5in font ",11"; set output out.".pdf" }
-  set multiplot layout 1,3 title sprintf("Compressional driving: contacts (preset %s, N = %s)", preset, n)
-  set key top right font ",9"
-  set xlabel "{/Symbol w}"; set ylabel "{/Symbol h}"; set title "(a) {/Symbol h} vs {/Symbol w}, p = ".panel
-  plot for [a in alist] sprintf("%s/eta-%s-%s.tsv", dir, panel, a) using "omega":"eta" with linespoints pt 7 ps 0.5 title "A = ".a
-  set ylabel "<Z_c>"; set title "(b) <Z_c> vs {/Symbol w}, p = ".panel
-  plot for [a in alist] sprintf("%s/contacts-%s-%s.tsv", dir, panel, a) using "omega":"z_mean" with linespoints pt 7 ps 0.5 title "A = ".a
-  set xlabel "A"; set ylabel "<Z_c({/Symbol w}_0)>"; set title "(c) <Z_c> at {/Symbol w}_0 vs A"
-  plot for [p in plist] sprintf("%s/zc-vs-a-%s.tsv", dir, p) using "amplitude":"z_c" with linespoints pt 7 title "p = ".p
+  if (term_name eq "pngcairo") { set terminal pngcairo size 1500,600 font ",11"; set output out.".png" }
+  else { set terminal pdfcairo size 15in,6in font ",11"; set output out.".pdf" }
+  set multiplot layout 1,3 title sprintf("Compressional driving: contacts (preset %s, N = %s)\n{/*0.8 %s}", preset, n, L_units)
+  set key outside below center Left reverse font ",9"
+  set autoscale xy; set xtics autofreq
+  set xlabel L_omega; set ylabel L_eta; set title "(a) {/Symbol h}({/Symbol w}), p = ".panel.", fits and {/Symbol w}_0 ± error"
+  plot for [i = 1:words(alist)] sweep("eta", word(alist, i)) using "omega":"eta" with points pt 7 ps 0.6 \
+         lc palette frac hue(real(word(alist, i)), a_lo, a_hi) title sprintf("A = %s: {/Symbol w}_0 = %s", word(alist, i), pm(W[i], WE[i])), \
+       for [i = 1:words(alist)] sweep("curve", word(alist, i)) using "omega":"eta" with lines lw 1.5 \
+         lc palette frac hue(real(word(alist, i)), a_lo, a_hi) notitle, \
+       for [i = 1:words(alist)] sweep("peak", word(alist, i)) using "omega0":(column("baseline") + column("height")):"omega0_err" \
+         with xerrorbars pt 2 ps 1.5 lw 1.5 lc palette frac hue(real(word(alist, i)), a_lo, a_hi) notitle
+  set ylabel L_zc; set title "(b) <Z_c>({/Symbol w}), p = ".panel
+  plot for [i = 1:words(alist)] sweep("contacts", word(alist, i)) using "omega":"z_mean" with linespoints pt 7 ps 0.5 \
+         lc palette frac hue(real(word(alist, i)), a_lo, a_hi) title "A = ".word(alist, i)
+  set xlabel L_A; set ylabel "<Z_c({/Symbol w}_0)> [1]"; set title "(c) <Z_c> at {/Symbol w}_0 against A"
+  set xrange [a_lo - 0.1 * (a_hi - a_lo):a_hi + 0.1 * (a_hi - a_lo)]; eval sprintf("set xtics (%s)", a_tics)
+  plot for [p in plist] sprintf("%s/zc-vs-a-%s.tsv", dir, p) using "amplitude":"z_c" with linespoints pt 7 \
+         lc palette frac hue(real(p), p_lo, p_hi) title "p = ".p
   unset multiplot
   set output
 }

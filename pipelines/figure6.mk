@@ -12,7 +12,8 @@ $(figure6_DIR)/zc-vs-a-%.tsv: $$(foreach a,$$(figure6_A),$(figure6_DIR)/peak-$$*
 	      END { printf "%s\t%s\t%s\t%s\n", a, p, w, z }' $(figure6_DIR)/contacts-$*-$$a.tsv; \
 	  done; } $(TO_TARGET)
 
-figure6_DATA = $(foreach a,$(figure6_A),$(figure6_DIR)/eta-$(figure6_PANEL)-$a.tsv $(figure6_DIR)/contacts-$(figure6_PANEL)-$a.tsv) \
+figure6_DATA = $(foreach a,$(figure6_A),$(figure6_DIR)/eta-$(figure6_PANEL)-$a.tsv $(figure6_DIR)/curve-$(figure6_PANEL)-$a.tsv \
+                 $(figure6_DIR)/contacts-$(figure6_PANEL)-$a.tsv) \
                $(foreach p,$(figure6_P),$(figure6_DIR)/zc-vs-a-$p.tsv)
 
 $(eval $(call draw_figure,figure6,figure6,$(figure6_DATA),alist='$(figure6_A)'; plist='$(figure6_P)'; panel='$(figure6_PANEL)'))

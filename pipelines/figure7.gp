@@ -1,16 +1,28 @@
-# Figure 7 from pipelines/figure7.mk: delta r maps at omega_0 with soft spots.
+# Figure 7 from pipelines/figure7.mk: delta r maps at omega_0 with soft spots,
+# in one perceptual palette (viridis) on one colour scale for every panel (0
+# to the largest delta r of all maps), so that the colours compare across A.
+load system("dirname '".ARG0."'")."/style.gp"
 set datafile columnheaders
+map(a) = sprintf("%s/map-%s-%s.tsv", dir, panel, a)
+spots(a) = sprintf("%s/spots-%s-%s.tsv", dir, panel, a)
+maps = ""; do for [a in alist] { maps = maps." ".map(a) }
+top = range_of(maps, "delta_r", "")
+cb_max = top eq "" ? 1 : real(word(top, 2))
 do for [term_name in "pngcairo pdfcairo"] {
   if (term_name eq "pngcairo") { set terminal pngcairo size 1400,1000 font ",11"; set output out.".png" }
   else { set terminal pdfcairo size 14in,10in font ",11"; set output out.".pdf" }
-  set multiplot layout 2,2 title sprintf("Largest displacement {/Symbol d}r at {/Symbol w}_0, p = %s (preset %s, N = %s)", panel, preset, n)
-  set view map; set size ratio -1; set palette rgbformulae 33,13,10
-  set xlabel "x"; set ylabel "y"; set cblabel "{/Symbol d}r"
+  set multiplot layout 2,2 title sprintf("Largest displacement {/Symbol d}r at {/Symbol w}_0, p = %s (preset %s, N = %s)\n{/*0.8 %s}", \
+    panel, preset, n, L_units)
+  set view map; set size ratio -1
+  set cbrange [0:cb_max]
+  set xlabel L_x; set ylabel L_y; set cblabel "{/Symbol d}r [a_0]"
+  set key off
   do for [i = 1:words(alist)] {
     a = word(alist, i)
-    set title sprintf("(%c) A = %s", 96 + i, a)
-    splot sprintf("%s/map-%s-%s.tsv", dir, panel, a) using "x":"y":"delta_r" with pm3d notitle, \
-          sprintf("%s/spots-%s-%s.tsv", dir, panel, a) using "x":"y":"delta_r" with points pt 6 ps 2 lc rgb "black" title "soft spots"
+    count = system(sprintf("%s 'data { k++ } END { print k + 0 }' %s", tsv, spots(a)))
+    set title sprintf("(%c) A = %s: %s soft spots (circles, gr-softspots)", 96 + i, a, count)
+    splot map(a) using "x":"y":"delta_r" with pm3d notitle, \
+          spots(a) using "x":"y":"delta_r" with points pt 6 ps 2 lw 2 lc rgb "black" notitle
   }
   unset multiplot
   set output

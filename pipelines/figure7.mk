@@ -6,7 +6,7 @@ $(eval $(call study_rules,figure7,compress))
 figure7_DIR = $(STUDY)/figure7
 
 $(figure7_DIR)/spots-%.tsv $(figure7_DIR)/map-%.tsv &: $(figure7_DIR)/sweep-%.h5 $(figure7_DIR)/peak-%.tsv $(BIN)/gr-softspots
-	if [ "$$($(TSV_AWK) 'data { print v("omega0"); exit }' $(figure7_DIR)/peak-$*.tsv)" = nan ]; then sel=; else sel="--peak $(figure7_DIR)/peak-$*.tsv"; fi; \
+	if $(call peak_fitted,$(figure7_DIR)/peak-$*.tsv); then sel="--peak $(figure7_DIR)/peak-$*.tsv"; else sel=; fi; \
 	$(BIN)/gr-softspots -q $$sel --threshold $(figure7_THRESHOLD) --map $(figure7_DIR)/map-$*.tsv $< -o $(figure7_DIR)/spots-$*.tsv
 
 # The number of soft spots against A.

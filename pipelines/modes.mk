@@ -7,8 +7,8 @@ $(MODES_DIR)/modes.tsv: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-modes
 	@mkdir -p $(@D)
 	$(BIN)/gr-modes -q $< --dos $(MODES_DIR)/dos.tsv --shapes $(MODES_DIR)/shapes.tsv -o $@
 
-$(MODES_DIR)/modes.png: $(PIPELINES)/modes.gp $(MODES_DIR)/modes.tsv
-	gnuplot -e "dir='$(MODES_DIR)'; out='$(MODES_DIR)/modes.part'; p='$(DEMO_P)'; n='$(DEMO_N)'" $(PIPELINES)/modes.gp
+$(MODES_DIR)/modes.png: $(PIPELINES)/modes.gp $(PIPELINES)/style.gp $(MODES_DIR)/modes.tsv
+	gnuplot -e "dir='$(MODES_DIR)'; out='$(MODES_DIR)/modes.part'; p='$(DEMO_P)'; n='$(DEMO_N)'; tsv='$(TSV_AWK)'" $(PIPELINES)/modes.gp
 	mv -f $(MODES_DIR)/modes.part.pdf $(MODES_DIR)/modes.pdf && mv -f $(MODES_DIR)/modes.part.png $@
 
 .PHONY: modes

@@ -1,55 +1,101 @@
 # The four panels of figures 2 and 4 from the TSVs of pipelines/study.mk
 # (powerlaw_figure). Called with dir, name, out, heading, plist, pamps, alist,
-# apress, panel_a, panel_c, preset and n set.
+# apress, panel_a, panel_c, preset, n and tsv set.
 # Columns by name: tables through set datafile columnheaders, single values
 # through the awk helper tsv (pipelines/tsv-awk, given by make).
+# Each sweep's data, its fitted curve and omega_0 (with its error) in one
+# colour; the colour of a p (or an A) is the same in every panel; dashed in
+# panel (a), the linear response of the same loaded state (gr-modes
+# --response), the A -> 0 limit of the driven eta.
+load system("dirname '".ARG0."'")."/style.gp"
 set datafile columnheaders
-column_of(f, name) = system(sprintf("%s 'data { print v(\"%s\"); exit }' %s", tsv, name, f))
-beta(f) = real(column_of(f, "beta"))
-berr(f) = real(column_of(f, "beta_err"))
-coef(f) = real(column_of(f, "c"))
-ok(f) = column_of(f, "beta") ne "nan"
-eta(p, a) = sprintf("%s/eta-%s-%s.tsv", dir, p, a)
+sweep(what, p, a) = sprintf("%s/%s-%s-%s.tsv", dir, what, p, a)
+linear(what, p) = sprintf("%s/linear-%s-%s.tsv", dir, what, p)
+# One colour per value of p and of A across the figure.
+p_all = plist." ".apress
+a_all = alist." ".pamps." ".panel_a
+p_lo = list_min(p_all); p_hi = list_max(p_all)
+a_lo = list_min(a_all); a_hi = list_max(a_all)
+hue_p(p) = hue(real(p), p_lo, p_hi)
+hue_a(a) = hue(real(a), a_lo, a_hi)
 # The fits, read once (a function calling awk would run at every sample of a curve).
 array Bp[words(pamps)]; array Ep[words(pamps)]; array Cp[words(pamps)]
 array Ba[words(apress)]; array Ea[words(apress)]; array Ca[words(apress)]
+read(f, name) = (column_of(f, name) eq "nan") ? NaN : real(column_of(f, name))
 do for [i = 1:words(pamps)] {
   f = dir."/fit-p-".word(pamps, i).".tsv"
-  Bp[i] = ok(f) ? beta(f) : NaN; Ep[i] = ok(f) ? berr(f) : NaN; Cp[i] = ok(f) ? coef(f) : NaN
+  Bp[i] = read(f, "beta"); Ep[i] = read(f, "beta_err"); Cp[i] = read(f, "c")
 }
 do for [i = 1:words(apress)] {
   f = dir."/fit-a-".word(apress, i).".tsv"
-  Ba[i] = ok(f) ? beta(f) : NaN; Ea[i] = ok(f) ? berr(f) : NaN; Ca[i] = ok(f) ? coef(f) : NaN
+  Ba[i] = read(f, "beta"); Ea[i] = read(f, "beta_err"); Ca[i] = read(f, "c")
 }
-set xlabel "{/Symbol w}"
-set key outside right font ",9"
+# omega_0 of the sweeps of panels (a) and (c), and of the linear responses of (a).
+array Wa[words(plist)]; array WEa[words(plist)]; array La[words(plist)]; array LEa[words(plist)]
+array Wc[words(alist)]; array WEc[words(alist)]
+do for [i = 1:words(plist)] {
+  p = word(plist, i)
+  Wa[i] = read(sweep("peak", p, panel_a), "omega0"); WEa[i] = read(sweep("peak", p, panel_a), "omega0_err")
+  La[i] = read(linear("peak", p), "omega0"); LEa[i] = read(linear("peak", p), "omega0_err")
+}
+do for [i = 1:words(alist)] {
+  a = word(alist, i)
+  Wc[i] = read(sweep("peak", panel_c, a), "omega0"); WEc[i] = read(sweep("peak", panel_c, a), "omega0_err")
+}
+# The ranges of the log-log panels, from their data and errors.
+files_b = ""; do for [a in pamps] { files_b = files_b." ".dir."/omega0-vs-p-".a.".tsv" }
+files_d = ""; do for [p in apress] { files_d = files_d." ".dir."/omega0-vs-a-".p.".tsv" }
+yb = range_of(files_b, "omega0", "omega0_err"); yd = range_of(files_d, "omega0", "omega0_err")
+unset colorbox
+set key outside below center Left reverse maxcols 2 font ",9"
 do for [term_name in "pngcairo pdfcairo"] {
   if (term_name eq "pngcairo") {
-    set terminal pngcairo size 1400,1000 font ",11"; set output out.".png"
+    set terminal pngcairo size 1500,1200 font ",11"; set output out.".png"
   } else {
-    set terminal pdfcairo size 14in,10in font ",11"; set output out.".pdf"
+    set terminal pdfcairo size 15in,12in font ",11"; set output out.".pdf"
   }
-  set multiplot layout 2,2 title sprintf("%s (preset %s, N = %s)", heading, preset, n)
-  unset logscale
-  set xlabel "{/Symbol w}"; set ylabel "{/Symbol h}"
-  set title sprintf("(a) {/Symbol h} vs {/Symbol w}, A = %s, p from %s to %s", panel_a, word(plist, 1), word(plist, words(plist)))
-  plot for [p in plist] eta(p, panel_a) using "omega":"eta" with linespoints pt 7 ps 0.5 title "p = ".p
-  set logscale xy
-  set xlabel "p"; set ylabel "{/Symbol w}_0"
-  set title "(b) {/Symbol w}_0 vs p (log-log), fits {/Symbol w}_0 ∝ p^{/Symbol b}"
-  plot for [a in pamps] dir."/omega0-vs-p-".a.".tsv" using "p":"omega0":"omega0_err" with yerrorbars pt 7 title "A = ".a, \
-       for [i = 1:words(pamps)] Cp[i] * x ** Bp[i] \
-         with lines dt 2 title sprintf("A = %s: {/Symbol b} = %.2f ± %.2f", word(pamps, i), Bp[i], Ep[i])
-  unset logscale
-  set xlabel "{/Symbol w}"; set ylabel "{/Symbol h}"
-  set title sprintf("(c) {/Symbol h} vs {/Symbol w}, p = %s, A from %s to %s", panel_c, word(alist, 1), word(alist, words(alist)))
-  plot for [a in alist] eta(panel_c, a) using "omega":"eta" with linespoints pt 7 ps 0.5 title "A = ".a
-  set logscale xy
-  set xlabel "A"; set ylabel "{/Symbol w}_0"
-  set title "(d) {/Symbol w}_0 vs A (log-log), fits {/Symbol w}_0 ∝ A^{-{/Symbol b}}"
-  plot for [p in apress] dir."/omega0-vs-a-".p.".tsv" using "amplitude":"omega0":"omega0_err" with yerrorbars pt 7 title "p = ".p, \
-       for [i = 1:words(apress)] Ca[i] * x ** Ba[i] \
-         with lines dt 2 title sprintf("p = %s: {/Symbol b} = %.2f ± %.2f", word(apress, i), -Ba[i], Ea[i])
+  set multiplot layout 2,2 title sprintf("%s (preset %s, N = %s)\n{/*0.8 %s}", heading, preset, n, L_units)
+  unset logscale; set xtics autofreq; set ytics autofreq; set autoscale xy
+  set xlabel L_omega; set ylabel L_eta
+  set title sprintf("(a) {/Symbol h}({/Symbol w}) at A = %s; fits and {/Symbol w}_0 ± error; dashed: linear A {/Symbol \256} 0", panel_a)
+  plot for [i = 1:words(plist)] sweep("eta", word(plist, i), panel_a) using "omega":"eta" \
+         with points pt 7 ps 0.6 lc palette frac hue_p(word(plist, i)) \
+         title sprintf("p = %s: {/Symbol w}_0 = %s (A {/Symbol \256} 0: %s)", word(plist, i), pm(Wa[i], WEa[i]), pm(La[i], LEa[i])), \
+       for [i = 1:words(plist)] sweep("curve", word(plist, i), panel_a) using "omega":"eta" \
+         with lines lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
+       for [i = 1:words(plist)] linear("eta", word(plist, i)) using "omega":"eta" \
+         with lines dt 2 lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
+       for [i = 1:words(plist)] sweep("peak", word(plist, i), panel_a) using "omega0":(column("baseline") + column("height")):"omega0_err" \
+         with xerrorbars pt 2 ps 1.5 lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
+       NaN with lines lw 1.5 lc rgb "black" title "split Lorentzian fit (gr-fit --peak), × at {/Symbol w}_0", \
+       NaN with lines dt 2 lw 1.5 lc rgb "black" title "linear response, A {/Symbol \256} 0 (gr-modes --response)"
+  eval set_log_axis("x", p_lo, p_hi)
+  if (yb ne "") { eval set_log_axis("y", real(word(yb, 1)), real(word(yb, 2))) }
+  set xlabel L_p; set ylabel L_omega0
+  set title "(b) {/Symbol w}_0 against p (log-log), fits {/Symbol w}_0 ∝ p^{/Symbol b}"
+  plot for [i = 1:words(pamps)] dir."/omega0-vs-p-".word(pamps, i).".tsv" using "p":"omega0":"omega0_err" \
+         with yerrorbars pt 7 lc palette frac hue_a(word(pamps, i)) title "A = ".word(pamps, i), \
+       for [i = 1:words(pamps)] Cp[i] * x ** Bp[i] with lines lw 1.5 lc palette frac hue_a(word(pamps, i)) \
+         title is_nan(Bp[i]) ? sprintf("A = %s: no fit", word(pamps, i)) : sprintf("A = %s: {/Symbol b} = %s", word(pamps, i), pm(Bp[i], Ep[i]))
+  unset logscale; set xtics autofreq; set ytics autofreq; set autoscale xy
+  set xlabel L_omega; set ylabel L_eta
+  set title sprintf("(c) {/Symbol h}({/Symbol w}) at p = %s; fits and {/Symbol w}_0 ± error", panel_c)
+  plot for [i = 1:words(alist)] sweep("eta", panel_c, word(alist, i)) using "omega":"eta" \
+         with points pt 7 ps 0.6 lc palette frac hue_a(word(alist, i)) \
+         title sprintf("A = %s: {/Symbol w}_0 = %s", word(alist, i), pm(Wc[i], WEc[i])), \
+       for [i = 1:words(alist)] sweep("curve", panel_c, word(alist, i)) using "omega":"eta" \
+         with lines lw 1.5 lc palette frac hue_a(word(alist, i)) notitle, \
+       for [i = 1:words(alist)] sweep("peak", panel_c, word(alist, i)) using "omega0":(column("baseline") + column("height")):"omega0_err" \
+         with xerrorbars pt 2 ps 1.5 lw 1.5 lc palette frac hue_a(word(alist, i)) notitle, \
+       NaN with lines lw 1.5 lc rgb "black" title "split Lorentzian fit (gr-fit --peak), × at {/Symbol w}_0"
+  eval set_log_axis("x", list_min(alist), list_max(alist))
+  if (yd ne "") { eval set_log_axis("y", real(word(yd, 1)), real(word(yd, 2))) }
+  set xlabel L_A; set ylabel L_omega0
+  set title "(d) {/Symbol w}_0 against A (log-log), fits {/Symbol w}_0 ∝ A^{-{/Symbol b}}"
+  plot for [i = 1:words(apress)] dir."/omega0-vs-a-".word(apress, i).".tsv" using "amplitude":"omega0":"omega0_err" \
+         with yerrorbars pt 7 lc palette frac hue_p(word(apress, i)) title "p = ".word(apress, i), \
+       for [i = 1:words(apress)] Ca[i] * x ** Ba[i] with lines lw 1.5 lc palette frac hue_p(word(apress, i)) \
+         title is_nan(Ba[i]) ? sprintf("p = %s: no fit", word(apress, i)) : sprintf("p = %s: {/Symbol b} = %s", word(apress, i), pm(-Ba[i], Ea[i]))
   unset multiplot
   set output
 }

@@ -10,6 +10,8 @@
 .SECONDEXPANSION:
 
 STUDY     = out/$(PRESET)
+# FIT_PEAK is called as gr-fit --peak is: TABLE -o FILE, and for the figures'
+# curves -q TABLE --curve FILE -o -.
 FIT_PEAK ?= $(BIN)/gr-fit --peak
 FILTER_ETA ?= cat
 # PROGRESS=always: the long runs (gr-pack, gr-load, gr-drive) write one line
@@ -21,8 +23,9 @@ STUDY_QUIET = $(if $(filter always,$(PROGRESS)),--progress always,-q)
 p_of = $(word 1,$(subst -, ,$1))
 a_of = $(word 2,$(subst -, ,$1))
 # The sweep of figure $2 at load p = $1: around OMEGA_REF_$2 (p / P_REF_$2)^(1/3),
-# from 0.35 to 2.2 times it, OMEGA_COUNT frequencies.
-omega_grid = $(shell awk -v p=$1 -v p0=$(P_REF_$2) -v w=$(OMEGA_REF_$2) -v n=$(OMEGA_COUNT) 'BEGIN { s = w * (p / p0) ^ (1 / 3); printf "%.6g:%.6g:%d", 0.35 * s, 2.2 * s, n }')
+# from 0.35 to 2.2 times it, OMEGA_COUNT frequencies; with $3 = K, K - 1 more
+# between each two of them (the sweep's frequencies among them).
+omega_grid = $(shell awk -v p=$1 -v p0=$(P_REF_$2) -v w=$(OMEGA_REF_$2) -v n=$(OMEGA_COUNT) -v k=$(or $3,1) 'BEGIN { s = w * (p / p0) ^ (1 / 3); printf "%.6g:%.6g:%d", 0.35 * s, 2.2 * s, (n - 1) * k + 1 }')
 # sweeps FIGURE, P-LIST, A-LIST: the file stems of every pair.
 pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
 
@@ -35,6 +38,9 @@ TO_TARGET = > $@.part && mv -f $@.part $@
 
 # Tables are read by column name through pipelines/tsv-awk (rules in tsv.awk).
 TSV_AWK = $(PIPELINES)/tsv-awk
+
+# $1 (a peak table) holds a fitted peak: a shell test.
+peak_fitted = [ "$$($(TSV_AWK) 'data { print v("omega0"); exit }' $1)" != nan ]
 
 # A table of the peaks of some sweeps (rows with no resolved peak left out):
 # the comment lines of all (each once), one header, the rows.
@@ -71,6 +77,20 @@ $(STUDY)/$1/contacts-%.tsv: $(STUDY)/$1/sweep-%.h5 $(BIN)/gr-contacts
 # row of nan and a warning, not a failed study.
 $(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv $(BIN)/gr-fit
 	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted for $$*)
+
+# The fitted curve of a peak, for the figures (the same fit again, with
+# --curve); a table of comment lines only where no peak was fitted.
+$(STUDY)/$1/curve-%.tsv: $(STUDY)/$1/eta-%.tsv $(STUDY)/$1/peak-%.tsv $(BIN)/gr-fit
+	if $$(call peak_fitted,$(STUDY)/$1/peak-$$*.tsv); then $$(FIT_PEAK) -q $$< --curve $$@ -o - > /dev/null; \
+	else echo "# no peak fitted to $$<" $$(TO_TARGET); fi
+
+# The linear response of the loaded state at p (gr-modes --response), the
+# A -> 0 limit of its sweeps, at four times their frequencies, and its peak.
+$(STUDY)/$1/linear-eta-%.tsv: $(STUDY)/$1/loaded-%.h5 $(BIN)/gr-modes
+	$(BIN)/gr-modes -q --response --mode $2 --omega $$(call omega_grid,$$*,$1,4) $$< -o $$@
+
+$(STUDY)/$1/linear-peak-%.tsv: $(STUDY)/$1/linear-eta-%.tsv $(BIN)/gr-fit
+	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted to the linear response at p = $$*)
 endef
 
 
@@ -80,7 +100,7 @@ endef
 # `make $1` draws it and prints where; a figure adds its summary with a `$1::`
 # rule of its own.
 define draw_figure
-$(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 $(PIPELINES)/$2.gp
+$(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 $(PIPELINES)/$2.gp $(PIPELINES)/style.gp
 	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; out='$(STUDY)/$1/$1.part'; preset='$(PRESET)'; n='$(STUDY_N)'; tsv='$(TSV_AWK)'; $4" $(PIPELINES)/$2.gp
 	mv -f $(STUDY)/$1/$1.part.pdf $(STUDY)/$1/$1.pdf && mv -f $(STUDY)/$1/$1.part.png $(STUDY)/$1/$1.png
 $1:: $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf
@@ -107,6 +127,8 @@ $$($1_DIR)/fit-a-%.tsv: $$($1_DIR)/omega0-vs-a-%.tsv $(BIN)/gr-fit
 	$$(call fit_or_nan,$(BIN)/gr-fit --power-law --x amplitude --y omega0 $$<,--power-law --x amplitude --y omega0 $$<,no power law fitted to $$<)
 
 $1_DATA = $$(foreach s,$$($1_SWEEPS),$$($1_DIR)/eta-$$s.tsv) \
+          $$(foreach p,$$($1_P),$$($1_DIR)/curve-$$p-$$($1_PANEL_A).tsv $$($1_DIR)/linear-eta-$$p.tsv $$($1_DIR)/linear-peak-$$p.tsv) \
+          $$(foreach a,$$($1_A),$$($1_DIR)/curve-$$($1_PANEL_C)-$$a.tsv) \
           $$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv) \
           $$(foreach p,$$($1_A_PRESS),$$($1_DIR)/fit-a-$$p.tsv)
 

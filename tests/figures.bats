@@ -25,6 +25,31 @@ load helpers
   for f in "$dir"/fit-*.tsv; do header "$f" | grep -q '^beta beta_err'; done
   # Every table starts with the history of its inputs: the peaks name the whole chain.
   for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit; do grep -q "^# $tool " "$dir/omega0-vs-p-0.025.tsv"; done
+  # Panel (a)'s linear response of each loaded state (gr-modes --response): gr-spectrum's columns, at four
+  # times the sweep's frequencies (every fourth one the sweep's), and the peak gr-fit finds in it.
+  for p in 0.005 0.010 0.020; do
+    f="$dir/linear-eta-$p.tsv"
+    [ "$(header "$f")" = "$(header "$dir/eta-$p-0.025.tsv")" ]
+    [ "$(rows "$f")" -eq 37 ]
+    all_finite "$f"
+    paste <(column "$f" omega | awk 'NR % 4 == 1') <(column "$dir/eta-$p-0.025.tsv" omega) \
+      | awk '{ d = $1 - $2; if (d * d > 1e-18 * $2 * $2) exit 1; n++ } END { exit n != 10 }'
+    grep -q "^# gr-modes .*--response --mode compress" "$f"
+    [ "$(col "$dir/linear-peak-$p.tsv" omega0)" = "$(gr-fit -q --peak "$f" | col /dev/stdin omega0)" ]
+  done
+  # The fitted curves drawn on panels (a) and (c): each the curve of its sweep's peak, over the fitted
+  # window, its maximum (of 200 samples) the fitted baseline + height; comment lines only where no peak was fitted.
+  n=0
+  for f in "$dir"/curve-*.tsv; do
+    peak="$dir/peak-${f##*/curve-}"
+    if [ "$(col "$peak" omega0)" = nan ]; then [ "$(rows "$f")" -eq 0 ]; continue; fi
+    [ "$(header "$f")" = "omega eta" ]
+    [ "$(col "$f" omega 1)" = "$(col "$peak" lo)" ]
+    close_to "$(column "$f" omega | tail -1)" "$(col "$peak" hi)" 1e-12
+    close_to "$(column "$f" eta | sort -g | tail -1)" "$(awk -v b="$(col "$peak" baseline)" -v h="$(col "$peak" height)" 'BEGIN { print b + h }')" 5e-3
+    n=$((n + 1))
+  done
+  [ "$n" -ge 4 ]
   # The history of a sweep names the commands that made it.
   h5dump -a /history "$dir/sweep-0.005-0.025.h5" | grep -q 'gr-drive 0.1.0 (commit .*): [^ ]*bin/gr-drive -q --resume --mode compress -A 0.025'
 }

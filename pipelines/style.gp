@@ -1,0 +1,52 @@
+# What every figure shares, loaded by each pipelines/*.gp from beside itself:
+#   load dirname(ARG0).'/style.gp'
+# One perceptual palette (viridis, sampled from matplotlib's table), the axis
+# labels with their units (doc/design.md section 1: lengths in a0, the small
+# grain's diameter; masses in m0, its mass; the time t0 fixed by the Hertz
+# constant g = 10; forces in f0 = m0 a0 / t0^2; "[1]" a pure number), the
+# values of a table by column name, and numbers with their errors.
+set palette defined (0 '#440154', 1 '#472d7b', 2 '#3b528b', 3 '#2c728e', 4 '#21918c', \
+                     5 '#28ae80', 6 '#5ec962', 7 '#addc30', 8 '#fde725')
+# Lines take the palette up to 0.85: its last yellows are unreadable on white.
+# hue(v, lo, hi): the palette fraction of v on a log scale from lo to hi, so
+# that a value has one colour in every panel of a figure.
+hue(v, lo, hi) = hi > lo ? 0.85 * log(v / lo) / log(hi / lo) : 0.0
+list_min(l) = (m = real(word(l, 1)), sum [k = 1:words(l)] (m = real(word(l, k)) < m ? real(word(l, k)) : m, 0), m)
+list_max(l) = (m = real(word(l, 1)), sum [k = 1:words(l)] (m = real(word(l, k)) > m ? real(word(l, k)) : m, 0), m)
+
+L_omega = "{/Symbol w} [rad/t_0]"
+L_eta = "{/Symbol h} = S_b / S_t at the drive frequency [1]"
+L_omega0 = "{/Symbol w}_0 [rad/t_0]"
+L_p = "p [f_0]"
+L_A = "A [f_0]"
+L_zc = "<Z_c> [1]"
+L_x = "x [a_0]"
+L_y = "y [a_0]"
+# A second line for every figure's title.
+L_units = "units: a_0 small-grain diameter, m_0 its mass, t_0 set by the Hertz constant g = 10, f_0 = m_0 a_0 / t_0^2"
+
+# The value of column NAME in the first row of table F (a string, "nan" where
+# no fit), by pipelines/tsv-awk; read once, not at every sample of a curve.
+column_of(f, name) = system(sprintf("%s 'data { print v(\"%s\"); exit }' %s", tsv, name, f))
+is_nan(x) = x != x
+
+# Log axes over data within a factor of a few: tics at round values (1, 2, 5
+# times a power of ten over more than a decade; finer steps over less), not
+# at decades that the data do not reach. logtics(lo, hi) is the list for set
+# xtics (...); set_log_axis(axis, lo, hi) sets the axis from lo/1.15 to hi*1.15.
+logtics(lo, hi) = system(sprintf("awk -v lo=%.10g -v hi=%.10g 'BEGIN { r = hi / lo; \
+  m = r > 30 ? \"1 2 5\" : r > 4 ? \"1 2 3 4 5 7\" : \"1 1.2 1.4 1.6 1.8 2 2.5 3 3.5 4 4.5 5 6 7 8 9\"; nm = split(m, M, \" \"); \
+  for (k = int(log(lo) / log(10)) - 1; k <= int(log(hi) / log(10)) + 1; k++) for (i = 1; i <= nm; i++) { \
+    t = M[i] * 10 ^ k; if (t >= lo * (1 - 1e-9) && t <= hi * (1 + 1e-9)) { printf \"%%s\\\"%%g\\\" %%.10g\", s, t, t; s = \", \" } } }'", lo, hi))
+set_log_axis(ax, lo, hi) = sprintf("set logscale %s; set %srange [%.10g:%.10g]; set %stics (%s)", \
+  ax, ax, lo / 1.15, hi * 1.15, ax, logtics(lo / 1.15, hi * 1.15))
+# "0.169 ± 0.007": the value to the digits of its error (one significant
+# digit, two where it starts with 1; five digits at most), or "no fit".
+pm_digits(e) = -floor(log10(e)) + (e / 10 ** floor(log10(e)) < 2 ? 1 : 0)
+pm(v, e) = is_nan(v) ? "no fit" : !(e > 0) ? sprintf("%.4g", v) : e < 1e-4 * abs(v) ? sprintf("%.5g ± %.1g", v, e) : \
+  pm_digits(e) > 0 ? sprintf(sprintf("%%.%df ± %%.%df", pm_digits(e), pm_digits(e)), v, e) : sprintf("%.0f ± %.0f", v, e)
+
+# "LO HI": the smallest value - error and the largest value + error of column
+# NAME (error column ERR, "" for none) over the tables FILES; "" where none.
+range_of(files, name, err) = system(sprintf("%s -v n=%s -v e=%s 'data && v(n) == v(n) + 0 { d = e == \"\" ? 0 : v(e); \
+  if (!k++ || v(n) - d < lo) lo = v(n) - d; if (k == 1 || v(n) + d > hi) hi = v(n) + d } END { if (k) print lo, hi }' %s 2> /dev/null", tsv, name, err eq "" ? "''" : err, files))
