@@ -1,4 +1,5 @@
-# eta(omega) of the demo sweep with its fitted split Lorentzian and omega_0,
+# eta(omega) of the demo sweep with its fitted split Lorentzian and omega_0
+# (a line, and a cross at the fitted peak with the error of omega_0),
 # beside the linear response of the same loaded state (the A -> 0 limit,
 # gr-modes --response) with its omega_0, and <Z_c> on the right axis.
 # Called with dir, out (the file less .png), A, p, n and tsv set
@@ -27,4 +28,6 @@ plot dir.'/eta.tsv' using "omega":"eta" with points pt 7 ps 1.2 lc rgb c_eta \
        title sprintf("split Lorentzian fit (gr-fit --peak): {/Symbol w}_0 = %s", pm(omega0, err)), \
      dir.'/linear-eta.tsv' using "omega":"eta" with lines dt 2 lw 2 lc rgb c_lin \
        title sprintf("linear response, A {/Symbol \256} 0 (gr-modes --response): {/Symbol w}_0 = %s", pm(lin0, lin_err)), \
+     dir.'/peak.tsv' using "omega0":(column("baseline") + column("height")):"omega0_err" with xerrorbars pt 2 ps 2 lw 1.5 lc rgb c_eta notitle, \
+     dir.'/linear-peak.tsv' using "omega0":(column("baseline") + column("height")):"omega0_err" with xerrorbars pt 2 ps 2 lw 1.5 lc rgb c_lin notitle, \
      dir.'/contacts.tsv' using "omega":"z_mean" axes x1y2 with linespoints pt 6 lc rgb c_z title "<Z_c> (gr-contacts), right axis"
