@@ -9,6 +9,7 @@ do for [term_name in "pngcairo pdfcairo"] {
   set xlabel L_p; set ylabel "{/Symbol D}{/Symbol w}_0 [rad/t_0]"
   set key off
   set xzeroaxis lt 0
+  set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05
   plot dir."/delta-omega0.tsv" using "p":"delta":"delta_err" with yerrorlines pt 7 lw 1.5 lc rgb "#3b528b"
   set output
 }

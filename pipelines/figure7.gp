@@ -20,7 +20,7 @@ do for [term_name in "pngcairo pdfcairo"] {
   do for [i = 1:words(alist)] {
     a = word(alist, i)
     count = system(sprintf("%s 'data { k++ } END { print k + 0 }' %s", tsv, spots(a)))
-    set title sprintf("(%c) A = %s: %s soft spots (circles, gr-softspots)", 96 + i, a, count)
+    set title sprintf("(%c) A = %s: %s soft spot%s (circles, gr-softspots)", 96 + i, a, count, count eq "1" ? "" : "s")
     splot map(a) using "x":"y":"delta_r" with pm3d notitle, \
           spots(a) using "x":"y":"delta_r" with points pt 6 ps 2 lw 2 lc rgb "black" notitle
   }

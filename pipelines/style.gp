@@ -48,5 +48,8 @@ pm(v, e) = is_nan(v) ? "no fit" : !(e > 0) ? sprintf("%.4g", v) : e < 1e-4 * abs
 
 # "LO HI": the smallest value - error and the largest value + error of column
 # NAME (error column ERR, "" for none) over the tables FILES; "" where none.
-range_of(files, name, err) = system(sprintf("%s -v n=%s -v e=%s 'data && v(n) == v(n) + 0 { d = e == \"\" ? 0 : v(e); \
-  if (!k++ || v(n) - d < lo) lo = v(n) - d; if (k == 1 || v(n) + d > hi) hi = v(n) + d } END { if (k) print lo, hi }' %s 2> /dev/null", tsv, name, err eq "" ? "''" : err, files))
+# For a log axis an error bar is taken to at most half and twice its value:
+# one huge error does not squash the others (gnuplot clips it at the border).
+range_of(files, name, err) = system(sprintf("%s -v n=%s -v e=%s 'data && v(n) == v(n) + 0 { x = v(n); d = e == \"\" ? 0 : v(e); \
+  l = x - d; h = x + d; if (d > 0 && x > 0) { if (l < x / 2) l = x / 2; if (h > 2 * x) h = 2 * x } \
+  if (!k++ || l < lo) lo = l; if (k == 1 || h > hi) hi = h } END { if (k) print lo, hi }' %s 2> /dev/null", tsv, name, err eq "" ? "''" : err, files))
