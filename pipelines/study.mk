@@ -39,6 +39,10 @@ TO_TARGET = > $@.part && mv -f $@.part $@
 # Tables are read by column name through pipelines/tsv-awk (rules in tsv.awk).
 TSV_AWK = $(PIPELINES)/tsv-awk
 
+# The loaded state at p = $2 that figure $1's sweeps at p start from (and
+# gr-modes --response linearises about).
+loaded_of = $(STUDY)/$1/loaded-$2.h5
+
 # $1 (a peak table) holds a fitted peak: a shell test.
 peak_fitted = [ "$$($(TSV_AWK) 'data { print v("omega0"); exit }' $1)" != nan ]
 
@@ -64,7 +68,7 @@ $(STUDY)/$1/packed.h5: $(BIN)/gr-pack
 $(STUDY)/$1/loaded-%.h5: $(STUDY)/$1/packed.h5 $(BIN)/gr-load
 	$$(RUN) $(BIN)/gr-load $$(STUDY_QUIET) -p $$* $$< -o $$@
 
-$(STUDY)/$1/sweep-%.h5: $(STUDY)/$1/loaded-$$$$(call p_of,$$$$*).h5 $(BIN)/gr-drive
+$(STUDY)/$1/sweep-%.h5: $$$$(call loaded_of,$1,$$$$(call p_of,$$$$*)) $(BIN)/gr-drive
 	$$(RUN) $(BIN)/gr-drive $$(STUDY_QUIET) --resume --mode $2 -A $$(call a_of,$$*) --omega $$(call omega_grid,$$(call p_of,$$*),$1) $$< -o $$@
 
 $(STUDY)/$1/eta-%.tsv: $(STUDY)/$1/sweep-%.h5 $(BIN)/gr-spectrum
@@ -86,7 +90,7 @@ $(STUDY)/$1/curve-%.tsv: $(STUDY)/$1/eta-%.tsv $(STUDY)/$1/peak-%.tsv $(BIN)/gr-
 
 # The linear response of the loaded state at p (gr-modes --response), the
 # A -> 0 limit of its sweeps, at four times their frequencies, and its peak.
-$(STUDY)/$1/linear-eta-%.tsv: $(STUDY)/$1/loaded-%.h5 $(BIN)/gr-modes
+$(STUDY)/$1/linear-eta-%.tsv: $$$$(call loaded_of,$1,$$$$*) $(BIN)/gr-modes
 	$(BIN)/gr-modes -q --response --mode $2 --omega $$(call omega_grid,$$*,$1,4) $$< -o $$@
 
 $(STUDY)/$1/linear-peak-%.tsv: $(STUDY)/$1/linear-eta-%.tsv $(BIN)/gr-fit
