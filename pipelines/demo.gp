@@ -8,9 +8,8 @@ load system("dirname '".ARG0."'")."/style.gp"
 set terminal pngcairo size 1000,750 font ",12"
 set output out.'.png'
 set datafile columnheaders
-read(f, name) = (column_of(f, name) eq "nan") ? NaN : real(column_of(f, name))
-omega0 = read(dir.'/peak.tsv', "omega0"); err = read(dir.'/peak.tsv', "omega0_err")
-lin0 = read(dir.'/linear-peak.tsv', "omega0"); lin_err = read(dir.'/linear-peak.tsv', "omega0_err")
+omega0 = number_of(dir.'/peak.tsv', "omega0"); err = number_of(dir.'/peak.tsv', "omega0_err")
+lin0 = number_of(dir.'/linear-peak.tsv', "omega0"); lin_err = number_of(dir.'/linear-peak.tsv', "omega0_err")
 c_eta = "#3b528b"; c_lin = "#21918c"; c_z = "#5ec962"
 set title sprintf("Compressional sweep: N = %s, p = %s, A = %s\n{/*0.8 %s}", n, p, A, L_units)
 set xlabel L_omega

@@ -7,9 +7,8 @@ sweep(what, a) = sprintf("%s/%s-%s-%s.tsv", dir, what, panel, a)
 a_lo = list_min(alist); a_hi = list_max(alist)
 p_lo = list_min(plist); p_hi = list_max(plist)
 a_tics = ""; do for [a in alist] { a_tics = a_tics.(a_tics eq "" ? "" : ", ").sprintf("\"%s\" %s", a, a) }
-read(f, name) = (column_of(f, name) eq "nan") ? NaN : real(column_of(f, name))
 array W[words(alist)]; array WE[words(alist)]
-do for [i = 1:words(alist)] { W[i] = read(sweep("peak", word(alist, i)), "omega0"); WE[i] = read(sweep("peak", word(alist, i)), "omega0_err") }
+do for [i = 1:words(alist)] { W[i] = number_of(sweep("peak", word(alist, i)), "omega0"); WE[i] = number_of(sweep("peak", word(alist, i)), "omega0_err") }
 unset colorbox
 do for [term_name in "pngcairo pdfcairo"] {
   if (term_name eq "pngcairo") { set terminal pngcairo size 1500,600 font ",11"; set output out.".png" }

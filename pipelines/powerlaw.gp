@@ -21,26 +21,25 @@ hue_a(a) = hue(real(a), a_lo, a_hi)
 # The fits, read once (a function calling awk would run at every sample of a curve).
 array Bp[words(pamps)]; array Ep[words(pamps)]; array Cp[words(pamps)]
 array Ba[words(apress)]; array Ea[words(apress)]; array Ca[words(apress)]
-read(f, name) = (column_of(f, name) eq "nan") ? NaN : real(column_of(f, name))
 do for [i = 1:words(pamps)] {
   f = dir."/fit-p-".word(pamps, i).".tsv"
-  Bp[i] = read(f, "beta"); Ep[i] = read(f, "beta_err"); Cp[i] = read(f, "c")
+  Bp[i] = number_of(f, "beta"); Ep[i] = number_of(f, "beta_err"); Cp[i] = number_of(f, "c")
 }
 do for [i = 1:words(apress)] {
   f = dir."/fit-a-".word(apress, i).".tsv"
-  Ba[i] = read(f, "beta"); Ea[i] = read(f, "beta_err"); Ca[i] = read(f, "c")
+  Ba[i] = number_of(f, "beta"); Ea[i] = number_of(f, "beta_err"); Ca[i] = number_of(f, "c")
 }
 # omega_0 of the sweeps of panels (a) and (c), and of the linear responses of (a).
 array Wa[words(plist)]; array WEa[words(plist)]; array La[words(plist)]; array LEa[words(plist)]
 array Wc[words(alist)]; array WEc[words(alist)]
 do for [i = 1:words(plist)] {
   p = word(plist, i)
-  Wa[i] = read(sweep("peak", p, panel_a), "omega0"); WEa[i] = read(sweep("peak", p, panel_a), "omega0_err")
-  La[i] = read(linear("peak", p), "omega0"); LEa[i] = read(linear("peak", p), "omega0_err")
+  Wa[i] = number_of(sweep("peak", p, panel_a), "omega0"); WEa[i] = number_of(sweep("peak", p, panel_a), "omega0_err")
+  La[i] = number_of(linear("peak", p), "omega0"); LEa[i] = number_of(linear("peak", p), "omega0_err")
 }
 do for [i = 1:words(alist)] {
   a = word(alist, i)
-  Wc[i] = read(sweep("peak", panel_c, a), "omega0"); WEc[i] = read(sweep("peak", panel_c, a), "omega0_err")
+  Wc[i] = number_of(sweep("peak", panel_c, a), "omega0"); WEc[i] = number_of(sweep("peak", panel_c, a), "omega0_err")
 }
 # The ranges of the log-log panels, from their data and errors.
 files_b = ""; do for [a in pamps] { files_b = files_b." ".dir."/omega0-vs-p-".a.".tsv" }

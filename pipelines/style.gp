@@ -1,5 +1,5 @@
 # What every figure shares, loaded by each pipelines/*.gp from beside itself:
-#   load dirname(ARG0).'/style.gp'
+#   load system("dirname '".ARG0."'")."/style.gp"
 # One perceptual palette (viridis, sampled from matplotlib's table), the axis
 # labels with their units (doc/design.md section 1: lengths in a0, the small
 # grain's diameter; masses in m0, its mass; the time t0 fixed by the Hertz
@@ -11,6 +11,7 @@ set palette defined (0 '#440154', 1 '#472d7b', 2 '#3b528b', 3 '#2c728e', 4 '#219
 # hue(v, lo, hi): the palette fraction of v on a log scale from lo to hi, so
 # that a value has one colour in every panel of a figure.
 hue(v, lo, hi) = hi > lo ? 0.85 * log(v / lo) / log(hi / lo) : 0.0
+# The smallest and the largest number of a list in a string ("0.005 0.010 ...").
 list_min(l) = (m = real(word(l, 1)), sum [k = 1:words(l)] (m = real(word(l, k)) < m ? real(word(l, k)) : m, 0), m)
 list_max(l) = (m = real(word(l, 1)), sum [k = 1:words(l)] (m = real(word(l, k)) > m ? real(word(l, k)) : m, 0), m)
 
@@ -29,6 +30,8 @@ L_units = "units: a_0 small-grain diameter, m_0 its mass, t_0 set by the Hertz c
 # no fit), by pipelines/tsv-awk; read once, not at every sample of a curve.
 column_of(f, name) = system(sprintf("%s 'data { print v(\"%s\"); exit }' %s", tsv, name, f))
 is_nan(x) = x != x
+# The same as a number, NaN for "nan".
+number_of(f, name) = (number_of_s = column_of(f, name), number_of_s eq "nan" ? NaN : real(number_of_s))
 
 # Log axes over data within a factor of a few: tics at round values (1, 2, 5
 # times a power of ten over more than a decade; finer steps over less), not
