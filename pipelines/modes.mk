@@ -18,7 +18,7 @@ $(MODES_DIR)/modes.tsv: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-modes
 	@mkdir -p $(@D)
 	$(BIN)/gr-modes -q $< --dos $(MODES_DIR)/dos.tsv --shapes $(MODES_DIR)/shapes.tsv --shape-count $(MODES_LOW) -o $@
 
-$(MODES_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-drive
+$(MODES_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-drive $(call tracked,$(MODES_DIR),MODES_A MODES_SWEEP)
 	@mkdir -p $(@D)
 	$(RUN) $(BIN)/gr-drive --progress $(PROGRESS) --resume -A $(MODES_A) --omega $(MODES_SWEEP) $< -o $@
 
@@ -29,7 +29,7 @@ $(MODES_DIR)/spots.tsv: $(MODES_DIR)/sweep.h5 $(BIN)/gr-softspots
 # Per grain, the sum over the localised modes of its share of each mode's
 # kinetic energy, m_i |u_i|^2 / sum_j m_j |u_j|^2 (m = diameter^2; each mode's
 # shares sum to 1).
-$(MODES_DIR)/localised.tsv: $(MODES_DIR)/modes.tsv
+$(MODES_DIR)/localised.tsv: $(MODES_DIR)/modes.tsv $(call tracked,$(MODES_DIR),MODES_LOCALISED)
 	$(TSV_AWK) -v keep=$(MODES_LOCALISED) ' \
 	  FILENAME == ARGV[1] && data { pr[v("mode")] = v("participation"); next } \
 	  FILENAME == ARGV[2] && data { k = v("mode"); if (!(k in w)) { order[++n] = k; w[k] = v("omega") } \
@@ -42,8 +42,8 @@ $(MODES_DIR)/localised.tsv: $(MODES_DIR)/modes.tsv
 	        for (i = 0; i < g; i++) { s = 0; for (k in chosen) s += u[k, i] / tot[k]; printf "%d\t%.6g\t%.6g\t%.6g\t%.6g\n", i, x[i], y[i], d[i], s } }' \
 	  $< $(MODES_DIR)/shapes.tsv > $@.part && mv -f $@.part $@
 
-$(MODES_DIR)/modes.png: $(PIPELINES)/modes.gp $(MODES_DIR)/modes.tsv $(MODES_DIR)/spots.tsv $(MODES_DIR)/localised.tsv
-	gnuplot -e "dir='$(MODES_DIR)'; out='$(MODES_DIR)/modes.part'; p='$(DEMO_P)'; n='$(DEMO_N)'; A='$(MODES_A)'" $(PIPELINES)/modes.gp
+$(MODES_DIR)/modes.png: $(PIPELINES)/modes.gp $(PIPELINES)/style.gp $(MODES_DIR)/modes.tsv $(MODES_DIR)/spots.tsv $(MODES_DIR)/localised.tsv
+	gnuplot -e "dir='$(MODES_DIR)'; out='$(MODES_DIR)/modes.part'; p='$(DEMO_P)'; n='$(DEMO_N)'; A='$(MODES_A)'; tsv='$(TSV_AWK)'" $(PIPELINES)/modes.gp
 	mv -f $(MODES_DIR)/modes.part.pdf $(MODES_DIR)/modes.pdf && mv -f $(MODES_DIR)/modes.part.png $@
 
 .PHONY: modes
