@@ -52,7 +52,9 @@ sweep_file() {
     f="$dir/linear-eta-$p.tsv"
     [ "$(header "$f")" = "$(header "$dir/eta-$p-0.025.tsv")" ]
     [ "$(rows "$f")" -eq 37 ]
-    all_finite "$f"
+    # finite, but for eta_sem: a prediction has no cycles to spread
+    "$ROOT/pipelines/tsv-awk" 'data { for (i = 1; i <= NF; i++) if (i != col["eta_sem"] && $i !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) exit 1 }' "$f"
+    [ "$(column "$f" eta_sem | sort -u)" = nan ]
     paste <(column "$f" omega | awk 'NR % 4 == 1') <(column "$dir/eta-$p-0.025.tsv" omega) \
       | awk '{ d = $1 - $2; if (d * d > 1e-18 * $2 * $2) exit 1; n++ } END { exit n != 10 }'
     grep -q "^# gr-modes .*--response --mode compress" "$f"
@@ -135,7 +137,7 @@ count() { awk -v t="$1" '$1 == t { n++ } END { print n + 0 }'; }
   # The command between gr-spectrum and gr-fit: every eta table and what follows, no simulation.
   plan FILTER_ETA="$ROOT/examples/smooth-eta" > p.txt
   [ "$(count gr-spectrum < p.txt)" -eq "$(ls "$STUDY_DIR"/figure*/eta-*.tsv | wc -l)" ]
-  [ "$(count gr-fit < p.txt)" -eq "$(ls "$STUDY_DIR"/figure*/peak-*.tsv "$STUDY_DIR"/figure*/fit-*.tsv | wc -l)" ]
+  [ "$(count gr-fit < p.txt)" -eq "$(ls "$STUDY_DIR"/figure*/peak-*.tsv "$STUDY_DIR"/figure*/fit-*.tsv "$STUDY_DIR"/figure*/curve-*.tsv | wc -l)" ]
   [ "$(count gnuplot < p.txt)" -eq 5 ]
   for t in gr-pack gr-load gr-drive gr-contacts; do [ "$(count $t < p.txt)" -eq 0 ]; done
   # The grid: every sweep again (each once), nothing loaded again.
