@@ -21,7 +21,7 @@ set yrange [0:*]
 if (!is_nan(omega0)) { set arrow 1 from omega0, graph 0 to omega0, graph 1 nohead lw 1.5 lc rgb c_eta }
 if (!is_nan(lin0)) { set arrow 2 from lin0, graph 0 to lin0, graph 1 nohead dt 2 lw 1.5 lc rgb c_lin }
 set key outside below center Left reverse maxcols 2 font ",11"
-plot dir.'/eta.tsv' using "omega":"eta" with points pt 7 ps 1.2 lc rgb c_eta \
+plot dir.'/eta.tsv' using "omega":"eta":"eta_sem" with yerrorbars pt 7 ps 1.2 lc rgb c_eta \
        title sprintf("{/Symbol h} at A = %s (gr-spectrum)", A), \
      dir.'/curve.tsv' using "omega":"eta" with lines lw 2 lc rgb c_eta \
        title sprintf("split Lorentzian fit (gr-fit --peak): {/Symbol w}_0 = %s", pm(omega0, err)), \

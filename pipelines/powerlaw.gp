@@ -57,8 +57,8 @@ do for [term_name in "pngcairo pdfcairo"] {
   unset logscale; set xtics autofreq; set ytics autofreq; set autoscale xy
   set xlabel L_omega; set ylabel L_eta
   set title sprintf("(a) {/Symbol h}({/Symbol w}) at A = %s; fits and {/Symbol w}_0 ± error; dashed: linear A {/Symbol \256} 0", panel_a)
-  plot for [i = 1:words(plist)] sweep("eta", word(plist, i), panel_a) using "omega":"eta" \
-         with points pt 7 ps 0.6 lc palette frac hue_p(word(plist, i)) \
+  plot for [i = 1:words(plist)] sweep("eta", word(plist, i), panel_a) using "omega":"eta":"eta_sem" \
+         with yerrorbars pt 7 ps 0.6 lc palette frac hue_p(word(plist, i)) \
          title sprintf("p = %s: {/Symbol w}_0 = %s (A {/Symbol \256} 0: %s)", word(plist, i), pm(Wa[i], WEa[i]), pm(La[i], LEa[i])), \
        for [i = 1:words(plist)] sweep("curve", word(plist, i), panel_a) using "omega":"eta" \
          with lines lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
@@ -79,8 +79,8 @@ do for [term_name in "pngcairo pdfcairo"] {
   unset logscale; set xtics autofreq; set ytics autofreq; set autoscale xy
   set xlabel L_omega; set ylabel L_eta
   set title sprintf("(c) {/Symbol h}({/Symbol w}) at p = %s; fits and {/Symbol w}_0 ± error", panel_c)
-  plot for [i = 1:words(alist)] sweep("eta", panel_c, word(alist, i)) using "omega":"eta" \
-         with points pt 7 ps 0.6 lc palette frac hue_a(word(alist, i)) \
+  plot for [i = 1:words(alist)] sweep("eta", panel_c, word(alist, i)) using "omega":"eta":"eta_sem" \
+         with yerrorbars pt 7 ps 0.6 lc palette frac hue_a(word(alist, i)) \
          title sprintf("A = %s: {/Symbol w}_0 = %s", word(alist, i), pm(Wc[i], WEc[i])), \
        for [i = 1:words(alist)] sweep("curve", panel_c, word(alist, i)) using "omega":"eta" \
          with lines lw 1.5 lc palette frac hue_a(word(alist, i)) notitle, \
