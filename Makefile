@@ -135,6 +135,12 @@ $(BIN)/%: $(BUILD)/tools/%.o $(BUILD)/libgr.a
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $^ $(LDLIBS) -o $@
 
+# A tool's code, for the studies (pipelines/study.mk tool_code): its
+# objects without version.o, whose commit changes at every commit.
+TOOL_CODE = $(BUILD)/code
+$(TOOL_CODE)/%: $(BUILD)/tools/%.o $(filter-out $(BUILD)/lib/version.o,$(LIB_OBJ)) | $(BIN)/%
+	@mkdir -p $(@D) && touch $@
+
 $(PROBE): $(BUILD)/tests/probe.o $(BUILD)/libgr.a
 	$(CXX) $(CXXFLAGS) $^ $(LDLIBS) -o $@
 

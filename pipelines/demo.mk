@@ -13,23 +13,23 @@ DEMO_A     ?= 0.025
 DEMO_OMEGA ?= 0.010:0.040:31
 RUN        ?=
 
-$(DEMO_DIR)/packed.h5: $(BIN)/gr-pack $(call tracked,$(DEMO_DIR),DEMO_N DEMO_SEED)
+$(DEMO_DIR)/packed.h5: $(call tool_code,gr-pack) $(call tracked,$(DEMO_DIR),DEMO_N DEMO_SEED)
 	@mkdir -p $(@D)
 	$(RUN) $(BIN)/gr-pack --progress $(PROGRESS) -n $(DEMO_N) --seed $(DEMO_SEED) --report $(DEMO_DIR)/packed.tsv -o $@
 
-$(DEMO_DIR)/loaded.h5: $(DEMO_DIR)/packed.h5 $(BIN)/gr-load $(call tracked,$(DEMO_DIR),DEMO_P)
+$(DEMO_DIR)/loaded.h5: $(DEMO_DIR)/packed.h5 $(call tool_code,gr-load) $(call tracked,$(DEMO_DIR),DEMO_P)
 	$(RUN) $(BIN)/gr-load --progress $(PROGRESS) -p $(DEMO_P) --report $(DEMO_DIR)/loaded.tsv $< -o $@
 
-$(DEMO_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-drive $(call tracked,$(DEMO_DIR),DEMO_A DEMO_OMEGA)
+$(DEMO_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 $(call tool_code,gr-drive) $(call tracked,$(DEMO_DIR),DEMO_A DEMO_OMEGA)
 	$(RUN) $(BIN)/gr-drive --progress $(PROGRESS) --resume -A $(DEMO_A) --omega $(DEMO_OMEGA) $< -o $@
 
-$(DEMO_DIR)/eta.tsv: $(DEMO_DIR)/sweep.h5 $(BIN)/gr-spectrum
+$(DEMO_DIR)/eta.tsv: $(DEMO_DIR)/sweep.h5 $(call tool_code,gr-spectrum)
 	$(BIN)/gr-spectrum $< -o $@
 
-$(DEMO_DIR)/contacts.tsv: $(DEMO_DIR)/sweep.h5 $(BIN)/gr-contacts
+$(DEMO_DIR)/contacts.tsv: $(DEMO_DIR)/sweep.h5 $(call tool_code,gr-contacts)
 	$(BIN)/gr-contacts $< -o $@
 
-$(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv $(BIN)/gr-fit
+$(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv $(call tool_code,gr-fit)
 	$(BIN)/gr-fit --peak $< --curve $(DEMO_DIR)/curve.tsv -o $@
 
 # The linear response of the same loaded state (gr-modes --response), the
@@ -37,10 +37,10 @@ $(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv $(BIN)/gr-fit
 # frequencies when DEMO_OMEGA is LO:HI:N[:log], else at the same.
 DEMO_LINEAR_OMEGA ?= $(shell echo '$(DEMO_OMEGA)' | awk -F: -v OFS=: 'NF >= 3 { $$3 = 4 * ($$3 - 1) + 1 } 1')
 
-$(DEMO_DIR)/linear-eta.tsv: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-modes $(call tracked,$(DEMO_DIR),DEMO_LINEAR_OMEGA)
+$(DEMO_DIR)/linear-eta.tsv: $(DEMO_DIR)/loaded.h5 $(call tool_code,gr-modes) $(call tracked,$(DEMO_DIR),DEMO_LINEAR_OMEGA)
 	$(BIN)/gr-modes -q --response --omega $(DEMO_LINEAR_OMEGA) $< -o $@
 
-$(DEMO_DIR)/linear-peak.tsv: $(DEMO_DIR)/linear-eta.tsv $(BIN)/gr-fit
+$(DEMO_DIR)/linear-peak.tsv: $(DEMO_DIR)/linear-eta.tsv $(call tool_code,gr-fit)
 	$(call fit_or_nan,$(BIN)/gr-fit --peak $<,--peak $<,no peak fitted to the linear response)
 
 $(DEMO_DIR)/eta.png: $(PIPELINES)/demo.gp $(PIPELINES)/style.gp $(DEMO_DIR)/eta.tsv $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv \

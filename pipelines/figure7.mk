@@ -5,7 +5,7 @@
 $(eval $(call study_rules,figure7,compress))
 figure7_DIR = $(STUDY)/figure7
 
-$(figure7_DIR)/spots-%.tsv $(figure7_DIR)/map-%.tsv &: $$(call sweep_of,figure7,compress,$$*) $(figure7_DIR)/peak-%.tsv $(BIN)/gr-softspots \
+$(figure7_DIR)/spots-%.tsv $(figure7_DIR)/map-%.tsv &: $$(call sweep_of,figure7,compress,$$*) $(figure7_DIR)/peak-%.tsv $(call tool_code,gr-softspots) \
   $(call tracked,$(figure7_DIR),$(figure7_SELECT) figure7_THRESHOLD)
 	if $(call peak_fitted,$(figure7_DIR)/peak-$*.tsv); then sel="--peak $(figure7_DIR)/peak-$*.tsv"; else sel=; fi; \
 	$(BIN)/gr-softspots -q $$sel --threshold $(figure7_THRESHOLD) --map $(figure7_DIR)/map-$*.tsv $< -o $(figure7_DIR)/spots-$*.tsv

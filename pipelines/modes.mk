@@ -14,16 +14,16 @@ MODES_SWEEP ?= auto:9
 MODES_LOW = $(shell echo $$(( $(DEMO_N) / 5 > 4 ? $(DEMO_N) / 5 : 4 )))
 MODES_LOCALISED ?= 5
 
-$(MODES_DIR)/modes.tsv: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-modes
+$(MODES_DIR)/modes.tsv: $(DEMO_DIR)/loaded.h5 $(call tool_code,gr-modes)
 	@mkdir -p $(@D)
 	$(BIN)/gr-modes -q $< --dos $(MODES_DIR)/dos.tsv --shapes $(MODES_DIR)/shapes.tsv --shape-count $(MODES_LOW) -o $@
 
-$(MODES_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 $(BIN)/gr-drive $(call tracked,$(MODES_DIR),MODES_A MODES_SWEEP)
+$(MODES_DIR)/sweep.h5: $(DEMO_DIR)/loaded.h5 $(call tool_code,gr-drive) $(call tracked,$(MODES_DIR),MODES_A MODES_SWEEP)
 	@mkdir -p $(@D)
 	$(RUN) $(BIN)/gr-drive --progress $(PROGRESS) --resume -A $(MODES_A) --omega $(MODES_SWEEP) $< -o $@
 
 # At the swept frequency of the largest eta (gr-softspots' default).
-$(MODES_DIR)/spots.tsv: $(MODES_DIR)/sweep.h5 $(BIN)/gr-softspots
+$(MODES_DIR)/spots.tsv: $(MODES_DIR)/sweep.h5 $(call tool_code,gr-softspots)
 	$(BIN)/gr-softspots -q $< --map $(MODES_DIR)/softmap.tsv -o $@
 
 # Per grain, the sum over the localised modes of its share of each mode's

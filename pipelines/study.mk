@@ -14,6 +14,10 @@
 .SECONDEXPANSION:
 
 STUDY     = out/$(PRESET)
+# What a file made by tool T depends on: T's code, $(TOOL_CODE)/T (the
+# Makefile's: touched when T's objects change, not for the commit --version
+# names, so that a commit alone reruns nothing), or, installed, T itself.
+tool_code = $(if $(TOOL_CODE),$(TOOL_CODE)/$1,$(BIN)/$1)
 # FIT_PEAK is called as gr-fit --peak is: TABLE -o FILE, and for the figures'
 # curves -q TABLE --curve FILE -o -.
 FIT_PEAK ?= $(BIN)/gr-fit --peak
@@ -72,15 +76,15 @@ store_mode = $(word 1,$(subst -, ,$(notdir $1)))
 store_a    = $(patsubst a%,%,$(word 2,$(subst -, ,$(notdir $1))))
 store_grid = $(subst _,:,$(patsubst w%,%,$(word 3,$(subst -, ,$(notdir $1)))))
 
-$(STUDY)/runs/%/packed.h5: $(BIN)/gr-pack
+$(STUDY)/runs/%/packed.h5: $(call tool_code,gr-pack)
 	@mkdir -p $(@D)
 	$(RUN) $(BIN)/gr-pack $(STUDY_QUIET) -n $(call store_n,$*) --seed $(call store_seed,$*) -o $@
 
-$(STUDY)/runs/%/loaded.h5: $(STUDY)/runs/$$(word 1,$$(subst /, ,$$*))/packed.h5 $(BIN)/gr-load
+$(STUDY)/runs/%/loaded.h5: $(STUDY)/runs/$$(word 1,$$(subst /, ,$$*))/packed.h5 $(call tool_code,gr-load)
 	@mkdir -p $(@D)
 	$(RUN) $(BIN)/gr-load $(STUDY_QUIET) -p $(call store_p,$*) $< -o $@
 
-$(STUDY)/runs/%.sweep.h5: $(STUDY)/runs/$$(dir $$*)loaded.h5 $(BIN)/gr-drive
+$(STUDY)/runs/%.sweep.h5: $(STUDY)/runs/$$(dir $$*)loaded.h5 $(call tool_code,gr-drive)
 	$(RUN) $(BIN)/gr-drive $(STUDY_QUIET) --resume --mode $(call store_mode,$*) -A $(call store_a,$*) --omega $(call store_grid,$*) $< -o $@
 
 # A recipe's standard output goes to TARGET.part, renamed to the target only
@@ -120,29 +124,29 @@ endef
 define study_rules
 $1_SELECT = STUDY_N STUDY_SEED OMEGA_COUNT OMEGA_REF_$1 P_REF_$1
 
-$(STUDY)/$1/eta-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*) $(BIN)/gr-spectrum $$(call tracked,$(STUDY)/$1,$$($1_SELECT) FILTER_ETA)
+$(STUDY)/$1/eta-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*) $(call tool_code,gr-spectrum) $$(call tracked,$(STUDY)/$1,$$($1_SELECT) FILTER_ETA)
 	$(BIN)/gr-spectrum -q $$< | $$(FILTER_ETA) $$(TO_TARGET)
 
-$(STUDY)/$1/contacts-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*) $(BIN)/gr-contacts $$(call tracked,$(STUDY)/$1,$$($1_SELECT))
+$(STUDY)/$1/contacts-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*) $(call tool_code,gr-contacts) $$(call tracked,$(STUDY)/$1,$$($1_SELECT))
 	$(BIN)/gr-contacts -q $$< -o $$@
 
 # A sweep whose peak cannot be fitted (at an edge, or not resolved) gives a
 # row of nan and a warning, not a failed study.
-$(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv $(BIN)/gr-fit $$(call tracked,$(STUDY)/$1,FIT_PEAK)
+$(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1,FIT_PEAK)
 	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted for $$*)
 
 # The fitted curve of a peak, for the figures (the same fit again, with
 # --curve); a table of comment lines only where no peak was fitted.
-$(STUDY)/$1/curve-%.tsv: $(STUDY)/$1/eta-%.tsv $(STUDY)/$1/peak-%.tsv $(BIN)/gr-fit $$(call tracked,$(STUDY)/$1,FIT_PEAK)
+$(STUDY)/$1/curve-%.tsv: $(STUDY)/$1/eta-%.tsv $(STUDY)/$1/peak-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1,FIT_PEAK)
 	if $$(call peak_fitted,$(STUDY)/$1/peak-$$*.tsv); then $$(FIT_PEAK) -q $$< --curve $$@ -o - > /dev/null; \
 	else echo "# no peak fitted to $$<" $$(TO_TARGET); fi
 
 # The linear response of the loaded state at p (gr-modes --response), the
 # A -> 0 limit of its sweeps, at four times their frequencies, and its peak.
-$(STUDY)/$1/linear-eta-%.tsv: $$$$(call loaded_of,$1,$$$$*) $(BIN)/gr-modes $$(call tracked,$(STUDY)/$1,$$($1_SELECT))
+$(STUDY)/$1/linear-eta-%.tsv: $$$$(call loaded_of,$1,$$$$*) $(call tool_code,gr-modes) $$(call tracked,$(STUDY)/$1,$$($1_SELECT))
 	$(BIN)/gr-modes -q --response --mode $2 --omega $$(call omega_grid,$$*,$1,4) $$< -o $$@
 
-$(STUDY)/$1/linear-peak-%.tsv: $(STUDY)/$1/linear-eta-%.tsv $(BIN)/gr-fit $$(call tracked,$(STUDY)/$1,FIT_PEAK)
+$(STUDY)/$1/linear-peak-%.tsv: $(STUDY)/$1/linear-eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1,FIT_PEAK)
 	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted to the linear response at p = $$*)
 endef
 
@@ -175,9 +179,9 @@ $$($1_DIR)/omega0-vs-p-%.tsv: $$$$(foreach p,$$$$($1_P),$$($1_DIR)/peak-$$$$p-$$
 	$$(call join_peaks,$$(filter %.tsv,$$^))
 $$($1_DIR)/omega0-vs-a-%.tsv: $$$$(foreach a,$$$$($1_A),$$($1_DIR)/peak-$$$$*-$$$$a.tsv) $$(call tracked,$$($1_DIR),$1_A)
 	$$(call join_peaks,$$(filter %.tsv,$$^))
-$$($1_DIR)/fit-p-%.tsv: $$($1_DIR)/omega0-vs-p-%.tsv $(BIN)/gr-fit
+$$($1_DIR)/fit-p-%.tsv: $$($1_DIR)/omega0-vs-p-%.tsv $(call tool_code,gr-fit)
 	$$(call fit_or_nan,$(BIN)/gr-fit --power-law --x p --y omega0 $$<,--power-law --x p --y omega0 $$<,no power law fitted to $$<)
-$$($1_DIR)/fit-a-%.tsv: $$($1_DIR)/omega0-vs-a-%.tsv $(BIN)/gr-fit
+$$($1_DIR)/fit-a-%.tsv: $$($1_DIR)/omega0-vs-a-%.tsv $(call tool_code,gr-fit)
 	$$(call fit_or_nan,$(BIN)/gr-fit --power-law --x amplitude --y omega0 $$<,--power-law --x amplitude --y omega0 $$<,no power law fitted to $$<)
 
 $1_DATA = $$(foreach s,$$($1_SWEEPS),$$($1_DIR)/eta-$$s.tsv) \

@@ -157,6 +157,11 @@ count() { awk -v t="$1" '$1 == t { n++ } END { print n + 0 }'; }
   plan STUDY_SEED=2 > p.txt
   [ "$(count gr-pack < p.txt)" -eq 1 ]
   [ "$(count gr-drive < p.txt)" -eq "$(ls "$STUDY_DIR"/runs/*/*/*.sweep.h5 | wc -l)" ]
+  # A commit relinks the tools (--version names it) and reruns nothing; a change of a tool's code reruns what it made.
+  [ -z "$(plan -W build/lib/version.o)" ]
+  plan -W build/tools/gr-drive.o > p.txt
+  [ "$(count gr-drive < p.txt)" -eq "$(ls "$STUDY_DIR"/runs/*/*/*.sweep.h5 | wc -l)" ]
+  [ "$(count gr-load < p.txt)" -eq 0 ]
   # make -n wrote nothing: the study still plans nothing.
   [ -z "$(plan)" ]
 }
