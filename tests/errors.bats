@@ -82,6 +82,7 @@ load helpers
 }
 
 @test "a packing that cannot come to rest: exit 3, the residuals against their targets, no output" {
+  plain_pass_only "long sweeps or relaxations; the shorter tests run these code paths sanitized"
   gr-pack -q -n 30 --seed 2 -o in.h5
   # No force of a real packing falls below 1e-300 of the mean contact force.
   fails 3 '^gr-load: .*increment 1 \(p = 0.005000\): the packing did not come to rest in [0-9]+ FIRE iterations \(largest grain force [0-9.e+-]+, piston [0-9.e+-]+; at rest below [0-9.e+-]+ and' \

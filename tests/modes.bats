@@ -116,6 +116,7 @@ chain_truth() {
 # is the state after a few cycles: both sides start from it. The sweep runs
 # at 8 steps per sample (the default step leaves ~1.5% near the peak here).
 @test "a driven sweep at A = 1e-5 of 60 grains: omega_0 within 0.5% and eta within 2% of the prediction at every frequency" {
+  plain_pass_only "long sweeps or relaxations; the shorter tests run these code paths sanitized"
   gr-pack -q -n 60 --seed 3 | gr-load -q -p 0.005 > l.h5
   gr-drive -q -A 1e-5 --omega 0.1 --transient 0 --cycles 10 l.h5 -o state.h5
   w0=$(gr-modes -q --response --omega 0.02:0.4:77 state.h5 | gr-fit --peak | col /dev/stdin omega0)
@@ -335,6 +336,7 @@ chain_truth() {
 # they leave, the prediction is the driven sweep's; about the loaded state
 # it is not.
 @test "shear, 60 grains at A = 1e-5: linearised about the state after 10 shear cycles, eta within 2% and omega_0 within 0.5% of the driven sweep; about the loaded state not" {
+  plain_pass_only "long sweeps or relaxations; the shorter tests run these code paths sanitized"
   gr-pack -q -n 60 --seed 1 | gr-load -q -p 0.005 > l.h5
   gr-drive -q --mode shear -A 1e-5 --omega 0.05 --transient 0 --cycles 10 l.h5 -o settled.h5
   gr-drive -q --mode shear -A 1e-5 --steps-per-sample 8 --transient 10 --cycles 20 --omega auto:13 settled.h5 | gr-spectrum > driven.tsv

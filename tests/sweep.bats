@@ -93,6 +93,7 @@ chain_resonance() {
 # perturbation at the per-cent level (see gr-drive(1), NOISE), which would
 # hide the integration error this test measures.
 @test "time step: eta at the default dt and dt/2 differs by less than 1% at three frequencies around the peak" {
+  plain_pass_only "long sweeps or relaxations; the shorter tests run these code paths sanitized"
   gr-pack -q -n 40 --seed 2 | gr-load -q -p 0.02 --gravity on > s.h5
   gr-drive -q -A 0.001 --omega 0.1:0.4:16 s.h5 | gr-spectrum > coarse.tsv
   peak=$("$ROOT/pipelines/tsv-awk" 'data && v("eta") > m { m = v("eta"); w = v("omega") } END { print w }' coarse.tsv)
@@ -120,6 +121,7 @@ chain_resonance() {
 }
 
 @test "softening: omega_0 rises with p and falls with A, by margins well beyond the fit errors" {
+  plain_pass_only "long sweeps or relaxations; the shorter tests run these code paths sanitized"
   gr-pack -q -n 150 --seed 2 -o packed.h5
   # Unweighted: at A = 0.04 the split Lorentzian misses the lopsided peak by some 24 eta_sem (chi2_dof
   # near 600 with 4 degrees of freedom), and the weighted fit's error, scaled by sqrt(chi2_dof), is then
