@@ -91,7 +91,7 @@ $(STUDY)/runs/%.sweep.h5: $(STUDY)/runs/$$(dir $$*)loaded.h5 $(call tool_code,gr
 # when the whole recipe succeeded: make never takes a half-written file (a
 # kill -9, a power cut) for a result. The tools' own outputs (-o) are
 # all-or-nothing already, and gr-drive --resume goes on from the checkpoint a
-# killed sweep left (sweep-P-A.h5.partial).
+# killed sweep left (FILE.partial beside the sweep in the store).
 TO_TARGET = > $@.part && mv -f $@.part $@
 
 # Tables are read by column name through pipelines/tsv-awk (rules in tsv.awk).
