@@ -108,7 +108,7 @@ is_png_pdf() {
   [ "$(rows "$out/figure7/map-0.005-0.030.tsv")" -gt 100 ]
 }
 
-@test "examples/smooth-eta inserted between gr-spectrum and gr-fit by FILTER_ETA smooths the eta tables" {
+@test "examples/smooth-eta inserted between gr-spectrum and gr-fit by FILTER_ETA smooths the eta tables and their errors" {
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$BATS_TEST_TMPDIR/out/figure2/eta-0.005-0.025.tsv" PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" \
     FILTER_ETA="$ROOT/examples/smooth-eta" > make.log 2>&1 || { cat make.log; false; }
   dir="$BATS_TEST_TMPDIR/out/figure2"
@@ -116,6 +116,10 @@ is_png_pdf() {
   # Row 5 of the smoothed table is the mean of rows 4 to 6 of the raw one; row 1 is untouched.
   want=$(column raw.tsv eta | awk 'NR >= 4 && NR <= 6 { s += $1 } END { printf "%.12g", s / 3 }')
   close_to "$(col "$dir/eta-0.005-0.025.tsv" eta 5)" "$want" 1e-9
+  # its error: the standard error of the mean of three
+  want=$(column raw.tsv eta_sem | awk 'NR >= 4 && NR <= 6 { s += $1 * $1 } END { printf "%.12g", sqrt(s) / 3 }')
+  close_to "$(col "$dir/eta-0.005-0.025.tsv" eta_sem 5)" "$want" 1e-9
+  [ "$(col "$dir/eta-0.005-0.025.tsv" eta_sem 1)" = "$(col raw.tsv eta_sem 1)" ]
   [ "$(col "$dir/eta-0.005-0.025.tsv" eta 1)" = "$(col raw.tsv eta 1)" ]
   [ "$(col "$dir/eta-0.005-0.025.tsv" omega 5)" = "$(col raw.tsv omega 5)" ]
 }
