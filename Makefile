@@ -53,7 +53,7 @@ LIB_OBJ = $(patsubst lib/%.cpp,$(BUILD)/lib/%.o,$(wildcard lib/*.cpp))
 PROBE = $(BUILD)/tests/gr-probe
 DEPS_OK = build/.deps-ok
 
-.PHONY: all deps test check fuzz man completion demo clean FORCE
+.PHONY: all deps test check fuzz man completion demo clean
 .DELETE_ON_ERROR:
 # A pipe in a recipe fails when any of its commands does.
 SHELL = /bin/bash
@@ -104,7 +104,6 @@ ifneq ($(file <build/commit.h),$(COMMIT_LINE))
 endif
 $(BUILD)/lib/version.o: build/commit.h
 $(BUILD)/lib/version.o: override CPPFLAGS += -Ibuild
-FORCE:
 
 $(BUILD)/lib/%.o: lib/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)
