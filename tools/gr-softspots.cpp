@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
     const int choices = args.has("index") + args.has("omega") + args.has("peak");
     if (choices > 1) throw gr::usage_error("", "give at most one of --index, --omega and --peak");
+    if (args.has("prominence") + args.given("sigmas") + args.has("threshold") > 1)
+      throw gr::usage_error("", "give at most one of --sigmas, --threshold and --prominence");
     double wanted = 0;
     gr::Table fit;  // of --peak
     if (args.has("peak")) {
@@ -124,24 +126,20 @@ int main(int argc, char** argv) {
     }
     const gr::FrequencyRecord& f = r.sweep[k];
 
-    if (args.has("prominence") + args.given("sigmas") + args.has("threshold") > 1)
-      throw gr::usage_error("", "give at most one of --sigmas, --threshold and --prominence");
     const gr::FrequencyRecord mapped =
         args.has("null") ? gr::shuffled_displacements(f, static_cast<unsigned long>(args.integer("null"))) : f;
     const gr::DisplacementMap map = gr::displacement_map(r.state, mapped, args.real("grid"), args.real("kernel"));
     std::vector<gr::SoftSpot> spots;
-    std::string criterion;
-    char text[128];
+    char criterion[128];
     if (!args.has("prominence")) {
       const double t = args.has("threshold") ? args.real("threshold") : gr::map_threshold(map, args.real("sigmas"));
       spots = gr::soft_spots(map, t);
-      std::snprintf(text, sizeof text, "above %.4g", t);
+      std::snprintf(criterion, sizeof criterion, "above %.4g", t);
     } else {
       spots = gr::prominent_spots(map, args.real("prominence"));
-      std::snprintf(text, sizeof text, "of prominence above %.4g (%g x the spread %.4g)",
+      std::snprintf(criterion, sizeof criterion, "of prominence above %.4g (%g x the spread %.4g)",
                     args.real("prominence") * gr::robust_spread(map), args.real("prominence"), gr::robust_spread(map));
     }
-    criterion = text;
 
     gr::Table out = gr::spot_table(spots, r, f);
     out.add_history(r.history);
@@ -156,6 +154,6 @@ int main(int argc, char** argv) {
     gr::write_outputs(files);
     if (!args.flag("quiet"))
       std::fprintf(stderr, "%s: omega = %.6g (frequency %zu of %zu): %zu soft spots %s (map %d x %d)\n",
-                   tool.name.c_str(), f.omega, k, r.sweep.size(), spots.size(), criterion.c_str(), map.nx, map.ny);
+                   tool.name.c_str(), f.omega, k, r.sweep.size(), spots.size(), criterion, map.nx, map.ny);
   });
 }
