@@ -130,14 +130,20 @@ $(BUILD)/tests/%.o: tests/%.cpp | $(DEPS_OK)
 $(BUILD)/libgr.a: $(LIB_OBJ)
 	rm -f $@ && $(AR) rcs $@ $^
 
-$(BIN)/%: $(BUILD)/tools/%.o $(BUILD)/libgr.a
-	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS) $^ $(LDLIBS) -o $@
-
-# A tool's code, for the studies (pipelines/study.mk tool_code): its
-# objects without version.o, whose commit changes at every commit.
+# The link map names the members of libgr.a a tool contains: they become the
+# prerequisites of its code stamp (below), in TOOL_CODE/TOOL.d.
 TOOL_CODE = $(BUILD)/code
-$(TOOL_CODE)/%: $(BUILD)/tools/%.o $(filter-out $(BUILD)/lib/version.o,$(LIB_OBJ)) | $(BIN)/%
+$(BIN)/%: $(BUILD)/tools/%.o $(BUILD)/libgr.a
+	@mkdir -p $(@D) $(TOOL_CODE)
+	$(CXX) $(CXXFLAGS) $^ $(LDLIBS) -Wl,-Map,$(TOOL_CODE)/$*.map -o $@
+	@{ printf '%s:' $(TOOL_CODE)/$*; sed -n 's|^$(BUILD)/libgr\.a(\([a-z_0-9]*\.o\)).*| $(BUILD)/lib/\1|p' $(TOOL_CODE)/$*.map | \
+	  grep -v '/version\.o$$' | sort -u | tr -d '\n'; echo; } > $(TOOL_CODE)/$*.d && rm -f $(TOOL_CODE)/$*.map
+
+# A tool's code, for the studies (pipelines/study.mk tool_code): its object
+# and the library objects it links, without version.o, whose commit changes
+# at every commit; so a change to code a tool does not contain (gr-ensemble's,
+# for gr-drive) reruns none of its results.
+$(TOOL_CODE)/%: $(BUILD)/tools/%.o | $(BIN)/%
 	@mkdir -p $(@D) && touch $@
 
 $(PROBE): $(BUILD)/tests/probe.o $(BUILD)/libgr.a
@@ -241,4 +247,4 @@ PIPELINES = pipelines
 include pipelines/presets.mk pipelines/study.mk
 include $(filter-out pipelines/presets.mk pipelines/study.mk,$(wildcard pipelines/*.mk))
 
--include $(LIB_OBJ:.o=.d) $(TOOLS:%=$(BUILD)/tools/%.d) $(BUILD)/tests/probe.d
+-include $(LIB_OBJ:.o=.d) $(TOOLS:%=$(BUILD)/tools/%.d) $(BUILD)/tests/probe.d $(TOOLS:%=$(TOOL_CODE)/%.d)

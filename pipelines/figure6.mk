@@ -3,20 +3,32 @@
 $(eval $(call study_rules,figure6,compress))
 figure6_DIR = $(STUDY)/figure6
 
-# <Z_c> at the recorded frequency nearest omega_0, for every A at load p.
-$(figure6_DIR)/zc-vs-a-%.tsv: $$(foreach a,$$(figure6_A),$(figure6_DIR)/peak-$$*-$$a.tsv $(figure6_DIR)/contacts-$$*-$$a.tsv) \
-  $(call tracked,$(figure6_DIR),figure6_A)
+# Packing $1's <Z_c> at the recorded frequency nearest omega_0, for every A
+# at load p (nan where no peak was fitted).
+define figure6_packing
+$(STUDY)/figure6/s$1/zc-vs-a-%.tsv: $$$$(foreach a,$$$$(figure6_A),$(STUDY)/figure6/s$1/peak-$$$$*-$$$$a.tsv $(STUDY)/figure6/s$1/contacts-$$$$*-$$$$a.tsv) \
+  $$(call tracked,$(STUDY)/figure6/s$1,figure6_A)
 	{ echo "# units: amplitude [f0] p [f0] omega0 [rad/t0] z_c [1]"; printf 'amplitude\tp\tomega0\tz_c\n'; \
-	  for a in $(figure6_A); do \
-	    w=$$($(TSV_AWK) 'data { print v("omega0"); exit }' $(figure6_DIR)/peak-$*-$$a.tsv); [ "$$w" = nan ] && continue; \
-	    $(TSV_AWK) -v w=$$w -v a=$$a -v p=$* 'data { d = v("omega") - w; if (d < 0) d = -d; if (!n++ || d < best) { best = d; z = v("z_mean") } } \
-	      END { printf "%s\t%s\t%s\t%s\n", a, p, w, z }' $(figure6_DIR)/contacts-$*-$$a.tsv; \
-	  done; } $(TO_TARGET)
+	  for a in $$(figure6_A); do \
+	    w=$$$$($$(TSV_AWK) 'data { print v("omega0"); exit }' $(STUDY)/figure6/s$1/peak-$$*-$$$$a.tsv); \
+	    if [ "$$$$w" = nan ]; then printf '%s\t%s\tnan\tnan\n' $$$$a $$*; continue; fi; \
+	    $$(TSV_AWK) -v w=$$$$w -v a=$$$$a -v p=$$* 'data { d = v("omega") - w; if (d < 0) d = -d; if (!n++ || d < best) { best = d; z = v("z_mean") } } \
+	      END { printf "%s\t%s\t%s\t%s\n", a, p, w, z }' $(STUDY)/figure6/s$1/contacts-$$*-$$$$a.tsv; \
+	  done; } $$(TO_TARGET)
+endef
+$(foreach s,$(SEEDS),$(eval $(call figure6_packing,$s)))
 
-figure6_DATA = $(foreach a,$(figure6_A),$(figure6_DIR)/eta-$(figure6_PANEL)-$a.tsv $(figure6_DIR)/curve-$(figure6_PANEL)-$a.tsv \
-                 $(figure6_DIR)/contacts-$(figure6_PANEL)-$a.tsv) \
-               $(foreach p,$(figure6_P),$(figure6_DIR)/zc-vs-a-$p.tsv)
+# The ensemble: each A's z_c_mean, z_c_sem and packings, at load p.
+$(figure6_DIR)/zc-vs-a-%.tsv: $(foreach s,$(SEEDS),$(figure6_DIR)/s$s/zc-vs-a-%.tsv) $(call tool_code,gr-ensemble) $(call tracked,$(figure6_DIR),SEEDS)
+	$(call ensemble_of,z_c,$(filter %.tsv,$^),--by amplitude --summary)
+
+figure6_SHOWN = $(figure6_DIR)/s$(SHOWN_SEED)
+figure6_DATA = $(foreach a,$(figure6_A),$(figure6_SHOWN)/eta-$(figure6_PANEL)-$a.tsv $(figure6_SHOWN)/curve-$(figure6_PANEL)-$a.tsv \
+                 $(figure6_SHOWN)/contacts-$(figure6_PANEL)-$a.tsv $(figure6_SHOWN)/peak-$(figure6_PANEL)-$a.tsv) \
+               $(foreach p,$(figure6_P),$(figure6_DIR)/zc-vs-a-$p.tsv $(foreach s,$(SEEDS),$(figure6_DIR)/s$s/zc-vs-a-$p.tsv) \
+                 $(foreach a,$(figure6_A),$(figure6_DIR)/peak-$p-$a.tsv))
 
 $(eval $(call draw_figure,figure6,figure6,$(figure6_DATA),alist='$(figure6_A)'; plist='$(figure6_P)'; panel='$(figure6_PANEL)'))
 figure6::
-	@for p in $(figure6_P); do $(TSV_AWK) -v p=$$p 'data { s = s sprintf(" A=%s:%.3f", v("amplitude"), v("z_c")) } END { print "  <Z_c(omega_0)> at p = " p ":" s }' $(figure6_DIR)/zc-vs-a-$$p.tsv; done
+	@for p in $(figure6_P); do $(TSV_AWK) -v p=$$p 'data { s = s sprintf(" A=%s:%.3f+-%.3f", v("amplitude"), v("z_c_mean"), v("z_c_sem")) } \
+	  END { print "  <Z_c(omega_0)> at p = " p ":" s }' $(figure6_DIR)/zc-vs-a-$$p.tsv; done

@@ -5,16 +5,25 @@
 $(eval $(call study_rules,figure7,compress))
 figure7_DIR = $(STUDY)/figure7
 
-$(figure7_DIR)/spots-%.tsv $(figure7_DIR)/map-%.tsv &: $$(call sweep_of,figure7,compress,$$*) $(figure7_DIR)/peak-%.tsv $(call tool_code,gr-softspots) \
-  $(call tracked,$(figure7_DIR),$(figure7_SELECT) figure7_THRESHOLD)
-	if $(call peak_fitted,$(figure7_DIR)/peak-$*.tsv); then sel="--peak $(figure7_DIR)/peak-$*.tsv"; else sel=; fi; \
-	$(BIN)/gr-softspots -q $$sel --threshold $(figure7_THRESHOLD) --map $(figure7_DIR)/map-$*.tsv $< -o $(figure7_DIR)/spots-$*.tsv
+# Packing $1's maps and spots, and its number of soft spots against A.
+define figure7_packing
+$(STUDY)/figure7/s$1/spots-%.tsv $(STUDY)/figure7/s$1/map-%.tsv &: $$$$(call sweep_of,figure7,compress,$$$$*,$1) $(STUDY)/figure7/s$1/peak-%.tsv \
+  $(call tool_code,gr-softspots) $$(call tracked,$(STUDY)/figure7/s$1,$$(figure7_SELECT) figure7_THRESHOLD)
+	if $$(call peak_fitted,$(STUDY)/figure7/s$1/peak-$$*.tsv); then sel="--peak $(STUDY)/figure7/s$1/peak-$$*.tsv"; else sel=; fi; \
+	$(BIN)/gr-softspots -q $$$$sel --threshold $$(figure7_THRESHOLD) --map $(STUDY)/figure7/s$1/map-$$*.tsv $$< -o $(STUDY)/figure7/s$1/spots-$$*.tsv
 
-# The number of soft spots against A.
-$(figure7_DIR)/spot-count.tsv: $(foreach a,$(figure7_A),$(figure7_DIR)/spots-$(figure7_PANEL)-$a.tsv) $(call tracked,$(figure7_DIR),figure7_A figure7_PANEL)
-	{ echo "# units: amplitude [f0] p [f0] spots [1]"; printf 'amplitude\tp\tspots\n'; for a in $(figure7_A); do \
-	  echo "$$a	$(figure7_PANEL)	$$($(TSV_AWK) 'data { n++ } END { print n + 0 }' $(figure7_DIR)/spots-$(figure7_PANEL)-$$a.tsv)"; done; } $(TO_TARGET)
+$(STUDY)/figure7/s$1/spot-count.tsv: $(foreach a,$(figure7_A),$(STUDY)/figure7/s$1/spots-$(figure7_PANEL)-$a.tsv) \
+  $$(call tracked,$(STUDY)/figure7/s$1,figure7_A figure7_PANEL)
+	{ echo "# units: amplitude [f0] p [f0] spots [1]"; printf 'amplitude\tp\tspots\n'; for a in $$(figure7_A); do \
+	  echo "$$$$a	$$(figure7_PANEL)	$$$$($$(TSV_AWK) 'data { n++ } END { print n + 0 }' $(STUDY)/figure7/s$1/spots-$$(figure7_PANEL)-$$$$a.tsv)"; done; } $$(TO_TARGET)
+endef
+$(foreach s,$(SEEDS),$(eval $(call figure7_packing,$s)))
 
-$(eval $(call draw_figure,figure7,figure7,$(figure7_DIR)/spot-count.tsv,alist='$(figure7_A)'; panel='$(figure7_PANEL)'))
+# The ensemble: each A's spots_mean, spots_sem and packings.
+$(figure7_DIR)/spot-count.tsv: $(foreach s,$(SEEDS),$(figure7_DIR)/s$s/spot-count.tsv) $(call tool_code,gr-ensemble) $(call tracked,$(figure7_DIR),SEEDS)
+	$(call ensemble_of,spots,$(filter %.tsv,$^),--by amplitude --summary)
+
+figure7_DATA = $(figure7_DIR)/spot-count.tsv $(foreach s,$(SEEDS),$(figure7_DIR)/s$s/spot-count.tsv)
+$(eval $(call draw_figure,figure7,figure7,$(figure7_DATA),alist='$(figure7_A)'; panel='$(figure7_PANEL)'))
 figure7::
-	@$(TSV_AWK) 'data { printf "  A = %s: %d soft spots\n", v("amplitude"), v("spots") }' $(figure7_DIR)/spot-count.tsv
+	@$(TSV_AWK) 'data { printf "  A = %s: %.3g +- %.2g soft spots (%d packings)\n", v("amplitude"), v("spots_mean"), v("spots_sem"), v("packings") }' $(figure7_DIR)/spot-count.tsv

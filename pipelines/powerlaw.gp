@@ -1,6 +1,10 @@
 # The four panels of figures 2 and 4 from the TSVs of pipelines/study.mk
 # (powerlaw_figure). Called with dir, name, out, heading, plist, pamps, alist,
-# apress, panel_a, panel_c, preset, n and tsv set.
+# apress, panel_a, panel_c, preset, n, seeds, pdir and tsv set.
+# Panels (a) and (c) show one packing's sweeps (pdir, the first of seeds);
+# (b) and (d) the ensemble: each p's (or A's) mean omega_0 over the packings
+# with its standard error (for one packing, the fit's error), the power law
+# fitted to those means, and each packing's omega_0 as small open circles.
 # Columns by name: tables through set datafile columnheaders, single values
 # through the awk helper tsv (pipelines/tsv-awk, given by make).
 # Each sweep's data, its fitted curve and omega_0 (with its error) in one
@@ -9,8 +13,12 @@
 # --response), the A -> 0 limit of the driven eta.
 load system("dirname '".ARG0."'")."/style.gp"
 set datafile columnheaders
-sweep(what, p, a) = sprintf("%s/%s-%s-%s.tsv", dir, what, p, a)
-linear(what, p) = sprintf("%s/linear-%s-%s.tsv", dir, what, p)
+sweep(what, p, a) = sprintf("%s/%s-%s-%s.tsv", pdir, what, p, a)
+linear(what, p) = sprintf("%s/linear-%s-%s.tsv", pdir, what, p)
+K = words(seeds)
+mean_err = K > 1 ? "omega0_sem" : "omega0_err"
+packing(s, what, x) = sprintf("%s/s%s/%s-%s.tsv", dir, s, what, x)
+shown = K > 1 ? sprintf("; (a), (c): packing %s", word(seeds, 1)) : ""
 # One colour per value of p and of A across the figure.
 p_all = plist." ".apress
 a_all = alist." ".pamps." ".panel_a
@@ -19,15 +27,19 @@ a_lo = list_min(a_all); a_hi = list_max(a_all)
 hue_p(p) = hue(real(p), p_lo, p_hi)
 hue_a(a) = hue(real(a), a_lo, a_hi)
 # The fits, read once (a function calling awk would run at every sample of a curve).
-array Bp[words(pamps)]; array Ep[words(pamps)]; array Cp[words(pamps)]
-array Ba[words(apress)]; array Ea[words(apress)]; array Ca[words(apress)]
+# With several packings, also the mean of the packings' own exponents.
+array Bp[words(pamps)]; array Ep[words(pamps)]; array Cp[words(pamps)]; array Mp[words(pamps)]
+array Ba[words(apress)]; array Ea[words(apress)]; array Ca[words(apress)]; array Ma[words(apress)]
+per_packing(f, sign) = K > 1 ? sprintf("; per packing %s", pm(sign * number_of(f, "beta_mean"), number_of(f, "beta_sem"))) : ""
 do for [i = 1:words(pamps)] {
   f = dir."/fit-p-".word(pamps, i).".tsv"
   Bp[i] = number_of(f, "beta"); Ep[i] = number_of(f, "beta_err"); Cp[i] = number_of(f, "c")
+  Mp[i] = per_packing(dir."/beta-p-".word(pamps, i).".tsv", 1)
 }
 do for [i = 1:words(apress)] {
   f = dir."/fit-a-".word(apress, i).".tsv"
   Ba[i] = number_of(f, "beta"); Ea[i] = number_of(f, "beta_err"); Ca[i] = number_of(f, "c")
+  Ma[i] = per_packing(dir."/beta-a-".word(apress, i).".tsv", -1)
 }
 # omega_0 of the sweeps of panels (a) and (c), and of the linear responses of (a).
 array Wa[words(plist)]; array WEa[words(plist)]; array La[words(plist)]; array LEa[words(plist)]
@@ -44,6 +56,8 @@ do for [i = 1:words(alist)] {
 # The ranges of the log-log panels, from their data and errors.
 files_b = ""; do for [a in pamps] { files_b = files_b." ".dir."/omega0-vs-p-".a.".tsv" }
 files_d = ""; do for [p in apress] { files_d = files_d." ".dir."/omega0-vs-a-".p.".tsv" }
+do for [s in seeds] { do for [a in pamps] { files_b = files_b." ".packing(s, "omega0-vs-p", a) } }
+do for [s in seeds] { do for [p in apress] { files_d = files_d." ".packing(s, "omega0-vs-a", p) } }
 yb = range_of(files_b, "omega0", "omega0_err"); yd = range_of(files_d, "omega0", "omega0_err")
 unset colorbox
 set key outside below center Left reverse maxcols 2 font ",9"
@@ -53,7 +67,8 @@ do for [term_name in "pngcairo pdfcairo"] {
   } else {
     set terminal pdfcairo size 15in,12in font ",11"; set output out.".pdf"
   }
-  set multiplot layout 2,2 title sprintf("%s (preset %s, N = %s)\n{/*0.8 %s}", heading, preset, n, L_units)
+  set multiplot layout 2,2 title sprintf("%s (preset %s, N = %s, %d packing%s%s)\n{/*0.8 %s}", heading, preset, n, \
+    K, K > 1 ? "s" : "", shown, L_units)
   unset logscale; set xtics autofreq; set ytics autofreq; set autoscale xy
   set xlabel L_omega; set ylabel L_eta
   set title sprintf("(a) {/Symbol h}({/Symbol w}) at A = %s; fits and {/Symbol w}_0 ± error; dashed: linear A {/Symbol \256} 0", panel_a)
@@ -71,11 +86,14 @@ do for [term_name in "pngcairo pdfcairo"] {
   eval set_log_axis("x", p_lo, p_hi)
   if (yb ne "") { eval set_log_axis("y", real(word(yb, 1)), real(word(yb, 2))) }
   set xlabel L_p; set ylabel L_omega0
-  set title "(b) {/Symbol w}_0 against p (log-log), fits {/Symbol w}_0 ∝ p^{/Symbol b}"
-  plot for [i = 1:words(pamps)] dir."/omega0-vs-p-".word(pamps, i).".tsv" using "p":"omega0":"omega0_err" \
+  set title sprintf("(b) {/Symbol w}_0 against p (log-log)%s, fits {/Symbol w}_0 ∝ p^{/Symbol b}", K > 1 ? ": means over the packings ± standard error" : "")
+  plot for [i = 1:words(pamps)] dir."/omega0-vs-p-".word(pamps, i).".tsv" using "p":"omega0_mean":mean_err \
          with yerrorbars pt 7 lc palette frac hue_a(word(pamps, i)) title "A = ".word(pamps, i), \
+       for [j = 1:(K > 1 ? K : 0)] for [i = 1:words(pamps)] packing(word(seeds, j), "omega0-vs-p", word(pamps, i)) using "p":"omega0" \
+         with points pt 6 ps 0.6 lc palette frac hue_a(word(pamps, i)) notitle, \
        for [i = 1:words(pamps)] Cp[i] * x ** Bp[i] with lines lw 1.5 lc palette frac hue_a(word(pamps, i)) \
-         title is_nan(Bp[i]) ? sprintf("A = %s: no fit", word(pamps, i)) : sprintf("A = %s: {/Symbol b} = %s", word(pamps, i), pm(Bp[i], Ep[i]))
+         title is_nan(Bp[i]) ? sprintf("A = %s: no fit", word(pamps, i)) : sprintf("A = %s: {/Symbol b} = %s%s", word(pamps, i), pm(Bp[i], Ep[i]), Mp[i]), \
+       NaN with points pt 6 ps 0.6 lc rgb "black" title (K > 1 ? "each packing" : "")
   unset logscale; set xtics autofreq; set ytics autofreq; set autoscale xy
   set xlabel L_omega; set ylabel L_eta
   set title sprintf("(c) {/Symbol h}({/Symbol w}) at p = %s; fits and {/Symbol w}_0 ± error", panel_c)
@@ -90,11 +108,14 @@ do for [term_name in "pngcairo pdfcairo"] {
   eval set_log_axis("x", list_min(alist), list_max(alist))
   if (yd ne "") { eval set_log_axis("y", real(word(yd, 1)), real(word(yd, 2))) }
   set xlabel L_A; set ylabel L_omega0
-  set title "(d) {/Symbol w}_0 against A (log-log), fits {/Symbol w}_0 ∝ A^{-{/Symbol b}}"
-  plot for [i = 1:words(apress)] dir."/omega0-vs-a-".word(apress, i).".tsv" using "amplitude":"omega0":"omega0_err" \
+  set title sprintf("(d) {/Symbol w}_0 against A (log-log)%s, fits {/Symbol w}_0 ∝ A^{-{/Symbol b}}", K > 1 ? ": means ± standard error" : "")
+  plot for [i = 1:words(apress)] dir."/omega0-vs-a-".word(apress, i).".tsv" using "amplitude":"omega0_mean":mean_err \
          with yerrorbars pt 7 lc palette frac hue_p(word(apress, i)) title "p = ".word(apress, i), \
+       for [j = 1:(K > 1 ? K : 0)] for [i = 1:words(apress)] packing(word(seeds, j), "omega0-vs-a", word(apress, i)) using "amplitude":"omega0" \
+         with points pt 6 ps 0.6 lc palette frac hue_p(word(apress, i)) notitle, \
        for [i = 1:words(apress)] Ca[i] * x ** Ba[i] with lines lw 1.5 lc palette frac hue_p(word(apress, i)) \
-         title is_nan(Ba[i]) ? sprintf("p = %s: no fit", word(apress, i)) : sprintf("p = %s: {/Symbol b} = %s", word(apress, i), pm(-Ba[i], Ea[i]))
+         title is_nan(Ba[i]) ? sprintf("p = %s: no fit", word(apress, i)) : sprintf("p = %s: {/Symbol b} = %s%s", word(apress, i), pm(-Ba[i], Ea[i]), Ma[i]), \
+       NaN with points pt 6 ps 0.6 lc rgb "black" title (K > 1 ? "each packing" : "")
   unset multiplot
   set output
 }

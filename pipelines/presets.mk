@@ -25,6 +25,28 @@ ifeq ($(PRESET),paper)
   figure6_A = 0.010 0.015 0.020 0.025 0.030
   figure6_P = 0.005 0.007 0.009 0.011
   figure7_A = 0.010 0.020 0.025 0.030
+else ifeq ($(PRESET),ensemble)
+  # The paper's packing size and model, 8 packings, the lists trimmed to the
+  # trends: five p at A = 0.025 and five A at p = 0.005 (figure 2); six p at
+  # the two amplitudes of figure 5; figures 6 and 7 at p = 0.005 on
+  # figure 2's sweeps. 20 sweeps a packing.
+  STUDY_N      = 700
+  SEEDS       ?= 1 2 3 4 5 6 7 8
+  OMEGA_REF_figure2 = 0.02
+  OMEGA_COUNT  = 30
+  figure2_P       = 0.005 0.0065 0.008 0.011 0.014
+  figure2_P_AMPS  = 0.025
+  figure2_A       = 0.010 0.015 0.020 0.025 0.030
+  figure2_A_PRESS = 0.005
+  OMEGA_REF_figure4 = 0.065
+  figure4_P       = 0.3 0.5 0.8
+  figure4_P_AMPS  = 3.0
+  figure4_A       = 1.0 2.0 3.0 5.0 7.0
+  figure4_A_PRESS = 0.5
+  figure5_P = 0.002 0.003 0.004 0.005 0.008 0.014
+  figure6_A = 0.010 0.020 0.030
+  figure6_P = 0.005
+  figure7_A = 0.010 0.020 0.025 0.030
 else ifeq ($(PRESET),quick)
   STUDY_N      = 150
   OMEGA_REF_figure2 = 0.065
@@ -60,7 +82,7 @@ else ifeq ($(PRESET),tiny)
   figure6_P = 0.005
   figure7_A = 0.010 0.030
 else
-  $(error PRESET must be paper, quick or tiny, not '$(PRESET)')
+  $(error PRESET must be paper, ensemble, quick or tiny, not '$(PRESET)')
 endif
 
 # Panels (a) and (c) of figure 2 show eta(omega) at one A (0.025, as the

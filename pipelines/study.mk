@@ -4,8 +4,14 @@
 #   out/PRESET/runs/nN-sSEED/packed.h5                    the packing
 #   out/PRESET/runs/nN-sSEED/pP/loaded.h5                 loaded at p
 #   out/PRESET/runs/nN-sSEED/pP/MODE-aA-wLO_HI_COUNT.sweep.h5   a sweep
-# Each figure's tables are in its own directory, named by p and A:
-#   out/PRESET/FIGURE/eta-P-A.tsv, contacts-P-A.tsv, peak-P-A.tsv
+# A study runs on the packings SEEDS (default: STUDY_SEED, one packing).
+# Each packing's tables are in its own directory of the figure's, named by p
+# and A:
+#   out/PRESET/FIGURE/sSEED/eta-P-A.tsv, contacts-P-A.tsv, peak-P-A.tsv, ...
+# and the figure's directory holds the ensemble over the packings
+# (gr-ensemble): peak-P-A.tsv (each packing's peak, omega0_mean, omega0_sem,
+# packings), and the figure's own tables (doc/design.md, section 4, lists
+# them).
 # Every simulation runs through $(RUN). A step can be replaced by overriding
 # its command variable (examples/ shows one), e.g. FIT_PEAK, or inserted with
 # FILTER_ETA, a command that reads and writes an eta table (default: cat).
@@ -53,6 +59,16 @@ endef
 .PHONY: params-changed
 params-changed: ;
 
+# The packings; their labels as gr-ensemble takes them (1,2,3); the packing
+# whose eta(omega) the figures draw; and the error of an ensemble mean of
+# column $1: the standard error over the packings, or for one packing its own
+# error (the fit's).
+SEEDS ?= $(STUDY_SEED)
+comma = ,
+seed_labels = $(subst $() ,$(comma),$(strip $(SEEDS)))
+SHOWN_SEED = $(firstword $(SEEDS))
+ensemble_err = $(if $(word 2,$(SEEDS)),$1_sem,$1_err)
+
 p_of = $(word 1,$(subst -, ,$1))
 a_of = $(word 2,$(subst -, ,$1))
 # The sweep of figure $2 at load p = $1: around OMEGA_REF_$2 (p / P_REF_$2)^(1/3),
@@ -62,11 +78,11 @@ omega_grid = $(shell awk -v p=$1 -v p0=$(P_REF_$2) -v w=$(OMEGA_REF_$2) -v n=$(O
 # sweeps FIGURE, P-LIST, A-LIST: the file stems of every pair.
 pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
 
-# The store. $(call sweep_of,FIGURE,MODE,P-A): the sweep file of figure
-# FIGURE's pair P-A; its name holds the packing, p, mode, A and grid, and the
-# rules below read them back from it.
-RUNS = $(STUDY)/runs/n$(STUDY_N)-s$(STUDY_SEED)
-sweep_of = $(RUNS)/p$(call p_of,$3)/$2-a$(call a_of,$3)-w$(subst :,_,$(call omega_grid,$(call p_of,$3),$1)).sweep.h5
+# The store. $(call sweep_of,FIGURE,MODE,P-A,SEED): the sweep file of figure
+# FIGURE's pair P-A on packing SEED; its name holds the packing, p, mode, A
+# and grid, and the rules below read them back from it.
+runs_of = $(STUDY)/runs/n$(STUDY_N)-s$1
+sweep_of = $(call runs_of,$4)/p$(call p_of,$3)/$2-a$(call a_of,$3)-w$(subst :,_,$(call omega_grid,$(call p_of,$3),$1)).sweep.h5
 # Of a store stem (nN-sSEED, nN-sSEED/pP, or nN-sSEED/pP/MODE-aA-wGRID): the
 # packing's N and seed, p, and the sweep's mode, A and grid.
 store_n    = $(patsubst n%,%,$(word 1,$(subst -, ,$(word 1,$(subst /, ,$1)))))
@@ -97,19 +113,27 @@ TO_TARGET = > $@.part && mv -f $@.part $@
 # Tables are read by column name through pipelines/tsv-awk (rules in tsv.awk).
 TSV_AWK = $(PIPELINES)/tsv-awk
 
-# The loaded state at p = $2 that figure $1's sweeps at p start from (and
-# gr-modes --response linearises about).
-loaded_of = $(RUNS)/p$2/loaded.h5
+# The loaded state at p = $2 of packing $3 that figure $1's sweeps at p start
+# from (and gr-modes --response linearises about).
+loaded_of = $(call runs_of,$3)/p$2/loaded.h5
 
 # $1 (a peak table) holds a fitted peak: a shell test.
 peak_fitted = [ "$$($(TSV_AWK) 'data { print v("omega0"); exit }' $1)" != nan ]
 
-# A table of the peaks of some sweeps (rows with no resolved peak left out):
-# the comment lines of all (each once), one header, the rows.
-define join_peaks
-	$(TSV_AWK) 'comment && !seen[$$0]++ { c[++nc] = $$0 } header { h = $$0 } data && v("omega0") != "nan" { r[++nr] = $$0 } \
+# One table of the tables $1 (the peaks of some sweeps, say): the comment
+# lines of all (each once), one header, every row (nan rows too: an ensemble
+# needs every packing's row for each p).
+define join_rows
+	$(TSV_AWK) 'comment && !seen[$$0]++ { c[++nc] = $$0 } header { h = $$0 } data { r[++nr] = $$0 } \
 	  END { for (i = 1; i <= nc; i++) print c[i]; print h; for (i = 1; i <= nr; i++) print r[i] }' $1 $(TO_TARGET)
 endef
+# Table $2 without its rows where column $1 is nan (for a fit): a command.
+finite_rows = $(TSV_AWK) '!data || v("$1") != "nan"' $2
+
+# An ensemble table of column $1 over the tables $2, one per packing of
+# SEEDS in order (gr-ensemble $3: --summary, --by KEY); a packing left out is
+# named on standard error.
+ensemble_of = $(BIN)/gr-ensemble -q --of $1 --labels $(seed_labels) $3 $2 -o $@
 
 # A fit $1 (a command and its input) to $@, or where it fails the table of
 # gr-fit $2 (the same fit) with nan in the fitted columns (--columns) and the
@@ -118,81 +142,132 @@ define fit_or_nan
 	$1 -o $@ || { echo "warning: $3" >&2; $(BIN)/gr-fit $2 --columns -o $@; }
 endef
 
-# The tables of figure $1 (mode $2) from the store. What selects a sweep
-# besides p and A (the packing, the grid) is tracked for the tables made
-# from it, so that a table follows its sweep when the grid changes back.
-define study_rules
-$1_SELECT = STUDY_N STUDY_SEED OMEGA_COUNT OMEGA_REF_$1 P_REF_$1
+# The tables of figure $1 (mode $2), of each packing and of the ensemble.
+# $(call study_rules,FIGURE,MODE) defines their rules (and expands to
+# nothing, so that $(eval $(call study_rules,...)) works too).
+study_rules = $(foreach s,$(SEEDS),$(eval $(call packing_rules,$1,$2,$s)))$(eval $(call ensemble_rules,$1))
 
-$(STUDY)/$1/eta-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*) $(call tool_code,gr-spectrum) $$(call tracked,$(STUDY)/$1,$$($1_SELECT) FILTER_ETA)
+# Packing $3's tables of figure $1 (mode $2) from the store, in
+# $(STUDY)/$1/s$3. What selects a sweep besides p, A and the packing (the
+# grid) is tracked for the tables made from it, so that a table follows its
+# sweep when the grid changes back.
+define packing_rules
+$1_SELECT = STUDY_N OMEGA_COUNT OMEGA_REF_$1 P_REF_$1
+
+$(STUDY)/$1/s$3/eta-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*,$3) $(call tool_code,gr-spectrum) $$(call tracked,$(STUDY)/$1/s$3,$$($1_SELECT) FILTER_ETA)
 	$(BIN)/gr-spectrum -q $$< | $$(FILTER_ETA) $$(TO_TARGET)
 
-$(STUDY)/$1/contacts-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*) $(call tool_code,gr-contacts) $$(call tracked,$(STUDY)/$1,$$($1_SELECT))
+$(STUDY)/$1/s$3/contacts-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*,$3) $(call tool_code,gr-contacts) $$(call tracked,$(STUDY)/$1/s$3,$$($1_SELECT))
 	$(BIN)/gr-contacts -q $$< -o $$@
 
 # A sweep whose peak cannot be fitted (at an edge, or not resolved) gives a
 # row of nan and a warning, not a failed study.
-$(STUDY)/$1/peak-%.tsv: $(STUDY)/$1/eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1,FIT_PEAK)
-	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted for $$*)
+$(STUDY)/$1/s$3/peak-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,FIT_PEAK)
+	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted for $$* of packing $3)
 
 # The fitted curve of a peak, for the figures (the same fit again, with
 # --curve); a table of comment lines only where no peak was fitted.
-$(STUDY)/$1/curve-%.tsv: $(STUDY)/$1/eta-%.tsv $(STUDY)/$1/peak-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1,FIT_PEAK)
-	if $$(call peak_fitted,$(STUDY)/$1/peak-$$*.tsv); then $$(FIT_PEAK) -q $$< --curve $$@ -o - > /dev/null; \
+$(STUDY)/$1/s$3/curve-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(STUDY)/$1/s$3/peak-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,FIT_PEAK)
+	if $$(call peak_fitted,$(STUDY)/$1/s$3/peak-$$*.tsv); then $$(FIT_PEAK) -q $$< --curve $$@ -o - > /dev/null; \
 	else echo "# no peak fitted to $$<" $$(TO_TARGET); fi
 
 # The linear response of the loaded state at p (gr-modes --response), the
 # A -> 0 limit of its sweeps, at four times their frequencies, and its peak.
-$(STUDY)/$1/linear-eta-%.tsv: $$$$(call loaded_of,$1,$$$$*) $(call tool_code,gr-modes) $$(call tracked,$(STUDY)/$1,$$($1_SELECT))
+$(STUDY)/$1/s$3/linear-eta-%.tsv: $$$$(call loaded_of,$1,$$$$*,$3) $(call tool_code,gr-modes) $$(call tracked,$(STUDY)/$1/s$3,$$($1_SELECT))
 	$(BIN)/gr-modes -q --response --mode $2 --omega $$(call omega_grid,$$*,$1,4) $$< -o $$@
 
-$(STUDY)/$1/linear-peak-%.tsv: $(STUDY)/$1/linear-eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1,FIT_PEAK)
-	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted to the linear response at p = $$*)
+$(STUDY)/$1/s$3/linear-peak-%.tsv: $(STUDY)/$1/s$3/linear-eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,FIT_PEAK)
+	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted to the linear response at p = $$* of packing $3)
 endef
 
+# The ensemble of figure $1's peaks: each packing's peak of the pair P-A,
+# with omega0_mean, omega0_sem and packings.
+define ensemble_rules
+$(STUDY)/$1/peak-%.tsv: $(foreach s,$(SEEDS),$(STUDY)/$1/s$s/peak-%.tsv) $(call tool_code,gr-ensemble) $$(call tracked,$(STUDY)/$1,SEEDS)
+	$$(call ensemble_of,omega0,$$(filter %.tsv,$$^))
+endef
 
 # Figure $1 (PNG and PDF) drawn by pipelines/$2.gp from the data $3; gnuplot
-# gets dir, name, preset and n, the assignments $4, and out, the name of the
-# files it writes (less .png, .pdf), which are renamed when both are done.
-# `make $1` draws it and prints where; a figure adds its summary with a `$1::`
-# rule of its own.
+# gets dir, name, preset and n, seeds (the packings) and pdir (the tables of
+# the packing whose eta it draws), the assignments $4, and out, the name of
+# the files it writes (less .png, .pdf), which are renamed when both are
+# done. `make $1` draws it and prints where; a figure adds its summary with a
+# `$1::` rule of its own.
 define draw_figure
-$1_DRAW = $(PRESET) $(STUDY_N) $4
+$1_DRAW = $(PRESET) $(STUDY_N) $(SEEDS) $4
 $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 $(PIPELINES)/$2.gp $(PIPELINES)/style.gp $$(call tracked,$(STUDY)/$1,$1_DRAW)
-	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; out='$(STUDY)/$1/$1.part'; preset='$(PRESET)'; n='$(STUDY_N)'; tsv='$(TSV_AWK)'; $4" $(PIPELINES)/$2.gp
+	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; out='$(STUDY)/$1/$1.part'; preset='$(PRESET)'; n='$(STUDY_N)'; \
+	  seeds='$(SEEDS)'; pdir='$(STUDY)/$1/s$(SHOWN_SEED)'; tsv='$(TSV_AWK)'; $4" $(PIPELINES)/$2.gp
 	mv -f $(STUDY)/$1/$1.part.pdf $(STUDY)/$1/$1.pdf && mv -f $(STUDY)/$1/$1.part.png $(STUDY)/$1/$1.png
 $1:: $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf
-	@echo "$1 ($(PRESET)): $(STUDY)/$1/$1.png, $(STUDY)/$1/$1.pdf"
+	@echo "$1 ($(PRESET), $(words $(SEEDS)) packing$(if $(word 2,$(SEEDS)),s)): $(STUDY)/$1/$1.png, $(STUDY)/$1/$1.pdf"
 .PHONY: $1
 endef
+
+# A power law of omega_0 against column $2 (p or amplitude) in table $3, to
+# $@, or a row of nan and a warning: a command. $1 is omega0 (a packing's
+# table) or omega0_mean (the ensemble's, weighted by ensemble_err).
+powerlaw_fit = $(call fit_or_nan,$(call finite_rows,$1,$3) | $(BIN)/gr-fit --power-law --x $2 --y $1 \
+  $(if $(filter omega0_mean,$1),--y-err $(call ensemble_err,omega0)) -,--power-law --x $2 --y $1 $3,no power law fitted to $3)
+
+# Packing $2's tables of the powerlaw figure $1: omega_0 against p at each A
+# of $1_P_AMPS, and against A at each p of $1_A_PRESS, and their fits.
+define powerlaw_packing
+$(STUDY)/$1/s$2/omega0-vs-p-%.tsv: $$$$(foreach p,$$$$($1_P),$(STUDY)/$1/s$2/peak-$$$$p-$$$$*.tsv) $$(call tracked,$(STUDY)/$1/s$2,$1_P)
+	$$(call join_rows,$$(filter %.tsv,$$^))
+$(STUDY)/$1/s$2/omega0-vs-a-%.tsv: $$$$(foreach a,$$$$($1_A),$(STUDY)/$1/s$2/peak-$$$$*-$$$$a.tsv) $$(call tracked,$(STUDY)/$1/s$2,$1_A)
+	$$(call join_rows,$$(filter %.tsv,$$^))
+$(STUDY)/$1/s$2/fit-p-%.tsv: $(STUDY)/$1/s$2/omega0-vs-p-%.tsv $(call tool_code,gr-fit)
+	$$(call powerlaw_fit,omega0,p,$$<)
+$(STUDY)/$1/s$2/fit-a-%.tsv: $(STUDY)/$1/s$2/omega0-vs-a-%.tsv $(call tool_code,gr-fit)
+	$$(call powerlaw_fit,omega0,amplitude,$$<)
+endef
+
+# The fits $2 of omega_0 against $1 (p or A), one line each: the fit of the
+# ensemble means and the mean of the packings' exponents (the beta- table
+# beside each fit- table).
+print_powerlaw = for f in $2; do $(TSV_AWK) -v f="$$f" 'FNR == 1 { k++ } \
+  k == 1 && data { b = v("beta"); e = v("beta_err"); n = v("points") } k == 2 && data && !m++ { bm = v("beta_mean"); bs = v("beta_sem"); np = v("packings") } \
+  END { printf "  %s: omega_0 ~ $1^beta, beta = %.3f +- %.3f (fit of the means at %d points); per packing %.3f +- %.3f (%d packings)\n", f, b, e, n, bm, bs, np }' \
+  "$$f" "$${f/fit-/beta-}"; done
 
 # A figure of the paper's four panels (figures 2 and 4): $1 the figure, $2 the
 # mode, $3 its title. Lists from the preset: $1_P (loads of panels a, b),
 # $1_P_AMPS (amplitudes of b), $1_A (amplitudes of c, d), $1_A_PRESS (loads
 # of d), $1_PANEL_A (the A of a), $1_PANEL_C (the p of c).
+# The ensemble: omega0-vs-p-A.tsv (each p's omega0_mean, omega0_sem,
+# packings), fit-p-A.tsv (the power law of those means, weighted by their
+# errors), beta-p-A.tsv (each packing's exponent, beta_mean and beta_sem);
+# the same against A.
 define powerlaw_figure
 $(eval $(call study_rules,$1,$2))
+$(foreach s,$(SEEDS),$(eval $(call powerlaw_packing,$1,$s)))
 $1_DIR = $(STUDY)/$1
 $1_SWEEPS = $$(sort $$(call pairs,,$$($1_P),$$($1_P_AMPS) $$($1_PANEL_A)) $$(call pairs,,$$($1_A_PRESS) $$($1_PANEL_C),$$($1_A)))
 
-$$($1_DIR)/omega0-vs-p-%.tsv: $$$$(foreach p,$$$$($1_P),$$($1_DIR)/peak-$$$$p-$$$$*.tsv) $$(call tracked,$$($1_DIR),$1_P)
-	$$(call join_peaks,$$(filter %.tsv,$$^))
-$$($1_DIR)/omega0-vs-a-%.tsv: $$$$(foreach a,$$$$($1_A),$$($1_DIR)/peak-$$$$*-$$$$a.tsv) $$(call tracked,$$($1_DIR),$1_A)
-	$$(call join_peaks,$$(filter %.tsv,$$^))
+$$($1_DIR)/omega0-vs-p-%.tsv: $(foreach s,$(SEEDS),$(STUDY)/$1/s$s/omega0-vs-p-%.tsv) $(call tool_code,gr-ensemble) $$(call tracked,$$($1_DIR),SEEDS)
+	$$(call ensemble_of,omega0,$$(filter %.tsv,$$^),--by p --summary)
+$$($1_DIR)/omega0-vs-a-%.tsv: $(foreach s,$(SEEDS),$(STUDY)/$1/s$s/omega0-vs-a-%.tsv) $(call tool_code,gr-ensemble) $$(call tracked,$$($1_DIR),SEEDS)
+	$$(call ensemble_of,omega0,$$(filter %.tsv,$$^),--by amplitude --summary)
 $$($1_DIR)/fit-p-%.tsv: $$($1_DIR)/omega0-vs-p-%.tsv $(call tool_code,gr-fit)
-	$$(call fit_or_nan,$(BIN)/gr-fit --power-law --x p --y omega0 $$<,--power-law --x p --y omega0 $$<,no power law fitted to $$<)
+	$$(call powerlaw_fit,omega0_mean,p,$$<)
 $$($1_DIR)/fit-a-%.tsv: $$($1_DIR)/omega0-vs-a-%.tsv $(call tool_code,gr-fit)
-	$$(call fit_or_nan,$(BIN)/gr-fit --power-law --x amplitude --y omega0 $$<,--power-law --x amplitude --y omega0 $$<,no power law fitted to $$<)
+	$$(call powerlaw_fit,omega0_mean,amplitude,$$<)
+$$($1_DIR)/beta-p-%.tsv: $(foreach s,$(SEEDS),$(STUDY)/$1/s$s/fit-p-%.tsv) $(call tool_code,gr-ensemble) $$(call tracked,$$($1_DIR),SEEDS)
+	$$(call ensemble_of,beta,$$(filter %.tsv,$$^))
+$$($1_DIR)/beta-a-%.tsv: $(foreach s,$(SEEDS),$(STUDY)/$1/s$s/fit-a-%.tsv) $(call tool_code,gr-ensemble) $$(call tracked,$$($1_DIR),SEEDS)
+	$$(call ensemble_of,beta,$$(filter %.tsv,$$^))
 
-$1_DATA = $$(foreach s,$$($1_SWEEPS),$$($1_DIR)/eta-$$s.tsv) \
-          $$(foreach p,$$($1_P),$$($1_DIR)/curve-$$p-$$($1_PANEL_A).tsv $$($1_DIR)/linear-eta-$$p.tsv $$($1_DIR)/linear-peak-$$p.tsv) \
-          $$(foreach a,$$($1_A),$$($1_DIR)/curve-$$($1_PANEL_C)-$$a.tsv) \
-          $$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv) \
-          $$(foreach p,$$($1_A_PRESS),$$($1_DIR)/fit-a-$$p.tsv)
+$1_SHOWN = $(STUDY)/$1/s$(SHOWN_SEED)
+$1_DATA = $$(foreach s,$$($1_SWEEPS),$$($1_SHOWN)/eta-$$s.tsv $$($1_DIR)/peak-$$s.tsv) \
+          $$(foreach p,$$($1_P),$$($1_SHOWN)/curve-$$p-$$($1_PANEL_A).tsv $$($1_SHOWN)/linear-eta-$$p.tsv $$($1_SHOWN)/linear-peak-$$p.tsv) \
+          $$(foreach a,$$($1_A),$$($1_SHOWN)/curve-$$($1_PANEL_C)-$$a.tsv) \
+          $$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv $$($1_DIR)/beta-p-$$a.tsv) \
+          $$(foreach p,$$($1_A_PRESS),$$($1_DIR)/fit-a-$$p.tsv $$($1_DIR)/beta-a-$$p.tsv)
 
 $$(eval $$(call draw_figure,$1,powerlaw,$$($1_DATA),heading='$3'; plist='$$($1_P)'; pamps='$$($1_P_AMPS)'; \
   alist='$$($1_A)'; apress='$$($1_A_PRESS)'; panel_a='$$($1_PANEL_A)'; panel_c='$$($1_PANEL_C)'))
 $1::
-	@for f in $$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv); do $(TSV_AWK) -v f="$$$$f" 'data { printf "  %s: omega_0 ~ p^%.3f +- %.3f\n", f, v("beta"), v("beta_err") }' $$$$f; done
-	@for f in $$(foreach p,$$($1_A_PRESS),$$($1_DIR)/fit-a-$$p.tsv); do $(TSV_AWK) -v f="$$$$f" 'data { printf "  %s: omega_0 ~ A^%.3f +- %.3f\n", f, v("beta"), v("beta_err") }' $$$$f; done
+	@$$(call print_powerlaw,p,$$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv))
+	@$$(call print_powerlaw,A,$$(foreach p,$$($1_A_PRESS),$$($1_DIR)/fit-a-$$p.tsv))
 endef

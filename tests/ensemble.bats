@@ -65,12 +65,60 @@ peak_table() {
   printf 'x\tomega0\n1\t2\n' > other.tsv
   cat a.tsv > two.tsv; grep -v '^#' a.tsv | tail -1 >> two.tsv
   fails 2 '^gr-ensemble: --of: is required' gr-ensemble a.tsv b.tsv
-  fails 1 '^gr-ensemble: other.tsv: its columns differ from those of a.tsv$' gr-ensemble --of omega0 a.tsv other.tsv
-  fails 1 '^gr-ensemble: two.tsv: has 2 rows: an ensemble takes one row per packing$' gr-ensemble --of omega0 a.tsv two.tsv
+  printf 'x\ty\n1\t2\n' > nocolumn.tsv
+  fails 1 '^gr-ensemble: nocolumn.tsv: .*omega0' gr-ensemble --of omega0 a.tsv nocolumn.tsv
+  fails 1 '^gr-ensemble: two.tsv: has 2 rows: an ensemble takes one row per packing' gr-ensemble --of omega0 a.tsv two.tsv
   fails 2 '^gr-ensemble: --labels: gives 1 labels for 2 tables$' gr-ensemble --of omega0 --labels 1 a.tsv b.tsv
   fails 2 "^gr-ensemble: --labels: 'x' is not a number$" gr-ensemble --of omega0 --labels 1,x a.tsv b.tsv
   fails 1 '^gr-ensemble: a.tsv: .*eta_max' gr-ensemble --of eta_max a.tsv b.tsv
   # p differs: the summary leaves it out, the rows keep it
   gr-ensemble -q --of omega0 --summary a.tsv b.tsv -o s.tsv
   ! header s.tsv | grep -qw p
+}
+
+@test "gr-ensemble: the columns that every table has (a fit's constant columns differ between packings)" {
+  peak_table a.tsv 0.0213 0.005
+  printf 'x\tomega0\n1\t0.0199\n' > other.tsv
+  gr-ensemble -q --of omega0 a.tsv other.tsv -o e.tsv
+  [ "$(header e.tsv)" = "omega0 seed omega0_mean omega0_sem omega0_sd packings" ]
+  close_to "$(col e.tsv omega0_mean)" 0.0206 1e-12
+}
+
+# delta_table FILE D1 D2 D3: a packing's Delta omega_0 at p = 0.002, 0.005, 0.010.
+delta_table() {
+  { echo "# units: p [f0] delta [rad/t0] n [1]"; printf 'p\tdelta\tn\n'
+    printf '0.002\t%s\t%s\n0.005\t%s\t7\n0.010\t%s\t7\n' "$2" "${1%.tsv}" "$3" "$4"; } > "$1"
+}
+
+@test "gr-ensemble --by: tables of a row per key, each row averaged with the same row of the other packings" {
+  delta_table 1.tsv 0.0031 0.0020 0.0012
+  delta_table 2.tsv 0.0027 nan 0.0015
+  delta_table 3.tsv 0.0040 0.0024 0.0011
+  run gr-ensemble -q --of delta --by p --labels 4,5,6 1.tsv 2.tsv 3.tsv -o e.tsv
+  [ "$status" -eq 0 ]
+  [ "$output" = "gr-ensemble: 2.tsv (seed 5, p 0.005): delta is nan: not in the mean" ]
+  [ "$(rows e.tsv)" -eq 9 ]
+  # every packing's rows, in order, with its label and its row's statistics (awk's)
+  for r in 1 2 3; do
+    read -r mean sd k < <(for f in 1 2 3; do col $f.tsv delta $r; done |
+      awk '$1 != "nan" { x[++n] = $1; s += $1 } END { m = s / n; for (i = 1; i <= n; i++) q += (x[i] - m) ^ 2; printf "%.17g %.17g %d\n", m, sqrt(q / (n - 1)), n }')
+    for f in 1 2 3; do
+      row=$(( (f - 1) * 3 + r ))
+      close_to "$(col e.tsv p $row)" "$(col 1.tsv p $r)" 1e-15
+      [ "$(col e.tsv seed $row)" = "$(( f + 3 ))" ]
+      close_to "$(col e.tsv delta_mean $row)" "$mean" 1e-11
+      close_to "$(col e.tsv delta_sd $row)" "$sd" 1e-10
+      [ "$(col e.tsv packings $row)" -eq "$k" ]
+    done
+  done
+  # the summary: a row per p, the columns common to every packing (p; not n, which differs at p = 0.002)
+  gr-ensemble -q --of delta --by p --summary 1.tsv 2.tsv 3.tsv -o s.tsv 2> /dev/null
+  [ "$(header s.tsv)" = "p delta_mean delta_sem delta_sd packings" ]
+  [ "$(rows s.tsv)" -eq 3 ]
+  for r in 1 2 3; do [ "$(col s.tsv delta_mean $r)" = "$(col e.tsv delta_mean $r)" ]; done
+  close_to "$(col s.tsv delta_sem 2)" "$(awk -v s="$(col s.tsv delta_sd 2)" 'BEGIN { printf "%.17g", s / sqrt(2) }')" 1e-11
+  # a packing without a row for some p is refused (write the row with nan)
+  grep -v '^0.010' 3.tsv > short.tsv
+  fails 1 '^gr-ensemble: short.tsv: its p values differ from those of 1.tsv' gr-ensemble --of delta --by p 1.tsv short.tsv
+  fails 1 '^gr-ensemble: 1.tsv: .*amplitude' gr-ensemble --of delta --by amplitude 1.tsv 2.tsv
 }

@@ -284,7 +284,7 @@ interrupt_sweep() {  # SIGNAL
 
 # The data rows of the tables of a study (histories name the directory).
 study_rows() {
-  for f in "$1"/figure5/*.tsv; do echo "== ${f##*/}"; grep -v '^#' "$f"; done
+  for f in "$1"/figure5/*.tsv "$1"/figure5/s1/*.tsv; do echo "== ${f#$1/}"; grep -v "^#" "$f"; done
 }
 
 @test "make never trusts a partial result: kill -9 of the whole make at several moments, then make again, gives the uninterrupted study" {

@@ -26,9 +26,10 @@ sweep_file() {
 }
 
 @test "make figure2 PRESET=tiny: PNG, PDF and TSVs with named columns and finite values" {
-  dir="$STUDY_DIR/figure2"
-  [ "$(head -c 8 "$dir/figure2.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]
-  [ "$(head -c 5 "$dir/figure2.pdf")" = "%PDF-" ]
+  fig="$STUDY_DIR/figure2"
+  dir="$fig/s1"    # the tables of the one packing (seed 1); the figure's own are the ensemble's
+  [ "$(head -c 8 "$fig/figure2.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]
+  [ "$(head -c 5 "$fig/figure2.pdf")" = "%PDF-" ]
   # Every eta table of a sweep: its columns, one row per frequency, finite.
   n=0
   for f in "$dir"/eta-*.tsv; do
@@ -38,14 +39,19 @@ sweep_file() {
     n=$((n + 1))
   done
   [ "$n" -eq 10 ]    # 3 p x 2 A and 2 p x 3 A, sharing (0.005, 0.005) and (0.020, 0.005)
-  # The tables of omega_0 and the power-law fits: columns by name, finite numbers.
-  for f in "$dir"/omega0-vs-*.tsv; do
+  # The packing's tables of omega_0 (a row for every p, nan where no peak was fitted) and the power-law fits.
+  for f in "$dir"/omega0-vs-p-*.tsv; do
     header "$f" | grep -q '^omega0 omega0_err .* amplitude p$'
-    all_finite "$f"
+    [ "$(rows "$f")" -eq 3 ]
+    "$ROOT/pipelines/tsv-awk" 'data && v("omega0") != "nan"' "$f" | grep -q .
   done
-  for f in "$dir"/fit-*.tsv; do header "$f" | grep -q '^beta beta_err'; done
+  for f in "$dir"/fit-*.tsv "$fig"/fit-*.tsv; do header "$f" | grep -q '^beta beta_err'; done
+  # The ensemble of one packing: its means are the packing's values, with the packing's own errors.
+  paste <(column "$fig/omega0-vs-p-0.025.tsv" omega0_mean) <(column "$dir/omega0-vs-p-0.025.tsv" omega0) | awk '$1 != $2 { exit 1 }'
+  [ "$(column "$fig/omega0-vs-p-0.025.tsv" omega0_sem | sort -u)" = nan ]
+  [ "$(col "$fig/fit-p-0.025.tsv" beta)" = "$(col "$dir/fit-p-0.025.tsv" beta)" ]
   # Every table starts with the history of its inputs: the peaks name the whole chain.
-  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit; do grep -q "^# $tool " "$dir/omega0-vs-p-0.025.tsv"; done
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-ensemble; do grep -q "^# $tool " "$fig/omega0-vs-p-0.025.tsv"; done
   # Panel (a)'s linear response of each loaded state (gr-modes --response): gr-spectrum's columns, at four
   # times the sweep's frequencies (every fourth one the sweep's), and the peak gr-fit finds in it.
   for p in 0.005 0.010 0.020; do
@@ -98,20 +104,25 @@ is_png_pdf() {
   for k in 4 5 6 7; do is_png_pdf "$out/figure$k/figure$k"; done
   # Shear: the drive and the analysis along x.
   h5dump -a /mode "$(sweep_file 0.5 3.0 shear)" | grep -q '"shear"'
-  for f in "$out"/figure4/eta-*.tsv; do finite_table "$f" '^omega nu eta S_t S_b phase amplitude p eta_sem$'; done
-  finite_table "$out/figure5/delta-omega0.tsv" '^p omega0_low omega0_low_err omega0_high omega0_high_err delta delta_err$'
-  finite_table "$out/figure6/zc-vs-a-0.005.tsv" '^amplitude p omega0 z_c$'
-  for f in "$out"/figure6/contacts-*.tsv; do finite_table "$f" '^omega z_mean z_min z_max amplitude p$'; done
-  finite_table "$out/figure7/spot-count.tsv" '^amplitude p spots$'
-  finite_table "$out/figure7/map-0.005-0.030.tsv" '^x y delta_r$'
+  for f in "$out"/figure4/s1/eta-*.tsv; do finite_table "$f" '^omega nu eta S_t S_b phase amplitude p eta_sem$'; done
+  finite_table "$out/figure5/s1/delta-omega0.tsv" '^p omega0_low omega0_low_err omega0_high omega0_high_err delta delta_err$'
+  finite_table "$out/figure6/s1/zc-vs-a-0.005.tsv" '^amplitude p omega0 z_c$'
+  for f in "$out"/figure6/s1/contacts-*.tsv; do finite_table "$f" '^omega z_mean z_min z_max amplitude p$'; done
+  finite_table "$out/figure7/s1/spot-count.tsv" '^amplitude p spots$'
+  finite_table "$out/figure7/s1/map-0.005-0.030.tsv" '^x y delta_r$'
   # Each map row block spans the box; the spots lie on the map.
-  [ "$(rows "$out/figure7/map-0.005-0.030.tsv")" -gt 100 ]
+  [ "$(rows "$out/figure7/s1/map-0.005-0.030.tsv")" -gt 100 ]
+  # The ensembles (of one packing here): a row per p or A, the mean and its count.
+  header "$out/figure5/delta-omega0.tsv" | grep -q '^p .*delta_mean delta_sem delta_sd packings$'
+  header "$out/figure6/zc-vs-a-0.005.tsv" | grep -q '^amplitude p .*z_c_mean z_c_sem z_c_sd packings$'
+  header "$out/figure7/spot-count.tsv" | grep -q '^amplitude p spots_mean spots_sem spots_sd packings$'
+  [ "$(column "$out/figure7/spot-count.tsv" spots_mean)" = "$(column "$out/figure7/s1/spot-count.tsv" spots)" ]
 }
 
 @test "examples/smooth-eta inserted between gr-spectrum and gr-fit by FILTER_ETA smooths the eta tables and their errors" {
-  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$BATS_TEST_TMPDIR/out/figure2/eta-0.005-0.025.tsv" PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" \
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$BATS_TEST_TMPDIR/out/figure2/s1/eta-0.005-0.025.tsv" PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" \
     FILTER_ETA="$ROOT/examples/smooth-eta" > make.log 2>&1 || { cat make.log; false; }
-  dir="$BATS_TEST_TMPDIR/out/figure2"
+  dir="$BATS_TEST_TMPDIR/out/figure2/s1"
   gr-spectrum -q "$BATS_TEST_TMPDIR"/out/runs/n40-s1/p0.005/compress-a0.025-w*.sweep.h5 > raw.tsv
   # Row 5 of the smoothed table is the mean of rows 4 to 6 of the raw one; row 1 is untouched.
   want=$(column raw.tsv eta | awk 'NR >= 4 && NR <= 6 { s += $1 } END { printf "%.12g", s / 3 }')
@@ -122,6 +133,71 @@ is_png_pdf() {
   [ "$(col "$dir/eta-0.005-0.025.tsv" eta_sem 1)" = "$(col raw.tsv eta_sem 1)" ]
   [ "$(col "$dir/eta-0.005-0.025.tsv" eta 1)" = "$(col raw.tsv eta 1)" ]
   [ "$(col "$dir/eta-0.005-0.025.tsv" omega 5)" = "$(col raw.tsv omega 5)" ]
+}
+
+# mean_of: the mean of the finite numbers on standard input, one per line, and how many.
+mean_of() { awk '$1 != "nan" { s += $1; n++ } END { if (n) printf "%.17g %d\n", s / n, n; else print "nan 0" }'; }
+
+@test "SEEDS=\"1 2 3\": each packing through the same study, ensemble tables of means, errors and counts; check-trends reads them" {
+  cp -a "$STUDY_DIR" ens
+  S=$PWD/ens
+  # seed 1's simulations are found: two new packings, each through the whole study
+  make -n -C "$ROOT" ${GR_MAKEFLAGS:-} figure2 figure5 figure6 figure7 PRESET=tiny STUDY="$S" SEEDS="1 2 3" > plan.txt
+  [ "$(grep -c 'bin/gr-pack ' plan.txt)" -eq 2 ]
+  ! grep -q 'gr-drive .*/n40-s1/' plan.txt
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure2 figure5 figure6 figure7 PRESET=tiny STUDY="$S" SEEDS="1 2 3" -j2 > make.log 2>&1 ||
+    { cat make.log >&2; false; }
+  for k in 2 5 6 7; do is_png_pdf "$S/figure$k/figure$k"; done
+  # Each (p, A): every packing's peak with its seed, the mean of the fitted ones (awk's), their count,
+  # a standard error where two or more; a packing without a peak is named on standard error.
+  n=0
+  for f in "$S"/figure2/peak-*.tsv; do
+    [ "$(column "$f" seed | tr '\n' ' ')" = "1 2 3 " ]
+    read -r mean k < <(for s in 1 2 3; do col "$S/figure2/s$s/${f##*/}" omega0; done | mean_of)
+    [ "$(col "$f" packings)" -eq "$k" ]
+    for s in 1 2 3; do
+      [ "$(col "$f" omega0 $s)" = "$(col "$S/figure2/s$s/${f##*/}" omega0)" ]
+      [ "$(col "$f" omega0 $s)" != nan ] || grep -qF "figure2/s$s/${f##*/} (seed $s): omega0 is nan: not in the mean" make.log
+    done
+    [ "$k" -eq 0 ] || close_to "$(col "$f" omega0_mean)" "$mean" 1e-11
+    [ "$k" -lt 2 ] || [ "$(col "$f" omega0_sem)" != nan ]
+    [ "$k" -lt 2 ] || n=$((n + 1))
+  done
+  [ "$n" -ge 6 ]
+  # omega_0 against p: each p's row the mean of its (p, A) table; the fit of the means; the packings' exponents.
+  f="$S/figure2/omega0-vs-p-0.025.tsv"
+  header "$f" | grep -q ' p omega0_mean omega0_sem omega0_sd packings$'
+  for r in 1 2 3; do
+    [ "$(col "$f" omega0_mean $r)" = "$(col "$S/figure2/peak-$(col "$f" p $r | awk '{ printf "%.3f", $1 }')-0.025.tsv" omega0_mean)" ]
+  done
+  header "$S/figure2/fit-p-0.025.tsv" | grep -q '^beta beta_err'
+  read -r mean k < <(for s in 1 2 3; do col "$S/figure2/s$s/fit-p-0.025.tsv" beta; done | mean_of)
+  [ "$(rows "$S/figure2/beta-p-0.025.tsv")" -eq 3 ]
+  [ "$(col "$S/figure2/beta-p-0.025.tsv" packings)" -eq "$k" ]
+  [ "$k" -eq 0 ] || close_to "$(col "$S/figure2/beta-p-0.025.tsv" beta_mean)" "$mean" 1e-11
+  # Delta omega_0, <Z_c(omega_0)> and the soft spots: the mean over the packings row by row, finite with 2 or more.
+  check_rows() {  # ensemble table, column, per-packing table name
+    local r m k
+    for r in $(seq "$(rows "$1")"); do
+      read -r m k < <(for s in 1 2 3; do col "$S/${3/SEED/$s}" "$2" "$r"; done | mean_of)
+      [ "$(col "$1" packings "$r")" -eq "$k" ]
+      [ "$k" -eq 0 ] || close_to "$(col "$1" "$2_mean" "$r")" "$m" 1e-11
+      [ "$k" -lt 2 ] || awk -v e="$(col "$1" "$2_sem" "$r")" 'BEGIN { exit !(e == e + 0) }'
+    done
+  }
+  check_rows "$S/figure5/delta-omega0.tsv" delta figure5/sSEED/delta-omega0.tsv
+  check_rows "$S/figure6/zc-vs-a-0.005.tsv" z_c figure6/sSEED/zc-vs-a-0.005.tsv
+  check_rows "$S/figure7/spot-count.tsv" spots figure7/sSEED/spot-count.tsv
+  [ "$(rows "$S/figure6/zc-vs-a-0.005.tsv")" -eq 2 ]
+  [ "$(column "$S/figure7/spot-count.tsv" packings | sort -u)" = 3 ]
+  # check-trends: a table of the trends from these tables (exit 0 or 1: signs resolved or not, never 2).
+  run "$ROOT/pipelines/check-trends" "$S"
+  [ "$status" -le 1 ]
+  [ "${lines[0]}" = "| trend | paper | ours | sign at 2 SE | against the paper |" ]
+  echo "$output" | grep -q '^| omega_0 ~ p^beta at A = 0.025, fit of the ensemble means | 0.35 | '
+  echo "$output" | grep -q "^| omega_0 ~ p^beta at A = 0.025, mean of 3 packings' exponents | 0.35 | " ||
+    echo "$output" | grep -q "mean of 2 packings' exponents"
+  echo "$output" | grep -q '^| soft spots rise with A: N(0.03) - N(0.01) | > 0 | '
 }
 
 # plan [MAKE ARGS]: the tool runs make -n plans for the tiny study's figures,
@@ -140,22 +216,25 @@ count() { awk -v t="$1" '$1 == t { n++ } END { print n + 0 }'; }
   [ -z "$(plan)" ] || { plan >&2; false; }
   # The command between gr-spectrum and gr-fit: every eta table and what follows, no simulation.
   plan FILTER_ETA="$ROOT/examples/smooth-eta" > p.txt
-  [ "$(count gr-spectrum < p.txt)" -eq "$(ls "$STUDY_DIR"/figure*/eta-*.tsv | wc -l)" ]
-  [ "$(count gr-fit < p.txt)" -eq "$(ls "$STUDY_DIR"/figure*/peak-*.tsv "$STUDY_DIR"/figure*/fit-*.tsv "$STUDY_DIR"/figure*/curve-*.tsv | wc -l)" ]
+  [ "$(count gr-spectrum < p.txt)" -eq "$(ls "$STUDY_DIR"/figure*/s1/eta-*.tsv | wc -l)" ]
+  [ "$(count gr-fit < p.txt)" -eq "$(ls "$STUDY_DIR"/figure*/s1/peak-*.tsv "$STUDY_DIR"/figure*/s1/fit-*.tsv "$STUDY_DIR"/figure*/s1/curve-*.tsv \
+    "$STUDY_DIR"/figure*/fit-*.tsv | wc -l)" ]
   [ "$(count gnuplot < p.txt)" -eq 5 ]
   for t in gr-pack gr-load gr-drive gr-contacts; do [ "$(count $t < p.txt)" -eq 0 ]; done
   # The grid: every sweep again (each once), nothing loaded again.
   plan OMEGA_COUNT=12 > p.txt
   [ "$(count gr-drive < p.txt)" -eq "$(ls "$STUDY_DIR"/runs/*/*/*.sweep.h5 | wc -l)" ]
   [ "$(count gr-load < p.txt)" -eq 0 ]
-  # One list of one figure: its tables of omega_0 against p and their fits, and its figure.
+  # One list of one figure: the packing's fits of omega_0 against p, the ensemble's tables and fits, its figure.
   plan figure2_P="0.005 0.010" > p.txt
-  [ "$(sort p.txt)" = "$(printf '%s\n' "gnuplot figure2" "gr-fit $STUDY_DIR/figure2/fit-p-0.005.tsv" "gr-fit $STUDY_DIR/figure2/fit-p-0.025.tsv" | sort)" ] ||
-    { cat p.txt >&2; false; }
-  # The soft-spot threshold: the spots and figure 7 only.
+  want=$(for a in 0.005 0.025; do echo "gr-fit $STUDY_DIR/figure2/s1/fit-p-$a.tsv"; echo "gr-ensemble $STUDY_DIR/figure2/omega0-vs-p-$a.tsv"
+    echo "gr-fit $STUDY_DIR/figure2/fit-p-$a.tsv"; echo "gr-ensemble $STUDY_DIR/figure2/beta-p-$a.tsv"; done; echo "gnuplot figure2")
+  [ "$(sort p.txt)" = "$(echo "$want" | sort)" ] || { cat p.txt >&2; false; }
+  # The soft-spot threshold: the spots, their ensemble and figure 7 only.
   plan figure7_THRESHOLD=0.03 > p.txt
   [ "$(count gr-softspots < p.txt)" -eq 2 ]
-  [ "$(wc -l < p.txt)" -eq 3 ]
+  grep -qx "gr-ensemble $STUDY_DIR/figure7/spot-count.tsv" p.txt
+  [ "$(wc -l < p.txt)" -eq 4 ]
   grep -q "gnuplot figure7" p.txt
   # A new packing: everything.
   plan STUDY_SEED=2 > p.txt
