@@ -123,19 +123,64 @@ std::vector<SoftSpot> local_maxima(const DisplacementMap& m) {
   return spots;
 }
 
-double robust_spread(const DisplacementMap& m) {
-  if (m.value.empty()) return 0;
-  auto median = [](std::vector<double> v) {
-    const size_t h = v.size() / 2;
-    std::nth_element(v.begin(), v.begin() + h, v.end());
-    const double upper = v[h];
-    if (v.size() % 2) return upper;
-    return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + h));
-  };
-  const double mid = median(m.value);
+namespace {
+
+double median_of(std::vector<double> v) {
+  const size_t h = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + h, v.end());
+  const double upper = v[h];
+  if (v.size() % 2) return upper;
+  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + h));
+}
+
+// 1.4826 times the median absolute deviation from the median.
+double spread_of(const std::vector<double>& v) {
+  if (v.empty()) return 0;
+  const double mid = median_of(v);
   std::vector<double> deviation;
-  for (double v : m.value) deviation.push_back(std::fabs(v - mid));
-  return 1.4826 * median(deviation);
+  for (double x : v) deviation.push_back(std::fabs(x - mid));
+  return 1.4826 * median_of(deviation);
+}
+
+}  // namespace
+
+double robust_spread(const DisplacementMap& m) { return spread_of(m.value); }
+
+std::vector<GrainExcess> grain_excesses(const FrequencyRecord& f, double radius) {
+  const size_t n = f.max_displacement.size();
+  std::vector<GrainExcess> out(n);
+  const double r2 = radius * radius;
+  for (size_t i = 0; i < n; ++i) {
+    std::vector<double> around;
+    bool highest = true;
+    for (size_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double dx = f.mean_x[j] - f.mean_x[i], dy = f.mean_y[j] - f.mean_y[i];
+      if (dx * dx + dy * dy > r2) continue;
+      around.push_back(f.max_displacement[j]);
+      highest = highest && f.max_displacement[j] < f.max_displacement[i];
+    }
+    out[i].neighbours = around.size();
+    out[i].highest = highest && !around.empty();
+    out[i].excess = around.empty() ? 0.0 : f.max_displacement[i] - median_of(around);
+  }
+  return out;
+}
+
+std::vector<SoftSpot> outlier_grains(const FrequencyRecord& f, double radius, double k, double* spread) {
+  const std::vector<GrainExcess> e = grain_excesses(f, radius);
+  std::vector<double> excess;
+  for (const auto& g : e)
+    if (g.neighbours > 0) excess.push_back(g.excess);
+  const double mid = excess.empty() ? 0.0 : median_of(excess);
+  const double s = spread_of(excess);
+  if (spread) *spread = s;
+  std::vector<SoftSpot> spots;
+  for (size_t i = 0; i < e.size(); ++i)
+    if (e[i].highest && e[i].excess - mid > k * s && s > 0)
+      spots.push_back({f.mean_x[i], f.mean_y[i], f.max_displacement[i], e[i].excess - mid});
+  std::sort(spots.begin(), spots.end(), [](const SoftSpot& a, const SoftSpot& b) { return a.value > b.value; });
+  return spots;
 }
 
 std::vector<SoftSpot> prominent_spots(const DisplacementMap& m, double k) {
@@ -159,10 +204,12 @@ std::vector<SoftSpot> soft_spots(const DisplacementMap& m, double threshold) {
 
 const Columns& spot_columns() {
   static const Columns c = {
-      {"x", "a0", "position of the soft spot, a node of the map"},
-      {"y", "a0", "position of the soft spot, a node of the map"},
-      {"delta_r", "a0", "the map's value there"},
-      {"prominence", "a0", "how far the map descends from it before it reaches a higher maximum"},
+      {"x", "a0", "position of the soft spot: a node of the map (with --outliers, the grain's mean position)"},
+      {"y", "a0", "position of the soft spot: a node of the map (with --outliers, the grain's mean position)"},
+      {"delta_r", "a0", "the map's value there (with --outliers, the grain's delta r_i)"},
+      {"prominence", "a0",
+       "how far the map descends from it before it reaches a higher maximum (with --outliers, the grain's "
+       "excess over its neighbours' median, less the median excess)"},
       {"omega", "rad/t0", "the frequency mapped"},
       amplitude_column(),
       load_column(),

@@ -41,6 +41,24 @@ std::vector<SoftSpot> local_maxima(const DisplacementMap& m);
 // its nodes from their median (the standard deviation, for Gaussian values).
 double robust_spread(const DisplacementMap& m);
 
+// Soft spots as single grains (the paper's "an individual grain has a much
+// higher amplitude of motion than the grains that surround it"): a grain's
+// neighbours are the grains whose mean positions lie within `radius` of its
+// own; its excess is its delta r_i less the median of theirs.
+struct GrainExcess {
+  double excess = 0;      // 0 for a grain with no neighbour
+  size_t neighbours = 0;
+  bool highest = false;   // its delta r_i above every neighbour's
+};
+std::vector<GrainExcess> grain_excesses(const FrequencyRecord& f, double radius);
+// The grains that are highest among their neighbours and whose excess, less
+// the median excess, exceeds k times the robust spread of the excesses (over
+// the grains with neighbours), highest delta r_i first; prominence holds that
+// excess less the median. The spread goes to *spread when given. Scaling
+// every delta r_i scales excesses and spread alike: the count does not
+// depend on the drive's amplitude as such, nor on N.
+std::vector<SoftSpot> outlier_grains(const FrequencyRecord& f, double radius, double k, double* spread = nullptr);
+
 // The soft spots by prominence: the local maxima whose prominence exceeds k
 // times the map's robust spread (and 1e-9 of the map's largest value, so
 // that rounding is no spot), highest first.

@@ -24,7 +24,7 @@ do for [term_name in "pngcairo pdfcairo"] {
   do for [i = 1:words(alist)] {
     a = word(alist, i)
     count = system(sprintf("%s 'data { k++ } END { print k + 0 }' %s", tsv, spots(a)))
-    set title sprintf("(%c) A = %s: %s soft spot%s (circles, gr-softspots)%s", 96 + i, a, count, count eq "1" ? "" : "s", \
+    set title sprintf("(%c) A = %s: %s soft spot%s (circles, gr-softspots %s)%s", 96 + i, a, count, count eq "1" ? "" : "s", criterion, \
       K > 1 ? sprintf("; %s over the %d packings", mean_count(a), K) : "")
     splot map(a) using "x":"y":"delta_r" with pm3d notitle, \
           spots(a) using "x":"y":"delta_r" with points pt 6 ps 2 lw 2 lc rgb "black" notitle

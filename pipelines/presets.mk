@@ -102,7 +102,10 @@ P_REF_figure6 = 0.005
 P_REF_figure7 = 0.005
 figure6_PANEL = 0.005
 figure7_PANEL = 0.005
-# Soft spots: map maxima above this delta r (a0); the quick maps' median is
-# about 0.02 at A = 0.030.
-figure7_THRESHOLD ?= 0.02
+# Soft spots: single grains that move more than their neighbours by 5.5
+# robust spreads (gr-softspots(1), SINGLE GRAINS: fixed once on synthetic
+# maps, the same for every N, p and A). The figures of earlier versions
+# counted map maxima above an absolute 0.02 a0, set on the quick maps:
+# figure7_CRITERION="--threshold 0.02".
+figure7_CRITERION ?= --outliers 5.5
 STUDY_SEED  ?= 1

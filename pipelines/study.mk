@@ -75,6 +75,20 @@ a_of = $(word 2,$(subst -, ,$1))
 # from 0.35 to 2.2 times it, OMEGA_COUNT frequencies; with $3 = K, K - 1 more
 # between each two of them (the sweep's frequencies among them).
 omega_grid = $(shell awk -v p=$1 -v p0=$(P_REF_$2) -v w=$(OMEGA_REF_$2) -v n=$(OMEGA_COUNT) -v k=$(or $3,1) 'BEGIN { s = w * (p / p0) ^ (1 / 3); printf "%.6g:%.6g:%d", 0.35 * s, 2.2 * s, (n - 1) * k + 1 }')
+# The protocol choices the paper leaves open (doc/design.md, section 4):
+# options for every gr-load of a study (LOAD_FLAGS: --gravity on,
+# --piston-mass M) and every gr-drive (DRIVE_FLAGS: --transient N,
+# --cycles N), and SWEEP_DIRECTION=down, each grid swept from its top (the
+# sweep's name says so: wHI_LO_COUNT). Each is tracked for the store's
+# states and sweeps once it has been set in that store; a study of another
+# choice belongs in a store of its own (STUDY=out/NAME), so that the two
+# keep their sweeps.
+LOAD_FLAGS ?=
+DRIVE_FLAGS ?=
+SWEEP_DIRECTION ?= up
+store_tracked = $(if $(strip $($1))$(wildcard $(STUDY)/runs/.params/$1),$(call tracked,$(STUDY)/runs,$1))
+sweep_grid = $(if $(filter down,$(SWEEP_DIRECTION)),$(shell echo $1 | awk -F: '{ print $$2 ":" $$1 ":" $$3 }'),$1)
+
 # sweeps FIGURE, P-LIST, A-LIST: the file stems of every pair.
 pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
 
@@ -82,7 +96,7 @@ pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
 # FIGURE's pair P-A on packing SEED; its name holds the packing, p, mode, A
 # and grid, and the rules below read them back from it.
 runs_of = $(STUDY)/runs/n$(STUDY_N)-s$1
-sweep_of = $(call runs_of,$4)/p$(call p_of,$3)/$2-a$(call a_of,$3)-w$(subst :,_,$(call omega_grid,$(call p_of,$3),$1)).sweep.h5
+sweep_of = $(call runs_of,$4)/p$(call p_of,$3)/$2-a$(call a_of,$3)-w$(subst :,_,$(call sweep_grid,$(call omega_grid,$(call p_of,$3),$1))).sweep.h5
 # Of a store stem (nN-sSEED, nN-sSEED/pP, or nN-sSEED/pP/MODE-aA-wGRID): the
 # packing's N and seed, p, and the sweep's mode, A and grid.
 store_n    = $(patsubst n%,%,$(word 1,$(subst -, ,$(word 1,$(subst /, ,$1)))))
@@ -96,12 +110,12 @@ $(STUDY)/runs/%/packed.h5: $(call tool_code,gr-pack)
 	@mkdir -p $(@D)
 	$(RUN) $(BIN)/gr-pack $(STUDY_QUIET) -n $(call store_n,$*) --seed $(call store_seed,$*) -o $@
 
-$(STUDY)/runs/%/loaded.h5: $(STUDY)/runs/$$(word 1,$$(subst /, ,$$*))/packed.h5 $(call tool_code,gr-load)
+$(STUDY)/runs/%/loaded.h5: $(STUDY)/runs/$$(word 1,$$(subst /, ,$$*))/packed.h5 $(call tool_code,gr-load) $(call store_tracked,LOAD_FLAGS)
 	@mkdir -p $(@D)
-	$(RUN) $(BIN)/gr-load $(STUDY_QUIET) -p $(call store_p,$*) $< -o $@
+	$(RUN) $(BIN)/gr-load $(STUDY_QUIET) $(LOAD_FLAGS) -p $(call store_p,$*) $< -o $@
 
-$(STUDY)/runs/%.sweep.h5: $(STUDY)/runs/$$(dir $$*)loaded.h5 $(call tool_code,gr-drive)
-	$(RUN) $(BIN)/gr-drive $(STUDY_QUIET) --resume --mode $(call store_mode,$*) -A $(call store_a,$*) --omega $(call store_grid,$*) $< -o $@
+$(STUDY)/runs/%.sweep.h5: $(STUDY)/runs/$$(dir $$*)loaded.h5 $(call tool_code,gr-drive) $(call store_tracked,DRIVE_FLAGS)
+	$(RUN) $(BIN)/gr-drive $(STUDY_QUIET) $(DRIVE_FLAGS) --resume --mode $(call store_mode,$*) -A $(call store_a,$*) --omega $(call store_grid,$*) $< -o $@
 
 # A recipe's standard output goes to TARGET.part, renamed to the target only
 # when the whole recipe succeeded: make never takes a half-written file (a

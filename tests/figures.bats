@@ -230,8 +230,8 @@ count() { awk -v t="$1" '$1 == t { n++ } END { print n + 0 }'; }
   want=$(for a in 0.005 0.025; do echo "gr-fit $STUDY_DIR/figure2/s1/fit-p-$a.tsv"; echo "gr-ensemble $STUDY_DIR/figure2/omega0-vs-p-$a.tsv"
     echo "gr-fit $STUDY_DIR/figure2/fit-p-$a.tsv"; echo "gr-ensemble $STUDY_DIR/figure2/beta-p-$a.tsv"; done; echo "gnuplot figure2")
   [ "$(sort p.txt)" = "$(echo "$want" | sort)" ] || { cat p.txt >&2; false; }
-  # The soft-spot threshold: the spots, their ensemble and figure 7 only.
-  plan figure7_THRESHOLD=0.03 > p.txt
+  # The soft-spot criterion: the spots, their ensemble and figure 7 only.
+  plan figure7_CRITERION="--outliers 8" > p.txt
   [ "$(count gr-softspots < p.txt)" -eq 2 ]
   grep -qx "gr-ensemble $STUDY_DIR/figure7/spot-count.tsv" p.txt
   [ "$(wc -l < p.txt)" -eq 4 ]

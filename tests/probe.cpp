@@ -34,6 +34,9 @@
 //       p = 0.002 1.5^i, i < 8, sigma = y (0.01 + 0.005 i)); with TABLE, the
 //       first replica's table too (omega, eta, eta_sem or p, omega0,
 //       omega0_err) for gr-fit to fit
+//   gr-probe spikes STATE OUT SEED NOISE COUNT HEIGHT   a one-frequency record whose
+//       delta r_i are a smooth field times (1 + NOISE x a standard normal), and
+//       COUNT grains apart raised by HEIGHT x NOISE x the field; prints their positions
 //   gr-probe bumps STATE OUT X1 Y1 X2 Y2   a one-frequency record whose delta r_i
 //       are two Gaussian bumps (width 2, heights 1 and 0.7) on 0.01, at the grains
 //   gr-probe row CASE   a table of columns a, b, c and one row given by name
@@ -315,9 +318,10 @@ int fits(const std::string& kind, unsigned long seed, long count, double scale, 
   return 0;
 }
 
-int bumps(const std::string& in, const std::string& out, double x1, double y1, double x2, double y2) {
-  gr::DriveRecord r;
-  r.state = gr::load_state(in);
+// A record of one frequency at state `in` whose delta r_i are `delta` (the
+// other series constant), written to `out`.
+int one_frequency_record(const gr::DriveRecord& base, const std::vector<double>& delta, const std::string& out) {
+  gr::DriveRecord r = base;
   r.complete = true;
   gr::FrequencyRecord f;
   f.omega = 0.1;
@@ -328,14 +332,56 @@ int bumps(const std::string& in, const std::string& out, double x1, double y1, d
     v->assign(ns, 1.0);
   f.mean_x = r.state.x;
   f.mean_y = r.state.y;
-  for (size_t i = 0; i < r.state.size(); ++i) {
-    const double a = std::pow(r.state.x[i] - x1, 2) + std::pow(r.state.y[i] - y1, 2);
-    const double b = std::pow(r.state.x[i] - x2, 2) + std::pow(r.state.y[i] - y2, 2);
-    f.max_displacement.push_back(0.01 + std::exp(-a / 8) + 0.7 * std::exp(-b / 8));
-  }
+  f.max_displacement = delta;
   r.sweep.push_back(f);
   gr::write_atomic(out, gr::record_image(r), true);
   return 0;
+}
+
+int bumps(const std::string& in, const std::string& out, double x1, double y1, double x2, double y2) {
+  gr::DriveRecord r;
+  r.state = gr::load_state(in);
+  std::vector<double> delta;
+  for (size_t i = 0; i < r.state.size(); ++i) {
+    const double a = std::pow(r.state.x[i] - x1, 2) + std::pow(r.state.y[i] - y1, 2);
+    const double b = std::pow(r.state.x[i] - x2, 2) + std::pow(r.state.y[i] - y2, 2);
+    delta.push_back(0.01 + std::exp(-a / 8) + 0.7 * std::exp(-b / 8));
+  }
+  return one_frequency_record(r, delta, out);
+}
+
+// delta r_i = b(x_i) (1 + noise g_i): b a smooth field (0.01, rising to 0.02
+// in a bump of width 5 at the box's middle), g_i standard normal (GSL's
+// mt19937, seeded); then `count` grains, each more than 4 from the others
+// and from the walls, raised by height * noise * b(x_i): known single-grain
+// spots. Their mean positions go to standard output, one "x y" line each.
+int spikes(const std::string& in, const std::string& out, unsigned long seed, double noise, int count, double height) {
+  gr::DriveRecord r;
+  r.state = gr::load_state(in);
+  const auto& w = r.state.walls;
+  const double xc = 0.5 * (w.left + w.right), yc = 0.5 * (w.bottom + r.state.piston.y);
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, seed);
+  std::vector<double> delta, field;
+  for (size_t i = 0; i < r.state.size(); ++i) {
+    const double d2 = std::pow(r.state.x[i] - xc, 2) + std::pow(r.state.y[i] - yc, 2);
+    field.push_back(0.01 * (1 + std::exp(-d2 / 50)));
+    delta.push_back(field.back() * (1 + noise * gsl_ran_gaussian(rng, 1.0)));
+  }
+  std::vector<size_t> chosen;
+  for (size_t tries = 0; static_cast<int>(chosen.size()) < count && tries < 100000; ++tries) {
+    const size_t i = gsl_rng_uniform_int(rng, r.state.size());
+    const double x = r.state.x[i], y = r.state.y[i];
+    bool apart = x - w.left > 4 && w.right - x > 4 && y - w.bottom > 4 && r.state.piston.y - y > 4;
+    for (size_t j : chosen) apart = apart && std::hypot(x - r.state.x[j], y - r.state.y[j]) > 4;
+    if (!apart) continue;
+    chosen.push_back(i);
+    delta[i] += height * noise * field[i];
+    std::printf("%.17g %.17g\n", x, y);
+  }
+  gsl_rng_free(rng);
+  if (static_cast<int>(chosen.size()) < count) return 1;
+  return one_frequency_record(r, delta, out);
 }
 
 // The older layouts' text: a fixed-length ASCII string, NUL-padded.
@@ -568,6 +614,9 @@ int main(int argc, char** argv) {
     if (what == "fits" && (argc == 6 || argc == 7))
       return fits(argv[2], std::strtoul(argv[3], nullptr, 10), std::atol(argv[4]), std::atof(argv[5]),
                   argc == 7 ? argv[6] : "");
+    if (what == "spikes" && argc == 8)
+      return spikes(argv[2], argv[3], std::strtoul(argv[4], nullptr, 10), std::atof(argv[5]), std::atoi(argv[6]),
+                    std::atof(argv[7]));
     if (what == "bumps" && argc == 8)
       return bumps(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]));
     if (what == "damage" && (argc == 6 || argc == 7))

@@ -91,6 +91,36 @@ load helpers
   ! cmp -s <(data_of a.tsv) <(data_of c.tsv)
   # the bumps are spread out: the null map's largest value is below the real one's
   less_than "$(column a.tsv delta_r | sort -g | tail -1)" "$(column real.tsv delta_r | sort -g | tail -1)"
-  fails 2 '^gr-softspots: give at most one of --sigmas, --threshold and --prominence$' gr-softspots --prominence 2 --threshold 1 r.h5
-  fails 2 '^gr-softspots: give at most one of --sigmas, --threshold and --prominence$' gr-softspots --prominence 2 --sigmas 1 r.h5
+  fails 2 '^gr-softspots: give at most one of --sigmas, --threshold, --prominence and --outliers$' gr-softspots --prominence 2 --threshold 1 r.h5
+  fails 2 '^gr-softspots: give at most one of --sigmas, --threshold, --prominence and --outliers$' gr-softspots --prominence 2 --sigmas 1 r.h5
+  fails 2 '^gr-softspots: give at most one of --sigmas, --threshold, --prominence and --outliers$' gr-softspots --outliers 5.5 --threshold 1 r.h5
+  fails 2 '^gr-softspots: --radius: is an option of --outliers$' gr-softspots --radius 3 r.h5
+}
+
+@test "--outliers 5.5: planted single grains are found, exactly they, on a noisy field; noise alone seldom gives a spot" {
+  gr-pack -q -n 700 --seed 4 -o s.h5
+  # three grains raised by 10 noise standard deviations on a smooth field with 10% noise: exactly those three
+  for seed in 1 2 3; do
+    gr-probe spikes s.h5 r.h5 $seed 0.1 3 10 > planted.txt
+    gr-softspots -q --outliers 5.5 r.h5 > spots.tsv
+    [ "$(rows spots.tsv)" -eq 3 ]
+    "$ROOT/pipelines/tsv-awk" 'FNR == NR { px[++n] = $1; py[n] = $2; next }
+      data { for (i = 1; i <= n; i++) if ((v("x") - px[i]) ^ 2 + (v("y") - py[i]) ^ 2 < 1e-18) { hit[i]++; ok++ } }
+      END { for (i = 1; i <= n; i++) if (hit[i] != 1) exit 1; exit ok != 3 }' planted.txt spots.tsv
+    # the same field scaled: the same spots (the criterion is in units of the map's own spread)
+    gr-probe spikes s.h5 r5.h5 $seed 0.5 3 10 > /dev/null
+    [ "$(gr-softspots -q --outliers 5.5 r5.h5 | column /dev/stdin x | sort)" = "$(column spots.tsv x | sort)" ]
+  done
+  # spikes of 3 noise standard deviations are noise: not found
+  gr-probe spikes s.h5 weak.h5 1 0.1 3 3 > /dev/null
+  [ "$(gr-softspots -q --outliers 5.5 weak.h5 | rows /dev/stdin)" -eq 0 ]
+  # 20 maps of noise alone: at most 2 with a spot (the calibration: fewer than 1 in 20)
+  n=0
+  for seed in $(seq 11 30); do
+    gr-probe spikes s.h5 noise.h5 $seed 0.1 0 0 > /dev/null
+    [ "$(gr-softspots -q --outliers 5.5 noise.h5 | rows /dev/stdin)" -eq 0 ] || n=$((n + 1))
+  done
+  [ "$n" -le 2 ]
+  # a looser criterion finds spots in the same noise: the test can tell
+  [ "$(gr-softspots -q --outliers 2 noise.h5 | rows /dev/stdin)" -gt 0 ]
 }

@@ -35,7 +35,12 @@ gr::ToolSpec spec() {
       "for the highest, its height above the lowest node) exceeds K times the map's robust spread (1.4826 "
       "times the median absolute deviation of its nodes). Prominence over spread does not change when every "
       "delta r_i is scaled, so that one K could serve every A, p and N, where a height threshold rises with "
-      "the drive; K is not fixed yet (see CALIBRATION).",
+      "the drive; against a null model its K could not be fixed (see CALIBRATION OF --PROMINENCE).",
+      "With --outliers K the spots are single grains, as the paper describes them (\"an individual grain "
+      "has a much higher amplitude of motion than the grains that surround it\"): a grain whose delta r_i is "
+      "above that of every grain within RADIUS of it (mean positions) and exceeds their median by more than "
+      "the median such excess plus K times the robust spread of the excesses over all grains (see SINGLE "
+      "GRAINS). The map is still written (--map) but does not enter.",
       "With --null SEED the map is made from the same delta r_i dealt out to the grains in a random order "
       "(GSL's mt19937 seeded with SEED): the same distribution of values without spatial structure, whose "
       "spots are noise; the number of spots a criterion finds there is its false-alarm rate.",
@@ -57,6 +62,12 @@ gr::ToolSpec spec() {
        "Instead: spots whose prominence exceeds K times the map's robust spread.", Bound::non_negative},
       {"threshold", 0, OptionKind::real, "", "T", "Instead: spots above an absolute height T.",
        Bound::non_negative},
+      {"outliers", 0, OptionKind::real, "", "K",
+       "Instead: single grains that move more than their neighbours, by K robust spreads (see SINGLE GRAINS; "
+       "5.5 is the calibrated value).",
+       Bound::positive},
+      {"radius", 0, OptionKind::real, "2", "R", "With --outliers: a grain's neighbours lie within R of it.",
+       Bound::positive},
       {"null", 0, OptionKind::integer, "", "SEED", "Map the displacements shuffled among the grains (a null model).",
        Bound::non_negative},
       {"map", 0, OptionKind::text, "", "FILE", "Also write the map to FILE.", Bound::none,
@@ -65,15 +76,29 @@ gr::ToolSpec spec() {
       gr::output_option("the soft spots"),
       gr::quiet_option(),
   };
-  t.sections = {{"Calibration",
+  t.sections = {{"Single grains",
+                 {"--outliers asks of each grain whether it moves more than the grains around it, which is what the "
+                  "paper calls a soft spot. Its excess (delta r_i less the median delta r of its neighbours) is "
+                  "compared with the spread of all grains' excesses, so that the criterion does not change when "
+                  "every delta r_i is scaled (by the drive's amplitude, say), and does not look at the map, whose "
+                  "kernel spreads one grain's motion over its neighbourhood.",
+                  "K = 5.5 was fixed once, on synthetic records (gr-probe spikes, tests/softspots.bats): a smooth "
+                  "field times 1 + noise g_i (g_i standard normal, noise 5% and 20%) on the 700 grains of a "
+                  "packing. Without planted spots the largest excess of a map is 5.0 to 5.4 spreads at the 95th "
+                  "percentile of 60 maps (median 3.9), so at K = 5.5 fewer than 1 map in 20 shows a spot that is "
+                  "noise; at N = 150 the 95th percentile is 3.9 (the largest of fewer grains). Planted single "
+                  "grains raised by 8 noise standard deviations are found 56 times in 60, by 10 every time. On the "
+                  "sweeps of PRESET=ensemble (N = 700, p = 0.005) real maps hold 10 to 30 such grains near the "
+                  "resonance, nearly as many at K = 8 as at K = 3.5: they stand far out of the noise, a third of "
+                  "them rattlers of the loaded state (gr-contacts)."}},
+                {"Calibration of --prominence",
                  {"bench/softspots compares real maps (N = 150 and 700, p = 0.005, A = 0.010 and 0.030, near the "
                   "resonance) with null maps of their own delta r_i shuffled (--null): the largest prominence of a "
                   "null map is 7 to 27 times its robust spread (median over 40 seeds; 95th percentile 12 to 46), "
                   "that of the real maps 4 to 29 times. The highest peaks of a map of delta r_i are made by single "
                   "grains that move far (rattlers), which the shuffle keeps: against this null model no real map's "
-                  "maximum stands out, and a K fixed from it would find no spot. So K has no default yet; the "
-                  "figures keep their absolute threshold until a map that discounts single grains (rattlers left "
-                  "out, or a median kernel) is calibrated the same way."}},
+                  "maximum stands out, and a K fixed from it would find no spot. So --prominence has no default; "
+                  "--outliers counts those single grains instead."}},
                 gr::columns_section("Columns", "The soft spots, highest first:", gr::spot_columns()),
                 gr::columns_section("Columns of --map", "One row per node of the grid:", gr::map_columns())};
   t.examples = {{"gr-softspots --peak peak.tsv --map map.tsv sweep.h5 > spots.tsv",
@@ -96,8 +121,9 @@ int main(int argc, char** argv) {
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
     const int choices = args.has("index") + args.has("omega") + args.has("peak");
     if (choices > 1) throw gr::usage_error("", "give at most one of --index, --omega and --peak");
-    if (args.has("prominence") + args.given("sigmas") + args.has("threshold") > 1)
-      throw gr::usage_error("", "give at most one of --sigmas, --threshold and --prominence");
+    if (args.has("prominence") + args.given("sigmas") + args.has("threshold") + args.has("outliers") > 1)
+      throw gr::usage_error("", "give at most one of --sigmas, --threshold, --prominence and --outliers");
+    if (args.given("radius") && !args.has("outliers")) throw gr::usage_error("--radius", "is an option of --outliers");
     double wanted = 0;
     gr::Table fit;  // of --peak
     if (args.has("peak")) {
@@ -131,7 +157,12 @@ int main(int argc, char** argv) {
     const gr::DisplacementMap map = gr::displacement_map(r.state, mapped, args.real("grid"), args.real("kernel"));
     std::vector<gr::SoftSpot> spots;
     char criterion[128];
-    if (!args.has("prominence")) {
+    if (args.has("outliers")) {
+      double spread = 0;
+      spots = gr::outlier_grains(mapped, args.real("radius"), args.real("outliers"), &spread);
+      std::snprintf(criterion, sizeof criterion, "(single grains, excess above %g x the spread %.4g)",
+                    args.real("outliers"), spread);
+    } else if (!args.has("prominence")) {
       const double t = args.has("threshold") ? args.real("threshold") : gr::map_threshold(map, args.real("sigmas"));
       spots = gr::soft_spots(map, t);
       std::snprintf(criterion, sizeof criterion, "above %.4g", t);
