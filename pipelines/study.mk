@@ -166,7 +166,7 @@ study_rules = $(foreach s,$(SEEDS),$(eval $(call packing_rules,$1,$2,$s)))$(eval
 # grid) is tracked for the tables made from it, so that a table follows its
 # sweep when the grid changes back.
 define packing_rules
-$1_SELECT = STUDY_N OMEGA_COUNT OMEGA_REF_$1 P_REF_$1
+$1_SELECT = STUDY_N OMEGA_COUNT OMEGA_REF_$1 P_REF_$1 SWEEP_DIRECTION
 
 $(STUDY)/$1/s$3/eta-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*,$3) $(call tool_code,gr-spectrum) $$(call tracked,$(STUDY)/$1/s$3,$$($1_SELECT) FILTER_ETA)
 	$(BIN)/gr-spectrum -q $$< | $$(FILTER_ETA) $$(TO_TARGET)

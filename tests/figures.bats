@@ -236,6 +236,17 @@ count() { awk -v t="$1" '$1 == t { n++ } END { print n + 0 }'; }
   grep -qx "gr-ensemble $STUDY_DIR/figure7/spot-count.tsv" p.txt
   [ "$(wc -l < p.txt)" -eq 4 ]
   grep -q "gnuplot figure7" p.txt
+  # The protocol choices: every sweep again, each with its option (or under its falling grid's name); states too for gr-load's.
+  n_sweeps=$(ls "$STUDY_DIR"/runs/*/*/*.sweep.h5 | wc -l)
+  make -n -C "$ROOT" ${GR_MAKEFLAGS:-} $FIGURES PRESET=tiny STUDY="$STUDY_DIR" DRIVE_FLAGS="--transient 30" | grep 'bin/gr-drive ' > d.txt
+  [ "$(wc -l < d.txt)" -eq "$n_sweeps" ] || { echo "$n_sweeps sweeps"; cat d.txt; false; }
+  [ "$(grep -c -- ' --transient 30 ' d.txt)" -eq "$n_sweeps" ]
+  plan SWEEP_DIRECTION=down | awk '$1 == "gr-drive" { print $2 }' > d.txt
+  [ "$(wc -l < d.txt)" -eq "$n_sweeps" ]
+  awk -F'-w' '{ split($NF, g, "_"); if (!(g[1] + 0 > g[2] + 0)) exit 1 }' d.txt
+  plan LOAD_FLAGS="--gravity on" > p.txt
+  [ "$(count gr-load < p.txt)" -eq "$(ls "$STUDY_DIR"/runs/*/*/loaded.h5 | wc -l)" ]
+  [ "$(count gr-drive < p.txt)" -eq "$n_sweeps" ]
   # A new packing: everything.
   plan STUDY_SEED=2 > p.txt
   [ "$(count gr-pack < p.txt)" -eq 1 ]
