@@ -7,7 +7,7 @@
 CXX ?= g++
 CXXFLAGS ?= -O2 -g
 # -fno-math-errno lets sqrt be one instruction; -fopenmp splits the per-step
-# loops of large packings over threads (lib/parallel.hpp). No -ffast-math, no
+# loops of large packings over threads (lib/engine/parallel.hpp). No -ffast-math, no
 # -march: the numbers must not depend on the machine or the thread count (hot
 # loops get an AVX2 clone, chosen at run time, with the same IEEE results).
 override CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -MMD -MP -fno-math-errno -fopenmp
@@ -49,7 +49,7 @@ endif
 
 TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots gr-modes gr-ensemble gr-export
 BINS = $(TOOLS:%=$(BIN)/%)
-LIB_OBJ = $(patsubst lib/%.cpp,$(BUILD)/lib/%.o,$(wildcard lib/*.cpp))
+LIB_OBJ = $(patsubst lib/%.cpp,$(BUILD)/lib/%.o,$(wildcard lib/*/*.cpp))
 PROBE = $(BUILD)/tests/gr-probe
 DEPS_OK = build/.deps-ok
 
@@ -102,8 +102,8 @@ COMMIT_LINE := \#define GR_COMMIT "$(shell git describe --always --dirty 2>/dev/
 ifneq ($(file <build/commit.h),$(COMMIT_LINE))
   $(shell mkdir -p build)$(file >build/commit.h,$(COMMIT_LINE))
 endif
-$(BUILD)/lib/version.o: build/commit.h
-$(BUILD)/lib/version.o: override CPPFLAGS += -Ibuild
+$(BUILD)/lib/base/version.o: build/commit.h
+$(BUILD)/lib/base/version.o: override CPPFLAGS += -Ibuild
 
 $(BUILD)/lib/%.o: lib/%.cpp | $(DEPS_OK)
 	@mkdir -p $(@D)
@@ -111,12 +111,12 @@ $(BUILD)/lib/%.o: lib/%.cpp | $(DEPS_OK)
 
 # The per-step loops: -O3 runs the loop vectoriser, and -fno-trapping-math
 # lets it treat a compare as data (neither changes a result).
-HOT_OBJ = $(BUILD)/lib/forces.o $(BUILD)/lib/integrator.o
+HOT_OBJ = $(BUILD)/lib/engine/forces.o $(BUILD)/lib/engine/integrator.o
 $(HOT_OBJ): override CXXFLAGS += -O3 -fno-trapping-math
 
 # GCC 12 sees uninitialised values inside Eigen's dense and sparse products
 # (a false positive); only for the units that use them.
-EIGEN_OBJ = $(BUILD)/lib/linearise.o $(BUILD)/lib/modes.o $(BUILD)/lib/response.o $(BUILD)/lib/symmetric_ldlt.o $(BUILD)/tests/probe.o
+EIGEN_OBJ = $(BUILD)/lib/linear/linearise.o $(BUILD)/lib/linear/modes.o $(BUILD)/lib/linear/response.o $(BUILD)/lib/linear/symmetric_ldlt.o $(BUILD)/tests/probe.o
 $(EIGEN_OBJ): override CXXFLAGS += -Wno-maybe-uninitialized
 
 $(BUILD)/tools/%.o: tools/%.cpp | $(DEPS_OK)
@@ -136,8 +136,9 @@ TOOL_CODE = $(BUILD)/code
 $(BIN)/%: $(BUILD)/tools/%.o $(BUILD)/libgr.a
 	@mkdir -p $(@D) $(TOOL_CODE)
 	$(CXX) $(CXXFLAGS) $^ $(LDLIBS) -Wl,-Map,$(TOOL_CODE)/$*.map -o $@
-	@{ printf '%s:' $(TOOL_CODE)/$*; sed -n 's|^$(BUILD)/libgr\.a(\([a-z_0-9]*\.o\)).*| $(BUILD)/lib/\1|p' $(TOOL_CODE)/$*.map | \
-	  grep -v '/version\.o$$' | sort -u | tr -d '\n'; echo; } > $(TOOL_CODE)/$*.d && rm -f $(TOOL_CODE)/$*.map
+	@{ printf '%s:' $(TOOL_CODE)/$*; sed -n 's|^$(BUILD)/libgr\.a(\([a-z_0-9]*\.o\)).*|/\1|p' $(TOOL_CODE)/$*.map | \
+	  grep -v '^/version\.o$$' | sort -u | grep -F -f - <(printf '%s\n' $(LIB_OBJ)) | sed 's|^| |' | tr -d '\n'; echo; } \
+	  > $(TOOL_CODE)/$*.d && rm -f $(TOOL_CODE)/$*.map
 
 # A tool's code, for the studies (pipelines/study.mk tool_code): its object
 # and the library objects it links, without version.o, whose commit changes
@@ -170,7 +171,7 @@ check:
 # (tests/fuzz/readers.cpp; bench/fuzz runs them), built with clang and the
 # sanitizers, and their seed corpora, made by the tools.
 FUZZ_READERS = state record table
-FUZZ_LIB = h5file byte_stream state state_io state_check record tsv
+FUZZ_LIB = io/h5file base/byte_stream model/state io/state_io model/state_check io/record table/tsv
 # (UBSan's vptr check is left out: with ASan, clang 14 then corrupted a
 # reference on the stack when an error was thrown after a failed HDF5 call,
 # in the fuzz builds only; neither sanitizer alone did.)

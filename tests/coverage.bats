@@ -37,7 +37,7 @@ covers() {
   assert_failure
   awk 'function off(a, b) { return (a > b ? a - b : b - a) > 1e-6 * (b < 0 ? -b : b) }
        NR == FNR { w[FNR] = $1; e[FNR] = $2; next } off($1, w[FNR]) || off($2, 2 * e[FNR]) { bad++ } END { exit bad > 0 }' fits.txt wide.txt
-  # gr-fit fits the first replica's table as lib/fit does, and says by what.
+  # gr-fit fits the first replica's table as lib/analysis/fit does, and says by what.
   run gr-fit --peak table.tsv -o peak.tsv
   assert_success
   assert_output --regexp '^gr-fit: table.tsv: weighted by 1 / eta_sem\^2; errors from eta_sem \(chi2_dof [0-9.]+, [0-9]+ degrees of freedom\)$'

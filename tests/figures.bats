@@ -252,7 +252,7 @@ count() { awk -v t="$1" '$1 == t { n++ } END { print n + 0 }'; }
   [ "$(count gr-pack < p.txt)" -eq 1 ]
   [ "$(count gr-drive < p.txt)" -eq "$(ls "$STUDY_DIR"/runs/*/*/*.sweep.h5 | wc -l)" ]
   # A commit relinks the tools (--version names it) and reruns nothing; a change of a tool's code reruns what it made.
-  [ -z "$(plan -W build/lib/version.o)" ]
+  [ -z "$(plan -W build/lib/base/version.o)" ]
   plan -W build/tools/gr-drive.o > p.txt
   [ "$(count gr-drive < p.txt)" -eq "$(ls "$STUDY_DIR"/runs/*/*/*.sweep.h5 | wc -l)" ]
   [ "$(count gr-load < p.txt)" -eq 0 ]

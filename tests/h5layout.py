@@ -1,4 +1,4 @@
-"""Checks a gr-tools HDF5 file with h5py, a reader independent of lib/h5file:
+"""Checks a gr-tools HDF5 file with h5py, a reader independent of lib/io/h5file:
 every text is a str (variable-length UTF-8), every count an integer, every
 dataset has a "units" text and every floating-point attribute NAME a
 NAME_units text beside it, and each unit is the one the man pages (the

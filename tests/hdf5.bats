@@ -1,6 +1,6 @@
 #!/usr/bin/env bats
 # The HDF5 files as another program sees them (h5py and h5dump, not
-# lib/h5file): texts are str, counts integers, every dataset and physical
+# lib/io/h5file): texts are str, counts integers, every dataset and physical
 # attribute has the unit the man pages give, a record's /sweep/omega lists
 # its frequencies; --compress gives the same bytes run after run and the
 # same numbers, still checksummed; the older layouts still read.

@@ -26,7 +26,7 @@
 //       eta sqrt(8 / n) sqrt(SIGMA^2 / AT^2 + SIGMA^2 / AB^2) for n samples
 //   gr-probe fits peak|power-law SEED COUNT SCALE [TABLE]   COUNT replicas of
 //       data of known truth and known Gaussian noise sigma (GSL's generator,
-//       seeded), each fitted by lib/fit weighted by SCALE sigma (the errors
+//       seeded), each fitted by lib/analysis/fit weighted by SCALE sigma (the errors
 //       the table states): one line a replica, the two fitted parameters and
 //       their errors (omega0, width of a split Lorentzian with both half
 //       widths 0.009 at 0.0937, height 12 on 0.8, sampled every 0.002 from
@@ -42,7 +42,7 @@
 //   gr-probe row CASE   a table of columns a, b, c and one row given by name
 //       out of order (CASE ok), or with a name missing, repeated or unknown:
 //       the table, or "refused: ..." and exit 4
-//   gr-probe jacobian STATE compress|shear   the linearisation of lib/linearise
+//   gr-probe jacobian STATE compress|shear   the linearisation of lib/linear/linearise
 //       against central differences of the engine's forces (ForceField): the
 //       largest difference of K, C and the top and bottom wall functionals,
 //       each relative to the largest entry of what it checks
@@ -68,16 +68,16 @@
 
 #include <hdf5_hl.h>
 
-#include "byte_stream.hpp"
-#include "drive.hpp"
-#include "error.hpp"
-#include "fit.hpp"
-#include "h5file.hpp"
-#include "integrator.hpp"
-#include "linearise.hpp"
-#include "record.hpp"
-#include "state_io.hpp"
-#include "tsv.hpp"
+#include "base/byte_stream.hpp"
+#include "protocol/drive.hpp"
+#include "base/error.hpp"
+#include "analysis/fit.hpp"
+#include "io/h5file.hpp"
+#include "engine/integrator.hpp"
+#include "linear/linearise.hpp"
+#include "io/record.hpp"
+#include "io/state_io.hpp"
+#include "table/tsv.hpp"
 
 namespace {
 
@@ -504,7 +504,7 @@ int damage(const std::string& in, const std::string& out, const std::string& wha
   return 0;
 }
 
-// The generalised forces on every coordinate of lib/linearise (grains' x, y,
+// The generalised forces on every coordinate of lib/linear/linearise (grains' x, y,
 // angle; piston y, and x when shearing) and the measured component of the
 // grains' force on the top and bottom walls.
 struct Generalised {

@@ -3,15 +3,15 @@
 #include <cstdio>
 #include <iostream>
 
-#include "byte_stream.hpp"
-#include "contact_tables.hpp"
-#include "error.hpp"
-#include "h5file.hpp"
-#include "record.hpp"
-#include "record_tool.hpp"
-#include "state_io.hpp"
-#include "tool.hpp"
-#include "tsv.hpp"
+#include "base/byte_stream.hpp"
+#include "analysis/contact_tables.hpp"
+#include "base/error.hpp"
+#include "io/h5file.hpp"
+#include "io/record.hpp"
+#include "cli/record_tool.hpp"
+#include "io/state_io.hpp"
+#include "cli/tool.hpp"
+#include "table/tsv.hpp"
 
 namespace {
 

@@ -4,16 +4,16 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "byte_stream.hpp"
-#include "drive.hpp"
-#include "error.hpp"
-#include "interrupt.hpp"
-#include "predicted_peak.hpp"
-#include "record.hpp"
-#include "state_io.hpp"
-#include "trajectory.hpp"
-#include "xdmf.hpp"
-#include "tool.hpp"
+#include "base/byte_stream.hpp"
+#include "protocol/drive.hpp"
+#include "base/error.hpp"
+#include "base/interrupt.hpp"
+#include "protocol/predicted_peak.hpp"
+#include "io/record.hpp"
+#include "io/state_io.hpp"
+#include "io/trajectory.hpp"
+#include "io/xdmf.hpp"
+#include "cli/tool.hpp"
 
 namespace {
 

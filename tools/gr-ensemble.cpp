@@ -3,11 +3,11 @@
 #include <cstdio>
 #include <sstream>
 
-#include "byte_stream.hpp"
-#include "ensemble.hpp"
-#include "error.hpp"
-#include "tool.hpp"
-#include "tsv.hpp"
+#include "base/byte_stream.hpp"
+#include "analysis/ensemble.hpp"
+#include "base/error.hpp"
+#include "cli/tool.hpp"
+#include "table/tsv.hpp"
 
 namespace {
 

@@ -3,12 +3,12 @@
 // reproduces our forces.
 #include <cstdio>
 
-#include "byte_stream.hpp"
-#include "error.hpp"
-#include "extxyz.hpp"
-#include "lammps_data.hpp"
-#include "tool.hpp"
-#include "trajectory.hpp"
+#include "base/byte_stream.hpp"
+#include "base/error.hpp"
+#include "io/extxyz.hpp"
+#include "io/lammps_data.hpp"
+#include "cli/tool.hpp"
+#include "io/trajectory.hpp"
 
 namespace {
 

@@ -2,11 +2,11 @@
 #include <cmath>
 #include <iostream>
 
-#include "byte_stream.hpp"
-#include "error.hpp"
-#include "fit.hpp"
-#include "tool.hpp"
-#include "tsv.hpp"
+#include "base/byte_stream.hpp"
+#include "base/error.hpp"
+#include "analysis/fit.hpp"
+#include "cli/tool.hpp"
+#include "table/tsv.hpp"
 
 namespace {
 

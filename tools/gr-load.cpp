@@ -1,10 +1,10 @@
 // gr-load: load a packing to a static pressure p, increment by increment.
-#include "byte_stream.hpp"
-#include "error.hpp"
-#include "loading.hpp"
-#include "state_tool.hpp"
-#include "state_io.hpp"
-#include "tool.hpp"
+#include "base/byte_stream.hpp"
+#include "base/error.hpp"
+#include "protocol/loading.hpp"
+#include "cli/state_tool.hpp"
+#include "io/state_io.hpp"
+#include "cli/tool.hpp"
 
 namespace {
 

@@ -3,18 +3,18 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "byte_stream.hpp"
-#include "diagnostics.hpp"
-#include "drive.hpp"
-#include "error.hpp"
-#include "linearise.hpp"
-#include "modes.hpp"
-#include "modes_file.hpp"
-#include "response.hpp"
-#include "spectrum.hpp"
-#include "state_io.hpp"
-#include "tool.hpp"
-#include "tsv.hpp"
+#include "base/byte_stream.hpp"
+#include "engine/diagnostics.hpp"
+#include "protocol/drive.hpp"
+#include "base/error.hpp"
+#include "linear/linearise.hpp"
+#include "linear/modes.hpp"
+#include "io/modes_file.hpp"
+#include "linear/response.hpp"
+#include "analysis/spectrum.hpp"
+#include "io/state_io.hpp"
+#include "cli/tool.hpp"
+#include "table/tsv.hpp"
 
 namespace {
 

@@ -2,13 +2,13 @@
 // or import one from a table.
 #include <cstdio>
 
-#include "byte_stream.hpp"
-#include "error.hpp"
-#include "lammps_data.hpp"
-#include "state_tool.hpp"
-#include "packing.hpp"
-#include "state_io.hpp"
-#include "tool.hpp"
+#include "base/byte_stream.hpp"
+#include "base/error.hpp"
+#include "io/lammps_data.hpp"
+#include "cli/state_tool.hpp"
+#include "protocol/packing.hpp"
+#include "io/state_io.hpp"
+#include "cli/tool.hpp"
 
 namespace {
 

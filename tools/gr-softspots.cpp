@@ -3,14 +3,14 @@
 #include <cmath>
 #include <cstdio>
 
-#include "byte_stream.hpp"
-#include "error.hpp"
-#include "record.hpp"
-#include "record_tool.hpp"
-#include "softspots.hpp"
-#include "spectrum.hpp"
-#include "tool.hpp"
-#include "tsv.hpp"
+#include "base/byte_stream.hpp"
+#include "base/error.hpp"
+#include "io/record.hpp"
+#include "cli/record_tool.hpp"
+#include "analysis/softspots.hpp"
+#include "analysis/spectrum.hpp"
+#include "cli/tool.hpp"
+#include "table/tsv.hpp"
 
 namespace {
 

@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <string>
 
-#include "error.hpp"
-#include "h5file.hpp"
-#include "record.hpp"
-#include "state_io.hpp"
-#include "tsv.hpp"
+#include "base/error.hpp"
+#include "io/h5file.hpp"
+#include "io/record.hpp"
+#include "io/state_io.hpp"
+#include "table/tsv.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);

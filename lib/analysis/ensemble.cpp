@@ -1,0 +1,192 @@
+#include "analysis/ensemble.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+#include "base/error.hpp"
+
+namespace gr {
+
+EnsembleStats ensemble_stats(const std::vector<double>& values) {
+  double sum = 0;
+  size_t k = 0;
+  for (double v : values)
+    if (std::isfinite(v)) sum += v, ++k;
+  const double mean = k ? sum / static_cast<double>(k) : NAN;
+  if (k < 2) return {mean, NAN, NAN, k};
+  double ss = 0;
+  for (double v : values)
+    if (std::isfinite(v)) ss += (v - mean) * (v - mean);
+  const double sd = std::sqrt(ss / static_cast<double>(k - 1));
+  return {mean, sd, sd / std::sqrt(static_cast<double>(k)), k};
+}
+
+Columns ensemble_columns(const std::string& of, const std::string& unit) {
+  return {{of + "_mean", unit, "mean of " + of + " over the packings where it is finite"},
+          {of + "_sem", unit, "its standard error over the packings, " + of + "_sd / sqrt(packings); nan for fewer than two"},
+          {of + "_sd", unit, "the standard deviation of " + of + " over those packings (K - 1 in the denominator)"},
+          {"packings", "1", "the number of packings where " + of + " is finite (a peak was fitted)"}};
+}
+
+namespace {
+
+// Checks the members against the first; returns the index of `of`. Without
+// a key (by empty) every member has one row; with one, the same rows: the
+// same values of column `by`, in the same order.
+size_t check_members(const std::vector<Member>& members, const std::string& of, const std::string& by) {
+  if (members.empty()) throw usage_error("", "no tables: give one per packing");
+  const Table& first = members.front().table;
+  for (const auto& m : members) {
+    if (m.table.columns != first.columns) throw std::logic_error("ensemble members not on common columns");
+    if (by.empty() && m.table.rows.size() != 1)
+      throw data_error(m.source, "has " + std::to_string(m.table.rows.size()) +
+                                     " rows: an ensemble takes one row per packing (or --by, a row per key)");
+  }
+  const size_t c = first.column(of, members.front().source);
+  if (by.empty()) return c;
+  const size_t key = first.column(by, members.front().source);
+  if (first.rows.empty()) throw data_error(members.front().source, "has no rows");
+  for (const auto& m : members) {
+    bool same = m.table.rows.size() == first.rows.size();
+    for (size_t r = 0; same && r < first.rows.size(); ++r) same = m.table.rows[r][key] == first.rows[r][key];
+    if (!same)
+      throw data_error(m.source, "its " + by + " values differ from those of " + members.front().source +
+                                     ": each packing needs a row for every " + by + ", in the same order");
+  }
+  return c;
+}
+
+std::vector<double> values_of(const std::vector<Member>& members, size_t column, size_t row) {
+  std::vector<double> v;
+  for (const auto& m : members) v.push_back(m.table.rows[row][column]);
+  return v;
+}
+
+// The table's units (or "") and the histories of every member.
+Table with_members(const std::vector<Member>& members) {
+  Table t;
+  for (const auto& m : members) t.add_history(m.table.history);
+  return t;
+}
+
+void add_stat_columns(Table& t, const std::string& of, const std::string& unit) {
+  for (const auto& c : ensemble_columns(of, unit)) t.columns.push_back(c.name), t.units.push_back(c.unit);
+}
+
+void add_stat_values(std::vector<double>& row, const EnsembleStats& s) {
+  row.insert(row.end(), {s.mean, s.sem, s.sd, static_cast<double>(s.members)});
+}
+
+}  // namespace
+
+std::vector<Member> on_common_columns(const std::vector<Member>& members, const std::vector<std::string>& required) {
+  if (members.empty()) return members;
+  for (const auto& m : members)
+    for (const auto& name : required)
+      if (!name.empty()) m.table.column(name, m.source);
+  std::vector<std::string> common;
+  for (const auto& name : members.front().table.columns) {
+    bool everywhere = true;
+    for (const auto& m : members) everywhere = everywhere && m.table.has_column(name);
+    if (everywhere) common.push_back(name);
+  }
+  std::vector<Member> out;
+  for (const auto& m : members) {
+    Member p{m.source, m.label, Table()};
+    p.table.history = m.table.history;
+    std::vector<size_t> index;
+    for (const auto& name : common) index.push_back(m.table.column(name, m.source));
+    for (size_t k : index) p.table.columns.push_back(m.table.columns[k]), p.table.units.push_back(m.table.unit_of(k));
+    for (const auto& row : m.table.rows) {
+      std::vector<double> r;
+      for (size_t k : index) r.push_back(row[k]);
+      p.table.rows.push_back(r);
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<EnsembleStats> ensemble_stats(const std::vector<Member>& members, const std::string& of,
+                                          const std::string& by) {
+  const size_t c = check_members(members, of, by);
+  std::vector<EnsembleStats> groups;
+  for (size_t r = 0; r < members.front().table.rows.size(); ++r) groups.push_back(ensemble_stats(values_of(members, c, r)));
+  return groups;
+}
+
+Table ensemble_rows(const std::vector<Member>& members, const std::string& of, const std::string& label,
+                    const std::string& by) {
+  const size_t c = check_members(members, of, by);
+  const Table& first = members.front().table;
+  const std::vector<EnsembleStats> groups = ensemble_stats(members, of, by);
+  Table t = with_members(members);
+  t.columns = first.columns;
+  for (size_t k = 0; k < first.columns.size(); ++k) t.units.push_back(first.unit_of(k));
+  t.columns.push_back(label);
+  t.units.push_back("1");
+  add_stat_columns(t, of, first.unit_of(c));
+  for (const auto& m : members) {
+    char* end = nullptr;
+    const double value = std::strtod(m.label.c_str(), &end);
+    if (m.label.empty() || *end != '\0') throw usage_error("--labels", "'" + m.label + "' is not a number");
+    for (size_t r = 0; r < m.table.rows.size(); ++r) {
+      std::vector<double> row = m.table.rows[r];
+      row.push_back(value);
+      add_stat_values(row, groups[r]);
+      t.rows.push_back(row);
+    }
+  }
+  return t;
+}
+
+Table ensemble_summary(const std::vector<Member>& members, const std::string& of, const std::string& by) {
+  const size_t c = check_members(members, of, by);
+  const Table& first = members.front().table;
+  const std::vector<EnsembleStats> groups = ensemble_stats(members, of, by);
+  Table t = with_members(members);
+  // The columns common to every member in every row (the key among them).
+  std::vector<size_t> common;
+  for (size_t k = 0; k < first.columns.size(); ++k) {
+    bool same = k != c;
+    for (size_t r = 0; same && r < first.rows.size(); ++r)
+      for (const auto& m : members) {
+        const double v = first.rows[r][k], w = m.table.rows[r][k];
+        same = same && (w == v || (std::isnan(w) && std::isnan(v)));
+      }
+    if (!same) continue;
+    common.push_back(k);
+    t.columns.push_back(first.columns[k]);
+    t.units.push_back(first.unit_of(k));
+  }
+  add_stat_columns(t, of, first.unit_of(c));
+  for (size_t r = 0; r < first.rows.size(); ++r) {
+    std::vector<double> row;
+    for (size_t k : common) row.push_back(first.rows[r][k]);
+    add_stat_values(row, groups[r]);
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+std::vector<std::string> members_left_out(const std::vector<Member>& members, const std::string& of,
+                                          const std::string& label, const std::string& by) {
+  const size_t c = check_members(members, of, by);
+  const size_t key = by.empty() ? 0 : members.front().table.column(by, members.front().source);
+  std::vector<std::string> lines;
+  for (const auto& m : members)
+    for (size_t r = 0; r < m.table.rows.size(); ++r) {
+      const double v = m.table.rows[r][c];
+      if (std::isfinite(v)) continue;
+      std::ostringstream s;
+      s << m.source << " (" << label << " " << m.label;
+      if (!by.empty()) s << ", " << by << " " << m.table.rows[r][key];
+      s << "): " << of << " is " << (std::isnan(v) ? "nan" : "not finite");
+      lines.push_back(s.str());
+    }
+  return lines;
+}
+
+}  // namespace gr

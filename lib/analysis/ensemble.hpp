@@ -1,0 +1,61 @@
+// Ensembles over packings: one table made the same way from each of K
+// packings (a member each: one row, or one row per value of a key), and the
+// mean of one of its columns over the members with its standard error.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "table/tsv.hpp"
+
+namespace gr {
+
+// Over the finite values only: mean, sample standard deviation (K - 1) and
+// standard error sd / sqrt(K); sd and sem are nan for fewer than two.
+struct EnsembleStats {
+  double mean, sd, sem;
+  size_t members;  // finite values
+};
+EnsembleStats ensemble_stats(const std::vector<double>& values);
+
+struct Member {
+  std::string source;  // file name, for messages
+  std::string label;   // e.g. the packing's seed
+  Table table;         // one row, or one per key value
+};
+
+// Members are the same table from K packings: one row each, or with a key
+// column `by` (p, say) the same rows, one per value of the key in the same
+// order, each row its own group. Checked as below.
+
+// The members on the columns they all have, in the first member's order
+// (tables of fits carry the columns that are constant over their rows,
+// which need not be the same in every packing); data_error naming the
+// member that lacks one of the columns `required` ("" stands for none). The
+// functions below take members on common columns.
+std::vector<Member> on_common_columns(const std::vector<Member>& members, const std::vector<std::string>& required);
+
+// The statistics of column `of` over the members, one per row (group).
+std::vector<EnsembleStats> ensemble_stats(const std::vector<Member>& members, const std::string& of,
+                                          const std::string& by = "");
+
+// The columns added for column `of` (unit `unit`); `label` names the
+// members' column in the rows form.
+Columns ensemble_columns(const std::string& of, const std::string& unit);
+
+// Every member's rows under the members' common header, then `label` (the
+// member's label), then the ensemble columns of the row's group.
+// data_error: a member without exactly one row (no key), or whose key values
+// differ from the first's (a key), `of` or `by` missing; usage_error: a
+// label that is not a number.
+Table ensemble_rows(const std::vector<Member>& members, const std::string& of, const std::string& label,
+                    const std::string& by = "");
+// One row per group: the columns whose value is the same in every member
+// (the key; p and A of a sweep, say), then the ensemble columns.
+Table ensemble_summary(const std::vector<Member>& members, const std::string& of, const std::string& by = "");
+
+// The members' rows left out of the mean (`of` not finite), as one line
+// each: "SOURCE (LABEL-NAME LABEL[, BY VALUE]): OF is nan".
+std::vector<std::string> members_left_out(const std::vector<Member>& members, const std::string& of,
+                                          const std::string& label, const std::string& by = "");
+
+}  // namespace gr

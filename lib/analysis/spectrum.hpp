@@ -1,0 +1,56 @@
+// Power spectra of sampled wall forces (FFTW), and the transmission at the
+// drive frequency (doc/design.md 2 step 4).
+#pragma once
+#include <complex>
+#include <vector>
+
+#include "io/record.hpp"
+#include "table/tsv.hpp"
+
+namespace gr {
+
+struct Spectrum {
+  std::vector<double> nu;     // cyclic frequency of each bin, k / (n dt_sample)
+  std::vector<double> power;  // 2 |X_k|^2 / n^2: a sine of amplitude a gives a^2 / 2 in its bin
+  std::vector<std::complex<double>> coefficient;  // X_k
+};
+
+// One-sided spectrum of n real samples spaced by interval.
+Spectrum power_spectrum(const std::vector<double>& samples, double interval);
+
+struct Transmission {
+  double omega, nu;
+  double eta;      // S_b / S_t at the drive bin
+  double s_top, s_bottom;
+  double phase;    // arg(X_b / X_t) at the drive bin, radians
+};
+
+// The drive bin is bin CYCLES of the measured window (whole cycles).
+// component: 0 for x, 1 for y.
+Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int component);
+
+// The standard error of eta from the spread of the measured cycles: they are
+// split into `blocks` contiguous blocks of whole cycles (floor(j C / B) to
+// floor((j + 1) C / B)), so that the drive line is bin (cycles of the block)
+// of each block's spectrum; eta is found in each block as in the whole, and
+// the standard error is that of the mean of the block values. To first order
+// in the noise the eta of the whole is that mean. nan unless
+// blocks_resolved (at least 2 blocks of at least 2 cycles each: a block of
+// one cycle puts the drive line next to the DC bin), or if a block's eta is
+// not finite.
+bool blocks_resolved(const DriveRecord& r, long blocks);
+double eta_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
+// Blocks of eta_sem unless told otherwise: 50 cycles (gr-drive's default)
+// give blocks of 5, long against the ring-down of a resonance with Q of a
+// few (Q / pi cycles), and the standard error itself to about 1 / sqrt(2 (B
+// - 1)), 24%.
+inline constexpr long default_blocks = 10;
+
+// gr-spectrum's table, one row per frequency of a record.
+const Columns& transmission_columns();
+void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
+// With --full, the whole spectra: one row per bin and frequency.
+const Columns& spectrum_columns();
+void add_spectrum_rows(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component);
+
+}  // namespace gr

@@ -1,0 +1,378 @@
+#include "cli/options.hpp"
+
+#include <boost/program_options.hpp>
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "base/error.hpp"
+#include "base/version.hpp"
+
+namespace po = boost::program_options;
+
+namespace gr {
+
+namespace {
+
+// Shown by every tool, in --help and in the man page.
+const std::vector<OptionSpec>& common_options() {
+  static const std::vector<OptionSpec> common = {
+      {"help", 'h', OptionKind::flag, "", "", "Print this help and exit.", Bound::none},
+      {"man", 0, OptionKind::flag, "", "", "Print the man page (roff) and exit.", Bound::none},
+      {"completion", 0, OptionKind::text, "", "bash",
+       "Print the bash completion of this tool (from its option table) and exit; make completion writes them "
+       "to completions/.",
+       Bound::none},
+      {"version", 0, OptionKind::flag, "", "", "Print the version, the git commit it was built from and the versions of HDF5, FFTW, GSL and Boost, and exit.", Bound::none},
+  };
+  return common;
+}
+
+const char* units_text =
+    "Lengths are in units of a0, the diameter of the small grain. Masses are in "
+    "units of the small grain's mass: the areal density is 4/pi, so a grain of "
+    "diameter D has mass D^2 and moment of inertia D^4/8. The Hertz constant g "
+    "(default 10) is a number in these units and so fixes the unit of force and "
+    "of time; frequencies omega are angular, in radians per time unit.";
+
+const char* exit_text =
+    "0 on success; 1 when an input cannot be read or is not what it should be "
+    "(damaged, not finite, out of range), or the output cannot be written; 2 for a "
+    "usage error (unknown, repeated or malformed option, value out of range, an "
+    "output that is a device, a directory, an input or another output); 3 when the "
+    "simulation itself fails (no convergence, an unstable run); 130 or 143 when "
+    "SIGINT or SIGTERM ended the run (gr-drive keeps the frequencies it finished "
+    "in its checkpoint). On any error a single line naming the tool, the input and "
+    "the fault is printed on standard error, and no output file is left behind: "
+    "an existing one stays as it was.";
+
+std::string dashed(const OptionSpec& o) {
+  std::string s;
+  if (o.short_name) s += std::string("-") + o.short_name + ", ";
+  s += "--" + o.name;
+  if (o.kind != OptionKind::flag) s += " " + (o.metavar.empty() ? std::string("X") : o.metavar);
+  return s;
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+
+std::string with_default(const OptionSpec& o) {
+  std::string s = o.doc;
+  if (o.max < HUGE_VAL) s += " At most " + number_text(o.max) + ".";
+  if (!o.default_value.empty() && o.kind != OptionKind::flag) s += " Default: " + o.default_value + ".";
+  return s;
+}
+
+std::string wrap(const std::string& text, size_t indent, size_t width) {
+  std::istringstream words(text);
+  std::string word, out, line;
+  while (words >> word) {
+    if (!line.empty() && indent + line.size() + 1 + word.size() > width) {
+      out += std::string(indent, ' ') + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) out += std::string(indent, ' ') + line + "\n";
+  return out;
+}
+
+std::string roff(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '\\') out += "\\e";
+    else if (c == '-') out += "\\-";
+    else out += c;
+  }
+  if (!out.empty() && (out[0] == '.' || out[0] == '\'')) out = "\\&" + out;
+  return out;
+}
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::vector<const OptionSpec*> all_options(const ToolSpec& tool) {
+  std::vector<const OptionSpec*> all;
+  for (const auto& o : tool.options) all.push_back(&o);
+  for (const auto& o : common_options()) all.push_back(&o);
+  return all;
+}
+
+void check_value(const std::string& tool, const OptionSpec& o, const std::string& v) {
+  const std::string subject = "--" + o.name;
+  if (o.kind == OptionKind::real || o.kind == OptionKind::integer) {
+    errno = 0;
+    char* end = nullptr;
+    double x = o.kind == OptionKind::real ? std::strtod(v.c_str(), &end)
+                                          : static_cast<double>(std::strtol(v.c_str(), &end, 10));
+    if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
+      throw usage_error(subject, "'" + v + "' is not " +
+                                     (o.kind == OptionKind::real ? "a number" : "an integer"));
+    if (o.bound == Bound::positive && !(x > 0))
+      throw usage_error(subject, "must be positive, got " + v);
+    if (o.bound == Bound::non_negative && !(x >= 0))
+      throw usage_error(subject, "must not be negative, got " + v);
+    if (x > o.max) throw usage_error(subject, "must be at most " + number_text(o.max) + ", got " + v);
+  }
+  (void)tool;
+}
+
+}  // namespace
+
+OptionSpec output_option(const std::string& what) {
+  return {"output", 'o', OptionKind::text, "-", "FILE",
+          "Write " + what + " to FILE; - is standard output. The file appears only when "
+          "complete (written under a temporary name, then renamed); an existing FILE must be a regular file "
+          "(or a symlink to one, written through) and may not be an input.",
+          Bound::none, FileRole::output};
+}
+
+OptionSpec compress_option(const std::string& what) {
+  return {"compress", 0, OptionKind::flag, "", "",
+          "Compress every dataset of " + what + " (bytes shuffled, then deflated by zlib at level 6), each "
+          "still under its Fletcher32 checksum. The same run writes the same bytes, compressed or not, and "
+          "every reader (HDF5 1.10 or later, h5py, h5dump) decompresses as it reads.",
+          Bound::none};
+}
+
+OptionSpec quiet_option() {
+  return {"quiet", 'q', OptionKind::flag, "", "",
+          "No progress and no summary on standard error; errors are still printed.", Bound::none};
+}
+
+OptionSpec progress_option() {
+  return {"progress", 0, OptionKind::text, "auto", "auto|always|never",
+          "Progress on standard error. auto: when it is a terminal, one line rewritten in place; always: also "
+          "to a file or pipe (a batch log), one line per stage or frequency with the elapsed and the estimated "
+          "remaining time, and the total at the end; never: none. Not with --quiet, which means never.",
+          Bound::none};
+}
+
+const OptionSpec& Args::spec_of(const std::string& name, OptionKind kind) const {
+  for (const OptionSpec* o : all_options(*tool_))
+    if (o->name == name) {
+      if (o->kind != kind) throw std::logic_error("option --" + name + " read as another kind");
+      return *o;
+    }
+  throw std::logic_error("no option --" + name + " in the table of " + tool_->name);
+}
+
+double Args::real(const std::string& name) const {
+  spec_of(name, OptionKind::real);
+  return std::strtod(values_.at(name).c_str(), nullptr);
+}
+
+long Args::integer(const std::string& name) const {
+  spec_of(name, OptionKind::integer);
+  return std::strtol(values_.at(name).c_str(), nullptr, 10);
+}
+
+const std::string& Args::text(const std::string& name) const {
+  spec_of(name, OptionKind::text);
+  return values_.at(name);
+}
+
+bool Args::flag(const std::string& name) const {
+  spec_of(name, OptionKind::flag);
+  return given_.count(name) > 0 && given_.at(name);
+}
+
+bool Args::given(const std::string& name) const {
+  auto it = given_.find(name);
+  return it != given_.end() && it->second;
+}
+
+bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
+
+std::vector<std::string> Args::input_files() const {
+  std::vector<std::string> files = inputs_.empty() ? std::vector<std::string>{"-"} : inputs_;
+  for (const auto& o : tool_->options)
+    if (o.role == FileRole::input && has(o.name)) files.push_back(values_.at(o.name));
+  return files;
+}
+
+std::vector<std::string> Args::output_files() const {
+  std::vector<std::string> files;
+  for (const auto& o : tool_->options)
+    if (o.role == FileRole::output && has(o.name)) files.push_back(values_.at(o.name));
+  return files;
+}
+
+std::string Args::effective() const {
+  std::string s;
+  for (const auto& o : tool_->options) {
+    if (o.kind == OptionKind::flag) {
+      s += (s.empty() ? "" : " ") + o.name + "=" + (flag(o.name) ? "yes" : "no");
+    } else if (has(o.name)) {
+      s += (s.empty() ? "" : " ") + o.name + "=" + values_.at(o.name);
+    }
+  }
+  return s;
+}
+
+Args parse_args(const ToolSpec& tool, int argc, char** argv) {
+  Args args;
+  args.tool_ = &tool;
+  for (int i = 0; i < argc; ++i) args.command_line_ += (i ? " " : "") + std::string(argv[i]);
+
+  po::options_description desc;
+  for (const OptionSpec* o : all_options(tool)) {
+    std::string key = o->name + (o->short_name ? std::string(",") + o->short_name : "");
+    if (o->kind == OptionKind::flag)
+      desc.add_options()(key.c_str(), po::bool_switch(), "");
+    else
+      desc.add_options()(key.c_str(), po::value<std::string>(), "");
+  }
+  desc.add_options()("input", po::value<std::vector<std::string>>(), "");
+  po::positional_options_description positional;
+  positional.add("input", -1);
+
+  po::variables_map vm;
+  try {
+    auto style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+    po::store(po::command_line_parser(argc, argv).options(desc).positional(positional).style(style).run(),
+              vm);
+  } catch (const po::error& e) {
+    throw usage_error("", std::string(e.what()) + " (see --help)");
+  }
+
+  for (const OptionSpec* o : all_options(tool)) {
+    if (o->kind == OptionKind::flag) {
+      args.given_[o->name] = vm.count(o->name) && vm[o->name].as<bool>();
+    } else if (vm.count(o->name)) {
+      std::string v = vm[o->name].as<std::string>();
+      check_value(tool.name, *o, v);
+      args.values_[o->name] = v;
+      args.given_[o->name] = true;
+    } else if (!o->default_value.empty()) {
+      args.values_[o->name] = o->default_value;
+    }
+  }
+  if (vm.count("input")) args.inputs_ = vm["input"].as<std::vector<std::string>>();
+
+  if (args.flag("help")) {
+    std::cout << render_help(tool);
+    args.exit_now_ = true;
+  } else if (args.flag("man")) {
+    std::cout << render_man(tool);
+    args.exit_now_ = true;
+  } else if (args.has("completion")) {
+    if (args.text("completion") != "bash") throw usage_error("--completion", "knows bash only, not '" + args.text("completion") + "'");
+    std::cout << render_completion(tool);
+    args.exit_now_ = true;
+  } else if (args.flag("version")) {
+    std::cout << tool.name << " " << build_version() << "\n";
+    args.exit_now_ = true;
+  } else if (tool.max_inputs >= 0 && static_cast<int>(args.inputs_.size()) > tool.max_inputs) {
+    throw usage_error("", tool.max_inputs == 0 ? "takes no file arguments"
+                                               : "takes at most " + std::to_string(tool.max_inputs) +
+                                                     " input file" + (tool.max_inputs > 1 ? "s" : ""));
+  }
+  return args;
+}
+
+std::string render_help(const ToolSpec& tool) {
+  std::string s = tool.name + " - " + tool.purpose + "\n\nUsage: " + tool.name + " " + tool.synopsis + "\n\n";
+  for (const auto& p : tool.description) s += wrap(p, 0, 79) + "\n";
+  s += "Options:\n";
+  for (const OptionSpec* o : all_options(tool)) s += "  " + dashed(*o) + "\n" + wrap(with_default(*o), 6, 79);
+  s += "\nUnits:\n" + wrap(units_text, 2, 79);
+  s += "\nExit status:\n" + wrap(exit_text, 2, 79);
+  s += "\nSee " + tool.name + "(1) for more.\n";
+  return s;
+}
+
+std::string render_man(const ToolSpec& tool) {
+  std::string s;
+  s += ".\\\" Generated by " + tool.name + " --man from its option table; do not edit.\n";
+  s += ".TH " + upper(tool.name) + " 1 \"\" \"gr-tools " + version + "\" \"gr-tools manual\"\n";
+  s += ".SH NAME\n" + roff(tool.name) + " \\- " + roff(tool.purpose) + "\n";
+  s += ".SH SYNOPSIS\n.B " + roff(tool.name) + "\n" + roff(tool.synopsis) + "\n";
+  s += ".SH DESCRIPTION\n";
+  for (size_t i = 0; i < tool.description.size(); ++i) s += (i ? ".PP\n" : "") + roff(tool.description[i]) + "\n";
+  s += ".SH OPTIONS\n";
+  for (const OptionSpec* o : all_options(tool)) s += ".TP\n.B " + roff(dashed(*o)) + "\n" + roff(with_default(*o)) + "\n";
+  for (const auto& sec : tool.sections) {
+    s += ".SH " + upper(sec.title) + "\n";
+    for (size_t i = 0; i < sec.paragraphs.size(); ++i) s += (i ? ".PP\n" : "") + roff(sec.paragraphs[i]) + "\n";
+    for (const auto& [tag, text] : sec.items) s += ".TP\n.B " + roff(tag) + "\n" + roff(text) + "\n";
+  }
+  s += ".SH UNITS\n" + roff(units_text) + "\n";
+  s += ".SH EXIT STATUS\n" + roff(exit_text) + "\n";
+  if (!tool.examples.empty()) {
+    s += ".SH EXAMPLES\n";
+    for (const auto& [cmd, what] : tool.examples) s += ".TP\n.B " + roff(cmd) + "\n" + roff(what) + "\n";
+  }
+  if (!tool.see_also.empty()) {
+    s += ".SH SEE ALSO\n";
+    for (size_t i = 0; i < tool.see_also.size(); ++i) s += (i ? ", " : "") + roff(tool.see_also[i]);
+    s += "\n";
+  }
+  return s;
+}
+
+namespace {
+
+// The values of an option whose metavar is in lower case, the literal values
+// ("on|off", "bash"); none for a placeholder such as FILE or P.
+std::vector<std::string> choices(const OptionSpec& o) {
+  std::vector<std::string> c;
+  if (o.kind == OptionKind::flag || o.metavar.empty() ||
+      std::any_of(o.metavar.begin(), o.metavar.end(), [](char ch) { return std::isupper(static_cast<unsigned char>(ch)); }))
+    return c;
+  std::istringstream in(o.metavar);
+  for (std::string w; std::getline(in, w, '|');) c.push_back(w);
+  return c;
+}
+
+std::string spellings(const OptionSpec& o) {
+  return (o.short_name ? std::string("-") + o.short_name + "|" : "") + "--" + o.name;
+}
+
+}  // namespace
+
+std::string render_completion(const ToolSpec& tool) {
+  std::string fn = "_" + tool.name;
+  for (char& c : fn)
+    if (c == '-') c = '_';
+  std::string words, choice_cases, file_cases, value_cases;
+  for (const OptionSpec* o : all_options(tool)) {
+    if (o->short_name) words += std::string(words.empty() ? "" : " ") + "-" + o->short_name;
+    words += (words.empty() ? "--" : " --") + o->name;
+    if (o->kind == OptionKind::flag) continue;
+    const std::vector<std::string> c = choices(*o);
+    if (!c.empty()) {
+      std::string list;
+      for (const auto& w : c) list += (list.empty() ? "" : " ") + w;
+      choice_cases += "    " + spellings(*o) + ") COMPREPLY=($(compgen -W \"" + list + "\" -- \"$cur\")); return ;;\n";
+    } else if (o->metavar.find("FILE") != std::string::npos) {
+      file_cases += (file_cases.empty() ? "" : "|") + spellings(*o);
+    } else {
+      value_cases += (value_cases.empty() ? "" : "|") + spellings(*o);
+    }
+  }
+  std::string s = "# bash completion for " + tool.name + ", generated by " + tool.name +
+                  " --completion bash from its option table; do not edit.\n";
+  s += fn + "() {\n  local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD-1]}\n  case $prev in\n";
+  s += choice_cases;
+  if (!file_cases.empty()) s += "    " + file_cases + ") COMPREPLY=($(compgen -f -- \"$cur\")); return ;;\n";
+  if (!value_cases.empty()) s += "    " + value_cases + ") COMPREPLY=(); return ;;\n";
+  s += "  esac\n";
+  s += "  if [[ $cur == -* ]]; then\n    COMPREPLY=($(compgen -W \"" + words + "\" -- \"$cur\"))\n";
+  s += tool.max_inputs == 0 ? "  else\n    COMPREPLY=()\n" : "  else\n    COMPREPLY=($(compgen -f -- \"$cur\"))\n";
+  s += "  fi\n}\ncomplete -o filenames -F " + fn + " " + tool.name + "\n";
+  return s;
+}
+
+}  // namespace gr

@@ -1,0 +1,25 @@
+// What the tools that write a state share: the options of the contact model
+// (doc/design.md 1), the summary report, and writing state and report together.
+#pragma once
+#include <vector>
+
+#include "engine/diagnostics.hpp"
+#include "cli/options.hpp"
+#include "model/state.hpp"
+#include "cli/tool.hpp"
+
+namespace gr {
+
+std::vector<OptionSpec> model_options();
+Model model_from(const Args& args);
+
+OptionSpec report_option();
+// Appends this invocation to the history, writes the state to --output and
+// the summary to --report (both or neither), and prints the summary on
+// stderr unless --quiet.
+void write_state_outputs(const ToolSpec& tool, const Args& args, State& s);
+
+// The man page section that names the summary's columns.
+ManSection summary_section();
+
+}  // namespace gr

@@ -1,0 +1,266 @@
+#include "engine/forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+
+namespace gr {
+
+ForceConfig ForceConfig::of(const State& s) {
+  ForceConfig c;
+  c.law = {s.model.hertz_g, s.model.gamma_n, s.model.gamma_s};
+  c.surface_velocity = s.model.tangential == TangentialVelocity::surface;
+  c.gravity_x = s.model.gravity_x;
+  c.gravity_y = s.model.gravity_y;
+  return c;
+}
+
+ForceConfig ForceConfig::conservative() const {
+  ForceConfig c = *this;
+  c.law.gamma_n = 0.0;
+  c.law.gamma_s = 0.0;
+  c.drag = 0.0;
+  return c;
+}
+
+ForceField::ForceField(const State& s, const ForceConfig& config) : config_(config), radius_(s.size()) {
+  for (size_t i = 0; i < s.size(); ++i) radius_[i] = 0.5 * s.diameter[i];
+}
+
+namespace {
+
+// One grain against the wall with inward normal (nx, ny), moving with
+// (wvx, wvy), its centre at distance d from it. The image grain is the grain
+// point-reflected through the contact point, so the pair has |r| = 2d,
+// overlap 2(R - d), reduced mass m/2 and relative velocity twice the slip.
+// Sets delta to that overlap (0 when apart).
+inline ContactForce wall_contact(const ContactLaw& law, bool surface, const State& s, double radius, int i, double d,
+                                 double nx, double ny, double wvx, double wvy, double& delta) {
+  if (d >= radius) {
+    delta = 0.0;
+    return {0.0, 0.0, 0.0, 0.0};
+  }
+  // A centre on or past the wall only happens in a run already unstable;
+  // keep the numbers finite so that the integrator can report it.
+  const double r = 2.0 * std::max(d, 1e-9 * radius);
+  delta = 2.0 * (radius - d);
+  const double spin_arm = surface ? 2.0 * radius * s.spin[i] : 0.0;
+  return hertz_contact(law, r * nx, r * ny, r, delta, 0.5 * s.mass[i], 2.0 * (s.vx[i] - wvx), 2.0 * (s.vy[i] - wvy),
+                       spin_arm);
+}
+
+// Each pair's separation, relative velocity and spin arm R_i w_i + R_j w_j
+// (wr = R w of each grain), into contiguous arrays. The pairs come ordered by
+// their first grain, whose values are loaded once for all its pairs (7% of a
+// step at N = 700).
+__attribute__((target_clones("avx2", "default"))) void gather_pairs(
+    size_t pairs, const int* __restrict pi, const int* __restrict pj, const double* __restrict x,
+    const double* __restrict y, const double* __restrict vx, const double* __restrict vy,
+    const double* __restrict wr, double* __restrict rx, double* __restrict ry, double* __restrict dvx,
+    double* __restrict dvy, double* __restrict arm) {
+  int i = -1;
+  double xi = 0.0, yi = 0.0, vxi = 0.0, vyi = 0.0, wri = 0.0;
+  for (size_t k = 0; k < pairs; ++k) {
+    if (pi[k] != i) {
+      i = pi[k];
+      xi = x[i];
+      yi = y[i];
+      vxi = vx[i];
+      vyi = vy[i];
+      wri = wr[i];
+    }
+    const int j = pj[k];
+    rx[k] = xi - x[j];
+    ry[k] = yi - y[j];
+    dvx[k] = vxi - vx[j];
+    dvy[k] = vyi - vy[j];
+    arm[k] = wri + wr[j];
+  }
+}
+
+// The contact law over contiguous pair arrays, with no branch and no
+// indirection, so that the compiler vectorises it (restrict parameters: GCC
+// ignores restrict on locals). The two square roots and the division bound
+// the cost, and go two or four at a time. Returns the number of touching pairs.
+__attribute__((target_clones("avx2", "default"))) double apply_law(
+    size_t pairs, ContactLaw law, const double* __restrict rx, const double* __restrict ry,
+    const double* __restrict dvx, const double* __restrict dvy, const double* __restrict arm,
+    const double* __restrict reach, const double* __restrict meff, double* __restrict fx, double* __restrict fy,
+    double* __restrict ft, double* __restrict overlap) {
+  double touching_pairs = 0.0;  // a sum of 0s and 1s: exact in any order
+#pragma omp simd reduction(+ : touching_pairs)
+  for (size_t k = 0; k < pairs; ++k) {
+    const double r = std::sqrt(rx[k] * rx[k] + ry[k] * ry[k]);
+    const double gap = reach[k] - r;
+    // A factor, not a select: GCC vectorises this form.
+    const double touching = gap > 0.0 ? 1.0 : 0.0;
+    const double delta = gap * touching;
+    const ContactForce c = hertz_contact(law, rx[k], ry[k], r, delta, meff[k], dvx[k], dvy[k], arm[k]);
+    fx[k] = c.fx * touching;
+    fy[k] = c.fy * touching;
+    ft[k] = c.ft * touching;
+    overlap[k] = delta;
+    touching_pairs += touching;
+  }
+  return touching_pairs;
+}
+
+// Each grain's force and torque: the external forces (mass m, velocity v),
+// then its pairs as first grain (a contiguous range from first[i]), then as
+// second (through jpairs from jstart[i]); first and jstart point at the
+// block's grains and run one past them.
+void sum_pairs(size_t grains, const int* __restrict first, const int* __restrict jstart,
+               const int* __restrict jpairs, const double* __restrict pfx, const double* __restrict pfy,
+               const double* __restrict pft, const double* __restrict rad, const double* __restrict m,
+               const double* __restrict vx, const double* __restrict vy, double gx, double gy, double drag,
+               double* __restrict fx, double* __restrict fy, double* __restrict torque) {
+  for (size_t i = 0; i < grains; ++i) {
+    double sx = m[i] * (gx - drag * vx[i]);
+    double sy = m[i] * (gy - drag * vy[i]);
+    double st = 0.0;
+    for (int k = first[i]; k < first[i + 1]; ++k) {
+      sx += pfx[k];
+      sy += pfy[k];
+      st += pft[k];
+    }
+    for (int e = jstart[i]; e < jstart[i + 1]; ++e) {
+      const int k = jpairs[e];
+      sx -= pfx[k];
+      sy -= pfy[k];
+      st += pft[k];
+    }
+    fx[i] = sx;
+    fy[i] = sy;
+    torque[i] = -rad[i] * st;
+  }
+}
+
+}  // namespace
+
+void ForceField::prepare(const State& s, const Neighbours& nl, Forces& out) const {
+  const size_t n = s.size();
+  const size_t pairs = nl.pair_i.size();
+  out.fx.resize(n);
+  out.fy.resize(n);
+  out.torque.resize(n);
+  out.pair_fx.resize(pairs);
+  out.pair_fy.resize(pairs);
+  out.pair_ft.resize(pairs);
+  out.pair_delta.resize(pairs);
+  out.surface_speed.resize(n);
+  for (int w = 0; w < 4; ++w) {
+    const size_t near = nl.near(w).size();
+    out.wall[w].fx.resize(near);
+    out.wall[w].fy.resize(near);
+    out.wall[w].delta.resize(near);
+  }
+  out.hertz_g = config_.law.g;
+}
+
+void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) const {
+  prepare(s, nl, out);
+  surface_speeds(s, out, 0, s.size());
+  const long contacts = pair_forces(s, nl, out, 0, nl.pair_i.size());
+  grain_forces(s, nl, out, 0, s.size());
+  finish(out, contacts);
+}
+
+void ForceField::surface_speeds(const State& s, Forces& out, size_t first, size_t count) const {
+  // Each grain's R w once, not twice per pair (2% of a step at N = 700).
+  const double surface = config_.surface_velocity ? 1.0 : 0.0;
+  for (size_t i = first; i < first + count; ++i) out.surface_speed[i] = surface * radius_[i] * s.spin[i];
+}
+
+long ForceField::pair_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const {
+  // In chunks whose gathered data stay in the L1 cache between the gather
+  // and the (vectorised) law: at 10^5 grains whole-list scratch arrays went
+  // to memory and back.
+  constexpr size_t chunk = 256;
+  double rx[chunk], ry[chunk], dvx[chunk], dvy[chunk], arm[chunk];
+  long touching = 0;
+  for (size_t a = first; a < first + count; a += chunk) {
+    const size_t m = std::min(chunk, first + count - a);
+    gather_pairs(m, nl.pair_i.data() + a, nl.pair_j.data() + a, s.x.data(), s.y.data(), s.vx.data(), s.vy.data(),
+                 out.surface_speed.data(), rx, ry, dvx, dvy, arm);
+    touching += static_cast<long>(apply_law(m, config_.law, rx, ry, dvx, dvy, arm, nl.pair_reach.data() + a,
+                                            nl.pair_meff.data() + a, out.pair_fx.data() + a, out.pair_fy.data() + a,
+                                            out.pair_ft.data() + a, out.pair_delta.data() + a));
+  }
+  return touching;
+}
+
+void ForceField::grain_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const {
+  // The external forces, then each grain's pairs, as first grain and then as
+  // second, in a fixed order; then the walls, in the order of gr::Wall.
+  sum_pairs(count, nl.first_pair.data() + first, nl.j_start.data() + first, nl.j_pairs.data(), out.pair_fx.data(),
+            out.pair_fy.data(), out.pair_ft.data(), radius_.data() + first, s.mass.data() + first,
+            s.vx.data() + first, s.vy.data() + first, config_.gravity_x, config_.gravity_y, config_.drag,
+            out.fx.data() + first, out.fy.data() + first, out.torque.data() + first);
+  const int lo = static_cast<int>(first), hi = static_cast<int>(first + count);
+  for (int w = 0; w < 4; ++w) {
+    const std::vector<int>& near = nl.near(w);
+    const bool top = w == top_wall;
+    WallContacts& c = out.wall[w];
+    // The lists ascend: this block's grains are one range of each.
+    for (size_t k = std::lower_bound(near.begin(), near.end(), lo) - near.begin(); k < near.size() && near[k] < hi;
+         ++k) {
+      const int i = near[k];
+      const double radius = radius_[i];
+      const ContactForce f = wall_contact(config_.law, config_.surface_velocity, s, radius, i, wall_distance(s, w, i),
+                                          wall_normal(w)[0], wall_normal(w)[1], top ? s.piston.vx : 0.0,
+                                          top ? s.piston.vy : 0.0, c.delta[k]);
+      out.fx[i] += f.fx;
+      out.fy[i] += f.fy;
+      out.torque[i] -= radius * f.ft;
+      c.fx[k] = f.fx;
+      c.fy[k] = f.fy;
+    }
+  }
+}
+
+void ForceField::finish(Forces& out, long contacts) const {
+  out.contacts = contacts;
+  WallForce* on[4] = {&out.on_left, &out.on_right, &out.on_bottom, &out.on_top};
+  for (int w = 0; w < 4; ++w) {
+    WallForce f;
+    for (size_t k = 0; k < out.wall[w].fx.size(); ++k) {
+      f.x -= out.wall[w].fx[k];
+      f.y -= out.wall[w].fy[k];
+    }
+    *on[w] = f;
+  }
+}
+
+double Forces::max_overlap() const {
+  double m = 0.0;
+  for (double d : pair_delta) m = std::max(m, d);
+  for (const WallContacts& c : wall)
+    for (double d : c.delta) m = std::max(m, d);
+  return m;
+}
+
+double Forces::mean_contact_force() const {
+  double sum = 0.0;
+  for (double d : pair_delta) sum += hertz_force(hertz_g, d);
+  return contacts ? sum / static_cast<double>(contacts) : 0.0;
+}
+
+double ForceField::elastic_energy(const State& s, const Neighbours& nl) const {
+  const double g = config_.law.g;
+  double e = 0.0;
+  for (size_t k = 0; k < nl.pair_i.size(); ++k) {
+    const int i = nl.pair_i[k], j = nl.pair_j[k];
+    const double rx = s.x[i] - s.x[j], ry = s.y[i] - s.y[j];
+    const double r = std::sqrt(rx * rx + ry * ry);
+    if (r < nl.pair_reach[k]) e += hertz_energy(g, nl.pair_reach[k] - r);
+  }
+  // Moving a grain by dd changes its image overlap by 2 dd: half the pair energy.
+  for (int w = 0; w < 4; ++w)
+    for (int i : nl.near(w)) {
+      const double d = wall_distance(s, w, i);
+      if (d < radius_[i]) e += 0.5 * hertz_energy(g, 2.0 * (radius_[i] - d));
+    }
+  return e;
+}
+
+}  // namespace gr

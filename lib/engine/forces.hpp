@@ -1,0 +1,111 @@
+// All forces on the grains at one instant: grain-grain contacts, image-grain
+// walls (doc/design.md 1), gravity, and an optional background drag used only
+// while preparing packings. Also the force the grains exert on each wall.
+#pragma once
+#include <vector>
+
+#include "model/contact_law.hpp"
+#include "engine/neighbours.hpp"
+#include "model/state.hpp"
+
+namespace gr {
+
+struct ForceConfig {
+  ContactLaw law{10.0, 0.1, 0.1};
+  bool surface_velocity = true;
+  double gravity_x = 0.0, gravity_y = 0.0;
+  double drag = 0.0;       // background drag rate: force -drag * m * v (preparation only)
+  bool left_wall = true;   // false while the packing is poured (doc/design.md 2, step 1)
+  // Grains from which Integrator::step runs on OpenMP threads: below it
+  // forking and the barriers cost more than they save (2 threads on this
+  // 2-core VM: 0.7x at N = 700, 1.0x at 2100, 1.16x at 3500; bench/scaling:
+  // 1.5-1.7x at 10^4, 2.0-2.2x at 10^5).
+  // Same results either way.
+  size_t parallel_min = 10000;
+  // Whether Integrator::step may leave the threads for a while when they ran
+  // slower than one thread would (cores taken by other programs); off to
+  // test the threads whatever the machine does.
+  bool serial_fallback = true;
+
+  // The model stored in the state, walls closed, no drag.
+  static ForceConfig of(const State& s);
+  // The same without any velocity-dependent force, for minimisers and energies.
+  ForceConfig conservative() const;
+};
+
+struct WallForce {
+  double x = 0.0, y = 0.0;
+};
+
+// The walls in the order their contacts are applied; top is the piston.
+enum Wall { left_wall, right_wall, bottom_wall, top_wall };
+
+// Each wall's inward unit normal, and the distance of grain i's centre from it.
+inline const double* wall_normal(int wall) {
+  static const double normal[4][2] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
+  return normal[wall];
+}
+inline double wall_distance(const State& s, int wall, int i) {
+  switch (wall) {
+    case left_wall: return s.x[i] - s.walls.left;
+    case right_wall: return s.walls.right - s.x[i];
+    case bottom_wall: return s.y[i] - s.walls.bottom;
+    default: return s.piston.y - s.y[i];
+  }
+}
+
+// The image-grain contacts of the grains listed near one wall
+// (Neighbours::near), in list order: force on the grain and overlap, 0 when
+// apart. Kept per grain so that the force on the wall is summed in list
+// order after the grains are done, whatever thread did which grain.
+struct WallContacts {
+  std::vector<double> fx, fy, delta;
+};
+
+struct Forces {
+  std::vector<double> fx, fy, torque;
+  WallForce on_left, on_right, on_bottom, on_top;  // force by the grains on each wall
+  long contacts = 0;  // grain-grain contacts
+  // Force on grain i of each listed pair, its tangential component, and the
+  // overlap (all 0 when apart).
+  std::vector<double> pair_fx, pair_fy, pair_ft, pair_delta;
+  WallContacts wall[4];  // indexed by Wall
+  std::vector<double> surface_speed;  // R w of each grain: scratch of the evaluation
+  double hertz_g = 0.0;
+
+  // Summaries the dynamics does not need, computed when asked.
+  double max_overlap() const;  // of a pair or grain-image pair
+  double mean_contact_force() const;  // mean g delta^1.5 over grain-grain contacts
+};
+
+class ForceField {
+ public:
+  ForceField(const State& s, const ForceConfig& config);
+  // One whole evaluation, on the calling thread: the relaxations and the
+  // one-off evaluations. (Threads for FIRE's force pass alone lost: gr-load
+  // --increments 1 --ftol 3e-2 of 10^4 grains took 7.7 s on two threads, 7.3 s
+  // on one, and 39 s each for two such loads side by side.)
+  void compute(const State& s, const Neighbours& nl, Forces& out) const;
+
+  // The same evaluation in stages, for a caller that runs them on threads of
+  // its own (Integrator::step): prepare (after every neighbour rebuild);
+  // surface_speeds over blocks of grains; when all are done, pair_forces over
+  // blocks of pairs (each returns its number of touching pairs); when all are
+  // done, grain_forces over blocks of grains; when all are done, finish. Each
+  // element is computed from its inputs alone, in a fixed order, so the
+  // blocks change no number.
+  void prepare(const State& s, const Neighbours& nl, Forces& out) const;
+  void surface_speeds(const State& s, Forces& out, size_t first, size_t count) const;
+  long pair_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const;
+  void grain_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const;
+  void finish(Forces& out, long contacts) const;
+  // Elastic energy of the contacts (not needed by the dynamics, so apart).
+  double elastic_energy(const State& s, const Neighbours& nl) const;
+  const ForceConfig& config() const { return config_; }
+
+ private:
+  ForceConfig config_;
+  std::vector<double> radius_;
+};
+
+}  // namespace gr

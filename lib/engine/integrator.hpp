@@ -1,0 +1,120 @@
+// Velocity Verlet for the grains (translation and spin) and the piston.
+// Velocity-dependent forces (the contact damping, the preparation's drag) are
+// evaluated with the predicted velocity at the end of the step, v(t) +
+// dt F(t) / m, which is off by O(dt^2): the modified velocity Verlet of Groot
+// and Warren (J. Chem. Phys. 107, 4423 (1997)) with lambda = 1. With the
+// half-step velocity instead (lambda = 1/2, LAMMPS' fix nve/sphere) the
+// damping lags by dt/2 and the scheme is only first order in dt. Without
+// velocity-dependent forces it is velocity Verlet, symplectic.
+#pragma once
+#include <cmath>
+#include <exception>
+#include <vector>
+
+#include "engine/forces.hpp"
+#include "engine/neighbours.hpp"
+#include "model/state.hpp"
+
+namespace gr {
+
+// The load on the piston (doc/design.md 1): -p y_hat + F sin(omega (t - t0)) alpha_hat,
+// F the force amplitude, t0 the start of the drive.
+struct PistonLoad {
+  double p = 0.0;
+  double amplitude = 0.0;
+  double omega = 0.0;
+  double t0 = 0.0;
+  bool shear = false;  // alpha = x when true, y otherwise
+
+  double drive(double t) const { return amplitude * std::sin(omega * (t - t0)); }
+  double fx(double t) const { return shear ? drive(t) : 0.0; }
+  double fy(double t) const { return -p + (shear ? 0.0 : drive(t)); }
+};
+
+// Which piston coordinates move; a held coordinate keeps its velocity at 0.
+struct PistonFreedom {
+  bool y = false;
+  bool x = false;
+};
+
+class Integrator {
+ public:
+  Integrator(State& s, const ForceConfig& config, const PistonLoad& load, PistonFreedom freedom,
+             double skin = default_skin);
+  void step();
+  void run(long steps) {
+    for (long k = 0; k < steps; ++k) step();
+  }
+  const Forces& forces() const { return forces_; }
+  const Neighbours& neighbours() const { return nl_; }
+  // Net force on the piston: load plus grains.
+  double piston_fx() const { return piston_fx_; }
+  double piston_fy() const { return piston_fy_; }
+
+  double kinetic_energy() const;
+  // Kinetic + elastic + gravitational energy, plus p * piston_y when the
+  // piston is free in y (the work of the static load).
+  double total_energy() const;
+
+ private:
+  // What the threads of one step combine.
+  struct StepTotals {
+    double max2 = 0.0;  // largest squared displacement since the last rebuild
+    long contacts = 0;
+    std::exception_ptr failure;
+  };
+  void advance_block(size_t lo, size_t count, StepTotals& totals, double* busy);
+  void balance_blocks();
+  void move_piston();  // half-kick and drift, and the clock
+  void evaluate();
+  void piston_force();  // from the load and forces_
+  State& s_;
+  ForceField field_;
+  Neighbours nl_;
+  Forces forces_;
+  PistonLoad load_;
+  PistonFreedom freedom_;
+  std::vector<double> inv_mass_, inv_inertia_;
+  // The half-step velocities of the step under way (see the header comment).
+  std::vector<double> half_vx_, half_vy_, half_spin_;
+  double half_piston_vx_ = 0.0, half_piston_vy_ = 0.0;
+  // The team's blocks of grains: thread t advances block_start_[t] ..
+  // block_start_[t + 1] - 1. Moved every balance_interval steps so that the
+  // threads finish together (the cores of a shared machine differ in speed
+  // from minute to minute); no result depends on where they lie.
+  static constexpr long balance_interval = 20;
+  std::vector<size_t> block_start_;
+  std::vector<double> block_busy_;  // seconds each thread worked since the last move
+  long balance_countdown_ = 0;
+  double interval_start_ = 0.0;  // wall clock at the start of the balance interval
+  // Steps to run on the calling thread alone, when the team was slower than
+  // one thread (see balance_blocks), and how long the next such spell lasts.
+  static constexpr long min_serial_backoff = 1000, max_serial_backoff = 64000;
+  long serial_steps_ = 0;
+  long serial_backoff_ = min_serial_backoff;
+  double piston_fx_ = 0.0, piston_fy_ = 0.0;
+};
+
+// The period T of the stiffest contact: two small grains joined by the Hertz
+// tangent stiffness 1.5 g delta^(1/2), delta the largest of the current
+// overlaps and min_overlap.
+double contact_period(const State& s, double min_overlap);
+
+// The step of the preparation (pour, FIRE, loading): T/40, which conserves
+// the energy of an undamped packing to ~1e-3 (tests/engine.bats).
+double stable_dt(const State& s, double min_overlap);
+
+// The drive's default step, T/10 of the state being driven: a factor 3 below
+// velocity Verlet's stability limit T/pi, since driven overlaps exceed the
+// loaded ones. Its error on eta is stated in gr-drive(1), TIME STEP, and
+// printed by bench/accuracy.
+inline constexpr double drive_steps_per_period = 10.0;
+double drive_dt(const State& s);
+
+}  // namespace gr
+
+namespace gr {
+// Throws simulation_error, naming the time, when a value is not finite or a
+// grain has left the box (a run that became unstable).
+void check_bounded(const State& s, bool left_wall);
+}  // namespace gr

@@ -1,0 +1,42 @@
+// FIRE (Bitzek et al., PRL 97, 170201, 2006): brings a packing to rest under
+// its conservative forces (contacts, gravity, the static load on a free
+// piston). Used only in preparation and loading (doc/design.md 2).
+#pragma once
+#include <algorithm>
+#include <string>
+
+#include "engine/forces.hpp"
+#include "model/state.hpp"
+
+namespace gr {
+
+struct RelaxSettings {
+  // At rest when every grain's net force is below ftol times the mean
+  // grain-grain contact force, and the piston's below ftol times the load.
+  double ftol = 1e-4;
+  long max_iterations = 2000000;
+
+  double grain_limit(double mean_contact_force) const { return ftol * mean_contact_force; }
+  double piston_limit(double load, double mean_contact_force) const {
+    return ftol * std::max(load, mean_contact_force);
+  }
+};
+
+struct RelaxResult {
+  long iterations = 0;
+  double max_residual = 0.0;      // largest net force on a grain
+  double piston_residual = 0.0;   // net force on the piston
+  double mean_contact_force = 0.0;
+  bool converged = false;
+
+  // For the error of a relaxation that did not converge: "did not come to
+  // rest in N FIRE iterations (...)", with the residuals against their targets.
+  std::string not_at_rest(const RelaxSettings& settings, double load) const;
+};
+
+// Relaxes s in place with the forces of config (its damping is ignored);
+// load is the total downward force on the piston, which moves only when
+// piston_free. Velocities and spins are zero on return.
+RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_free, const RelaxSettings& settings);
+
+}  // namespace gr

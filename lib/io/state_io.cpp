@@ -1,0 +1,106 @@
+#include "io/state_io.hpp"
+
+#include <cmath>
+
+#include "base/error.hpp"
+#include "io/h5file.hpp"
+#include "model/state_check.hpp"
+
+namespace gr {
+
+void write_state(hid_t loc, const State& s, h5::Compression compression) {
+  const size_t n = s.size();
+  h5::write_attr(loc, "format", std::string(state_format));
+  h5::write_count(loc, "format_version", state_format_version);
+  // F = g delta^(3/2); the damping multiplies r_ij . v_ij, r_ij not a unit vector.
+  h5::write_attr(loc, "hertz_g", s.model.hertz_g, "f0/a0^(3/2)");
+  h5::write_attr(loc, "gamma_n", s.model.gamma_n, "1/(a0.t0)");
+  h5::write_attr(loc, "gamma_s", s.model.gamma_s, "1/(a0.t0)");
+  h5::write_attr(loc, "gravity", std::vector<double>{s.model.gravity_x, s.model.gravity_y}, "a0/t0^2");
+  h5::write_attr(loc, "tangential_velocity", to_string(s.model.tangential));
+  h5::write_attr(loc, "time", s.time, "t0");
+  h5::write_attr(loc, "dt", s.dt, "t0");
+  h5::write_lines(loc, "history", s.history);
+
+  H5Id grains = h5::create_group(loc, "grains");
+  hid_t g = grains.get();
+  h5::write_pairs(g, "position", s.x, s.y, "a0", compression);
+  h5::write_pairs(g, "velocity", s.vx, s.vy, "a0/t0", compression);
+  h5::write_doubles(g, "angle", s.angle.data(), n, 0, "rad", compression);
+  h5::write_doubles(g, "spin", s.spin.data(), n, 0, "rad/t0", compression);
+  h5::write_doubles(g, "diameter", s.diameter.data(), n, 0, "a0", compression);
+  h5::write_doubles(g, "mass", s.mass.data(), n, 0, "m0", compression);
+  h5::write_doubles(g, "inertia", s.inertia.data(), n, 0, "m0.a0^2", compression);
+
+  H5Id walls = h5::create_group(loc, "walls");
+  hid_t w = walls.get();
+  h5::write_attr(w, "left", s.walls.left, "a0");
+  h5::write_attr(w, "right", s.walls.right, "a0");
+  h5::write_attr(w, "bottom", s.walls.bottom, "a0");
+  h5::write_attr(w, "piston_y", s.piston.y, "a0");
+  h5::write_attr(w, "piston_x", s.piston.x, "a0");
+  h5::write_attr(w, "piston_vy", s.piston.vy, "a0/t0");
+  h5::write_attr(w, "piston_vx", s.piston.vx, "a0/t0");
+  h5::write_attr(w, "piston_mass", s.piston.mass, "m0");
+  h5::write_attr(w, "static_load", s.piston.static_load, "f0");
+}
+
+State read_state(hid_t loc, const std::string& source) {
+  h5::check_layout(loc, state_format, 1, state_format_version, source);
+  State s;
+  s.model.hertz_g = h5::read_attr_double(loc, "hertz_g", source);
+  s.model.gamma_n = h5::read_attr_double(loc, "gamma_n", source);
+  s.model.gamma_s = h5::read_attr_double(loc, "gamma_s", source);
+  auto gravity = h5::read_attr_doubles(loc, "gravity", 2, source);
+  s.model.gravity_x = gravity[0];
+  s.model.gravity_y = gravity[1];
+  try {
+    s.model.tangential = tangential_from_string(h5::read_attr_string(loc, "tangential_velocity", source));
+  } catch (const std::invalid_argument& e) {
+    throw data_error(source, e.what());
+  }
+  s.time = h5::read_attr_double(loc, "time", source);
+  s.dt = h5::read_attr_double(loc, "dt", source);
+  s.history = h5::read_lines(loc, "history", source);
+
+  H5Id grains = h5::open_group(loc, "grains", source);
+  hid_t g = grains.get();
+  const size_t n = h5::length(g, "diameter", source);
+  if (n == 0) throw data_error(source, "the state holds no grains");
+  if (n > max_grains) throw data_error(source, "/grains holds " + std::to_string(n) + " grains, more than a state may");
+  h5::read_pairs(g, "position", n, source, s.x, s.y);
+  h5::read_pairs(g, "velocity", n, source, s.vx, s.vy);
+  s.angle = h5::read_doubles(g, "angle", n, 0, source);
+  s.spin = h5::read_doubles(g, "spin", n, 0, source);
+  s.diameter = h5::read_doubles(g, "diameter", n, 0, source);
+  s.mass = h5::read_doubles(g, "mass", n, 0, source);
+  s.inertia = h5::read_doubles(g, "inertia", n, 0, source);
+
+  H5Id walls = h5::open_group(loc, "walls", source);
+  hid_t w = walls.get();
+  s.walls.left = h5::read_attr_double(w, "left", source);
+  s.walls.right = h5::read_attr_double(w, "right", source);
+  s.walls.bottom = h5::read_attr_double(w, "bottom", source);
+  s.piston.y = h5::read_attr_double(w, "piston_y", source);
+  s.piston.x = h5::read_attr_double(w, "piston_x", source);
+  s.piston.vy = h5::read_attr_double(w, "piston_vy", source);
+  s.piston.vx = h5::read_attr_double(w, "piston_vx", source);
+  s.piston.mass = h5::read_attr_double(w, "piston_mass", source);
+  s.piston.static_load = h5::read_attr_double(w, "static_load", source);
+  check_state(s, source);
+  return s;
+}
+
+State state_of(const H5File& file) {
+  // A drive record carries the state it ended in at /state.
+  hid_t root = file.id();
+  if (file.format() != state_format && h5::exists(root, "state")) {
+    H5Id group = h5::open_group(root, "state", file.source());
+    return read_state(group.get(), file.source());
+  }
+  return read_state(root, file.source());
+}
+
+State load_state(const std::string& path) { return state_of(H5File::read(path)); }
+
+}  // namespace gr

@@ -1,0 +1,30 @@
+// The damped, driven linear response of a linearised packing
+// (gr-modes(1)): (K - omega^2 M + i omega C) q = F e_drive at each
+// frequency, and the complex amplitudes of the wall forces it gives.
+#pragma once
+#include <complex>
+#include <vector>
+
+#include "linear/linearise.hpp"
+#include "table/tsv.hpp"
+
+namespace gr {
+
+struct ResponsePoint {
+  double omega;
+  // Complex amplitudes, f(t) = Re(a e^{i omega t}), of the dynamic force of
+  // the grains on the top wall (the piston) and on the bottom wall.
+  std::complex<double> top, bottom;
+};
+
+// Sparse LU at each frequency (one symbolic analysis for all). force is the
+// drive's amplitude on the piston. Throws simulation_error when a matrix
+// does not factorise.
+std::vector<ResponsePoint> linear_response(const Linearised& L, double force, const std::vector<double>& omegas);
+
+// gr-spectrum's table (omega nu eta S_t S_b phase amplitude p), so that
+// gr-fit(1) reads it unchanged: S = |a|^2 / 2, the power of a sine of
+// amplitude |a| in its bin; phase = arg(a_b / a_t).
+Table transmission_table(const std::vector<ResponsePoint>& points, double amplitude, double static_load);
+
+}  // namespace gr

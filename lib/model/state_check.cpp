@@ -1,0 +1,124 @@
+#include "model/state_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <numeric>
+
+#include "base/error.hpp"
+
+namespace gr {
+
+namespace {
+
+void finite_values(const std::vector<double>& v, const std::string& name, const std::string& source) {
+  for (size_t i = 0; i < v.size(); ++i)
+    require(std::isfinite(v[i]), source, name + " of grain " + std::to_string(i) + " is not finite");
+}
+
+void positive_values(const std::vector<double>& v, const std::string& name, const std::string& source) {
+  for (size_t i = 0; i < v.size(); ++i)
+    require(std::isfinite(v[i]) && v[i] > 0, source,
+         name + " of grain " + std::to_string(i) + " is " + message_number(v[i]) + ": it must be positive and finite");
+}
+
+// Centres closer than half their contact distance: no packing the tools
+// make comes near (loaded overlaps are a few per cent of a diameter), and
+// the contact law has no meaning there.
+void no_coincident_grains(const State& s, const std::string& source) {
+  const size_t n = s.size();
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return s.x[a] < s.x[b]; });
+  const double dmax = *std::max_element(s.diameter.begin(), s.diameter.end());
+  for (size_t a = 0; a < n; ++a) {
+    const size_t i = order[a];
+    for (size_t b = a + 1; b < n && s.x[order[b]] - s.x[i] < 0.5 * dmax; ++b) {
+      const size_t j = order[b];
+      const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
+      const double half_reach = 0.25 * (s.diameter[i] + s.diameter[j]);
+      if (dx * dx + dy * dy < half_reach * half_reach)
+        throw data_error(source, "grains " + std::to_string(std::min(i, j)) + " and " + std::to_string(std::max(i, j)) +
+                                     " lie on top of each other (centres " + message_number(std::sqrt(dx * dx + dy * dy)) +
+                                     " apart, less than half their contact distance)");
+    }
+  }
+}
+
+// FNV-1a over bytes: short, fixed, the same on every machine.
+struct Digest {
+  uint64_t h = 1469598103934665603ull;
+  void add(const void* data, size_t size) {
+    const unsigned char* p = static_cast<const unsigned char*>(data);
+    for (size_t k = 0; k < size; ++k) h = (h ^ p[k]) * 1099511628211ull;
+  }
+  void add(double v) { add(&v, sizeof v); }
+  void add(const std::vector<double>& v) {
+    const uint64_t n = v.size();
+    add(&n, sizeof n);
+    if (!v.empty()) add(v.data(), v.size() * sizeof(double));
+  }
+  std::string hex() const {
+    char buf[20];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+  }
+};
+
+}  // namespace
+
+void check_state(const State& s, const std::string& source) {
+  const Model& m = s.model;
+  require(std::isfinite(m.hertz_g) && m.hertz_g > 0, source, "hertz_g is " + message_number(m.hertz_g) + ": it must be positive");
+  require(std::isfinite(m.gamma_n) && m.gamma_n >= 0, source, "gamma_n is " + message_number(m.gamma_n) + ": it must not be negative");
+  require(std::isfinite(m.gamma_s) && m.gamma_s >= 0, source, "gamma_s is " + message_number(m.gamma_s) + ": it must not be negative");
+  require(std::isfinite(m.gravity_x) && std::isfinite(m.gravity_y), source, "gravity is not finite");
+  require(std::isfinite(s.time), source, "time is not finite");
+  require(std::isfinite(s.dt) && s.dt >= 0, source, "dt is " + message_number(s.dt) + ": it must be finite, not negative");
+  const Walls& w = s.walls;
+  const Piston& p = s.piston;
+  for (double v : {w.left, w.right, w.bottom, p.y, p.x, p.vy, p.vx})
+    require(std::isfinite(v), source, "a wall or piston coordinate or velocity is not finite");
+  require(w.right > w.left && p.y > w.bottom, source,
+       "the box is empty: walls left < right and bottom < piston_y are required");
+  require(std::isfinite(p.mass) && p.mass > 0, source, "piston_mass is " + message_number(p.mass) + ": it must be positive");
+  require(std::isfinite(p.static_load) && p.static_load >= 0, source,
+       "static_load is " + message_number(p.static_load) + ": it must not be negative");
+  require(s.size() > 0, source, "the state holds no grains");
+  for (const auto& [v, name] : {std::pair{&s.x, "x"}, {&s.y, "y"}, {&s.vx, "vx"}, {&s.vy, "vy"}, {&s.angle, "angle"},
+                                {&s.spin, "spin"}})
+    finite_values(*v, name, source);
+  positive_values(s.diameter, "the diameter", source);
+  positive_values(s.mass, "the mass", source);
+  positive_values(s.inertia, "the moment of inertia", source);
+  // Within a diameter of the box, as the engine's own stability check allows.
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double d = s.diameter[i];
+    require(s.x[i] > w.left - d && s.x[i] < w.right + d && s.y[i] > w.bottom - d && s.y[i] < p.y + d, source,
+         "grain " + std::to_string(i) + " lies outside the box");
+  }
+  no_coincident_grains(s, source);
+}
+
+std::string state_digest(const State& s) {
+  Digest d;
+  for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.angle, &s.spin, &s.diameter, &s.mass, &s.inertia}) d.add(*v);
+  for (double v : {s.walls.left, s.walls.right, s.walls.bottom, s.piston.y, s.piston.x, s.piston.vy, s.piston.vx,
+                   s.piston.mass, s.piston.static_load, s.model.hertz_g, s.model.gamma_n, s.model.gamma_s,
+                   s.model.gravity_x, s.model.gravity_y, s.time, s.dt})
+    d.add(v);
+  const double tangential = s.model.tangential == TangentialVelocity::surface ? 0.0 : 1.0;
+  d.add(tangential);
+  return d.hex();
+}
+
+std::string packing_digest(const State& s) {
+  Digest d;
+  d.add(s.diameter);
+  for (double v : {s.walls.left, s.walls.right, s.walls.bottom}) d.add(v);
+  return d.hex();
+}
+
+}  // namespace gr

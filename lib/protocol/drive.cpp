@@ -1,0 +1,329 @@
+#include "protocol/drive.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "base/error.hpp"
+#include "engine/integrator.hpp"
+#include "base/interrupt.hpp"
+#include "model/state_check.hpp"
+
+namespace gr {
+
+namespace {
+
+struct Span {
+  double from, to;  // of the whole run, for progress
+};
+
+// The steps per sample as a real number, before it is known to fit a long.
+double steps_needed(double omega, const DriveSettings& ds, double dt_max) {
+  if (ds.steps_per_sample > 0) return static_cast<double>(ds.steps_per_sample);
+  const double period = 2 * M_PI / omega;
+  return std::max(1.0, std::ceil(period / (static_cast<double>(ds.samples) * dt_max) - 1e-9));
+}
+
+void check_interrupt(double omega) {
+  if (interrupt_signal()) throw interrupted_error("during omega = " + message_number(omega));
+}
+
+FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progress& progress, Span span) {
+  const double period = 2 * M_PI / omega;
+  // From the stiffest contact of the state as it is now: a sweep that goes on
+  // from frequency to frequency may have stiffened.
+  const double dt_max = ds.dt > 0 ? ds.dt : drive_dt(s);
+  // A whole number of steps per sample and of samples per cycle, so that the
+  // measured window holds whole cycles exactly.
+  const long sps = steps_per_sample(omega, ds, dt_max);
+  s.dt = period / static_cast<double>(ds.samples * sps);
+
+  PistonLoad load;
+  load.p = s.piston.static_load;
+  load.amplitude = drive_force_per_amplitude * ds.amplitude;
+  load.omega = omega;
+  load.t0 = s.time;
+  load.shear = ds.shear;
+  PistonFreedom freedom;
+  freedom.y = true;
+  freedom.x = ds.shear;
+  Integrator run(s, ForceConfig::of(s), load, freedom);
+
+  const size_t n = s.size();
+  const long total_cycles = ds.transient + ds.cycles;
+  char label[64];
+  std::snprintf(label, sizeof label, "omega %.5g", omega);
+  auto report = [&](long cycle) {
+    progress.update(span.from + (span.to - span.from) * static_cast<double>(cycle) / static_cast<double>(total_cycles),
+                    label);
+  };
+  for (long c = 0; c < ds.transient; ++c) {
+    run.run(ds.samples * sps);
+    check_bounded(s, true);
+    check_interrupt(omega);
+    report(c + 1);
+  }
+
+  FrequencyRecord f;
+  f.omega = omega;
+  f.dt = s.dt;
+  f.steps_per_sample = sps;
+  f.start_time = s.time;
+  const size_t ns = static_cast<size_t>(ds.cycles * ds.samples);
+  for (auto* v : {&f.time, &f.top_x, &f.top_y, &f.bottom_x, &f.bottom_y, &f.piston_x, &f.piston_y, &f.contacts})
+    v->resize(ns);
+  // Positions as offsets from the start of the measurement, in single
+  // precision: the offsets are small, and this is the bulk of the memory.
+  const std::vector<double> x0 = s.x, y0 = s.y;
+  std::vector<float> dx(ns * n), dy(ns * n);
+  const double inv = 1.0 / static_cast<double>(sps);
+  for (size_t j = 0; j < ns; ++j) {
+    double tx = 0, ty = 0, bx = 0, by = 0, z = 0;
+    for (long k = 0; k < sps; ++k) {
+      run.step();
+      const Forces& fr = run.forces();
+      tx += fr.on_top.x;
+      ty += fr.on_top.y;
+      bx += fr.on_bottom.x;
+      by += fr.on_bottom.y;
+      z += 2.0 * static_cast<double>(fr.contacts);
+    }
+    f.time[j] = f.start_time + (static_cast<double>(j) + 0.5) * period / static_cast<double>(ds.samples);
+    f.top_x[j] = tx * inv;
+    f.top_y[j] = ty * inv;
+    f.bottom_x[j] = bx * inv;
+    f.bottom_y[j] = by * inv;
+    f.contacts[j] = z * inv / static_cast<double>(n);
+    f.piston_x[j] = s.piston.x;
+    f.piston_y[j] = s.piston.y;
+    for (size_t i = 0; i < n; ++i) {
+      dx[j * n + i] = static_cast<float>(s.x[i] - x0[i]);
+      dy[j * n + i] = static_cast<float>(s.y[i] - y0[i]);
+    }
+    if (ds.frame_every > 0 && (j + 1) % static_cast<size_t>(ds.frame_every) == 0)
+      ds.on_frame(frame_of(s, run.forces(), run.neighbours(), omega));
+    check_interrupt(omega);
+    if ((j + 1) % static_cast<size_t>(ds.samples) == 0) {
+      check_bounded(s, true);
+      report(ds.transient + static_cast<long>((j + 1) / static_cast<size_t>(ds.samples)));
+    }
+  }
+  // With no force on the piston over the whole window the drive reached
+  // nothing: the piston left the packing.
+  const std::vector<double>& drive_line = ds.shear ? f.top_x : f.top_y;
+  if (std::all_of(drive_line.begin(), drive_line.end(), [](double v) { return v == 0.0; }))
+    throw simulation_error("the piston lost the packing: no force of the grains on it over the measured cycles");
+
+  // delta r_i = max_t |r_i(t) - r_i(0)|, r_i(0) the mean position (doc/design.md 2.6).
+  f.mean_x.assign(n, 0.0);
+  f.mean_y.assign(n, 0.0);
+  f.max_displacement.assign(n, 0.0);
+  std::vector<double> mx(n, 0.0), my(n, 0.0);
+  for (size_t j = 0; j < ns; ++j)
+    for (size_t i = 0; i < n; ++i) {
+      mx[i] += dx[j * n + i];
+      my[i] += dy[j * n + i];
+    }
+  for (size_t i = 0; i < n; ++i) {
+    mx[i] /= static_cast<double>(ns);
+    my[i] /= static_cast<double>(ns);
+    f.mean_x[i] = x0[i] + mx[i];
+    f.mean_y[i] = y0[i] + my[i];
+  }
+  for (size_t j = 0; j < ns; ++j)
+    for (size_t i = 0; i < n; ++i) {
+      const double ex = dx[j * n + i] - mx[i], ey = dy[j * n + i] - my[i];
+      f.max_displacement[i] = std::max(f.max_displacement[i], std::sqrt(ex * ex + ey * ey));
+    }
+  return f;
+}
+
+// The settings as one line of text, every number exact: what a checkpoint
+// must share with the run that resumes it.
+std::string settings_text(const DriveSettings& ds) {
+  std::string s = std::string("mode=") + (ds.shear ? "shear" : "compress");
+  char buf[40];
+  std::snprintf(buf, sizeof buf, " A=%.17g", ds.amplitude);
+  s += buf;
+  s += " omega=";
+  for (size_t k = 0; k < ds.omegas.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%s%.17g", k ? "," : "", ds.omegas[k]);
+    s += buf;
+  }
+  std::snprintf(buf, sizeof buf, " dt=%.17g", ds.dt);
+  s += " transient=" + std::to_string(ds.transient) + " cycles=" + std::to_string(ds.cycles) +
+       " samples=" + std::to_string(ds.samples) + " independent=" + (ds.independent ? "1" : "0") + buf +
+       " steps_per_sample=" + std::to_string(ds.steps_per_sample);
+  return s;
+}
+
+}  // namespace
+
+long steps_per_sample(double omega, const DriveSettings& ds, double dt_max) {
+  const double k = steps_needed(omega, ds, dt_max);
+  if (!(k <= static_cast<double>(max_steps_per_sample)))
+    throw usage_error("--omega", "omega = " + message_number(omega) + " would need " + message_number(k) + " steps per sample");
+  return static_cast<long>(k);
+}
+
+void check_settings(const DriveSettings& ds, const State& loaded) {
+  const std::vector<double>& w = ds.omegas;
+  if (w.size() > static_cast<size_t>(max_frequencies))
+    throw usage_error("--omega", std::to_string(w.size()) + " frequencies, more than a record may hold (" +
+                                     std::to_string(max_frequencies) + ")");
+  std::vector<double> sorted = w;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t k = 1; k < sorted.size(); ++k)
+    if (sorted[k] == sorted[k - 1]) throw usage_error("--omega", message_number(sorted[k]) + " is given twice");
+  // A sweep goes on from frequency to frequency: upward as the paper does,
+  // or downward, but in one direction.
+  if (!ds.independent && w.size() > 2) {
+    const bool rising = w[1] > w[0];
+    for (size_t k = 2; k < w.size(); ++k)
+      if ((w[k] > w[k - 1]) != rising)
+        throw usage_error("--omega", "a sweep must rise or fall throughout, but " + message_number(w[k]) + " follows " +
+                                         message_number(w[k - 1]) + " (use --independent for frequencies in any order)");
+  }
+  if (ds.samples < min_samples_per_cycle)
+    throw usage_error("--samples", "must be at least " + std::to_string(min_samples_per_cycle) +
+                                       ", so that the drive line lies below the Nyquist frequency");
+  if (ds.cycles * ds.samples > max_samples)
+    throw usage_error("--cycles", "CYCLES x SAMPLES = " + std::to_string(ds.cycles * ds.samples) +
+                                      " samples per frequency, more than " + std::to_string(max_samples));
+  const double bytes = 8.0 * static_cast<double>(loaded.size()) * static_cast<double>(ds.cycles * ds.samples);
+  if (bytes > 8e9)
+    throw usage_error("--cycles", "the positions of " + std::to_string(loaded.size()) + " grains over " +
+                                      std::to_string(ds.cycles * ds.samples) + " samples need " + message_number(bytes / 1e9) +
+                                      " GB (at most 8): fewer cycles or samples");
+  const double period = contact_period(loaded, 0.0);
+  if (ds.dt > period / M_PI)
+    throw usage_error("--dt", message_number(ds.dt) + " exceeds the stability limit T/pi = " + message_number(period / M_PI) +
+                                  " of the state's stiffest contact (period T)");
+  // No mode of the packing lies above its contact frequency 2 pi / T.
+  const double omega_c = 2 * M_PI / period;
+  const double dt_max = ds.dt > 0 ? ds.dt : drive_dt(loaded);
+  for (double omega : w) {
+    if (omega > 100 * omega_c)
+      throw usage_error("--omega", "omega = " + message_number(omega) + " is more than 100 times the contact frequency " +
+                                       message_number(omega_c) + " of the state: no mode of the packing lies there");
+    const double steps = static_cast<double>(ds.transient + ds.cycles) * static_cast<double>(ds.samples) *
+                         steps_needed(omega, ds, dt_max);
+    if (!(steps <= 1e11))
+      throw usage_error("--omega", "omega = " + message_number(omega) + " would take " + message_number(steps) +
+                                       " steps at a step of " + message_number(dt_max) + " (at most 1e11)");
+  }
+}
+
+DriveRecord start_record(const State& loaded, const DriveSettings& ds) {
+  DriveRecord rec;
+  rec.mode = ds.shear ? "shear" : "compress";
+  rec.amplitude = ds.amplitude;
+  rec.drive_force = drive_force_per_amplitude * ds.amplitude;
+  rec.transient = ds.transient;
+  rec.cycles = ds.cycles;
+  rec.samples_per_cycle = ds.samples;
+  rec.independent = ds.independent;
+  rec.input_digest = state_digest(loaded);
+  rec.settings = settings_text(ds);
+  rec.state = loaded;
+  rec.history = loaded.history;
+  return rec;
+}
+
+std::string cannot_resume(const DriveRecord& checkpoint, const DriveRecord& fresh) {
+  if (checkpoint.complete) return "it is a complete record, not a checkpoint";
+  if (checkpoint.input_digest != fresh.input_digest) return "it started from another input state";
+  if (checkpoint.settings != fresh.settings)
+    return "it was made with other settings (" + checkpoint.settings + ")";
+  return "";
+}
+
+void run_sweep(DriveRecord& rec, const State& loaded, const DriveSettings& ds, Progress& progress,
+               const SweepCallback& after_each) {
+  const double count = static_cast<double>(ds.omegas.size());
+  for (size_t k = rec.sweep.size(); k < ds.omegas.size(); ++k) {
+    State s = ds.independent ? loaded : rec.state;
+    const double omega = ds.omegas[k];
+    try {
+      rec.sweep.push_back(measure(s, omega, ds, progress, {static_cast<double>(k) / count, (k + 1.0) / count}));
+    } catch (const Error& e) {
+      if (interrupt_signal()) throw;
+      throw Error(e.code(), e.subject(), "at omega = " + message_number(omega) + ": " + e.what());
+    }
+    if (!ds.independent) rec.state = s;
+    if (after_each) after_each(rec);
+  }
+  rec.complete = true;
+  progress.finish();
+}
+
+DriveRecord sweep(const State& loaded, const DriveSettings& ds, Progress& progress, const SweepCallback& after_each) {
+  DriveRecord rec = start_record(loaded, ds);
+  run_sweep(rec, loaded, ds, progress, after_each);
+  return rec;
+}
+
+std::string sweep_summary(const DriveRecord& r, double seconds) {
+  double steps = 0, lo = 0, hi = 0;
+  for (const auto& f : r.sweep) {
+    steps += static_cast<double>((r.transient + r.cycles) * r.samples_per_cycle * f.steps_per_sample);
+    lo = lo == 0 ? f.omega : std::min(lo, f.omega);
+    hi = std::max(hi, f.omega);
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "%zu frequencies, omega %.5g to %.5g, %s, A = %.4g; %ld + %ld cycles each, %.4g steps in %.1f s",
+                r.sweep.size(), lo, hi, r.mode.c_str(), r.amplitude, r.transient, r.cycles, steps, seconds);
+  return buf;
+}
+
+std::vector<double> parse_frequencies(const std::string& text) {
+  auto number = [&](const std::string& w) {
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(w, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (w.empty() || used != w.size() || !std::isfinite(v)) throw std::invalid_argument("'" + w + "' is not a number");
+    if (!(v > 0)) throw std::invalid_argument("frequencies must be positive, got " + w);
+    return v;
+  };
+  std::vector<double> out;
+  if (text.find(':') != std::string::npos) {
+    std::vector<std::string> parts;
+    for (size_t a = 0, b; a <= text.size(); a = b + 1) {
+      b = text.find(':', a);
+      if (b == std::string::npos) b = text.size();
+      parts.push_back(text.substr(a, b - a));
+    }
+    if (parts.size() < 3 || parts.size() > 4 || (parts.size() == 4 && parts[3] != "log" && parts[3] != "lin"))
+      throw std::invalid_argument("expected start:stop:count or start:stop:count:log, got '" + text + "'");
+    const double a = number(parts[0]), b = number(parts[1]);
+    size_t used = 0;
+    long count = 0;
+    try {
+      count = std::stol(parts[2], &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != parts[2].size() || count < 1) throw std::invalid_argument("count must be a positive integer, got '" + parts[2] + "'");
+    const bool log = parts.size() == 4 && parts[3] == "log";
+    for (long k = 0; k < count; ++k) {
+      const double u = count == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(count - 1);
+      out.push_back(log ? a * std::pow(b / a, u) : a + (b - a) * u);
+    }
+  } else {
+    for (size_t a = 0, b; a <= text.size(); a = b + 1) {
+      b = text.find(',', a);
+      if (b == std::string::npos) b = text.size();
+      out.push_back(number(text.substr(a, b - a)));
+    }
+  }
+  if (out.empty()) throw std::invalid_argument("no frequencies");
+  return out;
+}
+
+}  // namespace gr

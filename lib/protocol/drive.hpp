@@ -1,0 +1,74 @@
+// The frequency sweep (doc/design.md 2 step 3): a sinusoidal load added to the
+// static one, a transient discarded, the wall forces sampled over whole
+// cycles, frequency after frequency.
+#pragma once
+#include <functional>
+#include <vector>
+
+#include "engine/frame.hpp"
+#include "base/progress.hpp"
+#include "io/record.hpp"
+#include "model/state.hpp"
+
+namespace gr {
+
+// The convention for the drive amplitude: the force on the piston is
+// A / 10 sin(omega t). With the paper's 26 grains under the piston this gives
+// its stated 1.15e-4 per grain for A = 0.030, while p stays the total static
+// force (1.92e-4 per grain for p = 0.005); see gr-drive(1).
+inline constexpr double drive_force_per_amplitude = 0.1;
+
+struct DriveSettings {
+  bool shear = false;
+  double amplitude = 0.0;      // A
+  std::vector<double> omegas;  // swept in this order
+  long transient = 20, cycles = 50, samples = 64;
+  bool independent = false;  // every frequency from the input state
+  double dt = 0.0;           // largest step; 0: the state's
+  long steps_per_sample = 0; // > 0: exactly this many steps per sample, overriding dt
+  // Trajectories (gr-drive --trajectory): on_frame is called with the frame
+  // at the end of every frame_every-th sample of the measured cycles,
+  // counted from the first of each frequency; 0: never.
+  long frame_every = 0;
+  std::function<void(const Frame&)> on_frame;
+};
+
+// Refuses settings that cannot give a meaningful record for this state,
+// before any step is taken: frequencies repeated, out of order or beyond
+// the packing's contact frequencies, a step above the stability limit, a
+// run too long or too large to hold (usage_error naming the option).
+void check_settings(const DriveSettings& settings, const State& loaded);
+
+// The record of a sweep of loaded that has measured nothing yet.
+DriveRecord start_record(const State& loaded, const DriveSettings& settings);
+
+// Why a checkpoint cannot be continued into the sweep `fresh` starts (it
+// was made by other settings or from another state), or "" when it can.
+std::string cannot_resume(const DriveRecord& checkpoint, const DriveRecord& fresh);
+
+// Called after each frequency with the record so far (for checkpoints).
+using SweepCallback = std::function<void(const DriveRecord&)>;
+
+// Measures the frequencies rec does not hold yet, going on from where it
+// ended (or from loaded, with --independent), and marks it complete. Stops
+// with interrupted_error after the current sample once SIGINT or SIGTERM
+// is caught (lib/base/interrupt.hpp).
+void run_sweep(DriveRecord& rec, const State& loaded, const DriveSettings& settings, Progress& progress,
+               const SweepCallback& after_each);
+
+// The whole sweep from the start.
+DriveRecord sweep(const State& loaded, const DriveSettings& settings, Progress& progress,
+                  const SweepCallback& after_each);
+
+// The steps per sample of a frequency: the fewest whole steps no longer
+// than dt_max (or settings.steps_per_sample when given).
+long steps_per_sample(double omega, const DriveSettings& settings, double dt_max);
+
+// One line on a finished sweep: its frequencies, cycles, steps and wall time.
+std::string sweep_summary(const DriveRecord& r, double seconds);
+
+// Parses "w1,w2,..." or "start:stop:count" or "start:stop:count:log";
+// throws std::invalid_argument with a reason.
+std::vector<double> parse_frequencies(const std::string& text);
+
+}  // namespace gr

@@ -1,0 +1,82 @@
+// Tab-separated tables (man pages, FILES): '#' comment lines first (the
+// history of the inputs and of this tool, then "# units: name [unit] ..."),
+// one plain line of column names, then rows of numbers. pandas
+// (read_csv(sep="\t", comment="#")), R (read.delim(comment.char="#")),
+// gnuplot (set datafile columnheaders) and awk read it by name.
+//
+// Each output's columns are defined once, as a list of Column next to the
+// code that fills it: the list makes the header, the units line, the man
+// page's COLUMNS section (columns_section), and places each value of a row
+// under its name (Table::add).
+#pragma once
+#include <initializer_list>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cli/options.hpp"
+
+namespace gr {
+
+// Units are written without spaces: a0 (length), t0 (time), m0 (mass),
+// f0 = m0 a0 / t0^2 (force), rad, and 1 for a pure number or a count.
+struct Column {
+  std::string name;
+  std::string unit;
+  std::string meaning;  // one line, for the man page
+};
+using Columns = std::vector<Column>;
+
+// A value placed under the column of its name.
+using Cell = std::pair<const char*, double>;
+
+struct Table {
+  std::vector<std::string> columns;  // names
+  std::vector<std::string> units;    // one per column; "" when not known
+  std::vector<std::string> history;  // comment lines, oldest first, without '#'
+  std::vector<std::vector<double>> rows;
+  bool old_layout = false;           // read from a "# name name ..." header
+  size_t block_rows = 0;             // > 0: a blank line after each block of rows (gnuplot's grid scans)
+
+  Table() = default;
+  explicit Table(const Columns& layout);
+
+  // Appends a row of every column once, named, in any order; a missing,
+  // repeated or unknown name is a programming error (std::logic_error).
+  void add(std::initializer_list<Cell> cells);
+  // Appends a column holding value in every row.
+  void add_column(const std::string& name, const std::string& unit, double value);
+  // Appends the lines not already in the history, in their order.
+  void add_history(const std::vector<std::string>& lines);
+
+  // Index of a column; throws data_error naming source when absent.
+  size_t column(const std::string& name, const std::string& source) const;
+  bool has_column(const std::string& name) const;
+  // The unit of a column, "" when not known.
+  std::string unit_of(size_t column) const;
+  // Orders the rows by one column, keeping the order of equal values.
+  void sort_by(size_t column);
+};
+
+// A whole word as a number (strtod, in range); false when it is not one.
+bool parse_number(const std::string& w, double& v);
+
+std::string format_tsv(const Table& t);
+// Parses text; source names it in errors (line numbers included). The first
+// layout (no plain header line, the first comment line naming the columns)
+// is read too and marked old_layout.
+Table parse_tsv(const std::string& text, const std::string& source);
+// Reads and parses path ("-": standard input), with a one-line warning on
+// standard error, naming tool and path, for the first layout.
+Table read_table(const std::string& path, const std::string& tool);
+// The same for text already read from source.
+Table table_of_text(const std::string& text, const std::string& source, const std::string& tool);
+
+// The layout, in words, for the man page of a tool that writes tables.
+extern const char* const table_format;
+
+// The man page section that lists a table's columns: intro, then one entry
+// per column, "name [unit]" and its meaning.
+ManSection columns_section(const std::string& title, const std::string& intro, const Columns& layout);
+
+}  // namespace gr
