@@ -10,6 +10,7 @@
 #include "linear/linearise.hpp"
 #include "linear/modes.hpp"
 #include "io/modes_file.hpp"
+#include "analysis/response_table.hpp"
 #include "linear/response.hpp"
 #include "analysis/spectrum.hpp"
 #include "io/state_io.hpp"

@@ -1,7 +1,7 @@
 // gr-contacts' tables: the contact number per frequency of a drive record,
 // and the contacts of each grain of a state.
 #pragma once
-#include "io/record.hpp"
+#include "model/drive_record.hpp"
 #include "model/state.hpp"
 #include "table/tsv.hpp"
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "io/record.hpp"
+#include "model/drive_record.hpp"
 #include "table/tsv.hpp"
 
 namespace gr {

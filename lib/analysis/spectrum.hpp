@@ -4,7 +4,7 @@
 #include <complex>
 #include <vector>
 
-#include "io/record.hpp"
+#include "model/drive_record.hpp"
 #include "table/tsv.hpp"
 
 namespace gr {

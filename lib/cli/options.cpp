@@ -375,4 +375,12 @@ std::string render_completion(const ToolSpec& tool) {
   return s;
 }
 
+ManSection columns_section(const std::string& title, const std::string& intro, const Columns& layout) {
+  ManSection s;
+  s.title = title;
+  s.paragraphs = {intro};
+  for (const auto& c : layout) s.items.push_back({c.name + " [" + c.unit + "]", c.meaning});
+  return s;
+}
+
 }  // namespace gr

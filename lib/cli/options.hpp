@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "table/tsv.hpp"
+
 namespace gr {
 
 enum class OptionKind { real, integer, text, flag };
@@ -32,6 +34,10 @@ struct ManSection {
   std::vector<std::string> paragraphs;
   std::vector<std::pair<std::string, std::string>> items = {};  // tag, text: after the paragraphs
 };
+
+// The man page section that lists a table's columns: intro, then one entry
+// per column, "name [unit]" and its meaning.
+ManSection columns_section(const std::string& title, const std::string& intro, const Columns& layout);
 
 struct ToolSpec {
   std::string name;      // e.g. "gr-load"

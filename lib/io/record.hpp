@@ -1,58 +1,17 @@
-// The drive record (man/gr-record.5): layout "gr-record", version 3 (version
-// 1, without checksums or a count of its frequencies, and 2, with
-// fixed-length ASCII text, no units and no /sweep/omega, are read too). Per
-// frequency the sampled wall forces, piston position and contact number,
-// and per grain the mean position and largest displacement; the state the
-// sweep ended in at /state.
+// The drive record's file (man/gr-record.5): layout "gr-record", version 3
+// (version 1, without checksums or a count of its frequencies, and 2, with
+// fixed-length ASCII text, no units and no /sweep/omega, are read too). What
+// it holds is model/drive_record.hpp.
 #pragma once
 #include <string>
-#include <vector>
 
 #include "io/h5file.hpp"
-#include "model/state.hpp"
+#include "model/drive_record.hpp"
 
 namespace gr {
 
 inline constexpr const char* record_format = "gr-record";
 inline constexpr int record_format_version = 3;
-
-// What a record (and a sweep) may hold: enough for any study, and small
-// enough that no product of these overflows.
-inline constexpr long max_cycles = 1000000;
-inline constexpr long min_samples_per_cycle = 3;
-inline constexpr long max_samples_per_cycle = 100000;
-inline constexpr long max_samples = 100000000;  // per frequency
-inline constexpr long max_frequencies = 100000;
-inline constexpr long max_steps_per_sample = 1000000000;
-
-struct FrequencyRecord {
-  double omega = 0;
-  double dt = 0;
-  long steps_per_sample = 0;
-  double start_time = 0;  // time at the start of the first measured sample
-  // One entry per sample: the mean over the sample's interval for forces and
-  // contact numbers, the value at its end for the piston.
-  std::vector<double> time;  // middle of each interval
-  std::vector<double> top_x, top_y, bottom_x, bottom_y;  // forces of the grains on the walls
-  std::vector<double> piston_x, piston_y;
-  std::vector<double> contacts;  // mean grain-grain contacts per grain, <Z_c>
-  // Per grain, over the measured cycles (doc/design.md 2.6).
-  std::vector<double> mean_x, mean_y, max_displacement;
-};
-
-struct DriveRecord {
-  std::string mode = "compress";  // or "shear"
-  double amplitude = 0;           // A, as given
-  double drive_force = 0;         // the force amplitude on the piston, A/10
-  long transient = 20, cycles = 50, samples_per_cycle = 64;
-  bool independent = false;
-  bool complete = false;  // false while the sweep runs (or if it was interrupted)
-  std::string input_digest;  // state_digest of the state the sweep started from
-  std::string settings;      // the sweep's settings as text: a checkpoint resumes only the same
-  std::vector<FrequencyRecord> sweep;
-  State state;  // where the sweep ended (or the input state, with --independent)
-  std::vector<std::string> history;
-};
 
 std::string record_image(const DriveRecord& r, h5::Compression compression = h5::Compression::none);
 // Reads and checks a record; a state file is refused with a message that
@@ -60,9 +19,5 @@ std::string record_image(const DriveRecord& r, h5::Compression compression = h5:
 // checkpoint) unless allow_incomplete.
 DriveRecord record_of(const H5File& file, bool allow_incomplete = false);
 DriveRecord load_record(const std::string& path, bool allow_incomplete = false);
-
-// Why two records may not be analysed as one sweep (another mode,
-// amplitude, load, packing or protocol), or "" when they may.
-std::string mismatch(const DriveRecord& a, const DriveRecord& b);
 
 }  // namespace gr

@@ -1,7 +1,5 @@
 #include "linear/response.hpp"
 
-#include "analysis/spectrum.hpp"
-
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
@@ -66,19 +64,6 @@ std::vector<ResponsePoint> linear_response(const Linearised& L, double force, co
     out.push_back(p);
   }
   return out;
-}
-
-Table transmission_table(const std::vector<ResponsePoint>& points, double amplitude, double static_load) {
-  // gr-spectrum's table: gr-fit --peak reads the prediction as a sweep.
-  Table t(transmission_columns());
-  for (const ResponsePoint& p : points) {
-    const double st = 0.5 * std::norm(p.top), sb = 0.5 * std::norm(p.bottom);
-    t.add({{"omega", p.omega}, {"nu", p.omega / (2 * M_PI)}, {"eta", sb / st}, {"S_t", st}, {"S_b", sb},
-           {"phase", std::arg(p.bottom / p.top)}, {"amplitude", amplitude}, {"p", static_load},
-           {"eta_sem", std::nan("")}});  // no measured cycles
-  }
-  t.sort_by(0);
-  return t;
 }
 
 }  // namespace gr

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "linear/linearise.hpp"
-#include "table/tsv.hpp"
 
 namespace gr {
 
@@ -21,10 +20,5 @@ struct ResponsePoint {
 // drive's amplitude on the piston. Throws simulation_error when a matrix
 // does not factorise.
 std::vector<ResponsePoint> linear_response(const Linearised& L, double force, const std::vector<double>& omegas);
-
-// gr-spectrum's table (omega nu eta S_t S_b phase amplitude p), so that
-// gr-fit(1) reads it unchanged: S = |a|^2 / 2, the power of a sine of
-// amplitude |a| in its bin; phase = arg(a_b / a_t).
-Table transmission_table(const std::vector<ResponsePoint>& points, double amplitude, double static_load);
 
 }  // namespace gr

@@ -7,7 +7,7 @@
 
 #include "engine/frame.hpp"
 #include "base/progress.hpp"
-#include "io/record.hpp"
+#include "model/drive_record.hpp"
 #include "model/state.hpp"
 
 namespace gr {

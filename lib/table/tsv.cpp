@@ -212,12 +212,4 @@ const char* const table_format =
     "datafile columnheaders; using \"omega\":\"eta\") and awk read the columns by name. Units: a0 length, t0 "
     "time, m0 mass, f0 = m0 a0 / t0^2 force (see UNITS), rad, and 1 for a pure number or a count.";
 
-ManSection columns_section(const std::string& title, const std::string& intro, const Columns& layout) {
-  ManSection s;
-  s.title = title;
-  s.paragraphs = {intro};
-  for (const auto& c : layout) s.items.push_back({c.name + " [" + c.unit + "]", c.meaning});
-  return s;
-}
-
 }  // namespace gr

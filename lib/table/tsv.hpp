@@ -6,15 +6,13 @@
 //
 // Each output's columns are defined once, as a list of Column next to the
 // code that fills it: the list makes the header, the units line, the man
-// page's COLUMNS section (columns_section), and places each value of a row
+// page's COLUMNS section (cli/options.hpp columns_section), and places each value of a row
 // under its name (Table::add).
 #pragma once
 #include <initializer_list>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include "cli/options.hpp"
 
 namespace gr {
 
@@ -74,9 +72,5 @@ Table table_of_text(const std::string& text, const std::string& source, const st
 
 // The layout, in words, for the man page of a tool that writes tables.
 extern const char* const table_format;
-
-// The man page section that lists a table's columns: intro, then one entry
-// per column, "name [unit]" and its meaning.
-ManSection columns_section(const std::string& title, const std::string& intro, const Columns& layout);
 
 }  // namespace gr
