@@ -1,5 +1,6 @@
 // One table of options per tool: it drives parsing, --help and the man page,
-// so that the three cannot drift apart (STYLE.md, ripgrep's model).
+// so that the three cannot drift apart (ripgrep's model: one table of flags
+// renders help, man page and completions).
 #pragma once
 #include <cmath>
 #include <map>
