@@ -64,6 +64,9 @@ params-changed: ;
 # column $1: the standard error over the packings, or for one packing its own
 # error (the fit's).
 SEEDS ?= $(STUDY_SEED)
+# A packing named twice would enter every mean twice (and make's list of
+# prerequisites, which drops repeats, would no longer match the labels).
+$(if $(call differs,$(words $(SEEDS)),$(words $(sort $(SEEDS)))),$(error SEEDS = $(SEEDS) names a packing twice: give each seed once))
 comma = ,
 seed_labels = $(subst $() ,$(comma),$(strip $(SEEDS)))
 SHOWN_SEED = $(firstword $(SEEDS))
@@ -242,7 +245,9 @@ endef
 # beside each fit- table).
 print_powerlaw = for f in $2; do $(TSV_AWK) -v f="$$f" 'FNR == 1 { k++ } \
   k == 1 && data { b = v("beta"); e = v("beta_err"); n = v("points") } k == 2 && data && !m++ { bm = v("beta_mean"); bs = v("beta_sem"); np = v("packings") } \
-  END { printf "  %s: omega_0 ~ $1^beta, beta = %.3f +- %.3f (fit of the means at %d points); per packing %.3f +- %.3f (%d packings)\n", f, b, e, n, bm, bs, np }' \
+  END { means = b ~ /nan/ ? "no power law fitted to the means" : "beta = " pm("%.3f", b, "%.3f", e) " (fit of the means at " n " points)"; \
+    per = bm ~ /nan/ ? "no packing gave an exponent" : "per packing " pm("%.3f", bm, "%.3f", bs) " (" packings(np) ")"; \
+    printf "  %s: omega_0 ~ $1^beta, %s; %s\n", f, means, per }' \
   "$$f" "$${f/fit-/beta-}"; done
 
 # A figure of the paper's four panels (figures 2 and 4): $1 the figure, $2 the

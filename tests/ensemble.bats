@@ -68,7 +68,7 @@ peak_table() {
   printf 'x\ty\n1\t2\n' > nocolumn.tsv
   fails 1 '^gr-ensemble: nocolumn.tsv: .*omega0' gr-ensemble --of omega0 a.tsv nocolumn.tsv
   fails 1 '^gr-ensemble: two.tsv: has 2 rows: an ensemble takes one row per packing' gr-ensemble --of omega0 a.tsv two.tsv
-  fails 2 '^gr-ensemble: --labels: gives 1 labels for 2 tables$' gr-ensemble --of omega0 --labels 1 a.tsv b.tsv
+  fails 2 '^gr-ensemble: --labels: gives 1 label for 2 tables$' gr-ensemble --of omega0 --labels 1 a.tsv b.tsv
   fails 2 "^gr-ensemble: --labels: 'x' is not a number$" gr-ensemble --of omega0 --labels 1,x a.tsv b.tsv
   fails 1 '^gr-ensemble: a.tsv: .*eta_max' gr-ensemble --of eta_max a.tsv b.tsv
   # p differs: the summary leaves it out, the rows keep it

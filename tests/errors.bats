@@ -85,7 +85,7 @@ load helpers
   plain_pass_only "long sweeps or relaxations; the shorter tests run these code paths sanitized"
   gr-pack -q -n 30 --seed 2 -o in.h5
   # No force of a real packing falls below 1e-300 of the mean contact force.
-  fails 3 '^gr-load: .*increment 1 \(p = 0.005000\): the packing did not come to rest in [0-9]+ FIRE iterations \(largest grain force [0-9.e+-]+, piston [0-9.e+-]+; at rest below [0-9.e+-]+ and' \
+  fails 3 '^gr-load: .*increment 1 \(p = 0.005\): the packing did not come to rest in [0-9]+ FIRE iterations \(largest grain force [0-9.e+-]+, piston [0-9.e+-]+; at rest below [0-9.e+-]+ and' \
     gr-load --increments 1 --ftol 1e-300 in.h5 -o out.h5
   # the residual in significant digits, not rounded to 0.000000
   residual=$(echo "$output" | sed 's/.*largest grain force \([^,]*\),.*/\1/')

@@ -258,14 +258,21 @@ interrupt_sweep() {  # SIGNAL
   interrupt_sweep KILL
   [ "$status" -eq 137 ]
   [ ! -e sweep.h5 ]
-  # a checkpoint is not the record: it is refused by its readers and by a resume of other settings
+  # a checkpoint is not the record: it is refused by its readers
   fails 1 '^gr-spectrum: sweep.h5.partial: an incomplete record' gr-spectrum sweep.h5.partial -o eta.tsv
-  fails 1 '^gr-drive: sweep.h5.partial: cannot be resumed by this run: it was made with other settings' gr-drive --resume -q --omega 0.4,0.0003,0.00021 --cycles 3 --transient 1 s.h5 -o sweep.h5
-  gr-drive --resume "${sweep_args[@]}"
+  # a resume of other settings (a study rerun with other DRIVE_FLAGS) sets it aside, said even with -q, and runs its own
+  run gr-drive --resume -q --omega 0.4,0.5 --cycles 3 --transient 1 s.h5 -o sweep.h5
+  assert_success
+  [[ "$output" =~ ^gr-drive:\ sweep.h5.partial:\ was\ made\ with\ other\ settings\ \(omega\ 0.4,0.0003,0.0002,\ not\ 0.4,0.5\):\ set\ aside\ as\ sweep.h5.partial.[0-9a-f]{16},\ where\ its\ own\ sweep\ with\ --resume\ goes\ on\ from\ it\;\ this\ sweep\ starts\ afresh$ ]]
+  mv sweep.h5 other.h5
+  # its own sweep takes it back and goes on from it to the record of an uninterrupted run
+  run gr-drive --resume "${sweep_args[@]}"
+  assert_success
+  [[ "$output" =~ ^gr-drive:\ sweep.h5.partial.[0-9a-f]{16}:\ this\ sweep\'s\ checkpoint,\ set\ aside\ by\ a\ run\ of\ other\ settings:\ going\ on\ from\ its\ 1\ frequency$ ]]
   mv sweep.h5 resumed.h5
   gr-drive "${sweep_args[@]}"
   same_record sweep.h5 resumed.h5
-  only_files s.h5 sweep.h5 resumed.h5 diff.txt
+  only_files s.h5 sweep.h5 resumed.h5 other.h5 diff.txt
 }
 
 @test "an interrupted sweep says in one line what it kept and how to go on" {

@@ -35,7 +35,7 @@
 //       first replica's table too (omega, eta, eta_sem or p, omega0,
 //       omega0_err) for gr-fit to fit
 //   gr-probe spikes STATE OUT SEED NOISE COUNT HEIGHT   a one-frequency record whose
-//       delta r_i are a smooth field times (1 + NOISE x a standard normal), and
+//       delta r_i are a smooth field times (1 + NOISE x a standard normal), at least 0, and
 //       COUNT grains apart raised by HEIGHT x NOISE x the field; prints their positions
 //   gr-probe bumps STATE OUT X1 Y1 X2 Y2   a one-frequency record whose delta r_i
 //       are two Gaussian bumps (width 2, heights 1 and 0.7) on 0.01, at the grains
@@ -328,8 +328,10 @@ int one_frequency_record(const gr::DriveRecord& base, const std::vector<double>&
   f.steps_per_sample = 1;
   f.dt = 2 * M_PI / f.omega / static_cast<double>(r.samples_per_cycle);
   const size_t ns = static_cast<size_t>(r.cycles * r.samples_per_cycle);
-  for (auto* v : {&f.time, &f.top_x, &f.top_y, &f.bottom_x, &f.bottom_y, &f.piston_x, &f.piston_y, &f.contacts})
+  for (auto* v : {&f.top_x, &f.top_y, &f.bottom_x, &f.bottom_y, &f.piston_x, &f.piston_y, &f.contacts})
     v->assign(ns, 1.0);
+  // The time base of the frequency, which readers check.
+  for (size_t j = 0; j < ns; ++j) f.time.push_back((static_cast<double>(j) + 0.5) * f.dt);
   f.mean_x = r.state.x;
   f.mean_y = r.state.y;
   f.max_displacement = delta;
@@ -366,7 +368,9 @@ int spikes(const std::string& in, const std::string& out, unsigned long seed, do
   for (size_t i = 0; i < r.state.size(); ++i) {
     const double d2 = std::pow(r.state.x[i] - xc, 2) + std::pow(r.state.y[i] - yc, 2);
     field.push_back(0.01 * (1 + std::exp(-d2 / 50)));
-    delta.push_back(field.back() * (1 + noise * gsl_ran_gaussian(rng, 1.0)));
+    // A displacement is not negative (readers refuse one that is): strong
+    // noise (0.5: 2% of the grains below -1) is clipped at 0.
+    delta.push_back(std::max(0.0, field.back() * (1 + noise * gsl_ran_gaussian(rng, 1.0))));
   }
   std::vector<size_t> chosen;
   for (size_t tries = 0; static_cast<int>(chosen.size()) < count && tries < 100000; ++tries) {

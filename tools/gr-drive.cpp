@@ -9,6 +9,7 @@
 #include "base/error.hpp"
 #include "base/interrupt.hpp"
 #include "protocol/predicted_peak.hpp"
+#include "io/checkpoint.hpp"
 #include "io/record.hpp"
 #include "io/state_io.hpp"
 #include "io/trajectory.hpp"
@@ -272,19 +273,17 @@ int main(int argc, char** argv) {
     }
 
     gr::DriveRecord record = gr::start_record(loaded, ds);
-    if (args.flag("resume") && gr::file_exists(checkpoint)) {
-      gr::DriveRecord saved = gr::load_record(checkpoint, true);
-      const std::string why = gr::cannot_resume(saved, record);
-      if (!why.empty())
-        throw gr::data_error(checkpoint, "cannot be resumed by this run: " + why + "; remove it, or run without --resume");
-      record.sweep = std::move(saved.sweep);
-      record.state = std::move(saved.state);
-    }
+    if (args.flag("resume")) record = gr::resume_point(checkpoint, record, tool.name);
 
     gr::catch_interrupts();
     gr::Progress progress(tool.name, gr::progress_mode(args));
     auto keep = [&](const gr::DriveRecord& partial) {
-      if (!checkpoint.empty()) gr::write_atomic(checkpoint, gr::record_image(partial, gr::compression_of(args)), true);
+      if (checkpoint.empty()) return;
+      try {
+        gr::write_atomic(checkpoint, gr::record_image(partial, gr::compression_of(args)), true);
+      } catch (const gr::Error& e) {
+        throw gr::Error(e.code(), e.subject(), e.what() + gr::checkpoint_kept(checkpoint, partial.sweep.size() - 1));
+      }
     };
     try {
       gr::run_sweep(record, loaded, ds, progress, keep);
@@ -305,7 +304,13 @@ int main(int argc, char** argv) {
       files.push_back({trajectory, gr::trajectory_image(frames), true});
       files.push_back({gr::xdmf_path(trajectory), gr::xdmf_text(frames, trajectory), false});
     }
-    gr::write_outputs(files, checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
+    try {
+      gr::write_outputs(files, checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
+    } catch (const gr::Error& e) {
+      if (checkpoint.empty() || !gr::file_exists(checkpoint)) throw;
+      throw gr::Error(e.code(), e.subject(), e.what() + gr::checkpoint_kept(checkpoint, record.sweep.size()) +
+                                                 (trajectory.empty() ? "" : " (without --trajectory)"));
+    }
     if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), gr::sweep_summary(record, progress.elapsed()).c_str());
   });
 }

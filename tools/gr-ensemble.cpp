@@ -77,12 +77,13 @@ int main(int argc, char** argv) {
     if (inputs.empty()) throw gr::usage_error("", "no tables: give one per packing");
     std::vector<std::string> labels = args.has("labels") ? split_labels(args.text("labels")) : std::vector<std::string>{};
     if (args.has("labels") && labels.size() != inputs.size())
-      throw gr::usage_error("--labels", "gives " + std::to_string(labels.size()) + " labels for " +
-                                            std::to_string(inputs.size()) + " tables");
+      throw gr::usage_error("--labels", "gives " + std::to_string(labels.size()) + " label" + (labels.size() == 1 ? "" : "s") +
+                                            " for " + std::to_string(inputs.size()) + " table" + (inputs.size() == 1 ? "" : "s"));
     for (size_t k = labels.size(); k < inputs.size(); ++k) labels.push_back(std::to_string(k + 1));
 
     std::vector<gr::Member> members;
     for (size_t k = 0; k < inputs.size(); ++k) members.push_back({inputs[k], labels[k], gr::read_table(inputs[k], tool.name)});
+    gr::check_distinct(members);
     const std::string& of = args.text("of");
     const std::string by = args.has("by") ? args.text("by") : "";
     members = gr::on_common_columns(members, {of, by});

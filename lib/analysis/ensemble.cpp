@@ -109,6 +109,33 @@ std::vector<Member> on_common_columns(const std::vector<Member>& members, const 
   return out;
 }
 
+void check_distinct(const std::vector<Member>& members) {
+  for (size_t a = 0; a < members.size(); ++a)
+    for (size_t b = a + 1; b < members.size(); ++b) {
+      const Member &first = members[a], &second = members[b];
+      char* end_a = nullptr;
+      char* end_b = nullptr;
+      const double la = std::strtod(first.label.c_str(), &end_a), lb = std::strtod(second.label.c_str(), &end_b);
+      if (first.label == second.label || (*end_a == '\0' && *end_b == '\0' && !first.label.empty() && la == lb))
+        throw usage_error("--labels", "'" + second.label + "' is given twice (tables " + std::to_string(a + 1) + " and " +
+                                          std::to_string(b + 1) + "): each packing needs its own label");
+      const Table &ta = first.table, &tb = second.table;
+      if (ta.columns == tb.columns && ta.history == tb.history && ta.rows.size() == tb.rows.size()) {
+        bool same = true;
+        for (size_t r = 0; same && r < ta.rows.size(); ++r)
+          for (size_t c = 0; same && c < ta.rows[r].size(); ++c) {
+            const double x = ta.rows[r][c], y = tb.rows[r][c];
+            same = x == y || (std::isnan(x) && std::isnan(y));
+          }
+        if (same)
+          throw data_error(second.source, first.source == second.source
+                                              ? std::string("is given twice: one packing would count twice in the mean")
+                                              : "is the same table as " + first.source +
+                                                    " (the same history and rows): one packing would count twice in the mean");
+      }
+    }
+}
+
 std::vector<EnsembleStats> ensemble_stats(const std::vector<Member>& members, const std::string& of,
                                           const std::string& by) {
   const size_t c = check_members(members, of, by);

@@ -34,6 +34,12 @@ struct Member {
 // functions below take members on common columns.
 std::vector<Member> on_common_columns(const std::vector<Member>& members, const std::vector<std::string>& required);
 
+// Each member a packing of its own: usage_error for a label given twice
+// (compared as numbers, so 1 and 1.0 are one), data_error for a member
+// whose table is another's (the same history and rows: the same file twice,
+// or a copy), which would count one packing twice in every mean.
+void check_distinct(const std::vector<Member>& members);
+
 // The statistics of column `of` over the members, one per row (group).
 std::vector<EnsembleStats> ensemble_stats(const std::vector<Member>& members, const std::string& of,
                                           const std::string& by = "");

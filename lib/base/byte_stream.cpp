@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
-#include <sstream>
 
+#include "base/digest.hpp"
 #include "base/error.hpp"
 
 namespace gr {
@@ -56,8 +56,17 @@ std::string host_name() {
   buf[sizeof buf - 1] = '\0';
   return buf;
 }
+// A name may be as long as the file system allows (NAME_MAX, 255 bytes),
+// and the temporary of a long one must still fit: its name is then cut,
+// and a digest of the whole name keeps it one target's.
 std::string temporary_prefix(const std::string& target) {
-  return "." + base_of(target) + ".gr-tmp-" + host_name() + "-";
+  const std::string base = base_of(target), tail = ".gr-tmp-" + host_name() + "-";
+  // "." + name + tail + pid (at most 10 digits) + "-XXXXXX"
+  const size_t room = NAME_MAX - 1 - tail.size() - 10 - 7;
+  if (base.size() <= room) return "." + base + tail;
+  Digest digest;
+  digest.add(base.data(), base.size());
+  return "." + base.substr(0, room - 17) + "~" + digest.hex() + tail;
 }
 
 // A writer is gone when no process has its number, or when it has been
@@ -138,11 +147,32 @@ void write_stdout(const OutputFile& f) {
   if (!std::cout) throw data_error("standard output", "write failed");
 }
 
+// A new temporary beside target, open (its descriptor in fd); data_error
+// naming path when it cannot be made.
+std::string create_temporary(const std::string& path, const std::string& target, int& fd) {
+  std::string tmp = directory_of(target) + "/" + temporary_prefix(target) + std::to_string(getpid()) + "-XXXXXX";
+  fd = mkstemp(tmp.data());
+  if (fd < 0) throw data_error(path, "cannot create: " + errno_text());
+  return tmp;
+}
+
+// Before a run: that path's temporary can be made in its directory (there,
+// writable, on a file system not read-only), made and removed at once, and
+// that its name fits, so that a run learns it cannot write its output
+// before it runs, not after.
+void probe_directory(const std::string& path, const std::string& target) {
+  if (base_of(target).size() > NAME_MAX)
+    throw data_error(path, "cannot create: the name is longer than " + std::to_string(NAME_MAX) + " bytes");
+  int fd = -1;
+  const std::string tmp = create_temporary(path, target, fd);
+  ::close(fd);
+  ::unlink(tmp.c_str());
+}
+
 // Writes a temporary beside target, synced to disk, and returns its name.
 std::string write_temporary(const OutputFile& f, const std::string& target) {
-  std::string tmp = directory_of(target) + "/" + temporary_prefix(target) + std::to_string(getpid()) + "-XXXXXX";
-  const int fd = mkstemp(tmp.data());
-  if (fd < 0) throw data_error(f.path, "cannot create: " + errno_text());
+  int fd = -1;
+  const std::string tmp = create_temporary(f.path, target, fd);
   auto fail = [&](const std::string& what) {
     const std::string why = errno_text();
     ::close(fd);
@@ -181,21 +211,23 @@ void sync_directory(const std::string& dir) {
 
 }  // namespace
 
-std::string read_all(const std::string& path) {
+std::string read_all(const std::string& path, const ReadCheck& check) {
+  int fd = STDIN_FILENO;
   if (path == "-") {
     if (isatty(STDIN_FILENO))
       throw usage_error("", "no input file given and standard input is a terminal");
-    std::ostringstream ss;
-    ss << std::cin.rdbuf();
-    return ss.str();
+  } else {
+    fd = open(path.c_str(), O_RDONLY);
+    if (fd < 0) throw data_error(path, errno_text());
+    struct stat st;
+    if (fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
+      close(fd);
+      throw data_error(path, "is a directory, not a file");
+    }
   }
-  const int fd = open(path.c_str(), O_RDONLY);
-  if (fd < 0) throw data_error(path, errno_text());
-  struct stat st;
-  if (fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
-    close(fd);
-    throw data_error(path, "is a directory, not a file");
-  }
+  auto done = [&] {
+    if (fd != STDIN_FILENO) close(fd);
+  };
   std::string bytes;
   char buf[1 << 16];
   while (true) {
@@ -203,14 +235,31 @@ std::string read_all(const std::string& path) {
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
       const std::string why = errno_text();
-      close(fd);
-      throw data_error(path, "read failed: " + why);
+      done();
+      throw data_error(path == "-" ? "standard input" : path, "read failed: " + why);
     }
     if (n == 0) break;
+    const size_t from = bytes.size();
     bytes.append(buf, static_cast<size_t>(n));
+    if (check) {
+      try {
+        check(bytes, from);
+      } catch (...) {
+        done();
+        throw;
+      }
+    }
   }
-  close(fd);
+  done();
   return bytes;
+}
+
+ReadCheck text_check(const std::string& source) {
+  return [source](const std::string& bytes, size_t from) {
+    const size_t at = bytes.find('\0', from);
+    if (at != std::string::npos)
+      throw data_error(source, "byte " + std::to_string(at) + " is NUL: binary data, not text");
+  };
 }
 
 void check_outputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
@@ -229,8 +278,9 @@ void check_outputs(const std::vector<std::string>& outputs, const std::vector<st
     if (out.empty()) throw usage_error("", "an output file name is empty");
     const std::string target = write_target(out);
     check_replaceable(out, target);
+    probe_directory(out, target);
     FileId id;
-    if (!identify(target, id)) continue;  // its directory is missing: the write will say so
+    if (!identify(target, id)) continue;
     for (const auto& [name, other] : inputs_seen)
       if (other == id) throw usage_error(out, "is also an input (" + name + "): write the output elsewhere");
     for (const auto& [name, other] : outputs_seen)

@@ -2,14 +2,23 @@
 // streams, so that every tool works in a pipe and never leaves a partial
 // output (gr-tools(7), FILES).
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace gr {
 
 // Reads all of path ("-": standard input). Refuses an interactive terminal
-// and anything that is not a file, a pipe or a device to read from.
-std::string read_all(const std::string& path);
+// and anything that is not a file, a pipe or a device to read from. check,
+// when given, sees the bytes after each block read, with the offset where
+// the new ones begin, and throws to stop: so that an input that is plainly
+// not what the reader wants (the NUL bytes of /dev/zero where a table is
+// expected) is refused at its first block, not once it has filled memory.
+using ReadCheck = std::function<void(const std::string& bytes, size_t new_from)>;
+std::string read_all(const std::string& path, const ReadCheck& check = {});
+// A check for text: data_error naming source at the first NUL byte, which
+// no text file holds.
+ReadCheck text_check(const std::string& source);
 
 struct OutputFile {
   std::string path;  // "-": standard output

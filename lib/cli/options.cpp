@@ -112,13 +112,17 @@ std::vector<const OptionSpec*> all_options(const ToolSpec& tool) {
 void check_value(const std::string& tool, const OptionSpec& o, const std::string& v) {
   const std::string subject = "--" + o.name;
   if (o.kind == OptionKind::real || o.kind == OptionKind::integer) {
-    errno = 0;
-    char* end = nullptr;
-    double x = o.kind == OptionKind::real ? std::strtod(v.c_str(), &end)
-                                          : static_cast<double>(std::strtol(v.c_str(), &end, 10));
-    if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
-      throw usage_error(subject, "'" + v + "' is not " +
-                                     (o.kind == OptionKind::real ? "a number" : "an integer"));
+    double x = 0;
+    if (o.kind == OptionKind::real) {
+      // parse_number's rules (a subnormal is a number), finite only.
+      if (!parse_number(v, x)) throw usage_error(subject, number_refusal(v));
+      if (!std::isfinite(x)) throw usage_error(subject, "'" + v + "' is not a number");
+    } else {
+      errno = 0;
+      char* end = nullptr;
+      x = static_cast<double>(std::strtol(v.c_str(), &end, 10));
+      if (v.empty() || *end != '\0' || errno == ERANGE) throw usage_error(subject, "'" + v + "' is not an integer");
+    }
     if (o.bound == Bound::positive && !(x > 0))
       throw usage_error(subject, "must be positive, got " + v);
     if (o.bound == Bound::non_negative && !(x >= 0))

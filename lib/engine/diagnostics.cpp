@@ -12,27 +12,62 @@ namespace gr {
 
 namespace {
 
-// Area fraction by rasterising the disks on a fine grid over the window.
+// Area fraction by rasterising the disks on a fine grid over the window,
+// one grid row at a time: the covered nodes of a row are the union of the
+// runs of nodes inside each disk that crosses it, so that memory grows with
+// the grains, not with the window (a box of 10^5 x 10^5 is 1.6e13 nodes).
 double window_area_fraction(const State& s, double x0, double x1, double y0, double y1) {
   const double h = 0.025;
   if (x1 - x0 < 4 * h || y1 - y0 < 4 * h) return std::nan("");
-  const int nx = static_cast<int>((x1 - x0) / h), ny = static_cast<int>((y1 - y0) / h);
-  std::vector<unsigned char> covered(static_cast<size_t>(nx) * ny, 0);
+  const double cols = std::floor((x1 - x0) / h), rows = std::floor((y1 - y0) / h);
+  // A grid index as a long, clamped to 0 .. count - 1 before the cast.
+  auto index = [](double v, double count) { return static_cast<long>(std::min(std::max(v, 0.0), count - 1)); };
+  struct Span {
+    size_t grain;
+    long ia, ib, ja, jb;  // the nodes of its bounding box
+  };
+  std::vector<Span> spans;
   for (size_t i = 0; i < s.size(); ++i) {
     const double r = 0.5 * s.diameter[i];
-    const int ia = std::max(0, static_cast<int>((s.x[i] - r - x0) / h));
-    const int ib = std::min(nx - 1, static_cast<int>((s.x[i] + r - x0) / h) + 1);
-    const int ja = std::max(0, static_cast<int>((s.y[i] - r - y0) / h));
-    const int jb = std::min(ny - 1, static_cast<int>((s.y[i] + r - y0) / h) + 1);
-    for (int j = ja; j <= jb; ++j)
-      for (int k = ia; k <= ib; ++k) {
-        const double px = x0 + (k + 0.5) * h - s.x[i], py = y0 + (j + 0.5) * h - s.y[i];
-        if (px * px + py * py < r * r) covered[static_cast<size_t>(j) * nx + k] = 1;
-      }
+    if (s.x[i] + r < x0 || s.x[i] - r > x1 || s.y[i] + r < y0 || s.y[i] - r > y1) continue;
+    spans.push_back({i, index(std::floor((s.x[i] - r - x0) / h), cols), index(std::floor((s.x[i] + r - x0) / h) + 1, cols),
+                     index(std::floor((s.y[i] - r - y0) / h), rows), index(std::floor((s.y[i] + r - y0) / h) + 1, rows)});
   }
-  size_t count = 0;
-  for (unsigned char c : covered) count += c;
-  return static_cast<double>(count) / static_cast<double>(covered.size());
+  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.ja < b.ja; });
+  std::vector<const Span*> active;
+  std::vector<std::pair<long, long>> runs;
+  double count = 0;
+  size_t next = 0;
+  for (long j = spans.empty() ? 0 : spans.front().ja; next < spans.size() || !active.empty(); ++j) {
+    if (active.empty() && spans[next].ja > j) j = spans[next].ja;
+    while (next < spans.size() && spans[next].ja == j) active.push_back(&spans[next++]);
+    runs.clear();
+    for (const Span* g : active) {
+      const size_t i = g->grain;
+      const double r = 0.5 * s.diameter[i];
+      long start = -1;
+      for (long k = g->ia; k <= g->ib + 1; ++k) {
+        bool inside = false;
+        if (k <= g->ib) {
+          const double px = x0 + (static_cast<double>(k) + 0.5) * h - s.x[i],
+                       py = y0 + (static_cast<double>(j) + 0.5) * h - s.y[i];
+          inside = px * px + py * py < r * r;
+        }
+        if (inside && start < 0) start = k;
+        if (!inside && start >= 0) runs.push_back({start, k - 1}), start = -1;
+      }
+    }
+    std::sort(runs.begin(), runs.end());
+    for (size_t a = 0; a < runs.size();) {
+      long to = runs[a].second;
+      size_t b = a + 1;
+      for (; b < runs.size() && runs[b].first <= to + 1; ++b) to = std::max(to, runs[b].second);
+      count += static_cast<double>(to - runs[a].first + 1);
+      a = b;
+    }
+    active.erase(std::remove_if(active.begin(), active.end(), [j](const Span* g) { return g->jb <= j; }), active.end());
+  }
+  return count / (cols * rows);
 }
 
 }  // namespace

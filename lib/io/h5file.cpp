@@ -181,11 +181,14 @@ bool heaps_intact(const std::string& bytes) {
 
 }  // namespace
 
+namespace {
+const char hdf5_signature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
+}  // namespace
+
 H5File H5File::open_image(const std::string& bytes, const std::string& source) {
   silence_hdf5();
-  static const char signature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
   if (bytes.empty()) throw data_error(source, "empty input, expected an HDF5 file");
-  if (bytes.size() < 8 || std::memcmp(bytes.data(), signature, 8) != 0)
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), hdf5_signature, 8) != 0)
     throw data_error(source, "not an HDF5 file");
   if (!heaps_intact(bytes)) throw data_error(source, "HDF5 file is damaged (its texts' global heap)");
   H5File f;
@@ -202,7 +205,14 @@ H5File H5File::open_image(const std::string& bytes, const std::string& source) {
 }
 
 H5File H5File::read(const std::string& path) {
-  return open_image(read_all(path), path == "-" ? "standard input" : path);
+  const std::string source = path == "-" ? "standard input" : path;
+  // The signature is the first 8 bytes: anything else is refused as soon as
+  // they are read, not once all of it is (/dev/zero never ends).
+  auto signature = [&](const std::string& bytes, size_t from) {
+    if (from < 8 && bytes.size() >= 8 && std::memcmp(bytes.data(), hdf5_signature, 8) != 0)
+      throw data_error(source, "not an HDF5 file");
+  };
+  return open_image(read_all(path, signature), source);
 }
 
 std::string H5File::format() const {
@@ -465,6 +475,41 @@ int check_layout(hid_t loc, const std::string& format, int oldest, int newest, c
     throw data_error(source, format + " format_version " + message_number(v) + " is not supported (this build reads " +
                                  std::to_string(oldest) + " to " + std::to_string(newest) + ")");
   return static_cast<int>(v);
+}
+
+namespace {
+
+struct ChecksumVisit {
+  std::string unchecked;  // the first dataset without a checksum
+};
+
+herr_t visit_link(hid_t group, const char* name, const H5L_info_t*, void* data) {
+  H5Id object(H5Oopen(group, name, H5P_DEFAULT), H5Oclose);
+  if (!object.valid() || H5Iget_type(object.get()) != H5I_DATASET) return 0;
+  H5Id space(H5Dget_space(object.get()), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space.get()) == 0) return 0;  // written without a chunk: nothing to check
+  H5Id dcpl(H5Dget_create_plist(object.get()), H5Pclose);
+  unsigned flags = 0;
+  size_t count = 0;
+  unsigned config = 0;
+  const bool checked = H5Pget_layout(dcpl.get()) == H5D_CHUNKED &&
+                       H5Pget_filter_by_id2(dcpl.get(), H5Z_FILTER_FLETCHER32, &flags, &count, nullptr, 0, nullptr,
+                                            &config) >= 0;
+  if (checked) return 0;
+  static_cast<ChecksumVisit*>(data)->unchecked = object_name(group, name);
+  return 1;  // stop
+}
+
+}  // namespace
+
+void require_checksums(hid_t loc, const std::string& source) {
+  ChecksumVisit visit;
+  if (H5Lvisit(loc, H5_INDEX_NAME, H5_ITER_INC, visit_link, &visit) < 0 && visit.unchecked.empty())
+    throw data_error(source, "HDF5 file is damaged (its links cannot be followed)");
+  if (!visit.unchecked.empty())
+    throw data_error(source, "dataset " + visit.unchecked +
+                                 " is stored without its Fletcher32 checksum (rewritten by another program?): its "
+                                 "numbers cannot be checked");
 }
 
 void write_lines(hid_t loc, const std::string& name, const std::vector<std::string>& lines) {

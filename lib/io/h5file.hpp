@@ -113,6 +113,11 @@ bool has_attr(hid_t loc, const std::string& name);
 // Checks the 'format' and 'format_version' attributes of a location; the
 // version must lie in oldest .. newest, and is returned.
 int check_layout(hid_t loc, const std::string& format, int oldest, int newest, const std::string& source);
+// Every dataset at or below loc that holds data is stored in chunks under
+// a Fletcher32 checksum, as the writers store them (write_doubles), so that
+// the library checks its bytes on read: data_error naming source and the
+// dataset otherwise (a dataset rewritten by another program without one).
+void require_checksums(hid_t loc, const std::string& source);
 // A list of lines as one text attribute, newline-terminated.
 void write_lines(hid_t loc, const std::string& name, const std::vector<std::string>& lines);
 std::vector<std::string> read_lines(hid_t loc, const std::string& name, const std::string& source);

@@ -8,6 +8,7 @@
 
 #include "base/byte_stream.hpp"
 #include "base/error.hpp"
+#include "io/state_io.hpp"
 
 namespace gr {
 
@@ -191,7 +192,13 @@ Table parse_lammps_data(const std::string& text, const std::string& source, Impo
       continue;
     }
     if (section.empty()) {
-      if (w.size() == 2 && w[1] == "atoms") atoms = static_cast<long>(to_number(w[0], source, k + 1));
+      if (w.size() == 2 && w[1] == "atoms") {
+        const double count = to_number(w[0], source, k + 1);
+        if (!(count >= 1 && count <= static_cast<double>(max_grains)) || count != std::floor(count))
+          throw data_error(source, "line " + std::to_string(k + 1) + ": '" + w[0] + " atoms': the count must be a whole "
+                                       "number from 1 to " + std::to_string(max_grains));
+        atoms = static_cast<long>(count);
+      }
       continue;
     }
     if (section == "Masses") continue;
@@ -213,18 +220,24 @@ Table parse_lammps_data(const std::string& text, const std::string& source, Impo
                                  std::to_string(atom.size()));
   Table t(Columns{{"x", "a0", ""}, {"y", "a0", ""}, {"diameter", "a0", ""}, {"vx", "a0/t0", ""}, {"vy", "a0/t0", ""},
                   {"spin", "rad/t0", ""}});
+  if (velocity.size() > atom.size() || std::any_of(velocity.begin(), velocity.end(), [&](const auto& e) { return !atom.count(e.first); }))
+    throw data_error(source, "the Velocities section names an atom the Atoms section does not");
+  // As LAMMPS reads it: a Velocities section gives every atom's velocity;
+  // without one, every atom is at rest.
   for (const auto& [id, a] : atom) {
     const auto v = velocity.find(id);
+    if (v == velocity.end() && !velocity.empty())
+      throw data_error(source, "the Velocities section lacks atom " + std::to_string(id) + " (it holds " +
+                                   std::to_string(velocity.size()) + " of " + std::to_string(atom.size()) +
+                                   "): a Velocities section gives every atom's velocity");
     const std::vector<double> u = v == velocity.end() ? std::vector<double>{0, 0, 0} : v->second;
     t.add({{"x", a[1]}, {"y", a[2]}, {"diameter", a[0]}, {"vx", u[0]}, {"vy", u[1]}, {"spin", u[2]}});
   }
-  if (velocity.size() > atom.size() || std::any_of(velocity.begin(), velocity.end(), [&](const auto& e) { return !atom.count(e.first); }))
-    throw data_error(source, "the Velocities section names an atom the Atoms section does not");
   return t;
 }
 
 Table read_import(const std::string& path, const std::string& tool, ImportBox& box) {
-  const std::string text = read_all(path), source = path == "-" ? "standard input" : path;
+  const std::string source = path == "-" ? "standard input" : path, text = read_all(path, text_check(source));
   return is_lammps_data(text) ? parse_lammps_data(text, source, box) : table_of_text(text, source, tool);
 }
 

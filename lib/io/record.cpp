@@ -1,5 +1,6 @@
 #include "io/record.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -61,6 +62,9 @@ std::string record_image(const DriveRecord& r, h5::Compression compression) {
   h5::write_count(root, "frequencies", static_cast<long>(r.sweep.size()));
   h5::write_attr(root, "input_digest", r.input_digest);
   h5::write_attr(root, "sweep_settings", r.settings);
+  // A checkpoint carries the digest of its content, which a resume checks:
+  // an edit that keeps HDF5's checksums valid (h5py) changes it.
+  if (!r.complete) h5::write_attr(root, "content_digest", record_digest(r));
   h5::write_lines(root, "history", r.history);
   {
     H5Id state = h5::create_group(root, "state");
@@ -76,6 +80,56 @@ void all_finite(const std::vector<double>& v, const std::string& what, const std
   for (double x : v) require(std::isfinite(x), source, what + " holds a value that is not finite");
 }
 
+// What the numbers of one frequency must be, beyond finite: a time base
+// that is the one its omega, dt and steps give (samples at the middles of
+// equal intervals of period / samples_per_cycle from start_time), contact
+// numbers and displacements that are not negative.
+void check_frequency(const FrequencyRecord& f, long samples_per_cycle, const std::string& where,
+                     const std::string& source) {
+  const double period = 2 * M_PI / f.omega, interval = period / static_cast<double>(samples_per_cycle);
+  const double steps = static_cast<double>(samples_per_cycle) * static_cast<double>(f.steps_per_sample);
+  require(std::fabs(f.dt * steps - period) <= 1e-9 * period, source,
+          where + ": dt x steps_per_sample x samples_per_cycle = " + message_number(f.dt * steps) +
+              " is not the period 2 pi / omega = " + message_number(period));
+  for (size_t j = 0; j < f.time.size(); ++j) {
+    const double expected = f.start_time + (static_cast<double>(j) + 0.5) * interval;
+    if (!(std::fabs(f.time[j] - expected) <= 1e-6 * interval + 1e-12 * std::fabs(expected)))
+      throw data_error(source, where + ": time[" + std::to_string(j) + "] = " + message_number(f.time[j]) + " where omega " +
+                                   message_number(f.omega) + " and start_time " + message_number(f.start_time) +
+                                   " put sample " + std::to_string(j) + " at " + message_number(expected) +
+                                   ": the time base is not that of the frequency");
+  }
+  for (size_t j = 0; j < f.contacts.size(); ++j)
+    require(f.contacts[j] >= 0, source,
+            where + ": contacts[" + std::to_string(j) + "] is " + message_number(f.contacts[j]) + ": a contact number is not negative");
+  for (size_t i = 0; i < f.max_displacement.size(); ++i)
+    require(f.max_displacement[i] >= 0, source,
+            where + ": max_displacement of grain " + std::to_string(i) + " is " + message_number(f.max_displacement[i]) +
+                ": a displacement is not negative");
+}
+
+// No frequency twice: each is measured once, and the readers' tables have a
+// row per frequency.
+void distinct_frequencies(const std::vector<FrequencyRecord>& sweep, const std::string& source) {
+  std::vector<std::pair<double, size_t>> order;
+  for (size_t k = 0; k < sweep.size(); ++k) order.push_back({sweep[k].omega, k});
+  std::sort(order.begin(), order.end());
+  for (size_t k = 1; k < order.size(); ++k)
+    if (order[k].first == order[k - 1].first)
+      throw data_error(source, "/sweep/" + group_name(order[k - 1].second) + " and /sweep/" + group_name(order[k].second) +
+                                   " both hold omega = " + message_number(order[k].first) + ": a record measures each frequency once");
+}
+
+// A checkpoint's content against the digest it was written with (a record
+// without one, complete or an older gr-drive's checkpoint, keeps "").
+void check_content_digest(hid_t root, DriveRecord& r, const std::string& source) {
+  if (r.complete || !h5::has_attr(root, "content_digest")) return;
+  r.content_digest = h5::read_attr_string(root, "content_digest", source);
+  if (r.content_digest != record_digest(r))
+    throw data_error(source, "its numbers do not give its content_digest: the checkpoint was changed after gr-drive "
+                             "wrote it (its HDF5 checksums still hold), and is not resumed or read");
+}
+
 }  // namespace
 
 DriveRecord record_of(const H5File& file, bool allow_incomplete) {
@@ -84,6 +138,7 @@ DriveRecord record_of(const H5File& file, bool allow_incomplete) {
   if (file.format() == state_format)
     throw data_error(source, "a state, where a drive record was expected (make one with gr-drive)");
   const int version = h5::check_layout(root, record_format, 1, record_format_version, source);
+  if (version >= 2) h5::require_checksums(root, source);
   DriveRecord r;
   r.mode = h5::read_attr_string(root, "mode", source);
   require(r.mode == "compress" || r.mode == "shear", source, "mode '" + r.mode + "' is neither compress nor shear");
@@ -137,10 +192,13 @@ DriveRecord record_of(const H5File& file, bool allow_incomplete) {
     for (const auto* v : {&f.time, &f.top_x, &f.top_y, &f.bottom_x, &f.bottom_y, &f.piston_x, &f.piston_y, &f.contacts,
                           &f.mean_x, &f.mean_y, &f.max_displacement})
       all_finite(*v, "/sweep/" + name, source);
+    check_frequency(f, r.samples_per_cycle, "/sweep/" + name, source);
     r.sweep.push_back(std::move(f));
   }
   if (version >= 2 && h5::exists(sweep.get(), group_name(static_cast<size_t>(count))))
     throw data_error(source, "/sweep holds more frequencies than its count says");
+  distinct_frequencies(r.sweep, source);
+  check_content_digest(root, r, source);
   if (version >= 3) {
     const std::vector<double> omegas = h5::read_doubles(sweep.get(), "omega", r.sweep.size(), 0, source);
     for (size_t k = 0; k < omegas.size(); ++k)

@@ -46,7 +46,8 @@ void write_state(hid_t loc, const State& s, h5::Compression compression) {
 }
 
 State read_state(hid_t loc, const std::string& source) {
-  h5::check_layout(loc, state_format, 1, state_format_version, source);
+  // Version 1 was written without checksums; from 2 on every dataset has one.
+  if (h5::check_layout(loc, state_format, 1, state_format_version, source) >= 2) h5::require_checksums(loc, source);
   State s;
   s.model.hertz_g = h5::read_attr_double(loc, "hertz_g", source);
   s.model.gamma_n = h5::read_attr_double(loc, "gamma_n", source);

@@ -68,6 +68,7 @@ Trajectory read_trajectory(const H5File& file) {
   const hid_t root = file.id();
   const std::string& source = file.source();
   h5::check_layout(root, trajectory_format, 1, trajectory_format_version, source);
+  h5::require_checksums(root, source);
   Trajectory t;
   t.every = h5::read_count(root, "every", 1, 1L << 40, source);
   t.history = h5::read_lines(root, "history", source);

@@ -46,7 +46,14 @@ struct DriveRecord {
   std::vector<FrequencyRecord> sweep;
   State state;  // where the sweep ended (or the input state, with --independent)
   std::vector<std::string> history;
+  // Of a checkpoint as read: the record_digest it was written with ("" if none).
+  std::string content_digest;
 };
+
+// A digest of everything a record holds but its history: the settings, the
+// state and every number of every frequency. A checkpoint carries it, and a
+// resume goes on only from one whose content still gives it.
+std::string record_digest(const DriveRecord& r);
 
 // Why two records may not be analysed as one sweep (another mode,
 // amplitude, load, packing or protocol), or "" when they may.

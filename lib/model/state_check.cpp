@@ -47,29 +47,32 @@ void no_coincident_grains(const State& s, const std::string& source) {
   }
 }
 
-// FNV-1a over bytes: short, fixed, the same on every machine.
-struct Digest {
-  uint64_t h = 1469598103934665603ull;
-  void add(const void* data, size_t size) {
-    const unsigned char* p = static_cast<const unsigned char*>(data);
-    for (size_t k = 0; k < size; ++k) h = (h ^ p[k]) * 1099511628211ull;
-  }
-  void add(double v) { add(&v, sizeof v); }
-  void add(const std::vector<double>& v) {
-    const uint64_t n = v.size();
-    add(&n, sizeof n);
-    if (!v.empty()) add(v.data(), v.size() * sizeof(double));
-  }
-  std::string hex() const {
-    char buf[20];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-    return buf;
-  }
-};
+// The walls within max_extent_in_diameters of the smallest grain from the origin.
+void within_reach(const State& s, const std::string& source) {
+  const double dmin = *std::min_element(s.diameter.begin(), s.diameter.end());
+  const double reach = max_extent_in_diameters * dmin;
+  double far = 0;
+  for (double v : {s.walls.left, s.walls.right, s.walls.bottom, s.piston.y}) far = std::max(far, std::fabs(v));
+  require(far <= reach, source,
+          "a wall lies at " + message_number(far) + ", more than " + message_number(max_extent_in_diameters) +
+              " times the smallest diameter (" + message_number(dmin) +
+              ") from the origin: double precision cannot resolve the grains' overlaps there");
+}
 
 }  // namespace
 
+void check_grains(const State& s, const std::string& source) {
+  require(s.size() > 0, source, "the state holds no grains");
+  for (const auto& [v, name] : {std::pair{&s.x, "x"}, {&s.y, "y"}, {&s.vx, "vx"}, {&s.vy, "vy"}, {&s.angle, "angle"},
+                                {&s.spin, "spin"}})
+    finite_values(*v, name, source);
+  positive_values(s.diameter, "the diameter", source);
+  positive_values(s.mass, "the mass", source);
+  positive_values(s.inertia, "the moment of inertia", source);
+}
+
 void check_state(const State& s, const std::string& source) {
+  check_grains(s, source);
   const Model& m = s.model;
   require(std::isfinite(m.hertz_g) && m.hertz_g > 0, source, "hertz_g is " + message_number(m.hertz_g) + ": it must be positive");
   require(std::isfinite(m.gamma_n) && m.gamma_n >= 0, source, "gamma_n is " + message_number(m.gamma_n) + ": it must not be negative");
@@ -83,16 +86,10 @@ void check_state(const State& s, const std::string& source) {
     require(std::isfinite(v), source, "a wall or piston coordinate or velocity is not finite");
   require(w.right > w.left && p.y > w.bottom, source,
        "the box is empty: walls left < right and bottom < piston_y are required");
+  within_reach(s, source);
   require(std::isfinite(p.mass) && p.mass > 0, source, "piston_mass is " + message_number(p.mass) + ": it must be positive");
   require(std::isfinite(p.static_load) && p.static_load >= 0, source,
        "static_load is " + message_number(p.static_load) + ": it must not be negative");
-  require(s.size() > 0, source, "the state holds no grains");
-  for (const auto& [v, name] : {std::pair{&s.x, "x"}, {&s.y, "y"}, {&s.vx, "vx"}, {&s.vy, "vy"}, {&s.angle, "angle"},
-                                {&s.spin, "spin"}})
-    finite_values(*v, name, source);
-  positive_values(s.diameter, "the diameter", source);
-  positive_values(s.mass, "the mass", source);
-  positive_values(s.inertia, "the moment of inertia", source);
   // Within a diameter of the box, as the engine's own stability check allows.
   for (size_t i = 0; i < s.size(); ++i) {
     const double d = s.diameter[i];

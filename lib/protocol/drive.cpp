@@ -9,6 +9,7 @@
 #include "engine/integrator.hpp"
 #include "base/interrupt.hpp"
 #include "model/state_check.hpp"
+#include "table/tsv.hpp"
 
 namespace gr {
 
@@ -231,11 +232,60 @@ DriveRecord start_record(const State& loaded, const DriveSettings& ds) {
   return rec;
 }
 
+namespace {
+
+// The settings of settings_text by name.
+std::vector<std::pair<std::string, std::string>> settings_words(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> words;
+  for (size_t a = 0; a < text.size();) {
+    size_t b = text.find(' ', a);
+    if (b == std::string::npos) b = text.size();
+    const std::string w = text.substr(a, b - a);
+    const size_t eq = w.find('=');
+    words.push_back({w.substr(0, eq), eq == std::string::npos ? "" : w.substr(eq + 1)});
+    a = b + 1;
+  }
+  return words;
+}
+
+// A value of settings_text (numbers to 17 digits, a list of them) as
+// messages print it: a long list by its count and ends.
+std::string short_value(const std::string& word) {
+  std::vector<std::string> items;
+  for (size_t a = 0; a <= word.size();) {
+    size_t b = word.find(',', a);
+    if (b == std::string::npos) b = word.size();
+    double v = 0;
+    const std::string item = word.substr(a, b - a);
+    items.push_back(parse_number(item, v) ? message_number(v) : item);
+    a = b + 1;
+  }
+  if (items.size() > 4) return std::to_string(items.size()) + " from " + items.front() + " to " + items.back();
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ",") + item;
+  return out;
+}
+
+}  // namespace
+
+std::string settings_difference(const std::string& made, const std::string& wanted) {
+  const auto a = settings_words(made), b = settings_words(wanted);
+  std::string out;
+  for (const auto& [name, value] : a) {
+    std::string other = "none";
+    for (const auto& w : b)
+      if (w.first == name) other = w.second;
+    if (value == other) continue;
+    out += (out.empty() ? "" : "; ") + name + " " + short_value(value) + ", not " + short_value(other);
+  }
+  return out.empty() ? "other settings" : out;
+}
+
 std::string cannot_resume(const DriveRecord& checkpoint, const DriveRecord& fresh) {
   if (checkpoint.complete) return "it is a complete record, not a checkpoint";
   if (checkpoint.input_digest != fresh.input_digest) return "it started from another input state";
   if (checkpoint.settings != fresh.settings)
-    return "it was made with other settings (" + checkpoint.settings + ")";
+    return "it was made with other settings (" + settings_difference(checkpoint.settings, fresh.settings) + ")";
   return "";
 }
 
@@ -280,14 +330,9 @@ std::string sweep_summary(const DriveRecord& r, double seconds) {
 
 std::vector<double> parse_frequencies(const std::string& text) {
   auto number = [&](const std::string& w) {
-    size_t used = 0;
     double v = 0;
-    try {
-      v = std::stod(w, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (w.empty() || used != w.size() || !std::isfinite(v)) throw std::invalid_argument("'" + w + "' is not a number");
+    if (!parse_number(w, v)) throw std::invalid_argument(number_refusal(w));
+    if (!std::isfinite(v)) throw std::invalid_argument("'" + w + "' is not a number");
     if (!(v > 0)) throw std::invalid_argument("frequencies must be positive, got " + w);
     return v;
   };
@@ -310,6 +355,9 @@ std::vector<double> parse_frequencies(const std::string& text) {
       used = 0;
     }
     if (used != parts[2].size() || count < 1) throw std::invalid_argument("count must be a positive integer, got '" + parts[2] + "'");
+    // Before the list is made: a count of 10^9 would fill memory first.
+    if (count > max_frequencies)
+      throw std::invalid_argument(parts[2] + " frequencies, more than a record may hold (" + std::to_string(max_frequencies) + ")");
     const bool log = parts.size() == 4 && parts[3] == "log";
     for (long k = 0; k < count; ++k) {
       const double u = count == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(count - 1);

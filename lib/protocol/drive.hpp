@@ -45,6 +45,9 @@ DriveRecord start_record(const State& loaded, const DriveSettings& settings);
 // Why a checkpoint cannot be continued into the sweep `fresh` starts (it
 // was made by other settings or from another state), or "" when it can.
 std::string cannot_resume(const DriveRecord& checkpoint, const DriveRecord& fresh);
+// How the sweep settings `made` (a record's sweep_settings) differ from
+// `wanted`, in words: "omega 31 from 0.01 to 0.04, not 31 from 0.01 to 0.05; cycles 8, not 3".
+std::string settings_difference(const std::string& made, const std::string& wanted);
 
 // Called after each frequency with the record so far (for checkpoints).
 using SweepCallback = std::function<void(const DriveRecord&)>;

@@ -23,7 +23,7 @@ LoadReport load(State& s, const LoadSettings& ls, Progress& progress) {
     RelaxResult r = relax(s, config, p, true, ls.relax);
     report.iterations += r.iterations;
     if (!r.converged)
-      throw simulation_error("increment " + std::to_string(k) + " (p = " + std::to_string(p) + "): the packing " +
+      throw simulation_error("increment " + std::to_string(k) + " (p = " + message_number(p) + "): the packing " +
                              r.not_at_rest(ls.relax, p));
     check_bounded(s, true);
   }

@@ -72,6 +72,16 @@ State pour(const PackSettings& ps, Progress& progress) {
   const double packed_area = area / expected_area_fraction;
   const double height = std::sqrt(packed_area * ps.aspect);
   const double d_max = std::max(1.0, d_large);
+  // The box, from the grains' sizes and ASPECT, in the range every state
+  // must keep (model/state_check.hpp). N is bounded, so too much area comes
+  // of RATIO, and a side too long for its area of ASPECT.
+  const double reach = max_extent_in_diameters * std::min(1.0, d_large), width = packed_area / height;
+  if (!(height <= reach && width <= reach))
+    throw usage_error(packed_area <= reach * reach ? "--aspect" : "--ratio",
+                      "grains of diameters 1 and " + message_number(d_large) + " need a box of area " +
+                          message_number(packed_area) + ", " + message_number(width) + " wide and " +
+                          message_number(height) + " high: more than " + message_number(max_extent_in_diameters) +
+                          " times the smallest diameter, where double precision cannot resolve their overlaps");
   // Grains pour against the right wall at x = 0; the left side stays open.
   s.walls = {-1e300, 0.0, 0.0};
   s.piston.y = height;
@@ -127,24 +137,43 @@ State pour(const PackSettings& ps, Progress& progress) {
   return s;
 }
 
+namespace {
+
+// The columns an import reads. Any other is refused, not dropped: a column
+// named vz or mass would otherwise be read as nothing.
+const char* const import_columns[] = {"x", "y", "diameter", "vx", "vy", "spin", "angle"};
+
+void check_import_columns(const Table& grains, const std::string& source) {
+  for (const auto& name : grains.columns)
+    if (std::find(std::begin(import_columns), std::end(import_columns), name) == std::end(import_columns))
+      throw data_error(source, "column '" + name + "' is not read (an import reads x, y, diameter, and optionally vx "
+                                               "with vy, spin and angle): remove it, or name it as one of those");
+  if (grains.has_column("vx") != grains.has_column("vy"))
+    throw data_error(source, std::string("column ") + (grains.has_column("vx") ? "vx without vy" : "vy without vx") +
+                                 ": give both components of the velocity, or neither");
+}
+
+}  // namespace
+
 State import_packing(const Table& grains, const std::string& source, const ImportBox& box, const Model& model,
                      double piston_mass) {
+  check_import_columns(grains, source);
   const size_t cx = grains.column("x", source), cy = grains.column("y", source),
                cd = grains.column("diameter", source);
-  const bool has_v = grains.has_column("vx") && grains.has_column("vy");
-  const bool has_spin = grains.has_column("spin");
   if (grains.rows.empty()) throw data_error(source, "no grains in the table");
   State s;
   s.model = model;
   for (const auto& row : grains.rows) {
-    if (!(row[cd] > 0)) throw data_error(source, "a grain has a non-positive diameter");
     s.add_grain(row[cx], row[cy], row[cd]);
-    if (has_v) {
+    if (grains.has_column("vx")) {
       s.vx.back() = row[grains.column("vx", source)];
       s.vy.back() = row[grains.column("vy", source)];
     }
-    if (has_spin) s.spin.back() = row[grains.column("spin", source)];
+    if (grains.has_column("spin")) s.spin.back() = row[grains.column("spin", source)];
+    if (grains.has_column("angle")) s.angle.back() = row[grains.column("angle", source)];
   }
+  // Before the box and the piston's mass are made from them.
+  check_grains(s, source);
   if (box.given) {
     s.walls = {box.left, box.right, box.bottom};
     s.piston.y = box.top;

@@ -40,6 +40,16 @@ void read_units(const std::vector<std::string>& w, Table& t) {
   }
 }
 
+// Columns are read by name: a name given twice would make the first of
+// them the one read, whatever the other holds.
+void no_repeated_names(const std::vector<std::string>& columns, const std::string& source) {
+  for (size_t a = 0; a < columns.size(); ++a)
+    for (size_t b = a + 1; b < columns.size(); ++b)
+      if (columns[a] == columns[b])
+        throw data_error(source, "column '" + columns[a] + "' is named twice (columns " + std::to_string(a + 1) + " and " +
+                                     std::to_string(b + 1) + "): which one is meant cannot be told");
+}
+
 }  // namespace
 
 Table::Table(const Columns& layout) {
@@ -97,11 +107,33 @@ void Table::sort_by(size_t c) {
                    [c](const std::vector<double>& a, const std::vector<double>& b) { return a[c] < b[c]; });
 }
 
-bool parse_number(const std::string& w, double& v) {
+namespace {
+
+enum class NumberWord { number, not_number, too_large, too_small };
+
+NumberWord read_number(const std::string& w, double& v) {
   errno = 0;
   char* end = nullptr;
   v = std::strtod(w.c_str(), &end);
-  return end != w.c_str() && *end == '\0' && errno != ERANGE;
+  if (end == w.c_str() || *end != '\0') return NumberWord::not_number;
+  // strtod says ERANGE on overflow (+-HUGE_VAL), on underflow to 0, and on a
+  // subnormal result too, which is a number like any other.
+  if (errno == ERANGE && std::isinf(v)) return NumberWord::too_large;
+  if (errno == ERANGE && v == 0) return NumberWord::too_small;
+  return NumberWord::number;
+}
+
+}  // namespace
+
+bool parse_number(const std::string& w, double& v) { return read_number(w, v) == NumberWord::number; }
+
+std::string number_refusal(const std::string& w) {
+  double v = 0;
+  switch (read_number(w, v)) {
+    case NumberWord::too_large: return "'" + w + "' is too large for a double (beyond 1.8e308)";
+    case NumberWord::too_small: return "'" + w + "' is too small for a double (it would be 0; the smallest is 4.9e-324)";
+    default: return "'" + w + "' is not a number";
+  }
 }
 
 std::string format_tsv(const Table& t) {
@@ -131,7 +163,10 @@ std::string format_tsv(const Table& t) {
 
 Table parse_tsv(const std::string& text, const std::string& source) {
   Table t;
-  std::istringstream in(text);
+  // A UTF-8 byte order mark (spreadsheets and pandas' "utf-8-sig" write
+  // one) is not part of the first name.
+  static const std::string bom = "\xEF\xBB\xBF";
+  std::istringstream in(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
   std::vector<std::string> comments;
   std::vector<std::string> units;  // the words of a units line
   std::string line;
@@ -169,7 +204,7 @@ Table parse_tsv(const std::string& text, const std::string& source) {
     std::vector<double> row;
     for (const std::string& w : fields) {
       double v = 0;
-      if (!parse_number(w, v)) throw data_error(source, "line " + std::to_string(number) + ": '" + w + "' is not a number");
+      if (!parse_number(w, v)) throw data_error(source, "line " + std::to_string(number) + ": " + number_refusal(w));
       row.push_back(v);
     }
     if (row.size() != t.columns.size())
@@ -185,6 +220,7 @@ Table parse_tsv(const std::string& text, const std::string& source) {
     t.old_layout = true;
   }
   if (t.columns.empty()) throw data_error(source, "no header line of column names: not a table");
+  no_repeated_names(t.columns, source);
   t.units.assign(t.columns.size(), "");
   read_units(units, t);
   t.history = comments;
@@ -192,7 +228,8 @@ Table parse_tsv(const std::string& text, const std::string& source) {
 }
 
 Table read_table(const std::string& path, const std::string& tool) {
-  return table_of_text(read_all(path), path == "-" ? "standard input" : path, tool);
+  const std::string source = path == "-" ? "standard input" : path;
+  return table_of_text(read_all(path, text_check(source)), source, tool);
 }
 
 Table table_of_text(const std::string& text, const std::string& source, const std::string& tool) {

@@ -56,8 +56,13 @@ struct Table {
   void sort_by(size_t column);
 };
 
-// A whole word as a number (strtod, in range); false when it is not one.
+// A whole word as a number (strtod's syntax, nan and inf included); false
+// when it is not one or lies outside the range of a double. A subnormal
+// (1e-320) is a number: what it says, to the precision a double has there.
 bool parse_number(const std::string& w, double& v);
+// Why parse_number refused w, for a message: "'w' is not a number", or that
+// it is too large (beyond 1.8e308) or too small (it would be 0) for a double.
+std::string number_refusal(const std::string& w);
 
 std::string format_tsv(const Table& t);
 // Parses text; source names it in errors (line numbers included). The first
