@@ -34,7 +34,8 @@ gr::ToolSpec spec() {
   t.options = {gr::allow_incomplete_option(), gr::mix_option(), gr::output_option("the table"), gr::quiet_option()};
   t.sections = {gr::columns_section("Columns", "Of drive records, one row per frequency:",
                                     gr::frequency_contact_columns()),
-                gr::columns_section("Columns of a state", "One row per grain:", gr::grain_contact_columns())};
+                gr::columns_section("Columns of a state", "One row per grain:", gr::grain_contact_columns()),
+                gr::record_checks_section()};
   t.examples = {{"gr-contacts sweep.h5", "<Z_c>(omega) of a sweep."},
                 {"gr-contacts loaded.h5 > grains.tsv", "Per-grain contacts of a state, and its rattlers."}};
   t.see_also = {"gr-drive(1)", "gr-spectrum(1)", "gr-state(5)", "gr-record(5)"};

@@ -36,13 +36,20 @@ gr::ToolSpec spec() {
       "N = 700, as in the paper.",
       "With --import FILE the protocol is skipped: the grains are read from a table (a line of column names, "
       "then one line of numbers per grain; '#' lines are comments) with columns x, y and diameter "
-      "(optionally vx, vy and spin) in any order, and the box is --box or the tightest box around the grains. "
-      "Gravity is then (0, -GRAVITY).",
+      "(optionally vx with vy, spin and angle) in any order, and the box is --box or the tightest box around "
+      "the grains. Gravity is then (0, -GRAVITY).",
       "FILE may also be a LAMMPS data file (recognised by its header line 'N atoms'): the Atoms section of "
       "atom_style sphere (id type diameter density x y z), and Velocities if there are any (vx, vy and wz as "
       "the spin), grains ordered by atom ID; other sections (Masses aside) are refused. The masses, inertia "
       "and contact model are ours (the data file's densities and types are not read), and the box is --box, "
-      "else the walls named by the title line of a file written by gr-export(1), else the tightest box."};
+      "else the walls named by the title line of a file written by gr-export(1), else the tightest box.",
+      "What an import cannot read is refused (exit 1), never dropped: a column other than those above (vz, "
+      "mass: rename or remove it), a column named twice, vx without vy or vy without vx, a Velocities section "
+      "that lacks an atom (as in LAMMPS, a Velocities section gives every atom's velocity; without one all are "
+      "at rest), an atom count that is not a whole number from 1 to 10^8. The grains' own numbers are checked "
+      "first (finite positions, velocities, angles and spins; positive diameters), before the box and the "
+      "piston's mass are made from them, then the state as gr-state(5) says (CHECKS ON READ), which keeps the "
+      "walls within 10^6 smallest diameters of the origin."};
   t.options = {
       {"grains", 'n', OptionKind::integer, "700", "N", "Number of grains.", Bound::positive, gr::FileRole::none,
        static_cast<double>(gr::max_grains)},

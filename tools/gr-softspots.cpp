@@ -100,7 +100,8 @@ gr::ToolSpec spec() {
                   "maximum stands out, and a K fixed from it would find no spot. So --prominence has no default; "
                   "--outliers counts those single grains instead."}},
                 gr::columns_section("Columns", "The soft spots, highest first:", gr::spot_columns()),
-                gr::columns_section("Columns of --map", "One row per node of the grid:", gr::map_columns())};
+                gr::columns_section("Columns of --map", "One row per node of the grid:", gr::map_columns()),
+                gr::record_checks_section()};
   t.examples = {{"gr-softspots --peak peak.tsv --map map.tsv sweep.h5 > spots.tsv",
                  "Soft spots at the resonance, and the map to draw."}};
   t.see_also = {"gr-drive(1)", "gr-fit(1)", "gr-record(5)"};

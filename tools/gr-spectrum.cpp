@@ -56,7 +56,8 @@ gr::ToolSpec spec() {
       gr::quiet_option(),
   };
   t.sections = {gr::columns_section("Columns", "One row per frequency, sorted by omega:", gr::transmission_columns()),
-                gr::columns_section("Columns with --full", "One row per bin and frequency:", gr::spectrum_columns())};
+                gr::columns_section("Columns with --full", "One row per bin and frequency:", gr::spectrum_columns()),
+                gr::record_checks_section()};
   t.examples = {{"gr-spectrum sweep.h5 > eta.tsv", "eta(omega) of one sweep."},
                 {"gr-spectrum part1.h5 part2.h5 -o eta.tsv", "A sweep split with gr-drive --independent."}};
   t.see_also = {"gr-drive(1)", "gr-fit(1)", "gr-record(5)"};

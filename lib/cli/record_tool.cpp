@@ -20,6 +20,19 @@ OptionSpec mix_option() {
           Bound::none};
 }
 
+ManSection record_checks_section() {
+  return {"Checks on read",
+          {"Every record is checked as it is read and refused (exit 1, one line naming the record and the fault) "
+           "unless it is what gr-drive(1) writes (gr-record(5)): its layout and counts; every dataset stored under "
+           "its Fletcher32 checksum (one rewritten without it, by h5py say, would let a flipped bit through); "
+           "every number finite, omega and dt positive; each frequency's time base the one its omega gives (dt x "
+           "steps_per_sample x samples_per_cycle = 2 pi / omega, and the samples at the middles of equal "
+           "intervals from start_time: a time base constant, reversed or of another omega is refused); contact "
+           "numbers and displacements not negative; no frequency twice in one record; and, for a checkpoint read "
+           "with --allow-incomplete, a content that still gives its content_digest. The state it holds is checked "
+           "as gr-state(5) says."}};
+}
+
 DriveRecord SweepRecords::read(const H5File& file) {
   DriveRecord r = record_of(file, args_.flag("allow-incomplete"));
   if (!r.complete && !args_.flag("quiet"))

@@ -13,6 +13,9 @@ namespace gr {
 
 OptionSpec allow_incomplete_option();
 OptionSpec mix_option();
+// The man page section of the checks every record passes as it is read
+// (io/record.cpp), for the tools that read records.
+ManSection record_checks_section();
 
 // The records of one sweep, read one file after another: each under the
 // rules of --allow-incomplete (the checkpoint of an interrupted sweep, when

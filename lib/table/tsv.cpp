@@ -247,6 +247,10 @@ const char* const table_format =
     "...'; then one line of column names (see COLUMNS), then one line of numbers per row. pandas "
     "(read_csv(f, sep=\"\\t\", comment=\"#\")), R (read.delim(f, comment.char=\"#\")), gnuplot (set "
     "datafile columnheaders; using \"omega\":\"eta\") and awk read the columns by name. Units: a0 length, t0 "
-    "time, m0 mass, f0 = m0 a0 / t0^2 force (see UNITS), rad, and 1 for a pure number or a count.";
+    "time, m0 mass, f0 = m0 a0 / t0^2 force (see UNITS), rad, and 1 for a pure number or a count. A table "
+    "read as input may not name a column twice (which one is meant could not be told) nor hold a NUL byte "
+    "(binary data, refused at once); a UTF-8 byte order mark before its first line is skipped. Its numbers are "
+    "read as C's strtod reads them, nan and inf included: a subnormal (1e-320) is a number, one beyond the "
+    "range of a double (1e400, or 1e-400, which would be 0) an error. Options read numbers the same way, finite ones only.";
 
 }  // namespace gr
