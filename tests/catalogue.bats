@@ -36,12 +36,17 @@ f.close()" "$1"
   fails 1 '^gr-ensemble: a.tsv: is given twice: one packing would count twice in the mean$' gr-ensemble --of omega0 --labels 1,2 a.tsv a.tsv
   fails 1 '^gr-ensemble: c.tsv: is the same table as a.tsv \(the same history and rows\): one packing would count twice in the mean$' \
     gr-ensemble --of omega0 a.tsv b.tsv c.tsv
+  ln -s a.tsv link.tsv
+  fails 1 '^gr-ensemble: link.tsv: names the same file as a.tsv: one packing would count twice in the mean$' gr-ensemble --of omega0 a.tsv link.tsv
+  # tables without a history (a count, a hand-made table) may repeat one another
+  printf 'p\tomega0\n0.005\t0.1\n' > h1.tsv; cp h1.tsv h2.tsv
+  gr-ensemble -q --of omega0 h1.tsv h2.tsv -o h.tsv
   fails 2 "^gr-ensemble: --labels: '1' is given twice \(tables 1 and 2\): each packing needs its own label$" gr-ensemble --of omega0 --labels 1,1 a.tsv b.tsv
   fails 2 "^gr-ensemble: --labels: '1.0' is given twice" gr-ensemble --of omega0 --labels 1,1.0 a.tsv b.tsv
   # two packings: their mean, from the tables as given
   gr-ensemble -q --of omega0 --summary a.tsv b.tsv -o s.tsv
   close_to "$(col s.tsv omega0_mean)" 0.2 1e-12
-  only_files a.tsv b.tsv c.tsv s.tsv
+  only_files a.tsv b.tsv c.tsv link.tsv h1.tsv h2.tsv h.tsv s.tsv
 }
 
 @test "gr-pack --import refuses what it would drop: a column it does not read, vx without vy, an atom the Velocities lack" {

@@ -103,7 +103,9 @@ gr::ToolSpec spec() {
        "Where the finished frequencies are kept while the sweep runs; default FILE.partial for -o FILE.",
        Bound::none, gr::FileRole::output},
       {"resume", 0, OptionKind::flag, "", "",
-       "Go on from the checkpoint of an interrupted run of the same command, if there is one.", Bound::none},
+       "Go on from the checkpoint of an interrupted run of the same command, if there is one; a checkpoint of "
+       "another sweep is set aside for it (see DESCRIPTION).",
+       Bound::none},
       {"trajectory", 0, OptionKind::text, "", "FILE",
        "Also write frames of the measured cycles to FILE (gr-trajectory(5)) and the XDMF sidecar that ParaView "
        "opens beside it (FILE with its extension replaced by .xdmf); see TRAJECTORY.",

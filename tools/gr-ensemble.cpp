@@ -35,9 +35,10 @@ gr::ToolSpec spec() {
       "counted out of `packings`; its row stays in the table, and standard error names it, one line each, "
       "even with -q. The standard error is the sample standard deviation (K - 1 in the denominator) over "
       "sqrt(K); with fewer than two packings it is nan.",
-      "Each table must be a packing of its own: one given twice (the same file, or a copy: the same history "
-      "and the same rows) is refused (exit 1), as is a label given twice (--labels 1,1 or 1,1.0; exit 2), since "
-      "either would count one packing twice in every mean.",
+      "Each table must be a packing of its own: a file given twice (by name or through a link) or a copy of "
+      "another (the same rows and the same history, which names the packing; tables without a history are not "
+      "compared) is refused (exit 1), as is a label given twice (--labels 1,1 or 1,1.0; exit 2), since either "
+      "would count one packing twice in every mean.",
       gr::table_format};
   t.options = {
       {"of", 0, OptionKind::text, "", "COLUMN", "The column to average over the packings. Required.", Bound::none},

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/byte_stream.hpp"
 #include "base/error.hpp"
 
 namespace gr {
@@ -119,8 +120,15 @@ void check_distinct(const std::vector<Member>& members) {
       if (first.label == second.label || (*end_a == '\0' && *end_b == '\0' && !first.label.empty() && la == lb))
         throw usage_error("--labels", "'" + second.label + "' is given twice (tables " + std::to_string(a + 1) + " and " +
                                           std::to_string(b + 1) + "): each packing needs its own label");
+      if (first.source == second.source || same_file(first.source, second.source))
+        throw data_error(second.source, first.source == second.source
+                                            ? std::string("is given twice: one packing would count twice in the mean")
+                                            : "names the same file as " + first.source +
+                                                  ": one packing would count twice in the mean");
+      // A copy: the same rows and the same history, which names the packing
+      // (a table without one, a hand-made one or a count, may repeat another's).
       const Table &ta = first.table, &tb = second.table;
-      if (ta.columns == tb.columns && ta.history == tb.history && ta.rows.size() == tb.rows.size()) {
+      if (!ta.history.empty() && ta.columns == tb.columns && ta.history == tb.history && ta.rows.size() == tb.rows.size()) {
         bool same = true;
         for (size_t r = 0; same && r < ta.rows.size(); ++r)
           for (size_t c = 0; same && c < ta.rows[r].size(); ++c) {
@@ -128,10 +136,8 @@ void check_distinct(const std::vector<Member>& members) {
             same = x == y || (std::isnan(x) && std::isnan(y));
           }
         if (same)
-          throw data_error(second.source, first.source == second.source
-                                              ? std::string("is given twice: one packing would count twice in the mean")
-                                              : "is the same table as " + first.source +
-                                                    " (the same history and rows): one packing would count twice in the mean");
+          throw data_error(second.source, "is the same table as " + first.source +
+                                              " (the same history and rows): one packing would count twice in the mean");
       }
     }
 }

@@ -35,9 +35,10 @@ struct Member {
 std::vector<Member> on_common_columns(const std::vector<Member>& members, const std::vector<std::string>& required);
 
 // Each member a packing of its own: usage_error for a label given twice
-// (compared as numbers, so 1 and 1.0 are one), data_error for a member
-// whose table is another's (the same history and rows: the same file twice,
-// or a copy), which would count one packing twice in every mean.
+// (compared as numbers, so 1 and 1.0 are one), data_error for a file given
+// twice (by name or through a link) or a copy of another member's table
+// (the same rows and the same, non-empty, history, which names the
+// packing), either of which would count one packing twice in every mean.
 void check_distinct(const std::vector<Member>& members);
 
 // The statistics of column `of` over the members, one per row (group).

@@ -47,6 +47,8 @@ inline void write_atomic(const std::string& path, const std::string& bytes, bool
 // Removes a file if it is there (a checkpoint once the run is complete).
 void remove_file(const std::string& path);
 bool file_exists(const std::string& path);
+// Whether two paths name one existing file (through links, ./, ..).
+bool same_file(const std::string& a, const std::string& b);
 
 // Whether stderr is a terminal (progress is shown only there).
 bool stderr_is_terminal();
