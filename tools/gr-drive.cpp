@@ -51,7 +51,8 @@ gr::ToolSpec spec() {
       "(default FILE.partial for -o FILE; none for standard output unless given), marked incomplete. SIGINT "
       "or SIGTERM end the sweep within a sample: the finished frequencies stay in the checkpoint and the tool "
       "exits 130 or 143. With --resume the same command goes on from the checkpoint, if there is one, and "
-      "writes the record an uninterrupted run would have written, the same bit for bit in every dataset. The "
+      "writes the record an uninterrupted run would have written, the same bit for bit in every dataset; without "
+      "--resume a run starts afresh, and its first checkpoint replaces one that is there. The "
       "checkpoint is removed once the record is written. No other tool reads a checkpoint unless told to "
       "(--allow-incomplete).",
       "A checkpoint carries a digest of its content (content_digest, gr-record(5)), which every reader of it "
