@@ -79,8 +79,9 @@ State pour(const PackSettings& ps, Progress& progress) {
   if (!(height <= reach && width <= reach))
     throw usage_error(packed_area <= reach * reach ? "--aspect" : "--ratio",
                       "grains of diameters 1 and " + message_number(d_large) + " need a box of area " +
-                          message_number(packed_area) + ", " + message_number(width) + " wide and " +
-                          message_number(height) + " high: more than " + message_number(max_extent_in_diameters) +
+                          message_number(packed_area) +
+                          (std::isfinite(packed_area) ? ", " + message_number(width) + " wide and " + message_number(height) + " high" : std::string()) +
+                          ": more than " + message_number(max_extent_in_diameters) +
                           " times the smallest diameter, where double precision cannot resolve their overlaps");
   // Grains pour against the right wall at x = 0; the left side stays open.
   s.walls = {-1e300, 0.0, 0.0};
