@@ -171,7 +171,7 @@ check:
 # (tests/fuzz/readers.cpp; bench/fuzz runs them), built with clang and the
 # sanitizers, and their seed corpora, made by the tools.
 FUZZ_READERS = state record table
-FUZZ_LIB = io/h5file base/byte_stream model/state io/state_io model/state_check io/record table/tsv
+FUZZ_LIB = io/h5file base/byte_stream model/state io/state_io model/state_check model/drive_record io/record table/tsv
 # (UBSan's vptr check is left out: with ASan, clang 14 then corrupted a
 # reference on the stack when an error was thrown after a failed HDF5 call,
 # in the fuzz builds only; neither sanitizer alone did.)
