@@ -9,6 +9,7 @@
 #include "base/error.hpp"
 #include "base/interrupt.hpp"
 #include "protocol/predicted_peak.hpp"
+#include "io/checkpoint.hpp"
 #include "io/record.hpp"
 #include "io/state_io.hpp"
 #include "io/trajectory.hpp"
@@ -50,9 +51,22 @@ gr::ToolSpec spec() {
       "(default FILE.partial for -o FILE; none for standard output unless given), marked incomplete. SIGINT "
       "or SIGTERM end the sweep within a sample: the finished frequencies stay in the checkpoint and the tool "
       "exits 130 or 143. With --resume the same command goes on from the checkpoint, if there is one, and "
-      "writes the record an uninterrupted run would have written, the same bit for bit in every dataset; a "
-      "checkpoint made with other settings or from another state is refused. The checkpoint is removed once "
-      "the record is written. No other tool reads a checkpoint unless told to (--allow-incomplete).",
+      "writes the record an uninterrupted run would have written, the same bit for bit in every dataset; without "
+      "--resume a run starts afresh, and its first checkpoint replaces one that is there. The "
+      "checkpoint is removed once the record is written. No other tool reads a checkpoint unless told to "
+      "(--allow-incomplete).",
+      "A checkpoint carries a digest of its content (content_digest, gr-record(5)), which every reader of it "
+      "checks: one changed after it was written, by a program that keeps HDF5's checksums valid (h5py: forces "
+      "scaled, a grain moved, the time changed), is refused (exit 1), and so is one without a digest (an older "
+      "gr-drive's). The digest is not a key's signature: it tells a changed or damaged checkpoint, not a forged "
+      "one whose digest was computed again. A checkpoint of another sweep under the same name (other settings or "
+      "another input state: a study rerun without the DRIVE_FLAGS or LOAD_FLAGS it was killed with) is neither "
+      "refused nor lost: --resume sets it aside as CHECKPOINT.KEY, KEY a digest of its settings and input state, "
+      "and says so on standard error (even with -q), and a later --resume of that sweep takes it back and goes "
+      "on from it. Before the sweep the tool makes and removes a temporary beside each output, so that a "
+      "missing or read-only directory is an error (exit 1) before the first step, not after the last; when the "
+      "record cannot be written at the end (a full disk), the message says how many frequencies the checkpoint "
+      "holds and that the same command with --resume goes on.",
       "The settings are checked against the state before the first step: frequencies given twice, a sweep "
       "that does not rise (or fall) throughout, a frequency more than 100 times the contact frequency 2 pi / T "
       "of the state's stiffest contact, a --dt above the stability limit T/pi, more than 1e11 steps at one "
@@ -90,7 +104,9 @@ gr::ToolSpec spec() {
        "Where the finished frequencies are kept while the sweep runs; default FILE.partial for -o FILE.",
        Bound::none, gr::FileRole::output},
       {"resume", 0, OptionKind::flag, "", "",
-       "Go on from the checkpoint of an interrupted run of the same command, if there is one.", Bound::none},
+       "Go on from the checkpoint of an interrupted run of the same command, if there is one; a checkpoint of "
+       "another sweep is set aside for it (see DESCRIPTION).",
+       Bound::none},
       {"trajectory", 0, OptionKind::text, "", "FILE",
        "Also write frames of the measured cycles to FILE (gr-trajectory(5)) and the XDMF sidecar that ParaView "
        "opens beside it (FILE with its extension replaced by .xdmf); see TRAJECTORY.",
@@ -272,19 +288,17 @@ int main(int argc, char** argv) {
     }
 
     gr::DriveRecord record = gr::start_record(loaded, ds);
-    if (args.flag("resume") && gr::file_exists(checkpoint)) {
-      gr::DriveRecord saved = gr::load_record(checkpoint, true);
-      const std::string why = gr::cannot_resume(saved, record);
-      if (!why.empty())
-        throw gr::data_error(checkpoint, "cannot be resumed by this run: " + why + "; remove it, or run without --resume");
-      record.sweep = std::move(saved.sweep);
-      record.state = std::move(saved.state);
-    }
+    if (args.flag("resume")) record = gr::resume_point(checkpoint, record, tool.name);
 
     gr::catch_interrupts();
     gr::Progress progress(tool.name, gr::progress_mode(args));
     auto keep = [&](const gr::DriveRecord& partial) {
-      if (!checkpoint.empty()) gr::write_atomic(checkpoint, gr::record_image(partial, gr::compression_of(args)), true);
+      if (checkpoint.empty()) return;
+      try {
+        gr::write_atomic(checkpoint, gr::record_image(partial, gr::compression_of(args)), true);
+      } catch (const gr::Error& e) {
+        throw gr::Error(e.code(), e.subject(), e.what() + gr::checkpoint_kept(checkpoint, partial.sweep.size() - 1));
+      }
     };
     try {
       gr::run_sweep(record, loaded, ds, progress, keep);
@@ -305,7 +319,13 @@ int main(int argc, char** argv) {
       files.push_back({trajectory, gr::trajectory_image(frames), true});
       files.push_back({gr::xdmf_path(trajectory), gr::xdmf_text(frames, trajectory), false});
     }
-    gr::write_outputs(files, checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
+    try {
+      gr::write_outputs(files, checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
+    } catch (const gr::Error& e) {
+      if (checkpoint.empty() || !gr::file_exists(checkpoint)) throw;
+      throw gr::Error(e.code(), e.subject(), e.what() + gr::checkpoint_kept(checkpoint, record.sweep.size()) +
+                                                 (trajectory.empty() ? "" : " (without --trajectory)"));
+    }
     if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), gr::sweep_summary(record, progress.elapsed()).c_str());
   });
 }

@@ -35,6 +35,10 @@ gr::ToolSpec spec() {
       "counted out of `packings`; its row stays in the table, and standard error names it, one line each, "
       "even with -q. The standard error is the sample standard deviation (K - 1 in the denominator) over "
       "sqrt(K); with fewer than two packings it is nan.",
+      "Each table must be a packing of its own: a file given twice (by name or through a link) or a copy of "
+      "another (the same rows and the same history, which names the packing; tables without a history are not "
+      "compared) is refused (exit 1), as is a label given twice (--labels 1,1 or 1,1.0; exit 2), since either "
+      "would count one packing twice in every mean.",
       gr::table_format};
   t.options = {
       {"of", 0, OptionKind::text, "", "COLUMN", "The column to average over the packings. Required.", Bound::none},
@@ -77,12 +81,13 @@ int main(int argc, char** argv) {
     if (inputs.empty()) throw gr::usage_error("", "no tables: give one per packing");
     std::vector<std::string> labels = args.has("labels") ? split_labels(args.text("labels")) : std::vector<std::string>{};
     if (args.has("labels") && labels.size() != inputs.size())
-      throw gr::usage_error("--labels", "gives " + std::to_string(labels.size()) + " labels for " +
-                                            std::to_string(inputs.size()) + " tables");
+      throw gr::usage_error("--labels", "gives " + std::to_string(labels.size()) + " label" + (labels.size() == 1 ? "" : "s") +
+                                            " for " + std::to_string(inputs.size()) + " table" + (inputs.size() == 1 ? "" : "s"));
     for (size_t k = labels.size(); k < inputs.size(); ++k) labels.push_back(std::to_string(k + 1));
 
     std::vector<gr::Member> members;
     for (size_t k = 0; k < inputs.size(); ++k) members.push_back({inputs[k], labels[k], gr::read_table(inputs[k], tool.name)});
+    gr::check_distinct(members);
     const std::string& of = args.text("of");
     const std::string by = args.has("by") ? args.text("by") : "";
     members = gr::on_common_columns(members, {of, by});
