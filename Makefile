@@ -220,7 +220,7 @@ mandir = $(PREFIX)/share/man
 completiondir = $(PREFIX)/share/bash-completion/completions
 sharedir = $(PREFIX)/share/gr-tools
 SHARE_DATA = $(wildcard pipelines/*.mk pipelines/*.gp) pipelines/tsv.awk
-SHARE_SCRIPTS = pipelines/tsv-awk pipelines/check-trends
+SHARE_SCRIPTS = pipelines/tsv-awk pipelines/check-trends pipelines/slurm-study
 MAN1 = $(wildcard man/*.1)
 MAN5 = $(wildcard man/*.5)
 .PHONY: install uninstall

@@ -15,6 +15,12 @@ load helpers
     cmp "$prefix/share/bash-completion/completions/$tool" "$ROOT/completions/$tool"
   done
   for page in gr-state gr-record; do [ -f "$prefix/share/man/man5/$page.5" ]; done
+  # the pipelines' scripts, slurm-study among them, runnable from there
+  for script in tsv-awk check-trends slurm-study; do
+    cmp "$prefix/share/gr-tools/pipelines/$script" "$ROOT/pipelines/$script"
+    [ -x "$prefix/share/gr-tools/pipelines/$script" ]
+  done
+  "$prefix/share/gr-tools/pipelines/slurm-study" --help | grep -q -- '--in-allocation'
   # man finds the installed pages, in both sections.
   [ "$(MANPATH="$prefix/share/man" man -w gr-drive)" = "$prefix/share/man/man1/gr-drive.1" ]
   [ "$(MANPATH="$prefix/share/man" man -w 5 gr-record)" = "$prefix/share/man/man5/gr-record.5" ]
