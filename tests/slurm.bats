@@ -237,12 +237,19 @@ same_tables() {
 @test "slurm-study: a batch job cut off at its time limit leaves checkpoints and no partial file; resubmitted, the chain finishes the study" {
   plain_pass_only "a study on a Slurm cluster this file starts: its tools are tested sanitized elsewhere"
   # One sweep that outlasts the first job's minute: Slurm ends a job past its
-  # limit within 30 s more, so the cut falls inside the sweep. 30 frequencies
-  # with a transient of 48000 cycles each: 2 minutes of one core of this
-  # machine, the first frequency 12 s (a checkpoint long before the cut,
-  # also when other work takes most of the core).
-  local count=30
-  local study=(-C "$ROOT" figure7 PRESET=tiny figure7_A=0.010 OMEGA_COUNT=$count DRIVE_FLAGS=--transient=48000)
+  # limit within 30 s more, so the cut falls inside the sweep. Its 30
+  # frequencies get a transient long enough for 150 s of CPU time on this
+  # machine (timed at a transient of 2000 cycles): well over 90 s of wall
+  # time also on idle cores (the CPU times of busy ones, which the timing
+  # may see, ran a fifth longer), the first frequency long before the cut.
+  local count=30 plan grid transient cpu
+  plan=$(make -n -B -C "$ROOT" figure7 PRESET=tiny figure7_A=0.010 OMEGA_COUNT=$count STUDY=out/plan | grep '^bin/gr-drive ')
+  grid=$(echo "$plan" | sed -n 's/.*--omega \([^ ]*\) .*/\1/p')
+  gr-pack -q -n 40 --seed 1 | gr-load -q -p 0.005 -o timing.h5
+  /usr/bin/time -o timing.txt -f '%U %S' gr-drive -q --transient 2000 -A 0.010 --omega "$grid" timing.h5 -o timing-sweep.h5
+  cpu=$(awk '{ print $1 + $2 }' timing.txt)
+  transient=$(awk -v c="$cpu" 'BEGIN { print int(2050 * 150 / c - 50) }')
+  local study=(-C "$ROOT" figure7 PRESET=tiny figure7_A=0.010 OMEGA_COUNT=$count DRIVE_FLAGS=--transient=$transient)
   local n
   n=$(simulations "${study[@]:2}" STUDY=out/plan)
   [ "$n" -eq 3 ]
@@ -323,7 +330,7 @@ same_tables() {
   [ "$done_steps" -eq "$n" ]
   local tables
   tables=$(same_tables local slurm)
-  echo "# sbatch: job $first (--time=1) TIMEOUT after $(job_seconds "$first") s, its sweep stopped by SIGTERM (exit 143) with $k of $count frequencies in its checkpoint; $finals files under final names, each the local run's" >&3
+  echo "# sbatch: a sweep of $count frequencies, a transient of $transient cycles each (2000 took $cpu s of CPU); job $first (--time=1) TIMEOUT after $(job_seconds "$first") s, its sweep stopped by SIGTERM (exit 143) with $k of $count frequencies in its checkpoint; $finals files under final names, each the local run's" >&3
   echo "# resubmitted: job ${later[0]} resumed the sweep at frequency $((k + 1)) and COMPLETED in $(job_seconds "${later[0]}") s; job ${later[1]} found nothing to do; $n simulations, $done_steps completed Slurm steps; $tables tables identical to a local run" >&3
 }
 
