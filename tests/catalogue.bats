@@ -233,8 +233,14 @@ interrupted_sweep() {  # OUT [gr-drive options]
 
 @test "inputs that would fill memory are refused before they do: a million frequencies, /dev/zero, a box 1e308 wide" {
   small_state
-  # at most 2 GB of address space: anything that allocated by the size it was given would run out (exit 3)
-  limited() { (ulimit -v 2000000; "$@"); }
+  # at most 2 GB of address space: anything that allocated by the size it was given would run out (exit 3).
+  # AddressSanitizer reserves terabytes of shadow at start, so a sanitized build gets the same bound from its
+  # allocator instead: no allocation above 2 GB, refused as std::bad_alloc would be
+  if [[ ${GR_MAKEFLAGS:-} == *SANITIZE=1* ]]; then
+    limited() { ASAN_OPTIONS="${ASAN_OPTIONS:-}:allocator_may_return_null=1:max_allocation_size_mb=2000" "$@"; }
+  else
+    limited() { (ulimit -v 2000000; "$@"); }
+  fi
   fails 2 '^gr-drive: --omega: 1000000000 frequencies, more than a record may hold \(100000\)$' limited gr-drive --omega 0.1:0.2:1000000000 s.h5 -o big.h5
   fails 1 '^gr-fit: /dev/zero: byte 0 is NUL: binary data, not text$' limited gr-fit --peak /dev/zero
   fails 1 '^gr-load: /dev/zero: not an HDF5 file$' limited gr-load /dev/zero -o l.h5
