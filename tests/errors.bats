@@ -19,6 +19,25 @@ load helpers
   only_files in.h5
 }
 
+@test "an unknown option: every tool names its nearest options (a typo, an abbreviation), none where nothing is near" {
+  for tool in gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots gr-modes gr-ensemble gr-export; do
+    # each long option of the tool's --help, its middle two letters swapped, then cut to its first 4 letters
+    for name in $("$tool" --help | grep -o '^  \(-., \)\?--[a-z][a-z-]*' | grep -o -- '--[a-z-]*' | sed 's/^--//'); do
+      [ ${#name} -ge 5 ] || continue
+      k=$(( ${#name} / 2 - 1 ))
+      typo="${name:0:k}${name:k+1:1}${name:k:1}${name:k+2}"
+      [ "$typo" != "$name" ] || continue
+      run "$tool" "--$typo" 1
+      [ "$status" -eq 2 ] && [[ "$output" == *"unrecognised option '--$typo'; did you mean "*"--$name"*"? (see --help)" ]] ||
+        { echo "$tool --$typo: $output" >&2; false; }
+    done
+  done
+  fails 2 "^gr-drive: unrecognised option '--amp'; did you mean --amplitude\? \(see --help\)$" gr-drive --amp 0.01
+  fails 2 "^gr-drive: unrecognised option '--trajectry=t.h5'; did you mean --trajectory\? \(see --help\)$" gr-drive --trajectry=t.h5
+  fails 2 "^gr-drive: unrecognised option '--zzzzzz' \(see --help\)$" gr-drive --zzzzzz
+  [ -z "$(ls -A)" ]
+}
+
 @test "an input that is not HDF5, empty, truncated: exit 1, no output" {
   gr-pack -q -n 20 -o good.h5
   echo "hello" > text.h5

@@ -123,6 +123,17 @@ print(pid, flush=True); time.sleep(60)' > zombie.pid &
   only_files s.h5 down.h5
 }
 
+@test "gr-drive refuses an unloaded packing before any step: exit 1, gr-load named, no output" {
+  gr-pack -q -n 40 --seed 3 -o packed.h5
+  fails 1 '^gr-drive: packed.h5: the piston carries no static load \(p = 0\), as in the unloaded packing gr-pack writes: .*load the packing first \(gr-load -p P, then gr-drive\)$' \
+    gr-drive --omega 0.05:0.1:20 --cycles 1000 packed.h5 -o r.h5
+  fails 1 '^gr-drive: standard input: the piston carries no static load' gr-drive --omega auto -o r.h5 < packed.h5
+  # so is p = 0 with the preparation's gravity: nothing presses the piston down
+  gr-load -q -p 0 --gravity on packed.h5 -o zero.h5
+  fails 1 '^gr-drive: zero.h5: the piston carries no static load' gr-drive --omega 0.05 zero.h5 -o r.h5
+  only_files packed.h5 zero.h5
+}
+
 @test "states checked on read: NaN or negative constants, infinite sizes, coincident grains, a NaN version" {
   gr-pack -q -n 30 --seed 2 -o p.h5
   gr-probe damage p.h5 g-nan.h5 attr /hertz_g nan
@@ -268,18 +279,23 @@ interrupt_sweep() {  # SIGNAL
   only_files s.h5 sweep.h5 resumed.h5 diff.txt
 }
 
-@test "an interrupted sweep says in one line what it kept and how to go on" {
+@test "an interrupted sweep says in one line what it kept and how to go on; a log's progress ends with it, no 'done'" {
   gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 > s.h5
-  gr-drive --omega 0.4,0.0003 --cycles 3 --transient 1 s.h5 -o sweep.h5 2> err.txt &
-  pid=$!
-  for _ in $(seq 1 600); do [ -e sweep.h5.partial ] && break; sleep 0.02; done
-  kill -INT "$pid"
-  status=0
-  wait "$pid" || status=$?
-  [ "$status" -eq 130 ]
-  [ "$(grep -c . err.txt)" -eq 1 ]
-  grep -q '^gr-drive: interrupted by SIGINT: during omega = 0.0003: 1 of 2 frequencies finished and kept in sweep.h5.partial; the same command with --resume goes on$' err.txt ||
-    { cat err.txt >&2; false; }
+  for progress in auto always; do
+    rm -f sweep.h5.partial
+    gr-drive --progress $progress --omega 0.4,0.0003 --cycles 3 --transient 1 s.h5 -o sweep.h5 2> err.txt &
+    pid=$!
+    for _ in $(seq 1 600); do [ -e sweep.h5.partial ] && break; sleep 0.02; done
+    kill -INT "$pid"
+    status=0
+    wait "$pid" || status=$?
+    [ "$status" -eq 130 ]
+    # auto, to a file: that line alone; always: the progress lines, then that line
+    [ $progress = always ] || [ "$(grep -c . err.txt)" -eq 1 ]
+    ! grep -q 'done in' err.txt
+    tail -1 err.txt | grep -q '^gr-drive: interrupted by SIGINT: during omega = 0.0003: 1 of 2 frequencies finished and kept in sweep.h5.partial; the same command with --resume goes on$' ||
+      { cat err.txt >&2; false; }
+  done
 }
 
 # The data rows of the tables of a study (histories name the directory).

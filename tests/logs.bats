@@ -30,6 +30,14 @@ setup() {
   tail -1 log.txt | grep "^gr-drive: 3 frequencies, omega 0.1 to 0.3, compress, A = 0.025; 2 + 4 cycles each, $steps steps in [0-9.]* s$"
 }
 
+@test "a falling sweep's summary says its frequencies in the order swept" {
+  gr-drive --omega 0.3,0.2,0.1 --cycles 2 --transient 1 loaded.h5 -o down.h5 2> down.txt
+  grep -q '^gr-drive: 3 frequencies, omega 0.3 to 0.1, falling, compress, A = 0.025; 1 + 2 cycles each, ' down.txt ||
+    { cat down.txt >&2; false; }
+  gr-drive --omega 0.1:0.3:3 --cycles 2 --transient 1 loaded.h5 -o up.h5 2> up.txt
+  grep -q '^gr-drive: 3 frequencies, omega 0.1 to 0.3, compress, ' up.txt
+}
+
 @test "--progress always: gr-load one line per increment, gr-pack one per stage" {
   gr-load --progress always --increments 4 packed.h5 -o l.h5 2> load.txt
   [ "$(grep -c '^gr-load: load [1-4]/4: ' load.txt)" -eq 4 ]

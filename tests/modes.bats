@@ -330,6 +330,20 @@ chain_truth() {
   only_files l.h5 two.tsv two.h5 two-l.h5
 }
 
+@test "gr-modes --response --omega auto:N: the window gr-drive --omega auto:N sweeps, at the same frequencies" {
+  gr-pack -q -n 20 --seed 1 | gr-load -q -p 0.005 > l.h5
+  gr-modes -q --response --omega auto:7 l.h5 -o lin.tsv
+  gr-drive -q --omega auto:7 --cycles 1 --transient 0 --samples 8 l.h5 -o r.h5
+  grid=$(h5dump -a /history r.h5 | grep -o '\[omega auto:7 = [^]]*\]')
+  [ -n "$grid" ]
+  grep -qF "$grid" lin.tsv
+  [ "$(rows lin.tsv)" -eq 7 ]
+  paste <(column lin.tsv omega) <(h5dump -m %.17g -d /sweep/omega r.h5 | awk '/DATA \{/ { d = 1; next } d && /\}/ { exit } d { sub(/.*\): /, ""); sub(/,$/, ""); print }') |
+    awk '{ d = $1 - $2; if (d * d > 1e-22 * $2 * $2) exit 1; n++ } END { exit n != 7 }'
+  fails 2 "^gr-modes: --omega: expected auto or auto:N, N from 1 to 100000, got 'auto:0'\$" gr-modes --response --omega auto:0 l.h5 -o x.tsv
+  [ ! -e x.tsv ]
+}
+
 # Which state a shear prediction linearises: the first shear cycles, even at
 # A = 1e-5, open weak contacts that the loading left (60 grains, seed 1: 98 + 24
 # contacts -> 96 + 23) and the piston slides; linearised about the state

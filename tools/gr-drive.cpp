@@ -56,7 +56,9 @@ gr::ToolSpec spec() {
       "The settings are checked against the state before the first step: frequencies given twice, a sweep "
       "that does not rise (or fall) throughout, a frequency more than 100 times the contact frequency 2 pi / T "
       "of the state's stiffest contact, a --dt above the stability limit T/pi, more than 1e11 steps at one "
-      "frequency, or positions that would need more than 8 GB are refused (exit 2). A compressional drive "
+      "frequency, or positions that would need more than 8 GB are refused (exit 2); so is, as bad data (exit 1), a "
+      "state whose piston carries no static load (p = 0), as the unloaded packing gr-pack writes: nothing would "
+      "hold the piston to the grains; load it with gr-load(1) first. A compressional drive "
       "force A/10 above the static load p lifts the piston off the packing for part of each cycle: the tool "
       "says so on standard error. A run that becomes unstable (a value not finite, a grain out of the box) or "
       "whose piston loses the packing (no force on it over the measured cycles) stops with a message naming "
@@ -245,6 +247,7 @@ int main(int argc, char** argv) {
     const bool quiet = args.flag("quiet");
 
     gr::State loaded = gr::load_state(args.input());
+    gr::check_drivable(loaded, args.input() == "-" ? "standard input" : args.input());
     std::string history = gr::history_line(tool, args);
     if (auto_count > 0) {
       const gr::AutoSweep a = gr::auto_sweep(loaded, ds.shear, auto_count, args.input());
@@ -290,7 +293,7 @@ int main(int argc, char** argv) {
       gr::run_sweep(record, loaded, ds, progress, keep);
     } catch (const gr::Error& e) {
       if (!gr::interrupt_signal()) throw;
-      progress.finish();
+      progress.abandon();
       const std::string kept = std::to_string(record.sweep.size()) + " of " + std::to_string(ds.omegas.size()) +
                                " frequencies finished";
       throw gr::Error(e.code(), "", e.what() + (": " + kept) +

@@ -14,6 +14,7 @@
 #include "linear/response.hpp"
 #include "analysis/spectrum.hpp"
 #include "io/state_io.hpp"
+#include "protocol/predicted_peak.hpp"
 #include "cli/tool.hpp"
 #include "table/tsv.hpp"
 
@@ -53,7 +54,9 @@ gr::ToolSpec spec() {
       {"response", 0, OptionKind::flag, "", "", "Write the linear response eta(omega) instead of the modes.",
        Bound::none},
       {"omega", 0, OptionKind::text, "", "LIST",
-       "With --response: the frequencies, as gr-drive's: w1,w2,... or START:STOP:COUNT[:log]. Required there.",
+       "With --response: the frequencies, as gr-drive's: w1,w2,... or START:STOP:COUNT[:log], or auto[:N], the "
+       "window gr-drive --omega auto sweeps: N (default 31) evenly spaced from 0.4 to 1.6 times the omega_0 this "
+       "response predicts (gr-drive(1), AUTOMATIC WINDOW), the grid at the end of the history line. Required there.",
        Bound::none},
       {"amplitude", 'A', OptionKind::real, "0.025", "A",
        "With --response: the drive amplitude (force A/10). It scales S_t and S_b, not eta.", Bound::non_negative},
@@ -188,10 +191,12 @@ int main(int argc, char** argv) {
     if (mode != "compress" && mode != "shear") throw gr::usage_error("--mode", "must be compress or shear, got '" + mode + "'");
     const bool response = args.flag("response");
     std::vector<double> omegas;
+    long auto_count = 0;
     if (response) {
       if (!args.has("omega")) throw gr::usage_error("--omega", "is required with --response");
       try {
-        omegas = gr::parse_frequencies(args.text("omega"));
+        auto_count = gr::parse_auto_count(args.text("omega"));
+        if (auto_count == 0) omegas = gr::parse_frequencies(args.text("omega"));
       } catch (const std::invalid_argument& e) {
         throw gr::usage_error("--omega", e.what());
       }
@@ -208,6 +213,12 @@ int main(int argc, char** argv) {
     gr::State s = gr::load_state(args.input());
     s.history.push_back(gr::history_line(tool, args));
     if (args.real("piston-mass") > 0) s.piston.mass = args.real("piston-mass");
+    if (auto_count > 0) {
+      const gr::AutoSweep a = gr::auto_sweep(s, mode == "shear", auto_count, args.input() == "-" ? "standard input" : args.input());
+      omegas = a.omegas;
+      s.history.back() += " " + a.history_note();
+      if (!args.flag("quiet")) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), a.summary().c_str());
+    }
     const gr::Linearised L = gr::linearise(s, mode == "shear");
 
     if (response) {

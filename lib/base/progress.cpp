@@ -30,14 +30,20 @@ void Progress::update(double fraction, const std::string& what) {
   }
   if (now - last_ < std::chrono::milliseconds(200) && fraction < 1.0) return;
   last_ = now;
+  shown_ = true;
   std::fprintf(stderr, "\r%s: %-28s %5.1f%%  elapsed %6.0fs  left ~%6.0fs ", tool_.c_str(), what.c_str(),
                100.0 * fraction, elapsed, left);
   std::fflush(stderr);
 }
 
 void Progress::finish() {
-  if (mode_ == ProgressMode::terminal) std::fprintf(stderr, "\r\033[K");
+  abandon();
   if (mode_ == ProgressMode::lines) std::fprintf(stderr, "%s: done in %.0f s\n", tool_.c_str(), elapsed());
+}
+
+void Progress::abandon() {
+  if (shown_) std::fprintf(stderr, "\r\033[K");
+  shown_ = false;
 }
 
 }  // namespace gr

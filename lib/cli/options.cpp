@@ -128,6 +128,49 @@ void check_value(const std::string& tool, const OptionSpec& o, const std::string
   (void)tool;
 }
 
+// Edits (insertions, deletions, substitutions, swaps of neighbours) that
+// take a to b: how far a mistyped option is from a real one.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// The tool's options an unknown one was probably meant to be: those it
+// begins (an abbreviation, which the parser does not guess), or else the
+// nearest by edits, within a third of the name's length (at least one).
+std::vector<std::string> near_options(const ToolSpec& tool, std::string given) {
+  given = given.substr(0, given.find('='));
+  while (!given.empty() && given[0] == '-') given.erase(0, 1);
+  std::vector<std::string> found;
+  if (given.empty()) return found;
+  for (const OptionSpec* o : all_options(tool))
+    if (o->name.compare(0, given.size(), given) == 0) found.push_back("--" + o->name);
+  if (!found.empty()) return found;
+  size_t best = std::max<size_t>(1, given.size() / 3);
+  for (const OptionSpec* o : all_options(tool)) {
+    const size_t d = edit_distance(given, o->name);
+    if (d < best) found.clear(), best = d;
+    if (d == best) found.push_back("--" + o->name);
+  }
+  return found;
+}
+
+// "; did you mean --omega?" (or "--a or --b"), or "" when nothing is near.
+std::string did_you_mean(const ToolSpec& tool, const std::string& given) {
+  const std::vector<std::string> near = near_options(tool, given);
+  if (near.empty() || near.size() > 3) return "";
+  std::string s = "; did you mean ";
+  for (size_t i = 0; i < near.size(); ++i) s += (i == 0 ? "" : i + 1 == near.size() ? " or " : ", ") + near[i];
+  return s + "?";
+}
+
 }  // namespace
 
 OptionSpec output_option(const std::string& what) {
@@ -243,6 +286,8 @@ Args parse_args(const ToolSpec& tool, int argc, char** argv) {
     auto style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
     po::store(po::command_line_parser(argc, argv).options(desc).positional(positional).style(style).run(),
               vm);
+  } catch (const po::unknown_option& e) {
+    throw usage_error("", std::string(e.what()) + did_you_mean(tool, e.get_option_name()) + " (see --help)");
   } catch (const po::error& e) {
     throw usage_error("", std::string(e.what()) + " (see --help)");
   }

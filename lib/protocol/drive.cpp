@@ -167,6 +167,13 @@ long steps_per_sample(double omega, const DriveSettings& ds, double dt_max) {
   return static_cast<long>(k);
 }
 
+void check_drivable(const State& loaded, const std::string& source) {
+  if (loaded.piston.static_load == 0)
+    throw data_error(source, "the piston carries no static load (p = 0), as in the unloaded packing gr-pack "
+                             "writes: nothing holds it to the grains, and the drive would push it away from them; "
+                             "load the packing first (gr-load -p P, then gr-drive)");
+}
+
 void check_settings(const DriveSettings& ds, const State& loaded) {
   const std::vector<double>& w = ds.omegas;
   if (w.size() > static_cast<size_t>(max_frequencies))
@@ -265,16 +272,16 @@ DriveRecord sweep(const State& loaded, const DriveSettings& ds, Progress& progre
 }
 
 std::string sweep_summary(const DriveRecord& r, double seconds) {
-  double steps = 0, lo = 0, hi = 0;
-  for (const auto& f : r.sweep) {
+  double steps = 0;
+  for (const auto& f : r.sweep)
     steps += static_cast<double>((r.transient + r.cycles) * r.samples_per_cycle * f.steps_per_sample);
-    lo = lo == 0 ? f.omega : std::min(lo, f.omega);
-    hi = std::max(hi, f.omega);
-  }
+  // In the order swept, first to last: a falling sweep reads "0.06 to 0.03, falling".
+  const double first = r.sweep.empty() ? 0.0 : r.sweep.front().omega, last = r.sweep.empty() ? 0.0 : r.sweep.back().omega;
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "%zu frequencies, omega %.5g to %.5g, %s, A = %.4g; %ld + %ld cycles each, %.4g steps in %.1f s",
-                r.sweep.size(), lo, hi, r.mode.c_str(), r.amplitude, r.transient, r.cycles, steps, seconds);
+                "%zu frequencies, omega %.5g to %.5g%s, %s, A = %.4g; %ld + %ld cycles each, %.4g steps in %.1f s",
+                r.sweep.size(), first, last, last < first ? ", falling" : "", r.mode.c_str(), r.amplitude, r.transient,
+                r.cycles, steps, seconds);
   return buf;
 }
 

@@ -39,6 +39,12 @@ struct DriveSettings {
 // run too long or too large to hold (usage_error naming the option).
 void check_settings(const DriveSettings& settings, const State& loaded);
 
+// Refuses a state the drive cannot load: no static load on the piston (the
+// unloaded packing gr-pack writes), so that nothing holds the piston to the
+// grains and the drive pushes it away (data_error naming source, with what
+// to run first: gr-load).
+void check_drivable(const State& loaded, const std::string& source);
+
 // The record of a sweep of loaded that has measured nothing yet.
 DriveRecord start_record(const State& loaded, const DriveSettings& settings);
 
