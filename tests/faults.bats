@@ -34,8 +34,6 @@ same_record() {
   gr-pack -q -n 20 -o good.h5
   fails 2 '^gr-pack: /dev/full: is a device: an output replaces only regular files' gr-pack -q -n 20 -o /dev/full
   [ -c /dev/full ]
-  fails 2 '^gr-load: /dev/null: is a device' gr-load -q good.h5 -o /dev/null
-  [ -c /dev/null ]
   mkfifo fifo
   fails 2 '^gr-pack: fifo: is a FIFO' gr-pack -q -n 20 -o fifo
   [ -p fifo ]
@@ -50,6 +48,24 @@ same_record() {
   gr-load -q good.h5 -o deep.h5
   [ -L deep.h5 ] && [ -f d/inner.h5 ]
   only_files good.h5 fifo d link.h5 target.h5 deep.h5
+}
+
+@test "outputs: the null device takes any output and discards it; nothing appears beside it" {
+  gr-pack -q -n 20 -o good.h5
+  gr-load -q -p 0.005 good.h5 -o loaded.h5
+  before=$(ls -l --time-style=+ /dev/null)
+  gr-load -q good.h5 -o /dev/null --report /dev/null
+  # a sweep runs to the end (its summary), its checkpoint and its trajectory's sidecar discarded too
+  gr-drive --omega 0.1,0.2 --cycles 2 --transient 1 loaded.h5 -o /dev/null --trajectory /dev/null 2> err.txt
+  grep -q '^gr-drive: 2 frequencies, omega 0.1 to 0.2, ' err.txt
+  ln -s /dev/null sink
+  gr-pack -q -n 20 -o sink
+  [ -L sink ] && [ -c /dev/null ]
+  [ "$(ls -l --time-style=+ /dev/null)" = "$before" ]
+  [ "$(ls -d /dev/null* /dev/.null* 2> /dev/null)" = /dev/null ]
+  # nothing to go on from there
+  fails 2 '^gr-drive: --resume: needs a checkpoint to go on from' gr-drive --resume --omega 0.1 loaded.h5 -o /dev/null
+  only_files good.h5 loaded.h5 err.txt sink
 }
 
 @test "outputs: two outputs of one run may not name one file, nor an output an input" {

@@ -47,7 +47,7 @@ gr::ToolSpec spec() {
       "The piston moves in y (and in x when shearing) under the static load, the drive and the grains. "
       "Gravity is the state's (gr-load removes it by default). The record appears under its name only when "
       "the sweep is complete. After each frequency the record so far goes to a checkpoint, CHECKPOINT "
-      "(default FILE.partial for -o FILE; none for standard output unless given), marked incomplete. SIGINT "
+      "(default FILE.partial for -o FILE; none for standard output or /dev/null unless given), marked incomplete. SIGINT "
       "or SIGTERM end the sweep within a sample: the finished frequencies stay in the checkpoint and the tool "
       "exits 130 or 143. With --resume the same command goes on from the checkpoint, if there is one, and "
       "writes the record an uninterrupted run would have written, the same bit for bit in every dataset; a "
@@ -231,8 +231,10 @@ int main(int argc, char** argv) {
     ds.dt = args.real("dt");
     ds.steps_per_sample = args.integer("steps-per-sample");
     const std::string output = args.text("output");
-    const std::string checkpoint =
-        args.has("checkpoint") ? args.text("checkpoint") : output == "-" ? "" : output + ".partial";
+    // None for standard output, and none kept on the null device.
+    std::string checkpoint =
+        args.has("checkpoint") ? args.text("checkpoint") : output == "-" || gr::is_null_device(output) ? "" : output + ".partial";
+    if (gr::is_null_device(checkpoint)) checkpoint.clear();
     if (args.flag("resume") && checkpoint.empty())
       throw gr::usage_error("--resume", "needs a checkpoint to go on from: give -o FILE or --checkpoint");
     const std::string trajectory = args.has("trajectory") ? args.text("trajectory") : "";
@@ -241,7 +243,9 @@ int main(int argc, char** argv) {
       throw gr::usage_error("--trajectory", "does not combine with --resume: a checkpoint keeps no frames");
     if (args.given("every") && trajectory.empty()) throw gr::usage_error("--every", "needs --trajectory");
     std::vector<std::string> outputs = {output};
-    for (const std::string& o : {checkpoint, trajectory, trajectory.empty() ? "" : gr::xdmf_path(trajectory)})
+    // A trajectory discarded discards its sidecar too.
+    const std::string sidecar = trajectory.empty() ? "" : gr::is_null_device(trajectory) ? trajectory : gr::xdmf_path(trajectory);
+    for (const std::string& o : {checkpoint, trajectory, sidecar})
       if (!o.empty()) outputs.push_back(o);
     gr::check_outputs(outputs, args.input_files());
     const bool quiet = args.flag("quiet");
@@ -306,7 +310,7 @@ int main(int argc, char** argv) {
     std::vector<gr::OutputFile> files = {{output, gr::record_image(record, gr::compression_of(args)), true}};
     if (!trajectory.empty()) {
       files.push_back({trajectory, gr::trajectory_image(frames), true});
-      files.push_back({gr::xdmf_path(trajectory), gr::xdmf_text(frames, trajectory), false});
+      files.push_back({sidecar, gr::xdmf_text(frames, trajectory), false});
     }
     gr::write_outputs(files, checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
     if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), gr::sweep_summary(record, progress.elapsed()).c_str());

@@ -118,10 +118,10 @@ const char* kind_of(mode_t mode) {
   return "not a regular file";
 }
 
-// Refuses an existing target that is not a regular file.
+// Refuses an existing target that is not a regular file, but the null device.
 void check_replaceable(const std::string& path, const std::string& target) {
   struct stat st;
-  if (stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+  if (stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !is_null_device(target))
     throw usage_error(path, std::string("is ") + kind_of(st.st_mode) +
                                 ": an output replaces only regular files (- is standard output)");
 }
@@ -227,6 +227,7 @@ void check_outputs(const std::vector<std::string>& outputs, const std::vector<st
       continue;
     }
     if (out.empty()) throw usage_error("", "an output file name is empty");
+    if (is_null_device(out)) continue;
     const std::string target = write_target(out);
     check_replaceable(out, target);
     FileId id;
@@ -247,7 +248,7 @@ void write_outputs(const std::vector<OutputFile>& files, const std::vector<std::
   std::vector<std::string> targets, temporaries;
   try {
     for (const auto& f : files) {
-      if (f.path == "-") continue;
+      if (f.path == "-" || is_null_device(f.path)) continue;
       targets.push_back(write_target(f.path));
       check_replaceable(f.path, targets.back());
       temporaries.push_back(write_temporary(f, targets.back()));
@@ -270,7 +271,14 @@ void write_outputs(const std::vector<OutputFile>& files, const std::vector<std::
 }
 
 void remove_file(const std::string& path) {
+  if (is_null_device(path)) return;
   if (::unlink(path.c_str()) != 0 && errno != ENOENT) throw data_error(path, "cannot remove: " + errno_text());
+}
+
+bool is_null_device(const std::string& path) {
+  struct stat st, null;
+  return path != "-" && stat(path.c_str(), &st) == 0 && S_ISCHR(st.st_mode) && stat("/dev/null", &null) == 0 &&
+         S_ISCHR(null.st_mode) && st.st_rdev == null.st_rdev;
 }
 
 bool file_exists(const std::string& path) {

@@ -18,15 +18,24 @@ struct OutputFile {
 };
 
 // Checks, before a run, that its outputs can go where they are meant to:
-// each is "-", a new file, or an existing regular file (a symlink is written
-// through to its target); no two name the same file, standard output
-// included, and none names an input. Removes the temporaries that killed
+// each is "-", a new file, an existing regular file (a symlink is written
+// through to its target), or the null device; no two name the same file,
+// standard output included, and none names an input (the null device
+// excepted: it holds nothing to clash). Removes the temporaries that killed
 // runs of the same targets left behind. Throws usage_error naming the path.
 void check_outputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
 
+// Whether path names the null device (/dev/null, or a link or another node
+// of the same device): an output there is discarded, not written, and
+// replaces nothing (doc/design.md, section 3, says why it alone of the
+// devices is taken). Outputs derived from it (a checkpoint, a sidecar) go
+// there too.
+bool is_null_device(const std::string& path);
+
 // Writes every file under a temporary name in its target's directory
 // (synced to disk), then standard output, then renames the temporaries into
-// place: when anything fails before the renames, no output appears. Then
+// place: when anything fails before the renames, no output appears (one to
+// the null device is dropped: what it asks for). Then
 // removes the files of then_remove (a checkpoint the outputs replace), at
 // once, before the directories are synced: a kill between the two leaves
 // both only for that instant.

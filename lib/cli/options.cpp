@@ -44,7 +44,7 @@ const char* exit_text =
     "0 on success; 1 when an input cannot be read or is not what it should be "
     "(damaged, not finite, out of range), or the output cannot be written; 2 for a "
     "usage error (unknown, repeated or malformed option, value out of range, an "
-    "output that is a device, a directory, an input or another output); 3 when the "
+    "output that is a device other than /dev/null, a directory, an input or another output); 3 when the "
     "simulation itself fails (no convergence, an unstable run); 130 or 143 when "
     "SIGINT or SIGTERM ended the run (gr-drive keeps the frequencies it finished "
     "in its checkpoint). On any error a single line naming the tool, the input and "
@@ -177,7 +177,8 @@ OptionSpec output_option(const std::string& what) {
   return {"output", 'o', OptionKind::text, "-", "FILE",
           "Write " + what + " to FILE; - is standard output. The file appears only when "
           "complete (written under a temporary name, then renamed); an existing FILE must be a regular file "
-          "(or a symlink to one, written through) and may not be an input.",
+          "(or a symlink to one, written through) and may not be an input. /dev/null discards it (a run timed, "
+          "its output not kept).",
           Bound::none, FileRole::output};
 }
 
