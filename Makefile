@@ -53,14 +53,16 @@ LIB_OBJ = $(patsubst lib/%.cpp,$(BUILD)/lib/%.o,$(wildcard lib/*/*.cpp))
 PROBE = $(BUILD)/tests/gr-probe
 DEPS_OK = build/.deps-ok
 
-.PHONY: all deps test check fuzz man completion demo clean
+.PHONY: all deps test check fuzz man completion demo clean help
 .DELETE_ON_ERROR:
 # A pipe in a recipe fails when any of its commands does.
 SHELL = /bin/bash
 .SHELLFLAGS = -o pipefail -c
 .SECONDARY:
 
-all: $(BINS)
+# The tools, and gr-probe, the tests' helper: a bats file then runs on a
+# plain make.
+all: $(BINS) $(PROBE)
 
 # Installs what is missing (as root, on Debian); quick when nothing is.
 deps:
@@ -223,13 +225,15 @@ SHARE_DATA = $(wildcard pipelines/*.mk pipelines/*.gp) pipelines/tsv.awk
 SHARE_SCRIPTS = pipelines/tsv-awk pipelines/check-trends
 MAN1 = $(wildcard man/*.1)
 MAN5 = $(wildcard man/*.5)
+MAN7 = $(wildcard man/*.7)
 .PHONY: install uninstall
 install: $(BINS)
-	install -d $(DESTDIR)$(bindir) $(DESTDIR)$(mandir)/man1 $(DESTDIR)$(mandir)/man5 $(DESTDIR)$(completiondir) \
+	install -d $(DESTDIR)$(bindir) $(DESTDIR)$(mandir)/man1 $(DESTDIR)$(mandir)/man5 $(DESTDIR)$(mandir)/man7 $(DESTDIR)$(completiondir) \
 	  $(DESTDIR)$(sharedir)/pipelines $(DESTDIR)$(sharedir)/examples
 	install -m 755 $(BINS) $(DESTDIR)$(bindir)
 	install -m 644 $(MAN1) $(DESTDIR)$(mandir)/man1
 	install -m 644 $(MAN5) $(DESTDIR)$(mandir)/man5
+	install -m 644 $(MAN7) $(DESTDIR)$(mandir)/man7
 	install -m 644 $(TOOLS:%=completions/%) $(DESTDIR)$(completiondir)
 	install -m 644 $(SHARE_DATA) $(DESTDIR)$(sharedir)/pipelines
 	install -m 755 $(SHARE_SCRIPTS) $(DESTDIR)$(sharedir)/pipelines
@@ -239,8 +243,22 @@ install: $(BINS)
 
 uninstall:
 	rm -f $(TOOLS:%=$(DESTDIR)$(bindir)/%) $(MAN1:man/%=$(DESTDIR)$(mandir)/man1/%) \
-	  $(MAN5:man/%=$(DESTDIR)$(mandir)/man5/%) $(TOOLS:%=$(DESTDIR)$(completiondir)/%)
+	  $(MAN5:man/%=$(DESTDIR)$(mandir)/man5/%) $(MAN7:man/%=$(DESTDIR)$(mandir)/man7/%) $(TOOLS:%=$(DESTDIR)$(completiondir)/%)
 	rm -rf $(DESTDIR)$(sharedir)
+
+# make help: what this Makefile builds, then the studies (pipelines/help.mk).
+define BUILD_HELP
+Build, test, install (this source tree):
+  make all (or make) -j2  the tools in bin/, and build/tests/gr-probe for the tests
+  make test               the bats tests on the plain build (about 9 minutes; bats tests/FILE.bats for one)
+  make check              CI: make test, then again on tools built with the sanitizers (SANITIZE=1)
+  make man completion     the man pages of section 1 and the bash completions, from the option tables
+  make install            PREFIX=/usr/local, DESTDIR=... to stage; make uninstall removes it
+  make fuzz               the readers' libFuzzer harnesses and seeds (bench/fuzz SECONDS runs them)
+  make deps               the Debian packages the build and tests need (as root); NO_DEPS=1 never installs
+  make clean              removes build/ and bin/
+  make help               this
+endef
 
 # Presets and the shared data flow first, then the studies; they run the
 # tools of BIN and the scripts of PIPELINES (installed: share/gr-tools/Makefile).

@@ -21,6 +21,47 @@ load helpers
   done
 }
 
+@test "gr-tools(7) lists every tool the Makefile builds, each with the purpose its --help gives, and each page" {
+  page="$ROOT/man/gr-tools.7"
+  tools=$(make -s -C "$ROOT" -pRrqn 2>/dev/null | sed -n 's/^TOOLS = //p')
+  [ -n "$tools" ]
+  [ "$(echo $tools | tr ' ' '\n' | sort)" = "$(ls "$ROOT"/tools/gr-*.cpp | xargs -n1 basename | sed 's/\.cpp$//' | sort)" ]
+  # THE TOOLS: a tag per tool, its purpose on the next line as --help's first line says it
+  listed=$(sed -n '/^\.SH THE TOOLS/,/^\.SH [^T]/p' "$page" | grep -A1 '^\.TP' | sed -n 's/^\.B //p' | sort)
+  [ "$listed" = "$(echo $tools | tr ' ' '\n' | sort)" ] || { echo "listed: $listed" >&2; false; }
+  for tool in $tools; do
+    purpose=$(sed -n "/^\.B $tool\$/{n;p}" "$page" | sed 's/\\-/-/g')
+    [ "$tool - $purpose" = "$("$tool" --help | head -1)" ] || { echo "$tool: '$purpose'" >&2; false; }
+  done
+  # SEE ALSO: every page of the manual
+  for m in "$ROOT"/man/*.[15]; do
+    name=$(basename "$m"); grep -q "${name%.*}(${name##*.})" "$page" || { echo "gr-tools(7) does not name $name" >&2; false; }
+  done
+  MANWIDTH=80 man -l "$page" > /dev/null
+}
+
+@test "make help names every target a user runs, and only variables make knows" {
+  run make -s -C "$ROOT" help
+  assert_success
+  echo "$output" | grep -q '^Studies'
+  db=$(make -s -C "$ROOT" -pRrqn 2>/dev/null || true)
+  for t in $(echo "$db" | sed -n 's/^\.PHONY: //p' | tr ' ' '\n' | sort -u); do
+    case $t in params-changed|\$*) continue ;; esac  # internal (a parameter changed under make -n), or a macro's
+    echo "$output" | grep -q "^  make \(.* \)\?$t\b" || { echo "make help does not name $t" >&2; false; }
+  done
+  # the names at the start of each line of Variables, not their values
+  for v in $(echo "$output" | sed -n '/^Variables:/,$p' | sed '1d; s/   .*//; s/=[^ ,]*//g' | grep -o '\b[A-Z][A-Z0-9_]*[A-Z0-9]\b' | sort -u); do
+    echo "$db" | grep -q "^$v :\?= " || { echo "make help names $v, which no Makefile sets" >&2; false; }
+  done
+}
+
+@test "a plain make builds gr-probe too: the bats files that run it (exchange, engine, modes) need no other target" {
+  files=$(grep -l 'gr-probe ' "$ROOT"/tests/*.bats | xargs -n1 basename | tr '\n' ' ')
+  [[ "$files" == *exchange.bats* ]]
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} -n -B all > plan.txt
+  grep -q -- '-o build/\(san/\)\?tests/gr-probe$' plan.txt || { grep gr-probe plan.txt >&2; false; }
+}
+
 @test "gr-state(5) names every dataset and attribute a state holds" {
   gr-pack -q -n 10 -o s.h5
   names=$(h5dump -H s.h5 | sed -n 's/.*\(DATASET\|ATTRIBUTE\|GROUP\) "\([^"]*\)".*/\2/p' | sort -u)

@@ -15,6 +15,8 @@ load helpers
     cmp "$prefix/share/bash-completion/completions/$tool" "$ROOT/completions/$tool"
   done
   for page in gr-state gr-record; do [ -f "$prefix/share/man/man5/$page.5" ]; done
+  cmp "$prefix/share/man/man7/gr-tools.7" "$ROOT/man/gr-tools.7"
+  [ "$(MANPATH="$prefix/share/man" man -w 7 gr-tools)" = "$prefix/share/man/man7/gr-tools.7" ]
   # man finds the installed pages, in both sections.
   [ "$(MANPATH="$prefix/share/man" man -w gr-drive)" = "$prefix/share/man/man1/gr-drive.1" ]
   [ "$(MANPATH="$prefix/share/man" man -w 5 gr-record)" = "$prefix/share/man/man5/gr-record.5" ]
@@ -26,6 +28,9 @@ load helpers
     grep -q "^# $tool .*: $prefix/share/gr-tools/../../bin/$tool " out/tiny/figure2/peak-0.005-0.025.tsv
   done
   [ "$(rows out/tiny/figure2/peak-0.005-0.025.tsv)" -eq 1 ]
+  # its help: the studies, not the source tree's build
+  make -s -f "$prefix/share/gr-tools/Makefile" help > help.txt
+  grep -q '^  make figure2 ' help.txt && ! grep -q 'make check' help.txt
   cd ..
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} uninstall DESTDIR="$dest" PREFIX=/opt/gr
   left=$(find "$dest" -type f)
