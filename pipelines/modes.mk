@@ -28,9 +28,12 @@ $(MODES_DIR)/spots.tsv: $(MODES_DIR)/sweep.h5 $(call tool_code,gr-softspots)
 
 # Per grain, the sum over the localised modes of its share of each mode's
 # kinetic energy, m_i |u_i|^2 / sum_j m_j |u_j|^2 (m = diameter^2; each mode's
-# shares sum to 1).
+# shares sum to 1). The table carries the history of its inputs, a line of
+# its own and the units, as the tools' tables do.
 $(MODES_DIR)/localised.tsv: $(MODES_DIR)/modes.tsv $(call tracked,$(MODES_DIR),MODES_LOCALISED)
 	$(TSV_AWK) -v keep=$(MODES_LOCALISED) ' \
+	  FILENAME == ARGV[1] && comment && !/^# units:/ { print } \
+	  FILENAME == ARGV[1] && header { printf "# pipelines/modes.mk: %s, each grain%cs share of the kinetic energy of the MODES_LOCALISED=%d modes of lowest participation ratio in %s\n", "$@", 39, keep, ARGV[2] } \
 	  FILENAME == ARGV[1] && data { pr[v("mode")] = v("participation"); next } \
 	  FILENAME == ARGV[2] && data { k = v("mode"); if (!(k in w)) { order[++n] = k; w[k] = v("omega") } \
 	    i = v("i"); x[i] = v("x"); y[i] = v("y"); d[i] = v("diameter"); \
@@ -38,7 +41,7 @@ $(MODES_DIR)/localised.tsv: $(MODES_DIR)/modes.tsv $(call tracked,$(MODES_DIR),M
 	  END { for (a = 1; a <= keep && a <= n; a++) { best = 0; \
 	          for (b = 1; b <= n; b++) if (!(order[b] in chosen) && (!best || pr[order[b]] < pr[best])) best = order[b]; \
 	          chosen[best]; printf "# localised mode %s: omega %.5g, participation ratio %.3g\n", best, w[best], pr[best] } \
-	        print "i\tx\ty\tdiameter\tshare"; \
+	        print "# units: i [1] x [a0] y [a0] diameter [a0] share [1]"; print "i\tx\ty\tdiameter\tshare"; \
 	        for (i = 0; i < g; i++) { s = 0; for (k in chosen) s += u[k, i] / tot[k]; printf "%d\t%.6g\t%.6g\t%.6g\t%.6g\n", i, x[i], y[i], d[i], s } }' \
 	  $< $(MODES_DIR)/shapes.tsv > $@.part && mv -f $@.part $@
 

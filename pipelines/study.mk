@@ -134,6 +134,13 @@ loaded_of = $(call runs_of,$3)/p$2/loaded.h5
 # $1 (a peak table) holds a fitted peak: a shell test.
 peak_fitted = [ "$$($(TSV_AWK) 'data { print v("omega0"); exit }' $1)" != nan ]
 
+# A step of the study given by variable $1 (FILTER_ETA) in the history of the
+# table on standard input: a line "# pipelines/study.mk: $1=VALUE (what $2)"
+# after the others, before the units; the tables made from it carry it on.
+# A command, or nothing where $1 is its default, cat.
+step_history = $(if $(filter-out cat,$(strip $($1))),| $(TSV_AWK) -v line='# pipelines/study.mk: $1=$(subst ','\'',$(strip $($1))) ($2)' \
+  '!done && (header || /^\# units:/) { print line; done = 1 } { print }')
+
 # One table of the tables $1 (the peaks of some sweeps, say): the comment
 # lines of all (each once), one header, every row (nan rows too: an ensemble
 # needs every packing's row for each p).
@@ -169,7 +176,7 @@ define packing_rules
 $1_SELECT = STUDY_N OMEGA_COUNT OMEGA_REF_$1 P_REF_$1 SWEEP_DIRECTION
 
 $(STUDY)/$1/s$3/eta-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*,$3) $(call tool_code,gr-spectrum) $$(call tracked,$(STUDY)/$1/s$3,$$($1_SELECT) FILTER_ETA)
-	$(BIN)/gr-spectrum -q $$< | $$(FILTER_ETA) $$(TO_TARGET)
+	$(BIN)/gr-spectrum -q $$< | $$(FILTER_ETA) $$(call step_history,FILTER_ETA,a step between gr-spectrum and gr-fit) $$(TO_TARGET)
 
 $(STUDY)/$1/s$3/contacts-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*,$3) $(call tool_code,gr-contacts) $$(call tracked,$(STUDY)/$1/s$3,$$($1_SELECT))
 	$(BIN)/gr-contacts -q $$< -o $$@

@@ -119,10 +119,17 @@ is_png_pdf() {
   [ "$(column "$out/figure7/spot-count.tsv" spots_mean)" = "$(column "$out/figure7/s1/spot-count.tsv" spots)" ]
 }
 
-@test "examples/smooth-eta inserted between gr-spectrum and gr-fit by FILTER_ETA smooths the eta tables and their errors" {
-  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$BATS_TEST_TMPDIR/out/figure2/s1/eta-0.005-0.025.tsv" PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" \
+@test "examples/smooth-eta inserted between gr-spectrum and gr-fit by FILTER_ETA smooths the eta tables and their errors, and says so in their histories" {
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$BATS_TEST_TMPDIR/out/figure2/s1/peak-0.005-0.025.tsv" PRESET=tiny STUDY="$BATS_TEST_TMPDIR/out" \
     FILTER_ETA="$ROOT/examples/smooth-eta" > make.log 2>&1 || { cat make.log; false; }
   dir="$BATS_TEST_TMPDIR/out/figure2/s1"
+  # the step in the history of the table it made and of the fit of that table, after gr-spectrum's line;
+  # not in a study without it
+  for f in eta peak; do
+    grep '^# ' "$dir/$f-0.005-0.025.tsv" | grep -A1 '^# gr-spectrum ' | tail -1 |
+      grep -qxF "# pipelines/study.mk: FILTER_ETA=$ROOT/examples/smooth-eta (a step between gr-spectrum and gr-fit)"
+  done
+  ! grep -q 'FILTER_ETA' "$STUDY_DIR"/figure2/s1/eta-0.005-0.025.tsv
   gr-spectrum -q "$BATS_TEST_TMPDIR"/out/runs/n40-s1/p0.005/compress-a0.025-w*.sweep.h5 > raw.tsv
   # Row 5 of the smoothed table is the mean of rows 4 to 6 of the raw one; row 1 is untouched.
   want=$(column raw.tsv eta | awk 'NR >= 4 && NR <= 6 { s += $1 } END { printf "%.12g", s / 3 }')
@@ -133,6 +140,24 @@ is_png_pdf() {
   [ "$(col "$dir/eta-0.005-0.025.tsv" eta_sem 1)" = "$(col raw.tsv eta_sem 1)" ]
   [ "$(col "$dir/eta-0.005-0.025.tsv" eta 1)" = "$(col raw.tsv eta 1)" ]
   [ "$(col "$dir/eta-0.005-0.025.tsv" omega 5)" = "$(col raw.tsv omega 5)" ]
+}
+
+@test "examples/README.md's command, on a finished study, simulates nothing: the sweeps it says are kept are" {
+  cmd=$(grep -m1 '^    make figure2 .*FILTER_ETA=' "$ROOT/examples/README.md")
+  [ -n "$cmd" ]
+  # its words, each path the example names taken from the source tree, and a STUDY it names under this test's
+  # directory; without one, the finished study's (the default store of its PRESET)
+  args=() study=STUDY="$STUDY_DIR"
+  for w in ${cmd#*make }; do
+    case $w in
+      STUDY=*) study="STUDY=$BATS_TEST_TMPDIR/${w#STUDY=}" ;;
+      FILTER_ETA=*) args+=("FILTER_ETA=$ROOT/${w#FILTER_ETA=}") ;;
+      *) args+=("$w") ;;
+    esac
+  done
+  make -n -C "$ROOT" ${GR_MAKEFLAGS:-} "${args[@]}" "$study" > plan.txt
+  grep -q 'bin/gr-spectrum ' plan.txt
+  ! grep -q 'bin/gr-\(pack\|load\|drive\) ' plan.txt || { grep 'bin/gr-drive ' plan.txt | head -3 >&2; false; }
 }
 
 # mean_of: the mean of the finite numbers on standard input, one per line, and how many.

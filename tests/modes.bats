@@ -257,6 +257,10 @@ chain_truth() {
     "$(body "$dir/shapes.tsv" | awk 'NR > 1 { print $1 }' | uniq | awk 'NR == FNR { low[$1]; next } FNR > 1 && ($1 in low) { print $4, $1 }' - <(body "$dir/modes.tsv") | sort -g | head -5 | awk '{ print $2 }' | sort -n | tr '\n' ' ')" ]
   [ "$(rows "$dir/localised.tsv")" -eq 60 ]
   close_to "$(column "$dir/localised.tsv" share | awk '{ s += $1 } END { print s }')" 5 1e-4
+  # a table as the tools write them: the history of its input, its own line, a unit for every column
+  for tool in gr-pack gr-load gr-modes; do grep -q "^# $tool " "$dir/localised.tsv"; done
+  grep -q '^# pipelines/modes.mk: .*localised.tsv, .*MODES_LOCALISED=5 modes of lowest participation ratio' "$dir/localised.tsv"
+  [ "$(grep '^# units:' "$dir/localised.tsv" | sed 's/^# units: //; s/ \[[^]]*\]//g')" = "$(header "$dir/localised.tsv")" ]
   # the soft spots of a sweep of the same loaded state around its predicted peak (--omega auto:9), at its largest eta
   [ "$(gr-spectrum "$dir/sweep.h5" | rows /dev/stdin)" -eq 9 ]
   [ "$(rows "$dir/spots.tsv")" -ge 1 ]

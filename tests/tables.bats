@@ -202,6 +202,20 @@ gr-fit: old.tsv: unweighted (no errors of Y); errors from the scatter about the 
   # Units X and Y are those of the input; the man page says X and Y.
   sed 's/\[rad\/t0\]/[X]/g; s/\(height\|baseline\) \[1\]/\1 [Y]/g' peak.tsv > generic.tsv
   check gr-fit generic.tsv
+  { echo '# units: p [f0] omega0 [rad/t0]'; cat w.tsv; } | gr-fit -q --power-law --x p --y omega0 - -o units.tsv
+  sed 's|\[(rad/t0)/f0^beta\]|[Y/X^beta]|g' units.tsv > generic.tsv
+  check gr-fit generic.tsv
+}
+
+@test "gr-fit --power-law: c and c_err in the unit of Y over X^beta, from the input's units; unknown, left out" {
+  fit_units() {  # the units line of the fit of w.tsv under the units line $1
+    { echo "# units: $1"; cat w.tsv; } | gr-fit -q --power-law --x p --y omega0 - | sed -n 's/^# units: //p'
+  }
+  [ "$(fit_units 'p [f0] omega0 [rad/t0]')" = 'beta [1] beta_err [1] c [(rad/t0)/f0^beta] c_err [(rad/t0)/f0^beta] points [1] chi2_dof [1]' ]
+  [ "$(fit_units 'p [f0] omega0 [1]')" = 'beta [1] beta_err [1] c [1/f0^beta] c_err [1/f0^beta] points [1] chi2_dof [1]' ]
+  # X a pure number: c is in Y's unit
+  [ "$(fit_units 'p [1] omega0 [rad/t0]')" = 'beta [1] beta_err [1] c [rad/t0] c_err [rad/t0] points [1] chi2_dof [1]' ]
+  [ "$(fit_units 'omega0 [rad/t0]')" = 'beta [1] beta_err [1] points [1] chi2_dof [1]' ]
 }
 
 @test "a row is filled by name: out of order it lands under its names; a missing, repeated or unknown name is refused" {

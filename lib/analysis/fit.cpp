@@ -273,7 +273,8 @@ const Columns& power_law_columns() {
   static const Columns c = {
       {"beta", "1", "exponent of Y = c X^beta"},
       {"beta_err", "1", "standard error of beta"},
-      {"c", "Y/X^beta", "prefactor c"},
+      {"c", "Y/X^beta", "prefactor c, in the unit of Y over that of X to the power beta (the units line writes "
+                        "it so: (rad/t0)/f0^beta)"},
       {"c_err", "Y/X^beta", "standard error of c"},
       {"points", "1", "number of points fitted"},
       chi2_column(),
@@ -281,11 +282,24 @@ const Columns& power_law_columns() {
   return c;
 }
 
+namespace {
+
+// The unit of c in Y = c X^beta, Y's over X's to the power beta, beta the
+// fitted exponent (its column): (rad/t0)/f0^beta; "" when either is unknown.
+std::string prefactor_unit(const std::string& x_unit, const std::string& y_unit) {
+  if (x_unit.empty() || y_unit.empty()) return "";
+  if (x_unit == "1") return y_unit;
+  auto factor = [](const std::string& u) { return u.find_first_of("/^*") == std::string::npos ? u : "(" + u + ")"; };
+  return factor(y_unit) + "/" + factor(x_unit) + "^beta";
+}
+
+}  // namespace
+
 void resolve_units(Table& t, const std::string& x_unit, const std::string& y_unit) {
   for (auto& u : t.units) {
     if (u == "X") u = x_unit;
     else if (u == "Y") u = y_unit;
-    else if (u == "Y/X^beta") u = "";  // depends on the fitted beta
+    else if (u == "Y/X^beta") u = prefactor_unit(x_unit, y_unit);
   }
 }
 

@@ -70,8 +70,8 @@ std::string error_column(const Table& in, const std::string& y, const std::strin
 std::string errors_used(const std::string& column, bool weighted, double chi2_dof, size_t dof);
 
 // gr-fit's tables: one row of the fitted parameters. Units written "X" and
-// "Y" are those of the fitted columns: resolve_units puts them in ("" when
-// not known).
+// "Y" are those of the fitted columns, "Y/X^beta" the prefactor's:
+// resolve_units puts them in ("" when not known).
 const Columns& peak_columns();
 void add_peak_row(Table& t, const PeakFit& f);
 const Columns& power_law_columns();
