@@ -38,6 +38,15 @@ state = h5py.File("sweep.h5", "r")["state"]
 d = state["grains/diameter"][()]
 t, fields, _ = frames[-1]
 assert np.array_equal(fields["radius"], d / 2)
+# The motion, as meshio sees it: its mesh is the first frame's points, and
+# each step's positions are a point field, the trajectory's own, frame by
+# frame; the last is the sweep's final state, the record's.
+for k, (_, f, _) in enumerate(frames):
+    assert np.array_equal(f["position"], h5["frames/%06d/position" % k][()]), k
+assert np.array_equal(points, frames[0][1]["position"])
+assert np.array_equal(fields["position"], state["grains/position"][()])
+moved = np.abs(fields["position"] - points).max()
+assert moved > 1e-3, moved
 # The last frame ends the sweep: the record's final state, and its contacts
 # counted again from the positions (an overlap is a contact).
 last = h5["frames/%06d" % 11]
@@ -52,10 +61,35 @@ assert np.array_equal(fields["contacts"], z), (fields["contacts"], z)
 assert z.mean() > 2, z.mean()
 # A grain with contacts carries force, one without none.
 assert np.all((fields["force"] > 0) >= (z > 0))
-print("ok", len(frames), z.mean())
+print("ok", len(frames), z.mean(), moved)
 PY
   assert_success
   assert_output --partial "ok 12"
+}
+
+@test "gr-drive --trajectory: ParaView's XDMF reader (pvpython) moves the grains frame by frame, to the trajectory's positions" {
+  command -v pvpython > /dev/null || skip "ParaView is not installed (apt-get install paraview; bench/paraview does)"
+  # (by a path with its directory: ParaView 5.11 looks for the HDF5 file of a bare "frames.xdmf" as "frames.xdmfframes.h5")
+  run pvpython - "$PWD/frames.xdmf" <<'PY'
+import sys, h5py, numpy as np
+from paraview.simple import OpenDataFile
+from paraview import servermanager
+from vtk.numpy_interface import dataset_adapter as dsa
+reader = OpenDataFile(sys.argv[1])
+times = reader.TimestepValues
+h5 = h5py.File("frames.h5", "r")
+assert len(times) == 12 and np.array_equal(times, h5["time"][()]), times
+for k in (0, 5, 11):
+    reader.UpdatePipeline(times[k])
+    grid = dsa.WrapDataObject(servermanager.Fetch(reader))
+    xy = np.array(grid.Points)[:, :2]
+    assert np.array_equal(xy, h5["frames/%06d/position" % k][()]), k
+    assert np.array_equal(np.array(grid.PointData["position"])[:, :2], xy), k
+moved = np.abs(xy - h5["frames/000000/position"][()]).max()
+assert moved > 1e-3, moved
+print("ok", moved)
+PY
+  [[ "$output" == *"ok "* ]] || { echo "$output" | grep -v '^ *[0-9]* *0x' | tail -20 >&2; false; }
 }
 
 @test "gr-drive --trajectory: the frames change nothing in the record; refusals" {

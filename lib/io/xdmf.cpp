@@ -72,8 +72,14 @@ std::string xdmf_text(const Trajectory& t, const std::string& h5_path) {
       const char *name, *type, *path;
       size_t cols;
     };
-    const std::string velocity = g + "/velocity", contacts = g + "/contacts", force = g + "/force";
-    const Field fields[] = {{"radius", "Scalar", "/grains/radius", 0},
+    // The positions again as a point field, the same dataset: meshio's
+    // TimeSeriesReader takes one mesh for every step (the first frame's
+    // points) and reads only the attributes per step, so the motion reaches
+    // it only this way; ParaView moves the geometry itself.
+    const std::string position = g + "/position", velocity = g + "/velocity", contacts = g + "/contacts",
+                      force = g + "/force";
+    const Field fields[] = {{"position", "Vector", position.c_str(), 2},
+                            {"radius", "Scalar", "/grains/radius", 0},
                             {"velocity", "Vector", velocity.c_str(), 2},
                             {"contacts", "Scalar", contacts.c_str(), 0},
                             {"force", "Scalar", force.c_str(), 0}};

@@ -1,7 +1,8 @@
 // The XDMF sidecar of a trajectory (lib/io/trajectory): XML that points into
 // the HDF5 file, so that ParaView (and meshio) read the frames as a time
 // series of point clouds: a Temporal collection of Polyvertex grids, with
-// the radius and the per-grain fields as point attributes.
+// the radius and the per-grain fields as point attributes (the positions
+// among them, for meshio, which keeps the first frame's points).
 #pragma once
 #include <string>
 
