@@ -144,7 +144,7 @@ PY
 # of the exported input, to forces.txt.
 lammps_forces() {
   gr-export -q --format lammps "$1" -o grains.data --lammps-input in.lmp
-  printf 'dump d all custom 1 forces.txt id fx fy tqz\ndump_modify d sort id format float %%.17g\nthermo 0\nrun 0\n' >> in.lmp
+  printf 'dump d grains custom 1 forces.txt id fx fy tqz\ndump_modify d sort id format float %%.17g\nthermo 0\nrun 0\n' >> in.lmp
   lmp -in in.lmp -log none -screen none
 }
 
@@ -173,29 +173,92 @@ lammps_forces() {
   gr-export -q --format lammps rest.h5 -o grains.data --lammps-input in.lmp
   # the Hertz constant of the small-small pairs off by 1%
   awk '$1 == "pair_coeff" && $2 == 1 && $3 == 1 { $5 *= 1.01 } { print }' in.lmp > wrong.lmp
-  printf 'dump d all custom 1 forces.txt id fx fy tqz\ndump_modify d sort id format float %%.17g\nrun 0\n' >> wrong.lmp
+  printf 'dump d grains custom 1 forces.txt id fx fy tqz\ndump_modify d sort id format float %%.17g\nrun 0\n' >> wrong.lmp
   lmp -in wrong.lmp -log none -screen none
   read -r n mean worst own torque <<< "$(awk -f "$ROOT/tests/lammps-forces.awk" ours-rest.tsv forces.txt)"
   less_than 1e-4 "$worst"
 }
 
-@test "gr-pack --import reads LAMMPS' own write_data back: the same grains, velocities and spins bit for bit" {
-  gr-probe forces loaded.h5 1 1e-3 1e-3 moving.h5 > /dev/null
-  gr-export -q --format lammps moving.h5 -o grains.data --lammps-input in.lmp
-  echo 'write_data written.data' >> in.lmp
-  lmp -in in.lmp -log none -screen none
-  box=$(h5dump -m %.17g -a /walls/left -a /walls/right -a /walls/bottom -a /walls/piston_y moving.h5 |
-    awk '/\(0\)/ { v[++n] = $2 } END { printf "%s,%s,%s,%s", v[1], v[2], v[3], v[4] }')
-  gr-pack -q --import written.data --box "$box" --gravity 0 -o back.h5
-  # and gr-export's own file, whose title line carries the walls
-  gr-pack -q --import grains.data --gravity 0 -o ours.h5
-  for f in back.h5 ours.h5; do
-    for d in position velocity spin diameter mass; do
-      diff <(h5dump -m %.17g -d /grains/$d moving.h5 | sed 1d) <(h5dump -m %.17g -d /grains/$d $f | sed 1d)
-    done
-    diff <(h5dump -m %.17g -g /walls moving.h5 | grep -A4 'piston_y\|"left"\|"right"\|"bottom"' | sed 1d) \
-      <(h5dump -m %.17g -g /walls $f | grep -A4 'piston_y\|"left"\|"right"\|"bottom"' | sed 1d)
+# walls_of FILE [GROUP]: the walls' and the piston's attributes of the state at GROUP (default the root), one per line.
+walls_of() {
+  for a in left right bottom piston_y piston_x piston_vy piston_vx piston_mass; do
+    echo "$a $(h5dump -m %.17g -a "${2:-}/walls/$a" "$1" | awk '/\(0\)/ { print $2 }')"
   done
+}
+
+@test "gr-pack --import reads LAMMPS' own write_data back, without --box: the same grains, velocities, spins, walls and piston bit for bit" {
+  gr-probe forces loaded.h5 1 1e-3 1e-3 moving.h5 > /dev/null
+  # a state, and the end of a sweep, whose piston moves
+  for case in moving.h5: sweep.h5:/state; do
+    file=${case%:*} group=${case#*:}
+    gr-export -q --format lammps $file -o grains.data --lammps-input in.lmp
+    echo 'write_data written.data' >> in.lmp
+    lmp -in in.lmp -log none -screen none
+    # LAMMPS' file has a title of its own: its box is the walls, its point particle the piston
+    ! grep -q walls written.data
+    gr-pack -q --import written.data --gravity 0 -o back.h5
+    # and gr-export's own file, whose title line carries the walls
+    gr-pack -q --import grains.data --gravity 0 -o ours.h5
+    for f in back.h5 ours.h5; do
+      for d in position velocity spin diameter mass; do
+        diff <(h5dump -m %.17g -d $group/grains/$d $file | sed 1,2d) <(h5dump -m %.17g -d /grains/$d $f | sed 1,2d)
+      done
+      diff <(walls_of $file $group) <(walls_of $f)
+    done
+  done
+  # the piston at the end of the sweep moves, and the imported state says so
+  walls_of back.h5 | awk '$1 == "piston_vy" { exit !($2 != 0) }'
+}
+
+# piston_path RECORD X|Y: the piston's coordinate at the end of each sample of the record's first frequency.
+piston_path() {
+  h5dump -m %.17g -d /sweep/0000/piston "$1" | awk -v c=$([ "$2" = X ] && echo 0 || echo 1) '$0 ~ "\\([0-9]+," c "\\):" { sub(/.*: /, ""); sub(/,$/, ""); print }'
+}
+
+# lammps_piston STATE STEP STEPS VARS...: the exported input run STEPS steps of STEP under the variables VARS
+# (-var NAME VALUE), printing the piston's x and y displacements every 40 steps.
+lammps_piston() {
+  local state=$1 step=$2 steps=$3
+  shift 3
+  gr-export -q --format lammps "$state" -o grains.data --lammps-input in.lmp
+  printf 'timestep %s\nthermo_style custom step v_piston_dx v_piston_dy\nthermo_modify format float %%.17g\nthermo 40\nrun %d\n' \
+    "$step" "$steps" >> in.lmp
+  lmp -in in.lmp -log none -screen none "$@" > /dev/null
+  lmp -in in.lmp -log none "$@" | awk '/^ *Step/ { d = 1; next } /^Loop/ { d = 0 } d && $1 > 0 { print $2, $3 }'
+}
+
+# worst_gap OURS THEIRS REF: the largest |ours - theirs| (line by line) over the largest |ours - REF|.
+worst_gap() {
+  paste "$1" "$2" | awk -v r="$3" '{ d = $1 - $2; d = d < 0 ? -d : d; a = $1 - r; a = a < 0 ? -a : a; if (d > e) e = d; if (a > m) m = a; n++ }
+    END { if (n != 32 || m == 0) exit 1; printf "%.3g\n", e / m }'
+}
+
+# The truth is our engine: gr-drive's piston, sample by sample (steps of
+# 2 pi / (omega 16 40)), against LAMMPS running the exported input at that
+# step. The two integrators differ at order dt (the damping's velocity);
+# measured 0.08% of the motion in compression, 0.07% and 0.7% (x, y) in shear.
+@test "LAMMPS under the exported input's load and drive moves the piston as gr-drive does (compress, shear), within 1% of its motion" {
+  dt=$(awk 'BEGIN { printf "%.17g", 2 * 3.141592653589793 / (0.05 * 16 * 40) }')
+  y0=$(h5dump -m %.17g -a /walls/piston_y loaded.h5 | awk '/\(0\)/ { print $2 }')
+  gr-drive -q -A 0.025 --omega 0.05 --transient 0 --cycles 2 --samples 16 --steps-per-sample 40 loaded.h5 -o c.h5
+  piston_path c.h5 Y > ours-y.txt
+  lammps_piston loaded.h5 "$dt" 1280 -var A 0.025 -var omega 0.05 > theirs.txt
+  awk -v y0="$y0" '{ printf "%.17g\n", y0 + $2 }' theirs.txt > theirs-y.txt
+  less_than "$(worst_gap ours-y.txt theirs-y.txt "$y0")" 1e-2
+  # the check can fail: without the static load, or without the drive, LAMMPS' piston goes elsewhere
+  for vars in "-var A 0.025 -var omega 0.05 -var p 0" "-var A 0 -var omega 0.05"; do
+    lammps_piston loaded.h5 "$dt" 1280 $vars | awk -v y0="$y0" '{ printf "%.17g\n", y0 + $2 }' > wrong.txt
+    less_than 0.3 "$(worst_gap ours-y.txt wrong.txt "$y0")"
+  done
+  # shear: the drive along x, the piston free in x and y
+  gr-drive -q --mode shear -A 0.05 --omega 0.05 --transient 0 --cycles 2 --samples 16 --steps-per-sample 40 loaded.h5 -o s.h5
+  piston_path s.h5 X > ours-x.txt
+  piston_path s.h5 Y > ours-y.txt
+  lammps_piston loaded.h5 "$dt" 1280 -var A 0.05 -var omega 0.05 -var shear 1 > theirs.txt
+  awk '{ print $1 }' theirs.txt > theirs-x.txt
+  awk -v y0="$y0" '{ printf "%.17g\n", y0 + $2 }' theirs.txt > theirs-y.txt
+  less_than "$(worst_gap ours-x.txt theirs-x.txt 0)" 1e-2
+  less_than "$(worst_gap ours-y.txt theirs-y.txt "$y0")" 2e-2
 }
 
 @test "gr-export and gr-pack --import refuse what they cannot carry" {
@@ -211,5 +274,7 @@ lammps_forces() {
   fails 1 'header says 3 atoms, the Atoms section holds 2' gr-pack --import short.data
   printf 'title\n\n1 atoms\n\nAtoms\n\n1 1 1 1 2 2 0\n\nBonds\n\n1 1 1 1\n' > bonds.data
   fails 1 'section Bonds is not read' gr-pack --import bonds.data
-  only_files loaded.h5 sweep.h5 frames.h5 frames.xdmf centre.h5 atomic.data short.data bonds.data
+  printf 'title\n\n3 atoms\n\n0 5 xlo xhi\n0 5 ylo yhi\n\nAtoms # sphere\n\n1 1 1 1 2 2 0\n2 2 0 9 2 4 0\n3 2 0 9 3 4 0\n' > points.data
+  fails 1 'line 12: a second point particle \(diameter 0\): gr-pack takes one, as the piston' gr-pack --import points.data
+  only_files loaded.h5 sweep.h5 frames.h5 frames.xdmf centre.h5 atomic.data short.data bonds.data points.data
 }

@@ -30,11 +30,15 @@ gr::ToolSpec spec() {
       "the magnitudes of its contact forces, walls included). The contacts and forces of a state come from one "
       "force evaluation of its model; those of a trajectory were taken during the drive.",
       "--format lammps writes a LAMMPS data file (atom_style sphere: id type diameter density x y z, and the "
-      "Velocities, the spin as wz) of one state or frame (--frame K, default the last), and with --lammps-input "
-      "FILE the LAMMPS input that sets up our model and reads it: units lj, dimension 2, one atom type per "
-      "diameter, pair_style granular and the walls as wall/gran fixes, the coefficients chosen so that LAMMPS' "
-      "forces are ours (see LAMMPS). Append a run and a dump to it and run lmp -in FILE. The data file's title "
-      "line names the walls, so that gr-pack --import reads it back into the same box."};
+      "Velocities, the spin as wz) of one state or frame (--frame K, default the last): the grains, one atom "
+      "type per diameter, and last the piston as a point particle (diameter 0, its density column its mass) of "
+      "a type of its own; the box is the walls (x from the left to the right wall, y from the bottom to a "
+      "largest diameter above the piston). With --lammps-input FILE it also writes the LAMMPS input that sets "
+      "up our model and reads it: units lj, dimension 2, pair_style granular, the walls as wall/gran fixes, the "
+      "piston as a wall that moves with its particle under the static load and the drive, the coefficients "
+      "chosen so that LAMMPS' forces and piston are ours (see LAMMPS). Append a run and a dump to it and run "
+      "lmp -in FILE [-var A A -var omega W [-var shear 1]]. gr-pack --import reads the data file back into the "
+      "same box, and so a file LAMMPS writes from it (write_data), piston included."};
   t.options = {
       {"format", 0, OptionKind::text, "xyz", "xyz|lammps", "Extended XYZ, or a LAMMPS data file.", Bound::none},
       {"frame", 0, OptionKind::integer, "", "K",
@@ -59,16 +63,33 @@ gr::ToolSpec spec() {
         "k_n = 2^1.5 g / sqrt(R_i) and eta = 2 gamma_n R_i per size; gravity, when the state has any, is a "
         "fix gravity. fix nve/sphere disc (I = m R^2 / 2, as ours) and enforce2d integrate, with the state's "
         "step and our neighbour skin, 0.2.",
+        "The piston: LAMMPS' walls carry no mass or load, so the input makes one. Its point particle (the data "
+        "file's last atom, of the piston's mass, excluded from every pair) is integrated by fix nve; a plane "
+        "region through it, moving with it (region move), is the piston's wall, a wall/gran/region fix per size "
+        "with the law of the other walls, whose per-atom contact forces (contacts) are summed (compute reduce) "
+        "into the force of the grains on the piston; fix addforce puts on the particle that force, the static "
+        "load -p along y and the drive (A/10) sin(omega t), along y, or along x with -var shear 1 (the piston "
+        "then free in x too; in compression its x is held, as in gr-drive(1)). The variables p (default the "
+        "state's load), A and omega (default 0: the load alone) and shear are LAMMPS index variables, set with "
+        "lmp -var; t is LAMMPS' time from step 0, so the drive's phase starts at zero as gr-drive's does at each "
+        "frequency.",
         "At rest the forces agree to rounding: tests/exchange.bats runs LAMMPS for zero steps on an exported "
         "packing and compares its forces with ours grain by grain (1e-6 of the mean force; bench/engine does "
-        "the same for 700 grains). What LAMMPS cannot hold: the piston is a wall at rest at its position "
-        "(LAMMPS' walls carry no mass and no load p), and nve/sphere evaluates the damping with the half-step "
-        "velocity, so a run drifts from ours at order dt.",
+        "the same for 700 grains). Driven (40 grains at p = 0.005, omega = 0.05, 2 cycles at gr-drive's step "
+        "for 16 samples of 40 steps), LAMMPS' piston follows gr-drive's to 0.08% of its motion in compression "
+        "(A = 0.025) and to 0.07% (x) and 0.7% (y) in shear (A = 0.05); tests/exchange.bats checks 1% and 2%.",
+        "What the input omits: nve/sphere evaluates the damping with the half-step velocity, so a run drifts "
+        "from ours at order dt (gr-drive(1), TIME STEP); a run is one frequency, not a sweep (no transient, no "
+        "measured window, none of gr-drive's sampled forces, positions or contacts: add thermo or fix ave/time "
+        "output of v_piston_fy, c_piston_wall and the like); a shear drive that moves the piston sideways by "
+        "more than half the box width loses its particle (LAMMPS stops: lost atoms); and, as before, LAMMPS' "
+        "damping differs from ours by delta / (R_i + R_j) while grains overlap and move.",
         "LAMMPS takes a sphere's density per volume even in 2D; the data file gives 6 / (pi D), whose sphere "
         "has our mass D^2, and the input sets the masses per type exactly."}}};
   t.examples = {{"gr-export sweep-frames.h5 -o sweep.xyz", "The frames of gr-drive --trajectory, for OVITO."},
                 {"gr-export --format lammps loaded.h5 -o grains.data --lammps-input in.lmp",
-                 "A loaded packing for LAMMPS: echo 'run 1000' >> in.lmp; lmp -in in.lmp."}};
+                 "A loaded packing for LAMMPS: echo 'run 1000' >> in.lmp; lmp -in in.lmp -var A 0.025 -var omega "
+                 "0.05 drives it as gr-drive -A 0.025 --omega 0.05 does."}};
   t.see_also = {"gr-drive(1)", "gr-pack(1)", "gr-trajectory(5)", "gr-state(5)"};
   return t;
 }

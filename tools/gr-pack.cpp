@@ -41,8 +41,12 @@ gr::ToolSpec spec() {
       "FILE may also be a LAMMPS data file (recognised by its header line 'N atoms'): the Atoms section of "
       "atom_style sphere (id type diameter density x y z), and Velocities if there are any (vx, vy and wz as "
       "the spin), grains ordered by atom ID; other sections (Masses aside) are refused. The masses, inertia "
-      "and contact model are ours (the data file's densities and types are not read), and the box is --box, "
-      "else the walls named by the title line of a file written by gr-export(1), else the tightest box."};
+      "and contact model are ours (the data file's densities and types are not read). A point particle "
+      "(diameter 0; at most one) is not a grain but the piston, as gr-export(1) writes it: its y is the "
+      "piston's, its density column the piston's mass (unless --piston-mass), its velocity the piston's. The "
+      "box is --box, else the walls named by the title line of a file written by gr-export, else the data "
+      "file's box (xlo and xhi the side walls, ylo the bottom, the piston that point or else yhi: a file LAMMPS "
+      "wrote from gr-export's input comes back into the same box)."};
   t.options = {
       {"grains", 'n', OptionKind::integer, "700", "N", "Number of grains.", Bound::positive, gr::FileRole::none,
        static_cast<double>(gr::max_grains)},

@@ -32,6 +32,10 @@ std::string hertz_law(double k, double eta, double tangential_ratio) {
 
 const char* const walls_title = "walls left right bottom piston:";
 
+double piston_room(const std::vector<double>& sizes) { return sizes.back(); }
+// Where the piston's particle stands when the piston's x is 0.
+double piston_origin(double left, double right) { return 0.5 * (left + right); }
+
 }  // namespace
 
 std::vector<int> size_types(const std::vector<double>& diameter, std::vector<double>& sizes) {
@@ -56,21 +60,29 @@ std::string lammps_data(const State& s, const std::string& source) {
   if (s.model.gamma_n == 0 && s.model.gamma_s != 0)
     throw data_error(source, "LAMMPS' tangential damping is a multiple of the normal one, which this state's "
                              "model sets to 0 (gamma_n = 0, gamma_s > 0)");
-  const double margin = sizes.back();
   std::string out = "gr-tools state, " + std::string(walls_title) + " " + number(s.walls.left) + " " +
                     number(s.walls.right) + " " + number(s.walls.bottom) + " " + number(s.piston.y) + "\n\n";
-  out += std::to_string(s.size()) + " atoms\n" + std::to_string(sizes.size()) + " atom types\n\n";
-  out += number(s.walls.left - margin) + " " + number(s.walls.right + margin) + " xlo xhi\n";
-  out += number(s.walls.bottom - margin) + " " + number(s.piston.y + margin) + " ylo yhi\n";
+  // The grains, and the piston as a point particle (diameter 0, its density
+  // column its mass) of a type of its own, the last.
+  out += std::to_string(s.size() + 1) + " atoms\n" + std::to_string(sizes.size() + 1) + " atom types\n\n";
+  // The box is the walls, so that a data file LAMMPS writes back (write_data,
+  // whose title is its own) still says where they are; above, room for the
+  // piston to rise by a largest diameter.
+  out += number(s.walls.left) + " " + number(s.walls.right) + " xlo xhi\n";
+  out += number(s.walls.bottom) + " " + number(s.piston.y + piston_room(sizes)) + " ylo yhi\n";
   out += "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
   // LAMMPS takes a sphere's density per volume even in 2D: 6 / (pi D) gives
   // our mass D^2 (the input also sets the masses exactly).
   for (size_t i = 0; i < s.size(); ++i)
     out += std::to_string(i + 1) + " " + std::to_string(type[i]) + " " + number(s.diameter[i]) + " " +
            number(6.0 / (M_PI * s.diameter[i])) + " " + number(s.x[i]) + " " + number(s.y[i]) + " 0\n";
+  const std::string piston = std::to_string(s.size() + 1);
+  out += piston + " " + std::to_string(sizes.size() + 1) + " 0 " + number(s.piston.mass) + " " +
+         number(piston_origin(s.walls.left, s.walls.right) + s.piston.x) + " " + number(s.piston.y) + " 0\n";
   out += "\nVelocities\n\n";
   for (size_t i = 0; i < s.size(); ++i)
     out += std::to_string(i + 1) + " " + number(s.vx[i]) + " " + number(s.vy[i]) + " 0 0 0 " + number(s.spin[i]) + "\n";
+  out += piston + " " + number(s.piston.vx) + " " + number(s.piston.vy) + " 0 0 0 0\n";
   return out;
 }
 
@@ -79,21 +91,29 @@ std::string lammps_input(const State& s, const std::string& data_path) {
   size_types(s.diameter, sizes);
   const double g = s.model.hertz_g, gn = s.model.gamma_n;
   const double ratio = gn > 0 ? s.model.gamma_s / gn : 0.0;
+  const std::string piston_type = std::to_string(sizes.size() + 1), piston_id = std::to_string(s.size() + 1);
   std::string out =
       "# gr-tools' contact model in LAMMPS (gr-export(1)): Hertz F = g delta^1.5 is LAMMPS' hertz with\n"
       "# k_n = g / sqrt(R_eff) per pair of sizes; our damping -gamma_n m_eff |r_ij| v_n is mass_velocity with\n"
       "# eta = gamma_n (R_i + R_j), exact at contact and off by delta / (R_i + R_j) when overlapping; the\n"
       "# tangential damping is linear_nohistory with x_gamma_t = gamma_s / gamma_n and no Coulomb limit\n"
-      "# (mu = 1e10). A wall is our image grain: k_n = 2^1.5 g / sqrt(R_i), eta = 2 gamma_n R_i. The piston\n"
-      "# is a wall at rest at its position (LAMMPS' walls carry no mass or load). LAMMPS' fix nve/sphere\n"
-      "# evaluates the damping with the half-step velocity, ours with the predicted one (gr-drive(1), TIME\n"
-      "# STEP): the forces agree, trajectories differ at order dt.\n"
-      "units lj\ndimension 2\natom_style sphere\nboundary f f p\ncomm_modify vel yes\n";
+      "# (mu = 1e10). A wall is our image grain: k_n = 2^1.5 g / sqrt(R_i), eta = 2 gamma_n R_i.\n"
+      "# The piston is ours: a flat wall (wall/gran/region on a plane region) that moves with a point\n"
+      "# particle of the piston's mass (atom " + piston_id + ", type " + piston_type + ", touching nothing), which carries\n"
+      "# the static load p, the drive (A/10) sin(omega t) along y (shear = 0) or x (shear = 1), and the\n"
+      "# force of the grains on the wall. Set them with lmp -var A 0.025 -var omega 0.05 [-var shear 1];\n"
+      "# the default A = 0 holds the packing under p alone. LAMMPS' fix nve/sphere evaluates the damping\n"
+      "# with the half-step velocity, ours with the predicted one (gr-drive(1), TIME STEP): the forces\n"
+      "# agree, trajectories differ at order dt.\n"
+      "units lj\ndimension 2\natom_style sphere\nboundary f f p\ncomm_modify vel yes\natom_modify map array\n";
   out += "read_data " + data_path + "\n";
+  std::string grain_types;
   for (size_t a = 0; a < sizes.size(); ++a) {
     const std::string t = std::to_string(a + 1);
     out += "set type " + t + " mass " + number(grain_mass(sizes[a])) + "\ngroup size" + t + " type " + t + "\n";
+    grain_types += " " + t;
   }
+  out += "group grains type" + grain_types + "\n";
   out += "pair_style granular\n";
   for (size_t a = 0; a < sizes.size(); ++a)
     for (size_t b = a; b < sizes.size(); ++b) {
@@ -101,19 +121,52 @@ std::string lammps_input(const State& s, const std::string& data_path) {
       out += "pair_coeff " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " +
              hertz_law(g / std::sqrt(ri * rj / (ri + rj)), gn * (ri + rj), ratio) + "\n";
     }
-  out += "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes\ntimestep " + number(s.dt) + "\n";
-  out += "fix integrate all nve/sphere disc\nfix plane all enforce2d\n";
+  // The piston's particle has no pairs: coefficients of nothing, every pair excluded.
+  out += "pair_coeff * " + piston_type + " " + hertz_law(0, 0, 0) + "\n";
+  out += "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes";
+  for (size_t a = 0; a <= sizes.size(); ++a) out += " exclude type " + std::to_string(a + 1) + " " + piston_type;
+  out += "\ntimestep " + number(s.dt) + "\n";
+  out += "fix integrate grains nve/sphere disc\n";
   const double gx = s.model.gravity_x, gy = s.model.gravity_y, gg = std::hypot(gx, gy);
-  if (gg > 0) out += "fix weight all gravity " + number(gg) + " vector " + number(gx / gg) + " " + number(gy / gg) + " 0\n";
+  if (gg > 0)
+    out += "fix weight grains gravity " + number(gg) + " vector " + number(gx / gg) + " " + number(gy / gg) + " 0\n";
+  std::vector<std::string> laws;
   for (size_t a = 0; a < sizes.size(); ++a) {
     const std::string t = std::to_string(a + 1);
     const double r = 0.5 * sizes[a];
-    const std::string law = hertz_law(std::pow(2.0, 1.5) * g / std::sqrt(r), 2 * gn * r, ratio);
-    out += "fix sides" + t + " size" + t + " wall/gran granular " + law + " xplane " + number(s.walls.left) + " " +
+    laws.push_back(hertz_law(std::pow(2.0, 1.5) * g / std::sqrt(r), 2 * gn * r, ratio));
+    out += "fix sides" + t + " size" + t + " wall/gran granular " + laws[a] + " xplane " + number(s.walls.left) + " " +
            number(s.walls.right) + "\n";
-    out += "fix floor" + t + " size" + t + " wall/gran granular " + law + " yplane " + number(s.walls.bottom) + " NULL\n";
-    out += "fix piston" + t + " size" + t + " wall/gran granular " + law + " yplane NULL " + number(s.piston.y) + "\n";
+    out += "fix floor" + t + " size" + t + " wall/gran granular " + laws[a] + " yplane " + number(s.walls.bottom) + " NULL\n";
   }
+  // The piston: its particle (the data file's last atom), the wall that
+  // follows it, and its forces.
+  const std::string x0 = number(piston_origin(s.walls.left, s.walls.right) + s.piston.x), y0 = number(s.piston.y);
+  out += "variable p index " + number(s.piston.static_load) + "\nvariable A index 0\nvariable omega index 0\n"
+         "variable shear index 0\n";
+  out += "group piston type " + piston_type + "\n";
+  // In compression the piston does not move in x (gr-drive(1)).
+  out += "variable piston_vx equal ${shear}*" + number(s.piston.vx) + "\nvelocity piston set v_piston_vx NULL NULL units box\n";
+  out += "variable piston_dx equal x[" + piston_id + "]-" + x0 + "\nvariable piston_dy equal y[" + piston_id + "]-" + y0 +
+         "\nregion piston plane " + x0 + " " + y0 + " 0 0 -1 0 side in move v_piston_dx v_piston_dy NULL units box\n";
+  std::string fx, fy;
+  for (size_t a = 0; a < sizes.size(); ++a) {
+    const std::string t = std::to_string(a + 1);
+    out += "fix piston" + t + " size" + t + " wall/gran/region granular " + laws[a] + " region piston contacts\n";
+    fx += " f_piston" + t + "[2]";
+    fy += " f_piston" + t + "[3]";
+  }
+  // The wall's forces on the grains, summed; the grains' on the piston are their opposite.
+  out += "compute piston_wall grains reduce sum" + fx + fy + "\n";
+  std::string wall_x, wall_y;
+  for (size_t a = 0; a < sizes.size(); ++a) {
+    wall_x += "-c_piston_wall[" + std::to_string(a + 1) + "]";
+    wall_y += "-c_piston_wall[" + std::to_string(sizes.size() + a + 1) + "]";
+  }
+  out += "variable piston_drive equal 0.1*${A}*sin(${omega}*time)\n";
+  out += "variable piston_fx equal ${shear}*(v_piston_drive" + wall_x + ")\n";
+  out += "variable piston_fy equal -${p}+(1-${shear})*v_piston_drive" + wall_y + "\n";
+  out += "fix load piston addforce v_piston_fx v_piston_fy 0\nfix move piston nve\nfix plane all enforce2d\n";
   return out;
 }
 
@@ -172,6 +225,12 @@ Table parse_lammps_data(const std::string& text, const std::string& source, Impo
   }
   long atoms = -1;
   std::map<long, std::vector<double>> atom, velocity;  // by ID: diameter, x, y; vx, vy, spin
+  // The box of the header, and the point particle (diameter 0) that
+  // gr-export's input adds as the piston: by ID, mass, x, y.
+  double box_lo[2] = {0, 0}, box_hi[2] = {0, 0};
+  int box_axes = 0;
+  long piston_id = -1;
+  std::vector<double> piston;
   std::string section;
   for (size_t k = 1; k < lines.size(); ++k) {
     const std::vector<std::string> w = words(lines[k]);
@@ -192,6 +251,12 @@ Table parse_lammps_data(const std::string& text, const std::string& source, Impo
     }
     if (section.empty()) {
       if (w.size() == 2 && w[1] == "atoms") atoms = static_cast<long>(to_number(w[0], source, k + 1));
+      for (int a = 0; a < 2; ++a)
+        if (w.size() == 4 && w[2] == std::string(1, "xy"[a]) + "lo" && w[3] == std::string(1, "xy"[a]) + "hi") {
+          box_lo[a] = to_number(w[0], source, k + 1);
+          box_hi[a] = to_number(w[1], source, k + 1);
+          box_axes |= 1 << a;
+        }
       continue;
     }
     if (section == "Masses") continue;
@@ -203,14 +268,41 @@ Table parse_lammps_data(const std::string& text, const std::string& source, Impo
     std::vector<double> v;
     for (const auto& x : w) v.push_back(to_number(x, source, k + 1));
     const long id = static_cast<long>(v[0]);
+    if (atoms_line && v[2] == 0) {  // a point, not a grain: the piston (its "density" is its mass)
+      if (piston_id >= 0)
+        throw data_error(source, "line " + std::to_string(k + 1) + ": a second point particle (diameter 0): gr-pack "
+                                     "takes one, as the piston");
+      piston_id = id;
+      piston = {v[3], v[4], v[5]};
+      continue;
+    }
     auto& into = atoms_line ? atom : velocity;
     if (into.count(id)) throw data_error(source, "line " + std::to_string(k + 1) + ": atom " + w[0] + " is given twice");
     into[id] = atoms_line ? std::vector<double>{v[2], v[4], v[5]} : std::vector<double>{v[1], v[2], v[6]};
   }
   if (atoms < 0) throw data_error(source, "no 'N atoms' line in the header");
-  if (static_cast<long>(atom.size()) != atoms)
+  if (static_cast<long>(atom.size()) + (piston_id >= 0 ? 1 : 0) != atoms)
     throw data_error(source, "the header says " + std::to_string(atoms) + " atoms, the Atoms section holds " +
-                                 std::to_string(atom.size()));
+                                 std::to_string(atom.size() + (piston_id >= 0 ? 1 : 0)));
+  // Without a title line of gr-export's (LAMMPS writes its own), the walls
+  // are the box, and the piston its point particle, or else the top.
+  if (!box.given && box_axes == 3) {
+    box.given = true;
+    box.left = box_lo[0];
+    box.right = box_hi[0];
+    box.bottom = box_lo[1];
+    box.top = piston_id >= 0 ? piston[2] : box_hi[1];
+  }
+  if (piston_id >= 0) {
+    box.piston_mass = piston[0];
+    box.piston_x = piston[1] - piston_origin(box.left, box.right);
+    const auto v = velocity.find(piston_id);
+    if (v != velocity.end()) {
+      box.piston_vx = v->second[0];
+      box.piston_vy = v->second[1];
+      velocity.erase(v);
+    }
+  }
   Table t(Columns{{"x", "a0", ""}, {"y", "a0", ""}, {"diameter", "a0", ""}, {"vx", "a0/t0", ""}, {"vy", "a0/t0", ""},
                   {"spin", "rad/t0", ""}});
   for (const auto& [id, a] : atom) {

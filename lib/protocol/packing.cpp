@@ -162,7 +162,10 @@ State import_packing(const Table& grains, const std::string& source, const Impor
   for (size_t i = 0; i < s.size(); ++i)
     if (s.x[i] <= s.walls.left || s.x[i] >= s.walls.right || s.y[i] <= s.walls.bottom || s.y[i] >= s.piston.y)
       throw data_error(source, "grain " + std::to_string(i) + " has its centre outside the box");
-  s.piston.mass = piston_mass > 0 ? piston_mass : layer_mass(s);
+  s.piston.mass = piston_mass > 0 ? piston_mass : box.piston_mass > 0 ? box.piston_mass : layer_mass(s);
+  s.piston.x = box.piston_x;
+  s.piston.vx = box.piston_vx;
+  s.piston.vy = box.piston_vy;
   check_state(s, source);
   s.dt = stable_dt(s, 0.0);
   return s;

@@ -34,10 +34,15 @@ inline constexpr double pour_terminal_speed = 0.02;
 struct ImportBox {
   bool given = false;
   double left = 0, right = 0, bottom = 0, top = 0;
+  // What the file says of the piston besides its height (the point particle
+  // of a LAMMPS run of gr-export's input): its mass (0: not said), its x and
+  // its velocity.
+  double piston_mass = 0, piston_x = 0, piston_vx = 0, piston_vy = 0;
 };
 
 // A state from a table with columns x, y, diameter and optionally vx, vy,
-// spin; the box defaults to the tightest one around the grains.
+// spin; the box defaults to the tightest one around the grains; the piston
+// mass is piston_mass, else the box's, else one layer's.
 State import_packing(const Table& grains, const std::string& source, const ImportBox& box, const Model& model,
                      double piston_mass);
 
