@@ -18,6 +18,11 @@
 //   gr-probe tones STATE OUT OMEGA AT PT AB PB   a drive record of known sinusoids:
 //       f_t = 0.005 + AT sin(w t + PT) + 0.3 AT sin(2 w t) + 0.1 AT cos(5 w t),
 //       f_b = 0.004 + AB sin(w t + PB) + 0.2 AB sin(3 w t), 50 cycles x 64 samples
+//   gr-probe boxcar STATE OUT OMEGA SAMPLES T1 T2 T3 B1 B2 B3   a drive record whose
+//       samples are the exact means over their intervals (as gr-drive's are) of
+//       f_t = T1 sin(w t) + T2 sin(2 w t + 0.4) + T3 sin(3 w t + 1.3) and
+//       f_b = B1 sin(w t + 0.7) + B2 sin(2 w t + 2.1) + B3 sin(3 w t + 0.2),
+//       40 cycles x SAMPLES: S(k nu) / S(nu) of f_t is (Tk / T1)^2, of f_b (Bk / B1)^2
 //   gr-probe noisy STATE OUT OMEGA AT AB SIGMA SEED COUNT CYCLES   COUNT
 //       frequencies OMEGA (1 + k / 1000), each CYCLES cycles x 16 samples of
 //       f_t = AT sin(w t) + n_t, f_b = AB sin(w t + 0.7) + n_b, n_t and n_b
@@ -257,6 +262,25 @@ int tones(const std::string& in, const std::string& out, double w, double at, do
       r, w,
       [&](double t) { return 0.005 + at * std::sin(w * t + pt) + 0.3 * at * std::sin(2 * w * t) + 0.1 * at * std::cos(5 * w * t); },
       [&](double t) { return 0.004 + ab * std::sin(w * t + pb) + 0.2 * ab * std::sin(3 * w * t); }));
+  gr::write_atomic(out, gr::record_image(r), true);
+  return 0;
+}
+
+int boxcar(const std::string& in, const std::string& out, double w, long samples, const double (&t)[3], const double (&b)[3]) {
+  gr::DriveRecord r;
+  r.state = gr::load_state(in);
+  r.complete = true;
+  r.cycles = 40;
+  r.samples_per_cycle = samples;
+  // The mean of sin(k w t + p) over [t - h, t + h], h half a sample: sinc(k w h) sin(k w t + p).
+  const double h = M_PI / w / static_cast<double>(samples);
+  auto mean = [&](const double (&a)[3], const double (&phase)[3], double time) {
+    double v = 0;
+    for (int k = 1; k <= 3; ++k) v += a[k - 1] * std::sin(k * w * h) / (k * w * h) * std::sin(k * w * time + phase[k - 1]);
+    return v;
+  };
+  const double pt[3] = {0, 0.4, 1.3}, pb[3] = {0.7, 2.1, 0.2};
+  r.sweep.push_back(synthetic(r, w, [&](double time) { return mean(t, pt, time); }, [&](double time) { return mean(b, pb, time); }));
   gr::write_atomic(out, gr::record_image(r), true);
   return 0;
 }
@@ -608,6 +632,11 @@ int main(int argc, char** argv) {
     if (what == "tones" && argc == 9)
       return tones(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]),
                    std::atof(argv[8]));
+    if (what == "boxcar" && argc == 12) {
+      const double t[3] = {std::atof(argv[6]), std::atof(argv[7]), std::atof(argv[8])},
+                   b[3] = {std::atof(argv[9]), std::atof(argv[10]), std::atof(argv[11])};
+      return boxcar(argv[2], argv[3], std::atof(argv[4]), std::atol(argv[5]), t, b);
+    }
     if (what == "noisy" && argc == 11)
       return noisy(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]),
                    std::strtoul(argv[8], nullptr, 10), std::atol(argv[9]), std::atol(argv[10]));

@@ -18,6 +18,50 @@ load helpers
        END { exit m == 2 ? 0 : 1 }' full.tsv
 }
 
+@test "gr-spectrum --harmonics: box-car samples of known harmonics give S(2 nu)/S(nu) and S(3 nu)/S(nu) of each wall exactly" {
+  gr-pack -q -n 10 -o s.h5
+  # f_t: harmonics 0.3 and 0.1 of its line, f_b: 0.1 and 0.3; the samples means over their intervals, as gr-drive's
+  gr-probe boxcar s.h5 h.h5 0.1 16 0.002 0.0006 0.0002 0.005 0.0005 0.0015
+  gr-spectrum -q --harmonics h.h5 -o h.tsv
+  [ "$(header h.tsv)" = "$(gr-spectrum -q h.h5 | header /dev/stdin) h2_t h2_t_sem h3_t h3_t_sem h2_b h2_b_sem h3_b h3_b_sem" ]
+  close_to "$(col h.tsv h2_t)" 0.09 1e-9
+  close_to "$(col h.tsv h3_t)" 0.01 1e-9
+  close_to "$(col h.tsv h2_b)" 0.01 1e-9
+  close_to "$(col h.tsv h3_b)" 0.09 1e-9
+  less_than "$(col h.tsv h2_t_sem)" 1e-12     # no noise: the blocks agree
+  close_to "$(col h.tsv eta)" 6.25 1e-9       # the drive line as without --harmonics
+  # 6 samples a cycle: the third harmonic at the Nyquist frequency is not resolved, the second is
+  gr-probe boxcar s.h5 six.h5 0.1 6 0.002 0.0006 0.0002 0.005 0.0005 0.0015
+  gr-spectrum -q --harmonics six.h5 -o six.tsv
+  [ "$(col six.tsv h3_t)" = nan ] && [ "$(col six.tsv h3_b_sem)" = nan ]
+  close_to "$(col six.tsv h2_b)" 0.01 1e-9
+  fails 2 '^gr-spectrum: --harmonics: is for the drive lines, not with --full$' gr-spectrum --harmonics --full h.h5 -o f.tsv
+  [ ! -e f.tsv ]
+}
+
+# The box-car correction as a second method sees it: the same trajectory
+# (one step, 2 pi / (omega 128)) sampled 64 and 128 times a cycle. Corrected,
+# the ratios agree to 1e-4 (what aliasing leaves); raw, as the spectra give
+# them, they differ by the box-car, 0.18% (k = 2) and 0.48% (k = 3).
+@test "gr-spectrum --harmonics of a driven packing: the same at 64 and at 128 samples a cycle, where the raw spectra differ" {
+  gr-pack -q -n 40 --seed 5 | gr-load -q -p 0.005 > l.h5
+  for s in 64:2 128:1; do
+    gr-drive -q -A 0.04 --omega 0.15 --cycles 20 --transient 5 --samples ${s%:*} --steps-per-sample ${s#*:} l.h5 -o r${s%:*}.h5
+    gr-spectrum -q --blocks 4 --harmonics r${s%:*}.h5 -o h${s%:*}.tsv
+    # raw: bins 40 and 60 (harmonics 2 and 3 of 20 cycles) over bin 20 of the top wall's spectrum
+    gr-spectrum -q --full r${s%:*}.h5 | "$ROOT/pipelines/tsv-awk" 'data { p[n++] = v("S_t") } END { printf "%.17g %.17g\n", p[40] / p[20], p[60] / p[20] }' > raw${s%:*}.txt
+  done
+  less_than 0.01 "$(col h64.tsv h2_t)"   # a drive this strong makes harmonics
+  for k in 2 3; do
+    for w in t b; do close_to "$(col h64.tsv h${k}_$w)" "$(col h128.tsv h${k}_$w)" 5e-4; done
+    raw64=$(awk -v k=$k '{ print $(k - 1) }' raw64.txt) raw128=$(awk -v k=$k '{ print $(k - 1) }' raw128.txt)
+    ! close_to "$raw64" "$raw128" 1.5e-3 2> /dev/null
+    # and the raw ratio of 64 samples is the corrected one times the box-car's sinc^2 ratio
+    close_to "$raw64" "$(awk -v h="$(col h64.tsv h${k}_t)" -v k=$k 'BEGIN { pi = 3.141592653589793; \
+      a = sin(pi / 64) / (pi / 64); b = sin(k * pi / 64) / (k * pi / 64); printf "%.17g", h * (b / a) ^ 2 }')" 1e-9
+  done
+}
+
 # A Lorentzian of known centre 0.0937 and width 0.018 on a baseline, sampled
 # with uniform noise of +-0.2 (awk's rand, seeded).
 lorentz_table() {

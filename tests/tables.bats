@@ -194,6 +194,8 @@ gr-fit: old.tsv: unweighted (no errors of Y); errors from the scatter about the 
   check gr-load loaded.tsv
   check gr-spectrum eta.tsv
   check gr-spectrum full.tsv
+  gr-spectrum -q --harmonics sweep.h5 -o harmonics.tsv
+  check gr-spectrum harmonics.tsv
   check gr-contacts contacts.tsv
   check gr-contacts grains.tsv
   check gr-softspots spots.tsv

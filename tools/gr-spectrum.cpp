@@ -43,12 +43,24 @@ gr::ToolSpec spec() {
       "warning. eta_sem is the statistical error of the measured window only: a slow drift of eta across "
       "it, a transient not yet decayed, shows as a trend of the block values and is not covered (it moves "
       "eta against a later window by more than eta_sem); a longer TRANSIENT of gr-drive removes it.",
+      "With --harmonics each row also gives the second and third harmonics of the drive in both wall forces, "
+      "S(2 nu_d) / S(nu_d) and S(3 nu_d) / S(nu_d) of f_t and of f_b, each with its standard error over the "
+      "same blocks as eta_sem (see COLUMNS WITH --HARMONICS): the nonlinearity of the response that nonlinear "
+      "acoustics and NRUS read, which the A -> 0 limit of gr-modes --response has none of. A sample is the mean "
+      "of the force over its interval (gr-drive(1)), which scales the k-th harmonic by sinc(pi k / SAMPLES) "
+      "against the force itself (0.2% and 0.7% in power at k = 2 and 3 and 64 samples); the ratios are "
+      "corrected for it, so that records of other --samples give the same ones. A harmonic at or above the "
+      "Nyquist frequency (k >= SAMPLES / 2) is nan.",
       "With --full it writes the whole spectra instead, one row per bin and frequency.", gr::table_format};
   t.options = {
       {"component", 0, OptionKind::text, "auto", "auto|x|y",
        "Force component analysed; auto: y when compressing, x when shearing.", Bound::none},
       {"blocks", 0, OptionKind::integer, std::to_string(gr::default_blocks), "B",
        "Blocks of cycles for eta_sem, at least 2.", Bound::positive},
+      {"harmonics", 0, OptionKind::flag, "", "",
+       "Also the second and third harmonics of the drive in the forces on the top and the bottom wall, over "
+       "the drive line, with their standard errors (COLUMNS WITH --HARMONICS).",
+       Bound::none},
       {"full", 0, OptionKind::flag, "", "", "Write whole spectra rather than the drive line.", Bound::none},
       gr::allow_incomplete_option(),
       gr::mix_option(),
@@ -56,6 +68,9 @@ gr::ToolSpec spec() {
       gr::quiet_option(),
   };
   t.sections = {gr::columns_section("Columns", "One row per frequency, sorted by omega:", gr::transmission_columns()),
+                gr::columns_section("Columns with --harmonics",
+                                    "After those above, in each row, for the frequency's drive line nu_d:",
+                                    gr::harmonic_columns()),
                 gr::columns_section("Columns with --full", "One row per bin and frequency:", gr::spectrum_columns())};
   t.examples = {{"gr-spectrum sweep.h5 > eta.tsv", "eta(omega) of one sweep."},
                 {"gr-spectrum part1.h5 part2.h5 -o eta.tsv", "A sweep split with gr-drive --independent."}};
@@ -71,13 +86,15 @@ int main(int argc, char** argv) {
     const std::string component = args.text("component");
     if (component != "auto" && component != "x" && component != "y")
       throw gr::usage_error("--component", "must be auto, x or y, got '" + component + "'");
-    const bool full = args.flag("full");
+    const bool full = args.flag("full"), harmonics = args.flag("harmonics");
+    if (full && harmonics) throw gr::usage_error("--harmonics", "is for the drive lines, not with --full");
     const long blocks = args.integer("blocks");
     if (blocks < 2) throw gr::usage_error("--blocks", "must be at least 2, got " + std::to_string(blocks));
     std::vector<std::string> inputs = args.inputs();
     if (inputs.empty()) inputs.push_back("-");
 
     gr::Table table(full ? gr::spectrum_columns() : gr::transmission_columns());
+    gr::Table harmonic(gr::harmonic_columns());  // with --harmonics, beside the others
     gr::SweepRecords records(args, tool.name);
     std::vector<std::string> warnings;  // said once every record has been read
     for (const auto& path : inputs) {
@@ -90,9 +107,11 @@ int main(int argc, char** argv) {
       for (const auto& f : r.sweep) {
         if (full) gr::add_spectrum_rows(table, r, f, c);
         else gr::add_transmission_row(table, r, f, c, blocks);
+        if (harmonics) gr::add_harmonic_row(harmonic, r, f, c, blocks);
       }
       table.add_history(r.history);
     }
+    if (harmonics) table.add_columns(harmonic);
     table.add_history({gr::history_line(tool, args)});
     if (!args.flag("quiet"))
       for (const auto& w : warnings) std::cerr << tool.name << ": warning: " << w << "\n";

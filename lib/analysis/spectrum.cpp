@@ -3,6 +3,7 @@
 #include <fftw3.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <utility>
 #include <stdexcept>
@@ -53,6 +54,14 @@ std::pair<Spectrum, Spectrum> wall_spectra(const DriveRecord& r, const Frequency
           power_spectrum(part(component == 0 ? f.bottom_x : f.bottom_y), interval)};
 }
 
+// Bin `harmonic` x `cycles` (the drive line, or its harmonic) of s; throws
+// where it is not below the Nyquist bin.
+double line_power(const Spectrum& s, long cycles, long harmonic = 1) {
+  const size_t k = static_cast<size_t>(harmonic * cycles);
+  if (k + 1 >= s.power.size()) throw std::invalid_argument("the drive line lies at or above the Nyquist frequency");
+  return s.power[k];
+}
+
 struct DriveLine {
   double nu, s_top, s_bottom;
   std::complex<double> x_top, x_bottom;
@@ -63,9 +72,9 @@ struct DriveLine {
 DriveLine drive_line(const DriveRecord& r, const FrequencyRecord& f, int component, size_t begin, size_t end,
                      long cycles) {
   const auto [top, bottom] = wall_spectra(r, f, component, begin, end);
+  const double s_top = line_power(top, cycles);
   const size_t k = static_cast<size_t>(cycles);
-  if (k + 1 >= top.power.size()) throw std::invalid_argument("the drive line lies at or above the Nyquist frequency");
-  return {top.nu[k], top.power[k], bottom.power[k], top.coefficient[k], bottom.coefficient[k]};
+  return {top.nu[k], s_top, bottom.power[k], top.coefficient[k], bottom.coefficient[k]};
 }
 
 }  // namespace
@@ -87,24 +96,100 @@ Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int co
 
 bool blocks_resolved(const DriveRecord& r, long blocks) { return blocks >= 2 && r.cycles >= 2 * blocks; }
 
-double eta_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
+namespace {
+
+// A quantity of the two walls' spectra over a window of `cycles` whole cycles.
+using SpectralValue = std::function<double(const Spectrum& top, const Spectrum& bottom, long cycles)>;
+
+// The standard error of value from the spread of its values over the blocks
+// of the measured cycles (eta_standard_error, above: the same blocks for
+// every quantity); nan as said there.
+double block_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks,
+                            const SpectralValue& value) {
   if (!blocks_resolved(r, blocks)) return std::nan("");
   const size_t per_cycle = static_cast<size_t>(r.samples_per_cycle);
-  std::vector<double> etas;
+  std::vector<double> values;
   for (long j = 0; j < blocks; ++j) {
     // Block j: cycles floor(j C / B) to floor((j + 1) C / B), whole cycles.
     const long c0 = j * r.cycles / blocks, c1 = (j + 1) * r.cycles / blocks;
-    const DriveLine line = drive_line(r, f, component, static_cast<size_t>(c0) * per_cycle,
-                                      static_cast<size_t>(c1) * per_cycle, c1 - c0);
-    const double eta = line.s_bottom / line.s_top;
-    if (!std::isfinite(eta)) return std::nan("");
-    etas.push_back(eta);
+    const auto [top, bottom] =
+        wall_spectra(r, f, component, static_cast<size_t>(c0) * per_cycle, static_cast<size_t>(c1) * per_cycle);
+    const double v = value(top, bottom, c1 - c0);
+    if (!std::isfinite(v)) return std::nan("");
+    values.push_back(v);
   }
   const double b = static_cast<double>(blocks);
   double mean = 0, var = 0;
-  for (double e : etas) mean += e / b;
-  for (double e : etas) var += (e - mean) * (e - mean) / (b - 1);
+  for (double e : values) mean += e / b;
+  for (double e : values) var += (e - mean) * (e - mean) / (b - 1);
   return std::sqrt(var / b);
+}
+
+}  // namespace
+
+double eta_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
+  return block_standard_error(r, f, component, blocks, [](const Spectrum& top, const Spectrum& bottom, long cycles) {
+    return line_power(bottom, cycles) / line_power(top, cycles);
+  });
+}
+
+namespace {
+
+double sinc(double x) { return x == 0 ? 1.0 : std::sin(x) / x; }
+
+// S(k nu_d) / S(nu_d) of the force itself from the spectrum of its box-car
+// samples (samples per cycle), or nan at or above the Nyquist frequency.
+double harmonic_ratio(const Spectrum& s, long cycles, long k, long samples) {
+  if (static_cast<size_t>(k * cycles) + 1 >= s.power.size() || !(line_power(s, cycles) > 0)) return std::nan("");
+  const double boxcar = sinc(M_PI / static_cast<double>(samples)) / sinc(M_PI * static_cast<double>(k) / static_cast<double>(samples));
+  return line_power(s, cycles, k) / line_power(s, cycles) * boxcar * boxcar;
+}
+
+}  // namespace
+
+Harmonics harmonics(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
+  const long spc = r.samples_per_cycle;
+  auto of = [&](bool top_wall, long k) -> SpectralValue {
+    return [=](const Spectrum& top, const Spectrum& bottom, long cycles) {
+      return harmonic_ratio(top_wall ? top : bottom, cycles, k, spc);
+    };
+  };
+  const auto [top, bottom] = wall_spectra(r, f, component, 0, f.top_y.size());
+  Harmonics h;
+  h.h2_top = of(true, 2)(top, bottom, r.cycles);
+  h.h3_top = of(true, 3)(top, bottom, r.cycles);
+  h.h2_bottom = of(false, 2)(top, bottom, r.cycles);
+  h.h3_bottom = of(false, 3)(top, bottom, r.cycles);
+  h.h2_top_sem = block_standard_error(r, f, component, blocks, of(true, 2));
+  h.h3_top_sem = block_standard_error(r, f, component, blocks, of(true, 3));
+  h.h2_bottom_sem = block_standard_error(r, f, component, blocks, of(false, 2));
+  h.h3_bottom_sem = block_standard_error(r, f, component, blocks, of(false, 3));
+  return h;
+}
+
+const Columns& harmonic_columns() {
+  static const Columns c = {
+      {"h2_t", "1",
+       "S_t(2 nu_d) / S_t(nu_d): the power of the second harmonic of the force of the grains on the top wall (the "
+       "driven side) over that of its drive line, corrected for the samples' box-car; nan at or above the Nyquist "
+       "frequency"},
+      {"h2_t_sem", "1", "standard error of h2_t, over the blocks of eta_sem"},
+      {"h3_t", "1", "S_t(3 nu_d) / S_t(nu_d), the third harmonic of the same force, likewise"},
+      {"h3_t_sem", "1", "standard error of h3_t"},
+      {"h2_b", "1",
+       "S_b(2 nu_d) / S_b(nu_d): the second harmonic of the force on the bottom wall (the transmitted side) over "
+       "its drive line, likewise"},
+      {"h2_b_sem", "1", "standard error of h2_b"},
+      {"h3_b", "1", "S_b(3 nu_d) / S_b(nu_d), the third harmonic of the force on the bottom wall, likewise"},
+      {"h3_b_sem", "1", "standard error of h3_b"},
+  };
+  return c;
+}
+
+void add_harmonic_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
+  const Harmonics h = harmonics(r, f, component, blocks);
+  t.add({{"h2_t", h.h2_top}, {"h2_t_sem", h.h2_top_sem}, {"h3_t", h.h3_top}, {"h3_t_sem", h.h3_top_sem},
+         {"h2_b", h.h2_bottom}, {"h2_b_sem", h.h2_bottom_sem}, {"h3_b", h.h3_bottom}, {"h3_b_sem", h.h3_bottom_sem}});
 }
 
 const Columns& transmission_columns() {

@@ -46,9 +46,26 @@ double eta_standard_error(const DriveRecord& r, const FrequencyRecord& f, int co
 // - 1)), 24%.
 inline constexpr long default_blocks = 10;
 
+// The harmonics of the drive in a wall force (nonlinear acoustics, NRUS):
+// S(k nu_d) / S(nu_d) for k = 2 and 3, the power of the force's k-th
+// harmonic over that of its drive line (bins k CYCLES and CYCLES), each
+// corrected for the box-car of the samples (a sample is the mean over its
+// interval T / SAMPLES, which scales a harmonic k of the force by
+// sinc(pi k / SAMPLES)): the ratio of the force itself. nan where the
+// harmonic lies at or above the Nyquist frequency (k >= SAMPLES / 2) or the
+// drive line holds no power.
+struct Harmonics {
+  double h2_top, h3_top, h2_bottom, h3_bottom;
+  double h2_top_sem, h3_top_sem, h2_bottom_sem, h3_bottom_sem;  // over blocks, as eta_sem
+};
+Harmonics harmonics(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
+
 // gr-spectrum's table, one row per frequency of a record.
 const Columns& transmission_columns();
 void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
+// With --harmonics, beside those: the columns of Harmonics, one row per frequency.
+const Columns& harmonic_columns();
+void add_harmonic_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
 // With --full, the whole spectra: one row per bin and frequency.
 const Columns& spectrum_columns();
 void add_spectrum_rows(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component);

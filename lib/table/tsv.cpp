@@ -73,6 +73,16 @@ void Table::add_column(const std::string& name, const std::string& unit, double 
   for (auto& row : rows) row.push_back(value);
 }
 
+void Table::add_columns(const Table& other) {
+  if (other.rows.size() != rows.size()) throw std::logic_error("columns added to a table of another number of rows");
+  units.resize(columns.size());
+  for (size_t c = 0; c < other.columns.size(); ++c) {
+    columns.push_back(other.columns[c]);
+    units.push_back(other.unit_of(c));
+  }
+  for (size_t k = 0; k < rows.size(); ++k) rows[k].insert(rows[k].end(), other.rows[k].begin(), other.rows[k].end());
+}
+
 void Table::add_history(const std::vector<std::string>& lines) {
   for (const auto& line : lines)
     if (std::find(history.begin(), history.end(), line) == history.end()) history.push_back(line);

@@ -44,6 +44,9 @@ struct Table {
   void add(std::initializer_list<Cell> cells);
   // Appends a column holding value in every row.
   void add_column(const std::string& name, const std::string& unit, double value);
+  // Appends the columns of other beside these, row by row (an optional set
+  // of columns filled apart); a logic_error unless it has as many rows.
+  void add_columns(const Table& other);
   // Appends the lines not already in the history, in their order.
   void add_history(const std::vector<std::string>& lines);
 
