@@ -30,16 +30,16 @@ hue_a(a) = hue(real(a), a_lo, a_hi)
 # With several packings, also the mean of the packings' own exponents.
 array Bp[words(pamps)]; array Ep[words(pamps)]; array Cp[words(pamps)]; array Mp[words(pamps)]
 array Ba[words(apress)]; array Ea[words(apress)]; array Ca[words(apress)]; array Ma[words(apress)]
-per_packing(f, sign) = K > 1 ? sprintf("; per packing %s", pm(sign * number_of(f, "beta_mean"), number_of(f, "beta_sem"))) : ""
+per_packing(f) = K > 1 ? sprintf("; per packing %s", pm(number_of(f, "beta_mean"), number_of(f, "beta_sem"))) : ""
 do for [i = 1:words(pamps)] {
   f = dir."/fit-p-".word(pamps, i).".tsv"
   Bp[i] = number_of(f, "beta"); Ep[i] = number_of(f, "beta_err"); Cp[i] = number_of(f, "c")
-  Mp[i] = per_packing(dir."/beta-p-".word(pamps, i).".tsv", 1)
+  Mp[i] = per_packing(dir."/beta-p-".word(pamps, i).".tsv")
 }
 do for [i = 1:words(apress)] {
   f = dir."/fit-a-".word(apress, i).".tsv"
   Ba[i] = number_of(f, "beta"); Ea[i] = number_of(f, "beta_err"); Ca[i] = number_of(f, "c")
-  Ma[i] = per_packing(dir."/beta-a-".word(apress, i).".tsv", -1)
+  Ma[i] = per_packing(dir."/beta-a-".word(apress, i).".tsv")
 }
 # omega_0 of the sweeps of panels (a) and (c), and of the linear responses of (a).
 array Wa[words(plist)]; array WEa[words(plist)]; array La[words(plist)]; array LEa[words(plist)]
@@ -53,52 +53,70 @@ do for [i = 1:words(alist)] {
   a = word(alist, i)
   Wc[i] = number_of(sweep("peak", panel_c, a), "omega0"); WEc[i] = number_of(sweep("peak", panel_c, a), "omega0_err")
 }
-# The ranges of the log-log panels, from their data and errors.
+# The ranges of the log-log panels, from their data and errors: the
+# ensemble's means (omega0_mean) and each packing's omega0.
 files_b = ""; do for [a in pamps] { files_b = files_b." ".dir."/omega0-vs-p-".a.".tsv" }
 files_d = ""; do for [p in apress] { files_d = files_d." ".dir."/omega0-vs-a-".p.".tsv" }
-do for [s in seeds] { do for [a in pamps] { files_b = files_b." ".packing(s, "omega0-vs-p", a) } }
-do for [s in seeds] { do for [p in apress] { files_d = files_d." ".packing(s, "omega0-vs-a", p) } }
-yb = range_of(files_b, "omega0", "omega0_err"); yd = range_of(files_d, "omega0", "omega0_err")
+packings_b = ""; do for [s in seeds] { do for [a in pamps] { packings_b = packings_b." ".packing(s, "omega0-vs-p", a) } }
+packings_d = ""; do for [s in seeds] { do for [p in apress] { packings_d = packings_d." ".packing(s, "omega0-vs-a", p) } }
+yb = joined_range(range_of(files_b, "omega0_mean", mean_err), range_of(packings_b, "omega0", ""))
+yd = joined_range(range_of(files_d, "omega0_mean", mean_err), range_of(packings_d, "omega0", ""))
+# Panels (a) and (c) span omega up to 1.8 times the highest omega_0 they show
+# (driven or linear), not the sweeps' top (2.2 times the reference): the
+# peaks, and the baseline past them.
+w_top_a = 0; w_top_c = 0
+do for [i = 1:words(plist)] {
+  if (!is_nan(Wa[i]) && Wa[i] > w_top_a) { w_top_a = Wa[i] }
+  if (!is_nan(La[i]) && La[i] > w_top_a) { w_top_a = La[i] }
+}
+do for [i = 1:words(alist)] { if (!is_nan(Wc[i]) && Wc[i] > w_top_c) { w_top_c = Wc[i] } }
 unset colorbox
 set key outside below center Left reverse maxcols 2 font ",9"
-do for [term_name in "pngcairo pdfcairo"] {
+do for [term_name in terminals] {
   if (term_name eq "pngcairo") {
     set terminal pngcairo size 1500,1200 font ",11"; set output out.".png"
-  } else {
+  } else { if (term_name eq "pdfcairo") {
     set terminal pdfcairo size 15in,12in font ",11"; set output out.".pdf"
-  }
+  } else {
+    set terminal dumb size 250,160; set output out.".txt"
+  } }
   set multiplot layout 2,2 title sprintf("%s (preset %s, N = %s, %d packing%s%s)\n{/*0.8 %s}", heading, preset, n, \
     K, K > 1 ? "s" : "", shown, L_units)
   unset logscale; set xtics autofreq; set ytics autofreq; set autoscale xy
+  if (w_top_a > 0) { set xrange [*:1.8 * w_top_a] }
   set xlabel L_omega; set ylabel L_eta
   set title sprintf("(a) {/Symbol h}({/Symbol w}) at A = %s; fits and {/Symbol w}_0 ± error; dashed: linear A {/Symbol \256} 0", panel_a)
+  # Each p its colour and its marker: filled on the sweep, open at the linear response's peak.
   plot for [i = 1:words(plist)] sweep("eta", word(plist, i), panel_a) using "omega":"eta":"eta_sem" \
-         with yerrorbars pt 7 ps 0.6 lc palette frac hue_p(word(plist, i)) \
+         with yerrorbars pt marker(i) ps 0.7 lc palette frac hue_p(word(plist, i)) \
          title sprintf("p = %s: {/Symbol w}_0 = %s (A {/Symbol \256} 0: %s)", word(plist, i), pm(Wa[i], WEa[i]), pm(La[i], LEa[i])), \
        for [i = 1:words(plist)] sweep("curve", word(plist, i), panel_a) using "omega":"eta" \
          with lines lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
        for [i = 1:words(plist)] linear("eta", word(plist, i)) using "omega":"eta" \
-         with lines dt 2 lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
+         with lines dt 2 lw 1 lc palette frac hue_p(word(plist, i)) notitle, \
+       for [i = 1:words(plist)] linear("peak", word(plist, i)) using "omega0":(column("baseline") + column("height")) \
+         with points pt marker(i) - 1 ps 1.3 lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
        for [i = 1:words(plist)] sweep("peak", word(plist, i), panel_a) using "omega0":(column("baseline") + column("height")):"omega0_err" \
          with xerrorbars pt 2 ps 1.5 lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
        NaN with lines lw 1.5 lc rgb "black" title "split Lorentzian fit (gr-fit --peak), × at {/Symbol w}_0", \
-       NaN with lines dt 2 lw 1.5 lc rgb "black" title "linear response, A {/Symbol \256} 0 (gr-modes --response)"
+       NaN with linespoints dt 2 lw 1 pt 6 lc rgb "black" title "linear response, A {/Symbol \256} 0 (gr-modes --response), its {/Symbol w}_0 open"
   eval set_log_axis("x", p_lo, p_hi)
   if (yb ne "") { eval set_log_axis("y", real(word(yb, 1)), real(word(yb, 2))) }
   set xlabel L_p; set ylabel L_omega0
   set title sprintf("(b) {/Symbol w}_0 against p (log-log)%s, fits {/Symbol w}_0 ∝ p^{/Symbol b}", K > 1 ? ": means over the packings ± standard error" : "")
   plot for [i = 1:words(pamps)] dir."/omega0-vs-p-".word(pamps, i).".tsv" using "p":"omega0_mean":mean_err \
-         with yerrorbars pt 7 lc palette frac hue_a(word(pamps, i)) title "A = ".word(pamps, i), \
+         with yerrorbars pt marker(i) lc palette frac hue_a(word(pamps, i)) title "A = ".word(pamps, i), \
        for [j = 1:(K > 1 ? K : 0)] for [i = 1:words(pamps)] packing(word(seeds, j), "omega0-vs-p", word(pamps, i)) using "p":"omega0" \
          with points pt 6 ps 0.6 lc palette frac hue_a(word(pamps, i)) notitle, \
        for [i = 1:words(pamps)] Cp[i] * x ** Bp[i] with lines lw 1.5 lc palette frac hue_a(word(pamps, i)) \
          title is_nan(Bp[i]) ? sprintf("A = %s: no fit", word(pamps, i)) : sprintf("A = %s: {/Symbol b} = %s%s", word(pamps, i), pm(Bp[i], Ep[i]), Mp[i]), \
        NaN with points pt 6 ps 0.6 lc rgb "black" title (K > 1 ? "each packing" : "")
   unset logscale; set xtics autofreq; set ytics autofreq; set autoscale xy
+  if (w_top_c > 0) { set xrange [*:1.8 * w_top_c] }
   set xlabel L_omega; set ylabel L_eta
   set title sprintf("(c) {/Symbol h}({/Symbol w}) at p = %s; fits and {/Symbol w}_0 ± error", panel_c)
   plot for [i = 1:words(alist)] sweep("eta", panel_c, word(alist, i)) using "omega":"eta":"eta_sem" \
-         with yerrorbars pt 7 ps 0.6 lc palette frac hue_a(word(alist, i)) \
+         with yerrorbars pt marker(i) ps 0.7 lc palette frac hue_a(word(alist, i)) \
          title sprintf("A = %s: {/Symbol w}_0 = %s", word(alist, i), pm(Wc[i], WEc[i])), \
        for [i = 1:words(alist)] sweep("curve", panel_c, word(alist, i)) using "omega":"eta" \
          with lines lw 1.5 lc palette frac hue_a(word(alist, i)) notitle, \
@@ -108,13 +126,13 @@ do for [term_name in "pngcairo pdfcairo"] {
   eval set_log_axis("x", list_min(alist), list_max(alist))
   if (yd ne "") { eval set_log_axis("y", real(word(yd, 1)), real(word(yd, 2))) }
   set xlabel L_A; set ylabel L_omega0
-  set title sprintf("(d) {/Symbol w}_0 against A (log-log)%s, fits {/Symbol w}_0 ∝ A^{-{/Symbol b}}", K > 1 ? ": means ± standard error" : "")
+  set title sprintf("(d) {/Symbol w}_0 against A (log-log)%s, fits {/Symbol w}_0 ∝ A^{/Symbol b}", K > 1 ? ": means ± standard error" : "")
   plot for [i = 1:words(apress)] dir."/omega0-vs-a-".word(apress, i).".tsv" using "amplitude":"omega0_mean":mean_err \
-         with yerrorbars pt 7 lc palette frac hue_p(word(apress, i)) title "p = ".word(apress, i), \
+         with yerrorbars pt marker(i) lc palette frac hue_p(word(apress, i)) title "p = ".word(apress, i), \
        for [j = 1:(K > 1 ? K : 0)] for [i = 1:words(apress)] packing(word(seeds, j), "omega0-vs-a", word(apress, i)) using "amplitude":"omega0" \
          with points pt 6 ps 0.6 lc palette frac hue_p(word(apress, i)) notitle, \
        for [i = 1:words(apress)] Ca[i] * x ** Ba[i] with lines lw 1.5 lc palette frac hue_p(word(apress, i)) \
-         title is_nan(Ba[i]) ? sprintf("p = %s: no fit", word(apress, i)) : sprintf("p = %s: {/Symbol b} = %s%s", word(apress, i), pm(-Ba[i], Ea[i]), Ma[i]), \
+         title is_nan(Ba[i]) ? sprintf("p = %s: no fit", word(apress, i)) : sprintf("p = %s: {/Symbol b} = %s%s", word(apress, i), pm(Ba[i], Ea[i]), Ma[i]), \
        NaN with points pt 6 ps 0.6 lc rgb "black" title (K > 1 ? "each packing" : "")
   unset multiplot
   set output

@@ -43,11 +43,24 @@ logtics(lo, hi) = system(sprintf("awk -v lo=%.10g -v hi=%.10g 'BEGIN { r = hi / 
     t = M[i] * 10 ^ k; if (t >= lo * (1 - 1e-9) && t <= hi * (1 + 1e-9)) { printf \"%%s\\\"%%g\\\" %%.10g\", s, t, t; s = \", \" } } }'", lo, hi))
 set_log_axis(ax, lo, hi) = sprintf("set logscale %s; set %srange [%.10g:%.10g]; set %stics (%s)", \
   ax, ax, lo / 1.15, hi * 1.15, ax, logtics(lo / 1.15, hi * 1.15))
-# "0.169 ± 0.007": the value to the digits of its error (one significant
-# digit, two where it starts with 1; five digits at most), or "no fit".
-pm_digits(e) = -floor(log10(e)) + (e / 10 ** floor(log10(e)) < 2 ? 1 : 0)
-pm(v, e) = is_nan(v) ? "no fit" : !(e > 0) ? sprintf("%.4g", v) : e < 1e-4 * abs(v) ? sprintf("%.5g ± %.1g", v, e) : \
-  pm_digits(e) > 0 ? sprintf(sprintf("%%.%df ± %%.%df", pm_digits(e), pm_digits(e)), v, e) : sprintf("%.0f ± %.0f", v, e)
+# "0.169 ± 0.007": a value and its error by the one rule of the figures and
+# the summaries, pm of pipelines/tsv.awk (the error to one significant digit,
+# two where it starts with 1, the value to the same decimal place, both in
+# fixed point), or "no fit".
+num_text(x) = is_nan(x) ? "nan" : sprintf("%.17g", x)
+pm(v, e) = system(sprintf("%s -v x=%s -v e=%s 'BEGIN { print pm(x, e) }' < /dev/null", tsv, num_text(v), num_text(e)))
+
+# "LO HI" of two such ranges together ("" where neither has one).
+joined_range(r, q) = r eq "" ? q : q eq "" ? r : sprintf("%.10g %.10g", \
+  real(word(r, 1)) < real(word(q, 1)) ? real(word(r, 1)) : real(word(q, 1)), \
+  real(word(r, 2)) > real(word(q, 2)) ? real(word(r, 2)) : real(word(q, 2)))
+
+# The figures' terminals: PNG and PDF (a test may draw in another, dumb, to
+# read the text).
+if (!exists("terminals")) terminals = "pngcairo pdfcairo"
+# The point type of the i-th series of a panel, filled (open: one less), so
+# that series of neighbouring colours differ in shape too.
+marker(i) = int(word("7 5 9 11 13 15", (i - 1) % 6 + 1))
 
 # "LO HI": the smallest value - error and the largest value + error of column
 # NAME (error column ERR, "" for none) over the tables FILES; "" where none.

@@ -21,3 +21,18 @@ FNR == 1 { _tsv_header = 0; split("", col) }
   data = _tsv_header && NF > 0 && !/^#/
   if (header) { for (_tsv_i = 1; _tsv_i <= NF; _tsv_i++) col[$_tsv_i] = _tsv_i; _tsv_header = 1 }
 }
+# pm(X, E [, SEP]): a value and its error as the figures and summaries print
+# them, "X ± E" (SEP between, default " ± "): the error to one significant
+# digit, two where it starts with 1, and the value to the same decimal place,
+# both in fixed point (0.0225 ± 0.0005, 0.0274510 ± 0.0000002, 1230 ± 20);
+# "no fit" for a value nan, four significant digits where there is no error.
+function pm(x, e, sep,   d, f) {
+  if (sep == "") sep = " ± "
+  if (x "" ~ /nan/) return "no fit"
+  if (e "" ~ /nan|inf/ || !(e + 0 > 0)) return sprintf("%.4g", x)
+  d = int(log(e) / log(10)); if (e < 10 ^ d) d--
+  d = -d; if (e * 10 ^ d < 2) d++     # decimals: the error's leading digit (two from 1.0 to 1.9...)
+  if (d > 0) return sprintf("%." d "f%s%." d "f", x, sep, e)
+  f = 10 ^ (-d)
+  return sprintf("%.0f%s%.0f", f * int(x / f + (x < 0 ? -0.5 : 0.5)), sep, f * int(e / f + 0.5))
+}

@@ -160,6 +160,41 @@ is_png_pdf() {
   ! grep -q 'bin/gr-\(pack\|load\|drive\) ' plan.txt || { grep 'bin/gr-drive ' plan.txt | head -3 >&2; false; }
 }
 
+# figure_text FIGURE: the figure's gnuplot run as make runs it, drawn in the
+# dumb terminal to FIGURE.txt here, so that its titles and keys can be read.
+figure_text() {
+  make -n -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$1" PRESET=tiny STUDY="$STUDY_DIR" -W pipelines/powerlaw.gp |
+    grep "^gnuplot .*name='$1'" | sed "s|out='[^']*'|out='$PWD/$1'; terminals='dumb'|" > draw.sh
+  [ -s draw.sh ]
+  local here=$PWD
+  (cd "$ROOT" && bash "$here/draw.sh") 2> /dev/null
+  [ -s "$1.txt" ]
+}
+
+@test "figures 2 and 4 write omega_0 ~ A^beta with the tables' beta, its sign included, as the summaries do" {
+  for fig in figure2 figure4; do
+    figure_text $fig
+    grep -qF '(d) {/Symbol w}_0 against A (log-log), fits {/Symbol w}_0 ∝ A^{/Symbol b}' $fig.txt
+    ! grep -qF 'A^{-' $fig.txt
+    n=0
+    for f in "$STUDY_DIR"/$fig/fit-a-*.tsv; do
+      p=${f##*/fit-a-}; p=${p%.tsv}
+      [ "$(col "$f" beta)" != nan ] || continue
+      key=$(grep -o "p = $p: {/Symbol b} = [-0-9.]* ± [0-9.]*" $fig.txt | head -1 | awk '{ print $7 }')
+      [ -n "$key" ] || { echo "$fig: no key for p = $p" >&2; false; }
+      # the key's beta is the table's, to the key's digits (within its error)
+      awk -v k="$key" -v b="$(col "$f" beta)" -v e="$(col "$f" beta_err)" 'BEGIN { d = k - b; exit !(d * d <= e * e && k * b > 0) }' ||
+        { echo "$fig p = $p: key $key, table $(col "$f" beta)" >&2; false; }
+      n=$((n + 1))
+    done
+    [ "$n" -ge 1 ]
+  done
+  # the summary of make figure2 writes the same signed beta
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure2 PRESET=tiny STUDY="$STUDY_DIR" > summary.txt
+  b=$(col "$STUDY_DIR/figure2/fit-a-0.005.tsv" beta)
+  grep "fit-a-0.005.tsv: omega_0 ~ A^beta, beta = " summary.txt | awk -v b="$b" '{ sub(/.*beta = /, ""); exit !($1 * b > 0) }'
+}
+
 # mean_of: the mean of the finite numbers on standard input, one per line, and how many.
 mean_of() { awk '$1 != "nan" { s += $1; n++ } END { if (n) printf "%.17g %d\n", s / n, n; else print "nan 0" }'; }
 
