@@ -2,11 +2,9 @@
 # (a line, and a cross at the fitted peak with the error of omega_0),
 # beside the linear response of the same loaded state (the A -> 0 limit,
 # gr-modes --response) with its omega_0, and <Z_c> on the right axis.
-# Called with dir, out (the file less .png), A, p, n and tsv set
+# Called with dir, out (the files less .png, .pdf), A, p, n and tsv set
 # (pipelines/demo.mk).
 load system("dirname '".ARG0."'")."/style.gp"
-set terminal pngcairo size 1000,750 font ",12"
-set output out.'.png'
 set datafile columnheaders
 omega0 = number_of(dir.'/peak.tsv', "omega0"); err = number_of(dir.'/peak.tsv', "omega0_err")
 lin0 = number_of(dir.'/linear-peak.tsv', "omega0"); lin_err = number_of(dir.'/linear-peak.tsv', "omega0_err")
@@ -20,9 +18,17 @@ set y2tics
 set yrange [0:*]
 if (!is_nan(omega0)) { set arrow 1 from omega0, graph 0 to omega0, graph 1 nohead lw 1.5 lc rgb c_eta }
 if (!is_nan(lin0)) { set arrow 2 from lin0, graph 0 to lin0, graph 1 nohead dt 2 lw 1.5 lc rgb c_lin }
+# The key says how large the error bars are: most are smaller than the points.
+sem_top = range_of(dir.'/eta.tsv', "eta_sem", "")
+sem_text = sem_top eq "" ? "no standard errors (eta\\_sem nan)" : \
+  sprintf("error bars: eta\\_sem, at most %.2g, most within the points", real(word(sem_top, 2)))
 set key outside below center Left reverse maxcols 2 font ",11"
-plot dir.'/eta.tsv' using "omega":"eta":"eta_sem" with yerrorbars pt 7 ps 1.2 lc rgb c_eta \
-       title sprintf("{/Symbol h} at A = %s (gr-spectrum)", A), \
+do for [term_name in terminals] {
+  if (term_name eq "pngcairo") { set terminal pngcairo size 1000,750 font ",12"; set output out.'.png' } \
+  else { if (term_name eq "pdfcairo") { set terminal pdfcairo size 10in,7.5in font ",12"; set output out.'.pdf' } \
+  else { set terminal dumb size 200,60; set output out.'.txt' } }
+plot dir.'/eta.tsv' using "omega":"eta":"eta_sem" with yerrorbars pt 7 ps 1 lc rgb c_eta notitle, \
+     NaN with points pt 7 ps 1 lc rgb c_eta title sprintf("{/Symbol h} at A = %s (gr-spectrum); %s", A, sem_text), \
      dir.'/curve.tsv' using "omega":"eta" with lines lw 2 lc rgb c_eta \
        title sprintf("split Lorentzian fit (gr-fit --peak): {/Symbol w}_0 = %s", pm(omega0, err)), \
      dir.'/linear-eta.tsv' using "omega":"eta" with lines dt 2 lw 2 lc rgb c_lin \
@@ -30,3 +36,4 @@ plot dir.'/eta.tsv' using "omega":"eta":"eta_sem" with yerrorbars pt 7 ps 1.2 lc
      dir.'/peak.tsv' using "omega0":(column("baseline") + column("height")):"omega0_err" with xerrorbars pt 2 ps 2 lw 1.5 lc rgb c_eta notitle, \
      dir.'/linear-peak.tsv' using "omega0":(column("baseline") + column("height")):"omega0_err" with xerrorbars pt 2 ps 2 lw 1.5 lc rgb c_lin notitle, \
      dir.'/contacts.tsv' using "omega":"z_mean" axes x1y2 with linespoints pt 6 lc rgb c_z title "<Z_c> (gr-contacts), right axis"
+}

@@ -43,11 +43,13 @@ $(DEMO_DIR)/linear-eta.tsv: $(DEMO_DIR)/loaded.h5 $(call tool_code,gr-modes) $(c
 $(DEMO_DIR)/linear-peak.tsv: $(DEMO_DIR)/linear-eta.tsv $(call tool_code,gr-fit)
 	$(call fit_or_nan,$(BIN)/gr-fit --peak $<,--peak $<,no peak fitted to the linear response)
 
-$(DEMO_DIR)/eta.png: $(PIPELINES)/demo.gp $(PIPELINES)/style.gp $(DEMO_DIR)/eta.tsv $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv \
-  $(DEMO_DIR)/linear-eta.tsv $(DEMO_DIR)/linear-peak.tsv
+# The figure as PNG and PDF, both renamed into place once both are drawn.
+$(DEMO_DIR)/eta.png $(DEMO_DIR)/eta.pdf &: $(PIPELINES)/demo.gp $(PIPELINES)/style.gp $(PIPELINES)/tsv.awk $(DEMO_DIR)/eta.tsv \
+  $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv $(DEMO_DIR)/linear-eta.tsv $(DEMO_DIR)/linear-peak.tsv
 	gnuplot -e "dir='$(DEMO_DIR)'; out='$(DEMO_DIR)/eta.part'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'; tsv='$(TSV_AWK)'" $(PIPELINES)/demo.gp
-	mv -f $(DEMO_DIR)/eta.part.png $@
+	mv -f $(DEMO_DIR)/eta.part.pdf $(DEMO_DIR)/eta.pdf && mv -f $(DEMO_DIR)/eta.part.png $(DEMO_DIR)/eta.png
 
-demo: $(DEMO_DIR)/eta.png
-	@$(TSV_AWK) 'data { printf "omega_0 = %.5g +- %.2g (Q = %.3g) at p = $(DEMO_P), A = $(DEMO_A), N = $(DEMO_N); figure: $(DEMO_DIR)/eta.png\n", v("omega0"), v("omega0_err"), v("Q") }' $(DEMO_DIR)/peak.tsv
-	@$(TSV_AWK) 'data { printf "linear response (A -> 0, gr-modes --response): omega_0 = %.5g +- %.2g (Q = %.3g)\n", v("omega0"), v("omega0_err"), v("Q") }' $(DEMO_DIR)/linear-peak.tsv
+# The values with their errors by the figures' rule (pm of pipelines/tsv.awk).
+demo: $(DEMO_DIR)/eta.png $(DEMO_DIR)/eta.pdf
+	@$(TSV_AWK) 'data { printf "omega_0 = %s (Q = %.3g) at p = $(DEMO_P), A = $(DEMO_A), N = $(DEMO_N); figure: $(DEMO_DIR)/eta.png, .pdf\n", pm(v("omega0"), v("omega0_err"), " +- "), v("Q") }' $(DEMO_DIR)/peak.tsv
+	@$(TSV_AWK) 'data { printf "linear response (A -> 0, gr-modes --response): omega_0 = %s (Q = %.3g)\n", pm(v("omega0"), v("omega0_err"), " +- "), v("Q") }' $(DEMO_DIR)/linear-peak.tsv

@@ -68,4 +68,4 @@ marker(i) = int(word("7 5 9 11 13 15", (i - 1) % 6 + 1))
 # one huge error does not squash the others (gnuplot clips it at the border).
 range_of(files, name, err) = system(sprintf("%s -v n=%s -v e=%s 'data && v(n) == v(n) + 0 { x = v(n); d = e == \"\" ? 0 : v(e); \
   l = x - d; h = x + d; if (d > 0 && x > 0) { if (l < x / 2) l = x / 2; if (h > 2 * x) h = 2 * x } \
-  if (!k++ || l < lo) lo = l; if (k == 1 || h > hi) hi = h } END { if (k) print lo, hi }' %s 2> /dev/null", tsv, name, err eq "" ? "''" : err, files))
+  if (!k++ || l < lo) lo = l; if (k == 1 || h > hi) hi = h } END { if (k) printf \"%%.17g %%.17g\\n\", lo, hi }' %s 2> /dev/null", tsv, name, err eq "" ? "''" : err, files))

@@ -160,10 +160,11 @@ is_png_pdf() {
   ! grep -q 'bin/gr-\(pack\|load\|drive\) ' plan.txt || { grep 'bin/gr-drive ' plan.txt | head -3 >&2; false; }
 }
 
-# figure_text FIGURE: the figure's gnuplot run as make runs it, drawn in the
-# dumb terminal to FIGURE.txt here, so that its titles and keys can be read.
+# figure_text FIGURE [SCRIPT]: the figure's gnuplot run as make runs it
+# (SCRIPT, default powerlaw), drawn in the dumb terminal to FIGURE.txt here,
+# so that its titles and keys can be read.
 figure_text() {
-  make -n -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$1" PRESET=tiny STUDY="$STUDY_DIR" -W pipelines/powerlaw.gp |
+  make -n -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$1" PRESET=tiny STUDY="$STUDY_DIR" -W "pipelines/${2:-powerlaw}.gp" |
     grep "^gnuplot .*name='$1'" | sed "s|out='[^']*'|out='$PWD/$1'; terminals='dumb'|" > draw.sh
   [ -s draw.sh ]
   local here=$PWD
@@ -193,6 +194,49 @@ figure_text() {
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure2 PRESET=tiny STUDY="$STUDY_DIR" > summary.txt
   b=$(col "$STUDY_DIR/figure2/fit-a-0.005.tsv" beta)
   grep "fit-a-0.005.tsv: omega_0 ~ A^beta, beta = " summary.txt | awk -v b="$b" '{ sub(/.*beta = /, ""); exit !($1 * b > 0) }'
+}
+
+@test "figure 7: its maps fill the canvas's rows, and each map's axes span the map and no more" {
+  figure_text figure7 figure7
+  read -r _ rows cols _ count < figure7.layout
+  [ "$count" -eq 2 ]                                   # the tiny preset's two amplitudes
+  [ $((rows * cols)) -ge "$count" ] && [ $((rows * cols - count)) -lt "$cols" ]
+  [ "$rows" -eq 1 ]                                    # up to three maps: one row
+  # one range for all maps, theirs together (the piston's height differs a little from map to map)
+  read -r mx0 mx1 my0 my1 < <("$ROOT/pipelines/tsv-awk" 'data { x = v("x"); y = v("y"); if (!n++) { a = b = x; c = d = y }
+    if (x < a) a = x; if (x > b) b = x; if (y < c) c = y; if (y > d) d = y } END { printf "%.17g %.17g %.17g %.17g\n", a, b, c, d }' \
+    "$STUDY_DIR"/figure7/s1/map-*.tsv)
+  n=0
+  while read -r _ a _ x0 x1 _ y0 y1; do
+    for pair in "$x0 $mx0" "$x1 $mx1" "$y0 $my0" "$y1 $my1"; do close_to $pair 1e-6; done
+    n=$((n + 1))
+  done < <(grep '^panel ' figure7.layout)
+  [ "$n" -eq "$count" ]
+}
+
+# digits_agree PRINTED VALUE ERROR: "V +- E" as pm prints it: V and E to the
+# same decimal place, E to one significant digit (two from 1 to 1.9), V the
+# value rounded there and E the error.
+digits_agree() {
+  awk -v s="$1" -v x="$2" -v e="$3" 'BEGIN { split(s, w, " [+]- "); dv = index(w[1], ".") ? length(w[1]) - index(w[1], ".") : 0
+    de = index(w[2], ".") ? length(w[2]) - index(w[2], ".") : 0; f = 10 ^ -de; lead = w[2]; sub(/^[0.]*/, "", lead)
+    ok = dv == de && (x - w[1]) ^ 2 <= (0.5 * f) ^ 2 * (1 + 1e-9) && (e - w[2]) ^ 2 <= (0.5 * f) ^ 2 * (1 + 1e-9) && length(lead) == (lead ~ /^1/ ? 2 : 1)
+    if (!ok) printf "printed %s for %s +- %s\n", s, x, e > "/dev/stderr"; exit !ok }'
+}
+
+@test "make demo: eta as PNG and PDF, a key that says how large its error bars are, values to the digits of their errors" {
+  d="$BATS_TEST_TMPDIR/demo"
+  make -s -C "$ROOT" ${GR_MAKEFLAGS:-} demo DEMO_N=60 DEMO_OMEGA=auto:9 DEMO_DIR="$d" > demo.txt 2> demo.log || { cat demo.log demo.txt; false; }
+  is_png_pdf "$d/eta"
+  # the summary: the driven and the linear omega_0 by one rule
+  digits_agree "$(sed -n 's/^omega_0 = \(.*\) (Q = .*/\1/p' demo.txt)" "$(col "$d/peak.tsv" omega0)" "$(col "$d/peak.tsv" omega0_err)"
+  digits_agree "$(sed -n 's/^linear response .*: omega_0 = \(.*\) (Q = .*/\1/p' demo.txt)" "$(col "$d/linear-peak.tsv" omega0)" "$(col "$d/linear-peak.tsv" omega0_err)"
+  # the key, drawn in text: the largest error bar, and the same values
+  (cd "$ROOT" && gnuplot -e "dir='$d'; out='$d/key'; terminals='dumb'; A='0.025'; p='0.005'; n='60'; tsv='pipelines/tsv-awk'" pipelines/demo.gp) 2> /dev/null
+  top=$(column "$d/eta.tsv" eta_sem | sort -g | tail -1)
+  grep -qF "error bars: eta_sem, at most $(awk -v t="$top" 'BEGIN { printf "%.2g", t }'), most within the points" "$d/key.txt" ||
+    grep -qF "error bars: eta\_sem, at most $(awk -v t="$top" 'BEGIN { printf "%.2g", t }')" "$d/key.txt"
+  grep -qF "{/Symbol w}_0 = $(sed -n 's/^omega_0 = \(.*\) +- \(.*\) (Q = .*/\1 ± \2/p' demo.txt)" "$d/key.txt"
 }
 
 # mean_of: the mean of the finite numbers on standard input, one per line, and how many.

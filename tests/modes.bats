@@ -257,6 +257,15 @@ chain_truth() {
     "$(body "$dir/shapes.tsv" | awk 'NR > 1 { print $1 }' | uniq | awk 'NR == FNR { low[$1]; next } FNR > 1 && ($1 in low) { print $4, $1 }' - <(body "$dir/modes.tsv") | sort -g | head -5 | awk '{ print $2 }' | sort -n | tr '\n' ' ')" ]
   [ "$(rows "$dir/localised.tsv")" -eq 60 ]
   close_to "$(column "$dir/localised.tsv" share | awk '{ s += $1 } END { print s }')" 5 1e-4
+  # the figure: every row of one width, the pictures of the box over one range; each mode named by its
+  # rank above zero, the number of modes.tsv beside it
+  (cd "$ROOT" && gnuplot -e "dir='$dir'; out='$dir/check'; terminals='pngcairo dumb'; layout='$dir/layout.txt'; p='0.005'; n='60'; A='0.025'; tsv='pipelines/tsv-awk'" pipelines/modes.gp)
+  [ "$(grep -c ' width ' "$dir/layout.txt")" -eq 16 ]
+  head -8 "$dir/layout.txt" | awk '{ w = $NF; if (!n++) a = w; d = w - a; if (d * d > (0.01 * a) ^ 2) exit 1 }'
+  [ "$(head -8 "$dir/layout.txt" | awk '$1 == "picture" { print $4, $5, $7, $8 }' | sort -u | wc -l)" -eq 1 ]
+  first=$(body "$dir/shapes.tsv" | awk 'NR == 2 { print $1 }')
+  grep -qF "the 1st mode above zero (modes.tsv: mode $first)" "$dir/check.txt"
+  grep -qF "the 2nd mode above zero (modes.tsv: mode $((first + 1)))" "$dir/check.txt"
   # a table as the tools write them: the history of its input, its own line, a unit for every column
   for tool in gr-pack gr-load gr-modes; do grep -q "^# $tool " "$dir/localised.tsv"; done
   grep -q '^# pipelines/modes.mk: .*localised.tsv, .*MODES_LOCALISED=5 modes of lowest participation ratio' "$dir/localised.tsv"
