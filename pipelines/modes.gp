@@ -78,7 +78,7 @@ do for [term in terminals] {
        dir.'/localised.tsv' using "x":"y":(column("diameter") / 2) with circles lc rgb "gray40", \
        dir.'/spots.tsv' using "x":"y" with points pt 1 ps 3 lw 3 lc rgb "#fde725"
   if (exists("layout")) { print sprintf("picture softmap x %.10g %.10g y %.10g %.10g width %d", GPVAL_X_MIN, GPVAL_X_MAX, GPVAL_Y_MIN, GPVAL_Y_MAX, GPVAL_TERM_XMAX - GPVAL_TERM_XMIN) }
-  set title sprintf("each grain's share of the energy of the %d most localised low modes\n{/*0.9 (the %s modes above zero: the lowest participation ratios)}", words(chosen), ranks)
+  set title sprintf("each grain's share of the energy of the %d low modes\nof lowest participation ratio {/*0.9 (the %s above zero)}", words(chosen), ranks)
   # log colours: a mode's halo beyond its few most moving grains shows too
   set colorbox user origin 0.945,cell_y size 0.012,cell_dy
   set cblabel "share [1]"
