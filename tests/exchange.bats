@@ -195,7 +195,7 @@ walls_of() {
     echo 'write_data written.data' >> in.lmp
     lmp -in in.lmp -log none -screen none
     # LAMMPS' file has a title of its own: its box is the walls, its point particle the piston
-    ! grep -q walls written.data
+    ! grep -q walls written.data || false
     gr-pack -q --import written.data --gravity 0 -o back.h5
     # and gr-export's own file, whose title line carries the walls
     gr-pack -q --import grains.data --gravity 0 -o ours.h5

@@ -308,7 +308,7 @@ interrupt_sweep() {  # SIGNAL
     [ "$status" -eq 130 ]
     # auto, to a file: that line alone; always: the progress lines, then that line
     [ $progress = always ] || [ "$(grep -c . err.txt)" -eq 1 ]
-    ! grep -q 'done in' err.txt
+    ! grep -q 'done in' err.txt || false
     tail -1 err.txt | grep -q '^gr-drive: interrupted by SIGINT: during omega = 0.0003: 1 of 2 frequencies finished and kept in sweep.h5.partial; the same command with --resume goes on$' ||
       { cat err.txt >&2; false; }
   done

@@ -129,7 +129,7 @@ is_png_pdf() {
     grep '^# ' "$dir/$f-0.005-0.025.tsv" | grep -A1 '^# gr-spectrum ' | tail -1 |
       grep -qxF "# pipelines/study.mk: FILTER_ETA=$ROOT/examples/smooth-eta (a step between gr-spectrum and gr-fit)"
   done
-  ! grep -q 'FILTER_ETA' "$STUDY_DIR"/figure2/s1/eta-0.005-0.025.tsv
+  ! grep -q 'FILTER_ETA' "$STUDY_DIR"/figure2/s1/eta-0.005-0.025.tsv || false
   gr-spectrum -q "$BATS_TEST_TMPDIR"/out/runs/n40-s1/p0.005/compress-a0.025-w*.sweep.h5 > raw.tsv
   # Row 5 of the smoothed table is the mean of rows 4 to 6 of the raw one; row 1 is untouched.
   want=$(column raw.tsv eta | awk 'NR >= 4 && NR <= 6 { s += $1 } END { printf "%.12g", s / 3 }')
@@ -176,7 +176,7 @@ figure_text() {
   for fig in figure2 figure4; do
     figure_text $fig
     grep -qF '(d) {/Symbol w}_0 against A (log-log), fits {/Symbol w}_0 ∝ A^{/Symbol b}' $fig.txt
-    ! grep -qF 'A^{-' $fig.txt
+    ! grep -qF 'A^{-' $fig.txt || false
     n=0
     for f in "$STUDY_DIR"/$fig/fit-a-*.tsv; do
       p=${f##*/fit-a-}; p=${p%.tsv}

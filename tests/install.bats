@@ -30,7 +30,8 @@ load helpers
   [ "$(rows out/tiny/figure2/peak-0.005-0.025.tsv)" -eq 1 ]
   # its help: the studies, not the source tree's build
   make -s -f "$prefix/share/gr-tools/Makefile" help > help.txt
-  grep -q '^  make figure2 ' help.txt && ! grep -q 'make check' help.txt
+  grep -q '^  make figure2 ' help.txt
+  ! grep -q 'make check' help.txt || false
   cd ..
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} uninstall DESTDIR="$dest" PREFIX=/opt/gr
   left=$(find "$dest" -type f)

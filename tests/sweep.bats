@@ -55,7 +55,7 @@ load helpers
   for k in 2 3; do
     for w in t b; do close_to "$(col h64.tsv h${k}_$w)" "$(col h128.tsv h${k}_$w)" 5e-4; done
     raw64=$(awk -v k=$k '{ print $(k - 1) }' raw64.txt) raw128=$(awk -v k=$k '{ print $(k - 1) }' raw128.txt)
-    ! close_to "$raw64" "$raw128" 1.5e-3 2> /dev/null
+    ! close_to "$raw64" "$raw128" 1.5e-3 2> /dev/null || false
     # and the raw ratio of 64 samples is the corrected one times the box-car's sinc^2 ratio
     close_to "$raw64" "$(awk -v h="$(col h64.tsv h${k}_t)" -v k=$k 'BEGIN { pi = 3.141592653589793; \
       a = sin(pi / 64) / (pi / 64); b = sin(k * pi / 64) / (k * pi / 64); printf "%.17g", h * (b / a) ^ 2 }')" 1e-9
