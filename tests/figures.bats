@@ -162,10 +162,10 @@ is_png_pdf() {
 
 # figure_text FIGURE [SCRIPT]: the figure's gnuplot run as make runs it
 # (SCRIPT, default powerlaw), drawn in the dumb terminal to FIGURE.txt here,
-# so that its titles and keys can be read.
+# so that its titles and keys can be read, its panels' layout to FIGURE.layout.
 figure_text() {
   make -n -s -C "$ROOT" ${GR_MAKEFLAGS:-} "$1" PRESET=tiny STUDY="$STUDY_DIR" -W "pipelines/${2:-powerlaw}.gp" |
-    grep "^gnuplot .*name='$1'" | sed "s|out='[^']*'|out='$PWD/$1'; terminals='dumb'|" > draw.sh
+    grep "^gnuplot .*name='$1'" | sed "s|out='[^']*'|out='$PWD/$1'; terminals='dumb'; layout='$PWD/$1.layout'|" > draw.sh
   [ -s draw.sh ]
   local here=$PWD
   (cd "$ROOT" && bash "$here/draw.sh") 2> /dev/null
