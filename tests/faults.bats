@@ -34,8 +34,6 @@ same_record() {
   gr-pack -q -n 20 -o good.h5
   fails 2 '^gr-pack: /dev/full: is a device: an output replaces only regular files' gr-pack -q -n 20 -o /dev/full
   [ -c /dev/full ]
-  fails 2 '^gr-load: /dev/null: is a device' gr-load -q good.h5 -o /dev/null
-  [ -c /dev/null ]
   mkfifo fifo
   fails 2 '^gr-pack: fifo: is a FIFO' gr-pack -q -n 20 -o fifo
   [ -p fifo ]
@@ -50,6 +48,24 @@ same_record() {
   gr-load -q good.h5 -o deep.h5
   [ -L deep.h5 ] && [ -f d/inner.h5 ]
   only_files good.h5 fifo d link.h5 target.h5 deep.h5
+}
+
+@test "outputs: the null device takes any output and discards it; nothing appears beside it" {
+  gr-pack -q -n 20 -o good.h5
+  gr-load -q -p 0.005 good.h5 -o loaded.h5
+  before=$(ls -l --time-style=+ /dev/null)
+  gr-load -q good.h5 -o /dev/null --report /dev/null
+  # a sweep runs to the end (its summary), its checkpoint and its trajectory's sidecar discarded too
+  gr-drive --omega 0.1,0.2 --cycles 2 --transient 1 loaded.h5 -o /dev/null --trajectory /dev/null 2> err.txt
+  grep -q '^gr-drive: 2 frequencies, omega 0.1 to 0.2, ' err.txt
+  ln -s /dev/null sink
+  gr-pack -q -n 20 -o sink
+  [ -L sink ] && [ -c /dev/null ]
+  [ "$(ls -l --time-style=+ /dev/null)" = "$before" ]
+  [ "$(ls -d /dev/null* /dev/.null* 2> /dev/null)" = /dev/null ]
+  # nothing to go on from there
+  fails 2 '^gr-drive: --resume: needs a checkpoint to go on from' gr-drive --resume --omega 0.1 loaded.h5 -o /dev/null
+  only_files good.h5 loaded.h5 err.txt sink
 }
 
 @test "outputs: two outputs of one run may not name one file, nor an output an input" {
@@ -121,6 +137,17 @@ print(pid, flush=True); time.sleep(60)' > zombie.pid &
   [ "$(h5dump -a /sweep/0000/omega down.h5 | awk '/\(0\)/ { print $2 }')" = 0.3 ]
   [ "$(h5dump -a /sweep/0002/omega down.h5 | awk '/\(0\)/ { print $2 }')" = 0.2 ]
   only_files s.h5 down.h5
+}
+
+@test "gr-drive refuses an unloaded packing before any step: exit 1, gr-load named, no output" {
+  gr-pack -q -n 40 --seed 3 -o packed.h5
+  fails 1 '^gr-drive: packed.h5: the piston carries no static load \(p = 0\), as in the unloaded packing gr-pack writes: .*load the packing first \(gr-load -p P, then gr-drive\)$' \
+    gr-drive --omega 0.05:0.1:20 --cycles 1000 packed.h5 -o r.h5
+  fails 1 '^gr-drive: standard input: the piston carries no static load' gr-drive --omega auto -o r.h5 < packed.h5
+  # so is p = 0 with the preparation's gravity: nothing presses the piston down
+  gr-load -q -p 0 --gravity on packed.h5 -o zero.h5
+  fails 1 '^gr-drive: zero.h5: the piston carries no static load' gr-drive --omega 0.05 zero.h5 -o r.h5
+  only_files packed.h5 zero.h5
 }
 
 @test "states checked on read: NaN or negative constants, infinite sizes, coincident grains, a NaN version" {
@@ -275,18 +302,23 @@ interrupt_sweep() {  # SIGNAL
   only_files s.h5 sweep.h5 resumed.h5 other.h5 diff.txt
 }
 
-@test "an interrupted sweep says in one line what it kept and how to go on" {
+@test "an interrupted sweep says in one line what it kept and how to go on; a log's progress ends with it, no 'done'" {
   gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 > s.h5
-  gr-drive --omega 0.4,0.0003 --cycles 3 --transient 1 s.h5 -o sweep.h5 2> err.txt &
-  pid=$!
-  for _ in $(seq 1 600); do [ -e sweep.h5.partial ] && break; sleep 0.02; done
-  kill -INT "$pid"
-  status=0
-  wait "$pid" || status=$?
-  [ "$status" -eq 130 ]
-  [ "$(grep -c . err.txt)" -eq 1 ]
-  grep -q '^gr-drive: interrupted by SIGINT: during omega = 0.0003: 1 of 2 frequencies finished and kept in sweep.h5.partial; the same command with --resume goes on$' err.txt ||
-    { cat err.txt >&2; false; }
+  for progress in auto always; do
+    rm -f sweep.h5.partial
+    gr-drive --progress $progress --omega 0.4,0.0003 --cycles 3 --transient 1 s.h5 -o sweep.h5 2> err.txt &
+    pid=$!
+    for _ in $(seq 1 600); do [ -e sweep.h5.partial ] && break; sleep 0.02; done
+    kill -INT "$pid"
+    status=0
+    wait "$pid" || status=$?
+    [ "$status" -eq 130 ]
+    # auto, to a file: that line alone; always: the progress lines, then that line
+    [ $progress = always ] || [ "$(grep -c . err.txt)" -eq 1 ]
+    ! grep -q 'done in' err.txt || false
+    tail -1 err.txt | grep -q '^gr-drive: interrupted by SIGINT: during omega = 0.0003: 1 of 2 frequencies finished and kept in sweep.h5.partial; the same command with --resume goes on$' ||
+      { cat err.txt >&2; false; }
+  done
 }
 
 # The data rows of the tables of a study (histories name the directory).

@@ -21,6 +21,8 @@ load helpers
     [ -x "$prefix/share/gr-tools/pipelines/$script" ]
   done
   "$prefix/share/gr-tools/pipelines/slurm-study" --help | grep -q -- '--in-allocation'
+  cmp "$prefix/share/man/man7/gr-tools.7" "$ROOT/man/gr-tools.7"
+  [ "$(MANPATH="$prefix/share/man" man -w 7 gr-tools)" = "$prefix/share/man/man7/gr-tools.7" ]
   # man finds the installed pages, in both sections.
   [ "$(MANPATH="$prefix/share/man" man -w gr-drive)" = "$prefix/share/man/man1/gr-drive.1" ]
   [ "$(MANPATH="$prefix/share/man" man -w 5 gr-record)" = "$prefix/share/man/man5/gr-record.5" ]
@@ -32,6 +34,10 @@ load helpers
     grep -q "^# $tool .*: $prefix/share/gr-tools/../../bin/$tool " out/tiny/figure2/peak-0.005-0.025.tsv
   done
   [ "$(rows out/tiny/figure2/peak-0.005-0.025.tsv)" -eq 1 ]
+  # its help: the studies, not the source tree's build
+  make -s -f "$prefix/share/gr-tools/Makefile" help > help.txt
+  grep -q '^  make figure2 ' help.txt
+  ! grep -q 'make check' help.txt || false
   cd ..
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} uninstall DESTDIR="$dest" PREFIX=/opt/gr
   left=$(find "$dest" -type f)

@@ -257,6 +257,19 @@ chain_truth() {
     "$(body "$dir/shapes.tsv" | awk 'NR > 1 { print $1 }' | uniq | awk 'NR == FNR { low[$1]; next } FNR > 1 && ($1 in low) { print $4, $1 }' - <(body "$dir/modes.tsv") | sort -g | head -5 | awk '{ print $2 }' | sort -n | tr '\n' ' ')" ]
   [ "$(rows "$dir/localised.tsv")" -eq 60 ]
   close_to "$(column "$dir/localised.tsv" share | awk '{ s += $1 } END { print s }')" 5 1e-4
+  # the figure: every row of one width, the pictures of the box over one range; each mode named by its
+  # rank above zero, the number of modes.tsv beside it
+  (cd "$ROOT" && gnuplot -e "dir='$dir'; out='$dir/check'; terminals='pngcairo dumb'; layout='$dir/layout.txt'; p='0.005'; n='60'; A='0.025'; tsv='pipelines/tsv-awk'" pipelines/modes.gp)
+  [ "$(grep -c ' width ' "$dir/layout.txt")" -eq 16 ]
+  head -8 "$dir/layout.txt" | awk '{ w = $NF; if (!n++) a = w; d = w - a; if (d * d > (0.01 * a) ^ 2) exit 1 }'
+  [ "$(head -8 "$dir/layout.txt" | awk '$1 == "picture" { print $4, $5, $7, $8 }' | sort -u | wc -l)" -eq 1 ]
+  first=$(body "$dir/shapes.tsv" | awk 'NR == 2 { print $1 }')
+  grep -qF "the 1st mode above zero (modes.tsv: mode $first)" "$dir/check.txt"
+  grep -qF "the 2nd mode above zero (modes.tsv: mode $((first + 1)))" "$dir/check.txt"
+  # a table as the tools write them: the history of its input, its own line, a unit for every column
+  for tool in gr-pack gr-load gr-modes; do grep -q "^# $tool " "$dir/localised.tsv"; done
+  grep -q '^# pipelines/modes.mk: .*localised.tsv, .*MODES_LOCALISED=5 modes of lowest participation ratio' "$dir/localised.tsv"
+  [ "$(grep '^# units:' "$dir/localised.tsv" | sed 's/^# units: //; s/ \[[^]]*\]//g')" = "$(header "$dir/localised.tsv")" ]
   # the soft spots of a sweep of the same loaded state around its predicted peak (--omega auto:9), at its largest eta
   [ "$(gr-spectrum "$dir/sweep.h5" | rows /dev/stdin)" -eq 9 ]
   [ "$(rows "$dir/spots.tsv")" -ge 1 ]
@@ -328,6 +341,20 @@ chain_truth() {
   fails 1 '^gr-drive: two-l.h5: its linear response has no peak between omega = .* and .* \(the largest eta is at omega = .*\): no resonance to sweep around$' \
     gr-drive -q --mode shear --omega auto:5 two-l.h5 -o out.h5
   only_files l.h5 two.tsv two.h5 two-l.h5
+}
+
+@test "gr-modes --response --omega auto:N: the window gr-drive --omega auto:N sweeps, at the same frequencies" {
+  gr-pack -q -n 20 --seed 1 | gr-load -q -p 0.005 > l.h5
+  gr-modes -q --response --omega auto:7 l.h5 -o lin.tsv
+  gr-drive -q --omega auto:7 --cycles 1 --transient 0 --samples 8 l.h5 -o r.h5
+  grid=$(h5dump -a /history r.h5 | grep -o '\[omega auto:7 = [^]]*\]')
+  [ -n "$grid" ]
+  grep -qF "$grid" lin.tsv
+  [ "$(rows lin.tsv)" -eq 7 ]
+  paste <(column lin.tsv omega) <(h5dump -m %.17g -d /sweep/omega r.h5 | awk '/DATA \{/ { d = 1; next } d && /\}/ { exit } d { sub(/.*\): /, ""); sub(/,$/, ""); print }') |
+    awk '{ d = $1 - $2; if (d * d > 1e-22 * $2 * $2) exit 1; n++ } END { exit n != 7 }'
+  fails 2 "^gr-modes: --omega: expected auto or auto:N, N from 1 to 100000, got 'auto:0'\$" gr-modes --response --omega auto:0 l.h5 -o x.tsv
+  [ ! -e x.tsv ]
 }
 
 # Which state a shear prediction linearises: the first shear cycles, even at

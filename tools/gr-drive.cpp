@@ -48,7 +48,7 @@ gr::ToolSpec spec() {
       "The piston moves in y (and in x when shearing) under the static load, the drive and the grains. "
       "Gravity is the state's (gr-load removes it by default). The record appears under its name only when "
       "the sweep is complete. After each frequency the record so far goes to a checkpoint, CHECKPOINT "
-      "(default FILE.partial for -o FILE; none for standard output unless given), marked incomplete. SIGINT "
+      "(default FILE.partial for -o FILE; none for standard output or /dev/null unless given), marked incomplete. SIGINT "
       "or SIGTERM end the sweep within a sample: the finished frequencies stay in the checkpoint and the tool "
       "exits 130 or 143. With --resume the same command goes on from the checkpoint, if there is one, and "
       "writes the record an uninterrupted run would have written, the same bit for bit in every dataset; without "
@@ -70,7 +70,9 @@ gr::ToolSpec spec() {
       "The settings are checked against the state before the first step: frequencies given twice, a sweep "
       "that does not rise (or fall) throughout, a frequency more than 100 times the contact frequency 2 pi / T "
       "of the state's stiffest contact, a --dt above the stability limit T/pi, more than 1e11 steps at one "
-      "frequency, or positions that would need more than 8 GB are refused (exit 2). A compressional drive "
+      "frequency, or positions that would need more than 8 GB are refused (exit 2); so is, as bad data (exit 1), a "
+      "state whose piston carries no static load (p = 0), as the unloaded packing gr-pack writes: nothing would "
+      "hold the piston to the grains; load it with gr-load(1) first. A compressional drive "
       "force A/10 above the static load p lifts the piston off the packing for part of each cycle: the tool "
       "says so on standard error. A run that becomes unstable (a value not finite, a grain out of the box) or "
       "whose piston loses the packing (no force on it over the measured cycles) stops with a message naming "
@@ -203,9 +205,11 @@ gr::ToolSpec spec() {
                   "grain's position, velocity, contacts with other grains and the sum of the magnitudes of its "
                   "contact forces (walls included), and the piston's position and velocity, at that instant. "
                   "They go to FILE, an HDF5 file of layout gr-trajectory(5), one group per frame, with the state "
-                  "driven; the XDMF sidecar beside it (a Temporal collection of Polyvertex grids, the radius and "
-                  "the per-grain fields as point attributes) opens in ParaView (File, Open, the .xdmf, the "
-                  "XDMF reader; glyphs scaled by radius draw the grains). gr-export(1) writes the frames as "
+                  "driven; the XDMF sidecar beside it (a Temporal collection of Polyvertex grids, the position, the radius "
+                  "and the per-grain fields as point attributes) opens in ParaView (File, Open, the .xdmf, the "
+                  "XDMF reader; glyphs scaled by radius draw the grains) and in meshio, whose TimeSeriesReader "
+                  "keeps the first frame's points and gives each frame's positions as the point data position "
+                  "(gr-trajectory(5)). gr-export(1) writes the frames as "
                   "extended XYZ for OVITO or ASE. The frames are held in memory, 48 bytes per grain and frame, "
                   "and written with the record, all at once: an interrupted sweep writes no trajectory, and "
                   "--trajectory does not combine with --resume (the checkpoint keeps no frames)."}},
@@ -245,8 +249,10 @@ int main(int argc, char** argv) {
     ds.dt = args.real("dt");
     ds.steps_per_sample = args.integer("steps-per-sample");
     const std::string output = args.text("output");
-    const std::string checkpoint =
-        args.has("checkpoint") ? args.text("checkpoint") : output == "-" ? "" : output + ".partial";
+    // None for standard output, and none kept on the null device.
+    std::string checkpoint =
+        args.has("checkpoint") ? args.text("checkpoint") : output == "-" || gr::is_null_device(output) ? "" : output + ".partial";
+    if (gr::is_null_device(checkpoint)) checkpoint.clear();
     if (args.flag("resume") && checkpoint.empty())
       throw gr::usage_error("--resume", "needs a checkpoint to go on from: give -o FILE or --checkpoint");
     const std::string trajectory = args.has("trajectory") ? args.text("trajectory") : "";
@@ -255,12 +261,15 @@ int main(int argc, char** argv) {
       throw gr::usage_error("--trajectory", "does not combine with --resume: a checkpoint keeps no frames");
     if (args.given("every") && trajectory.empty()) throw gr::usage_error("--every", "needs --trajectory");
     std::vector<std::string> outputs = {output};
-    for (const std::string& o : {checkpoint, trajectory, trajectory.empty() ? "" : gr::xdmf_path(trajectory)})
+    // A trajectory discarded discards its sidecar too.
+    const std::string sidecar = trajectory.empty() ? "" : gr::is_null_device(trajectory) ? trajectory : gr::xdmf_path(trajectory);
+    for (const std::string& o : {checkpoint, trajectory, sidecar})
       if (!o.empty()) outputs.push_back(o);
     gr::check_outputs(outputs, args.input_files());
     const bool quiet = args.flag("quiet");
 
     gr::State loaded = gr::load_state(args.input());
+    gr::check_drivable(loaded, args.input() == "-" ? "standard input" : args.input());
     std::string history = gr::history_line(tool, args);
     if (auto_count > 0) {
       const gr::AutoSweep a = gr::auto_sweep(loaded, ds.shear, auto_count, args.input());
@@ -304,7 +313,7 @@ int main(int argc, char** argv) {
       gr::run_sweep(record, loaded, ds, progress, keep);
     } catch (const gr::Error& e) {
       if (!gr::interrupt_signal()) throw;
-      progress.finish();
+      progress.abandon();
       const std::string kept = std::to_string(record.sweep.size()) + " of " + std::to_string(ds.omegas.size()) +
                                " frequencies finished";
       throw gr::Error(e.code(), "", e.what() + (": " + kept) +
@@ -317,7 +326,7 @@ int main(int argc, char** argv) {
     std::vector<gr::OutputFile> files = {{output, gr::record_image(record, gr::compression_of(args)), true}};
     if (!trajectory.empty()) {
       files.push_back({trajectory, gr::trajectory_image(frames), true});
-      files.push_back({gr::xdmf_path(trajectory), gr::xdmf_text(frames, trajectory), false});
+      files.push_back({sidecar, gr::xdmf_text(frames, trajectory), false});
     }
     try {
       gr::write_outputs(files, checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
