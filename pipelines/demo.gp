@@ -1,8 +1,9 @@
-# eta(omega) of the demo sweep with its fitted split Lorentzian and omega_0
-# (a line, and a cross at the fitted peak with the error of omega_0),
+# eta(omega) of the demo sweep with omega_0 as gr-fit --peak --readout reads
+# it (a line, and a cross at the peak with the error of omega_0; and the
+# curve it reads omega_0 off, where the readout has one),
 # beside the linear response of the same loaded state (the A -> 0 limit,
 # gr-modes --response) with its omega_0, and <Z_c> on the right axis.
-# Called with dir, out (the file less .png), A, p, n and tsv set
+# Called with dir, out (the file less .png), A, p, n, readout and tsv set
 # (pipelines/demo.mk).
 load system("dirname '".ARG0."'")."/style.gp"
 set terminal pngcairo size 1000,750 font ",12"
@@ -24,7 +25,7 @@ set key outside below center Left reverse maxcols 2 font ",11"
 plot dir.'/eta.tsv' using "omega":"eta":"eta_sem" with yerrorbars pt 7 ps 1.2 lc rgb c_eta \
        title sprintf("{/Symbol h} at A = %s (gr-spectrum)", A), \
      dir.'/curve.tsv' using "omega":"eta" with lines lw 2 lc rgb c_eta \
-       title sprintf("split Lorentzian fit (gr-fit --peak): {/Symbol w}_0 = %s", pm(omega0, err)), \
+       title sprintf("gr-fit --peak --readout %s: {/Symbol w}_0 = %s", readout, pm(omega0, err)), \
      dir.'/linear-eta.tsv' using "omega":"eta" with lines dt 2 lw 2 lc rgb c_lin \
        title sprintf("linear response, A {/Symbol \256} 0 (gr-modes --response): {/Symbol w}_0 = %s", pm(lin0, lin_err)), \
      dir.'/peak.tsv' using "omega0":(column("baseline") + column("height")):"omega0_err" with xerrorbars pt 2 ps 2 lw 1.5 lc rgb c_eta notitle, \

@@ -11,6 +11,8 @@ DEMO_SEED  ?= 1
 DEMO_P     ?= 0.005
 DEMO_A     ?= 0.025
 DEMO_OMEGA ?= 0.010:0.040:31
+# How omega_0 is read off the sweep (gr-fit(1), READOUTS).
+DEMO_READOUT ?= max
 RUN        ?=
 
 $(DEMO_DIR)/packed.h5: $(call tool_code,gr-pack) $(call tracked,$(DEMO_DIR),DEMO_N DEMO_SEED)
@@ -29,8 +31,8 @@ $(DEMO_DIR)/eta.tsv: $(DEMO_DIR)/sweep.h5 $(call tool_code,gr-spectrum)
 $(DEMO_DIR)/contacts.tsv: $(DEMO_DIR)/sweep.h5 $(call tool_code,gr-contacts)
 	$(BIN)/gr-contacts $< -o $@
 
-$(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv $(call tool_code,gr-fit)
-	$(BIN)/gr-fit --peak $< --curve $(DEMO_DIR)/curve.tsv -o $@
+$(DEMO_DIR)/peak.tsv: $(DEMO_DIR)/eta.tsv $(call tool_code,gr-fit) $(call tracked,$(DEMO_DIR),DEMO_READOUT)
+	$(BIN)/gr-fit --peak --readout $(DEMO_READOUT) $< --curve $(DEMO_DIR)/curve.tsv -o $@
 
 # The linear response of the same loaded state (gr-modes --response), the
 # A -> 0 limit of the sweep, and its peak; at four times the sweep's
@@ -40,12 +42,12 @@ DEMO_LINEAR_OMEGA ?= $(shell echo '$(DEMO_OMEGA)' | awk -F: -v OFS=: 'NF >= 3 { 
 $(DEMO_DIR)/linear-eta.tsv: $(DEMO_DIR)/loaded.h5 $(call tool_code,gr-modes) $(call tracked,$(DEMO_DIR),DEMO_LINEAR_OMEGA)
 	$(BIN)/gr-modes -q --response --omega $(DEMO_LINEAR_OMEGA) $< -o $@
 
-$(DEMO_DIR)/linear-peak.tsv: $(DEMO_DIR)/linear-eta.tsv $(call tool_code,gr-fit)
-	$(call fit_or_nan,$(BIN)/gr-fit --peak $<,--peak $<,no peak fitted to the linear response)
+$(DEMO_DIR)/linear-peak.tsv: $(DEMO_DIR)/linear-eta.tsv $(call tool_code,gr-fit) $(call tracked,$(DEMO_DIR),DEMO_READOUT)
+	$(BIN)/gr-fit --peak --readout $(DEMO_READOUT) --no-fit nan $< -o $@
 
 $(DEMO_DIR)/eta.png: $(PIPELINES)/demo.gp $(PIPELINES)/style.gp $(DEMO_DIR)/eta.tsv $(DEMO_DIR)/peak.tsv $(DEMO_DIR)/contacts.tsv \
   $(DEMO_DIR)/linear-eta.tsv $(DEMO_DIR)/linear-peak.tsv
-	gnuplot -e "dir='$(DEMO_DIR)'; out='$(DEMO_DIR)/eta.part'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'; tsv='$(TSV_AWK)'" $(PIPELINES)/demo.gp
+	gnuplot -e "dir='$(DEMO_DIR)'; out='$(DEMO_DIR)/eta.part'; A='$(DEMO_A)'; p='$(DEMO_P)'; n='$(DEMO_N)'; readout='$(DEMO_READOUT)'; tsv='$(TSV_AWK)'" $(PIPELINES)/demo.gp
 	mv -f $(DEMO_DIR)/eta.part.png $@
 
 demo: $(DEMO_DIR)/eta.png

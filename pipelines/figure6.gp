@@ -23,7 +23,7 @@ do for [term_name in "pngcairo pdfcairo"] {
   set xlabel L_omega; set ylabel L_eta; set title "(a) {/Symbol h}({/Symbol w}), p = ".panel.", fits and {/Symbol w}_0 ± error"
   plot for [i = 1:words(alist)] sweep("eta", word(alist, i)) using "omega":"eta":"eta_sem" with yerrorbars pt 7 ps 0.6 \
          lc palette frac hue(real(word(alist, i)), a_lo, a_hi) title sprintf("A = %s: {/Symbol w}_0 = %s", word(alist, i), pm(W[i], WE[i])), \
-       for [i = 1:words(alist)] sweep("curve", word(alist, i)) using "omega":"eta" with lines lw 1.5 \
+       for [i = 1:(readout eq "max" ? 0 : words(alist))] sweep("curve", word(alist, i)) using "omega":"eta" with lines lw 1.5 \
          lc palette frac hue(real(word(alist, i)), a_lo, a_hi) notitle, \
        for [i = 1:words(alist)] sweep("peak", word(alist, i)) using "omega0":(column("baseline") + column("height")):"omega0_err" \
          with xerrorbars pt 2 ps 1.5 lw 1.5 lc palette frac hue(real(word(alist, i)), a_lo, a_hi) notitle

@@ -1,18 +1,21 @@
 # The four panels of figures 2 and 4 from the TSVs of pipelines/study.mk
 # (powerlaw_figure). Called with dir, name, out, heading, plist, pamps, alist,
-# apress, panel_a, panel_c, preset, n, seeds, pdir and tsv set.
+# apress, panel_a, panel_c, preset, n, seeds, readout, pdir and tsv set.
 # Panels (a) and (c) show one packing's sweeps (pdir, the first of seeds);
 # (b) and (d) the ensemble: each p's (or A's) mean omega_0 over the packings
 # with its standard error (for one packing, the fit's error), the power law
 # fitted to those means, and each packing's omega_0 as small open circles.
 # Columns by name: tables through set datafile columnheaders, single values
 # through the awk helper tsv (pipelines/tsv-awk, given by make).
-# Each sweep's data, its fitted curve and omega_0 (with its error) in one
+# Each sweep's data, the curve its readout reads omega_0 off (none for max,
+# the paper's reading: the largest eta) and omega_0 (with its error) in one
 # colour; the colour of a p (or an A) is the same in every panel; dashed in
 # panel (a), the linear response of the same loaded state (gr-modes
 # --response), the A -> 0 limit of the driven eta.
 load system("dirname '".ARG0."'")."/style.gp"
 set datafile columnheaders
+readout_key = readout eq "max" ? "× at {/Symbol w}_0 ± error: the largest {/Symbol h} (gr-fit --peak --readout max)" : \
+  sprintf("the curve of gr-fit --peak --readout %s, × at its {/Symbol w}_0 ± error", readout)
 sweep(what, p, a) = sprintf("%s/%s-%s-%s.tsv", pdir, what, p, a)
 linear(what, p) = sprintf("%s/linear-%s-%s.tsv", pdir, what, p)
 K = words(seeds)
@@ -75,13 +78,14 @@ do for [term_name in "pngcairo pdfcairo"] {
   plot for [i = 1:words(plist)] sweep("eta", word(plist, i), panel_a) using "omega":"eta":"eta_sem" \
          with yerrorbars pt 7 ps 0.6 lc palette frac hue_p(word(plist, i)) \
          title sprintf("p = %s: {/Symbol w}_0 = %s (A {/Symbol \256} 0: %s)", word(plist, i), pm(Wa[i], WEa[i]), pm(La[i], LEa[i])), \
-       for [i = 1:words(plist)] sweep("curve", word(plist, i), panel_a) using "omega":"eta" \
+       for [i = 1:(readout eq "max" ? 0 : words(plist))] sweep("curve", word(plist, i), panel_a) using "omega":"eta" \
          with lines lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
        for [i = 1:words(plist)] linear("eta", word(plist, i)) using "omega":"eta" \
          with lines dt 2 lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
        for [i = 1:words(plist)] sweep("peak", word(plist, i), panel_a) using "omega0":(column("baseline") + column("height")):"omega0_err" \
          with xerrorbars pt 2 ps 1.5 lw 1.5 lc palette frac hue_p(word(plist, i)) notitle, \
-       NaN with lines lw 1.5 lc rgb "black" title "split Lorentzian fit (gr-fit --peak), × at {/Symbol w}_0", \
+       for [k = 1:(readout eq "max" ? 0 : 1)] NaN with lines lw 1.5 lc rgb "black" title readout_key, \
+       for [k = 1:(readout eq "max" ? 1 : 0)] NaN with points pt 2 ps 1.5 lw 1.5 lc rgb "black" title readout_key, \
        NaN with lines dt 2 lw 1.5 lc rgb "black" title "linear response, A {/Symbol \256} 0 (gr-modes --response)"
   eval set_log_axis("x", p_lo, p_hi)
   if (yb ne "") { eval set_log_axis("y", real(word(yb, 1)), real(word(yb, 2))) }
@@ -100,11 +104,12 @@ do for [term_name in "pngcairo pdfcairo"] {
   plot for [i = 1:words(alist)] sweep("eta", panel_c, word(alist, i)) using "omega":"eta":"eta_sem" \
          with yerrorbars pt 7 ps 0.6 lc palette frac hue_a(word(alist, i)) \
          title sprintf("A = %s: {/Symbol w}_0 = %s", word(alist, i), pm(Wc[i], WEc[i])), \
-       for [i = 1:words(alist)] sweep("curve", panel_c, word(alist, i)) using "omega":"eta" \
+       for [i = 1:(readout eq "max" ? 0 : words(alist))] sweep("curve", panel_c, word(alist, i)) using "omega":"eta" \
          with lines lw 1.5 lc palette frac hue_a(word(alist, i)) notitle, \
        for [i = 1:words(alist)] sweep("peak", panel_c, word(alist, i)) using "omega0":(column("baseline") + column("height")):"omega0_err" \
          with xerrorbars pt 2 ps 1.5 lw 1.5 lc palette frac hue_a(word(alist, i)) notitle, \
-       NaN with lines lw 1.5 lc rgb "black" title "split Lorentzian fit (gr-fit --peak), × at {/Symbol w}_0"
+       for [k = 1:(readout eq "max" ? 0 : 1)] NaN with lines lw 1.5 lc rgb "black" title readout_key, \
+       for [k = 1:(readout eq "max" ? 1 : 0)] NaN with points pt 2 ps 1.5 lw 1.5 lc rgb "black" title readout_key
   eval set_log_axis("x", list_min(alist), list_max(alist))
   if (yd ne "") { eval set_log_axis("y", real(word(yd, 1)), real(word(yd, 2))) }
   set xlabel L_A; set ylabel L_omega0

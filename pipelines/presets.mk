@@ -6,10 +6,18 @@
 # frequencies of a sweep, and the lists each figure sweeps.
 PRESET ?= quick
 
-ifeq ($(PRESET),paper)
+ifneq ($(filter paper paper-ensemble,$(PRESET)),)
+  # paper-ensemble: the same lists over several packings (SEEDS), on the
+  # grid of the ensemble preset (30 frequencies): the trends with their
+  # errors over the packings, as check-trends compares them with the
+  # paper's. 120 compressional sweeps a packing, shared by figures 2, 5, 6
+  # and 7, and 114 shear sweeps for figure 4.
   STUDY_N      = 700
   OMEGA_REF_figure2 = 0.02
-  OMEGA_COUNT  = 36
+  OMEGA_COUNT  = $(if $(filter paper-ensemble,$(PRESET)),30,36)
+  ifeq ($(PRESET),paper-ensemble)
+    SEEDS     ?= 1 2 3 4
+  endif
   figure2_P       = 0.005 0.0055 0.006 0.0065 0.007 0.0075 0.008 0.009 0.010 0.011 0.012 0.013 0.014
   figure2_P_AMPS  = 0.015 0.020 0.025 0.030
   figure2_A       = 0.010 0.012 0.014 0.015 0.016 0.018 0.020 0.022 0.024 0.025 0.026 0.028 0.030 0.032 0.034 0.036 0.038 0.040
@@ -82,7 +90,7 @@ else ifeq ($(PRESET),tiny)
   figure6_P = 0.005
   figure7_A = 0.010 0.030
 else
-  $(error PRESET must be paper, ensemble, quick or tiny, not '$(PRESET)')
+  $(error PRESET must be paper, paper-ensemble, ensemble, quick or tiny, not '$(PRESET)')
 endif
 
 # Panels (a) and (c) of figure 2 show eta(omega) at one A (0.025, as the

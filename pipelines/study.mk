@@ -20,13 +20,19 @@
 .SECONDEXPANSION:
 
 STUDY     = out/$(PRESET)
+# The store of simulations (below); studies that read the same sweeps
+# another way (the readouts target) share it.
+STORE    ?= $(STUDY)/runs
 # What a file made by tool T depends on: T's code, $(TOOL_CODE)/T (the
 # Makefile's: touched when T's objects change, not for the commit --version
 # names, so that a commit alone reruns nothing), or, installed, T itself.
 tool_code = $(if $(TOOL_CODE),$(TOOL_CODE)/$1,$(BIN)/$1)
-# FIT_PEAK is called as gr-fit --peak is: TABLE -o FILE, and for the figures'
-# curves -q TABLE --curve FILE -o -.
-FIT_PEAK ?= $(BIN)/gr-fit --peak
+# FIT_PEAK is called as gr-fit --peak is: --no-fit nan [--branch B] TABLE -o
+# FILE, and for the figures' curves -q [--branch B] TABLE --curve FILE -o -.
+# READOUT is how it reads omega_0 off a sweep (gr-fit(1), READOUTS): max, the
+# paper's "peak value", by default.
+READOUT ?= max
+FIT_PEAK ?= $(BIN)/gr-fit --peak --readout $(READOUT)
 FILTER_ETA ?= cat
 # PROGRESS=always: the long runs (gr-pack, gr-load, gr-drive) write one line
 # per stage or frequency, and their summaries, to standard error, for a batch
@@ -79,15 +85,25 @@ omega_grid = $(shell awk -v p=$1 -v p0=$(P_REF_$2) -v w=$(OMEGA_REF_$2) -v n=$(O
 # options for every gr-load of a study (LOAD_FLAGS: --gravity on,
 # --piston-mass M) and every gr-drive (DRIVE_FLAGS: --transient N,
 # --cycles N), and SWEEP_DIRECTION=down, each grid swept from its top (the
-# sweep's name says so: wHI_LO_COUNT). Each is tracked for the store's
+# sweep's name says so: wHI_LO_COUNT), or updown, up and then down again in
+# one record (named wLO_HI_COUNT-updown), whose peaks are read on the branch
+# PEAK_BRANCH (up, the paper's, by default) and whose hysteresis tables
+# (hysteresis-P-A.tsv, gr-fit --hysteresis) compare the two. Each is tracked for the store's
 # states and sweeps once it has been set in that store; a study of another
 # choice belongs in a store of its own (STUDY=out/NAME), so that the two
 # keep their sweeps.
 LOAD_FLAGS ?=
 DRIVE_FLAGS ?=
 SWEEP_DIRECTION ?= up
-store_tracked = $(if $(strip $($1))$(wildcard $(STUDY)/runs/.params/$1),$(call tracked,$(STUDY)/runs,$1))
+PEAK_BRANCH ?= up
+ifeq ($(filter $(SWEEP_DIRECTION),up down updown),)
+  $(error SWEEP_DIRECTION must be up, down or updown, not '$(SWEEP_DIRECTION)')
+endif
+store_tracked = $(if $(strip $($1))$(wildcard $(STORE)/.params/$1),$(call tracked,$(STORE),$1))
 sweep_grid = $(if $(filter down,$(SWEEP_DIRECTION)),$(shell echo $1 | awk -F: '{ print $$2 ":" $$1 ":" $$3 }'),$1)
+sweep_suffix = $(if $(filter updown,$(SWEEP_DIRECTION)),-updown)
+# The options that read one branch of an updown sweep's tables.
+branch_flags = $(if $(filter updown,$(SWEEP_DIRECTION)),--branch $(PEAK_BRANCH))
 
 # sweeps FIGURE, P-LIST, A-LIST: the file stems of every pair.
 pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
@@ -95,27 +111,28 @@ pairs = $(foreach p,$2,$(foreach a,$3,$p-$a))
 # The store. $(call sweep_of,FIGURE,MODE,P-A,SEED): the sweep file of figure
 # FIGURE's pair P-A on packing SEED; its name holds the packing, p, mode, A
 # and grid, and the rules below read them back from it.
-runs_of = $(STUDY)/runs/n$(STUDY_N)-s$1
-sweep_of = $(call runs_of,$4)/p$(call p_of,$3)/$2-a$(call a_of,$3)-w$(subst :,_,$(call sweep_grid,$(call omega_grid,$(call p_of,$3),$1))).sweep.h5
-# Of a store stem (nN-sSEED, nN-sSEED/pP, or nN-sSEED/pP/MODE-aA-wGRID): the
-# packing's N and seed, p, and the sweep's mode, A and grid.
+runs_of = $(STORE)/n$(STUDY_N)-s$1
+sweep_of = $(call runs_of,$4)/p$(call p_of,$3)/$2-a$(call a_of,$3)-w$(subst :,_,$(call sweep_grid,$(call omega_grid,$(call p_of,$3),$1)))$(sweep_suffix).sweep.h5
+# Of a store stem (nN-sSEED, nN-sSEED/pP, or nN-sSEED/pP/MODE-aA-wGRID[-updown]):
+# the packing's N and seed, p, and the sweep's mode, A, grid and direction.
 store_n    = $(patsubst n%,%,$(word 1,$(subst -, ,$(word 1,$(subst /, ,$1)))))
 store_seed = $(patsubst s%,%,$(word 2,$(subst -, ,$(word 1,$(subst /, ,$1)))))
 store_p    = $(patsubst p%,%,$(word 2,$(subst /, ,$1)))
 store_mode = $(word 1,$(subst -, ,$(notdir $1)))
 store_a    = $(patsubst a%,%,$(word 2,$(subst -, ,$(notdir $1))))
 store_grid = $(subst _,:,$(patsubst w%,%,$(word 3,$(subst -, ,$(notdir $1)))))
+store_direction = $(if $(filter updown,$(word 4,$(subst -, ,$(notdir $1)))),--direction updown)
 
-$(STUDY)/runs/%/packed.h5: $(call tool_code,gr-pack)
+$(STORE)/%/packed.h5: $(call tool_code,gr-pack)
 	@mkdir -p $(@D)
 	$(RUN) $(BIN)/gr-pack $(STUDY_QUIET) -n $(call store_n,$*) --seed $(call store_seed,$*) -o $@
 
-$(STUDY)/runs/%/loaded.h5: $(STUDY)/runs/$$(word 1,$$(subst /, ,$$*))/packed.h5 $(call tool_code,gr-load) $(call store_tracked,LOAD_FLAGS)
+$(STORE)/%/loaded.h5: $(STORE)/$$(word 1,$$(subst /, ,$$*))/packed.h5 $(call tool_code,gr-load) $(call store_tracked,LOAD_FLAGS)
 	@mkdir -p $(@D)
 	$(RUN) $(BIN)/gr-load $(STUDY_QUIET) $(LOAD_FLAGS) -p $(call store_p,$*) $< -o $@
 
-$(STUDY)/runs/%.sweep.h5: $(STUDY)/runs/$$(dir $$*)loaded.h5 $(call tool_code,gr-drive) $(call store_tracked,DRIVE_FLAGS)
-	$(RUN) $(BIN)/gr-drive $(STUDY_QUIET) $(DRIVE_FLAGS) --resume --mode $(call store_mode,$*) -A $(call store_a,$*) --omega $(call store_grid,$*) $< -o $@
+$(STORE)/%.sweep.h5: $(STORE)/$$(dir $$*)loaded.h5 $(call tool_code,gr-drive) $(call store_tracked,DRIVE_FLAGS)
+	$(RUN) $(BIN)/gr-drive $(STUDY_QUIET) $(DRIVE_FLAGS) --resume --mode $(call store_mode,$*) -A $(call store_a,$*) --omega $(call store_grid,$*) $(call store_direction,$*) $< -o $@
 
 # A recipe's standard output goes to TARGET.part, renamed to the target only
 # when the whole recipe succeeded: make never takes a half-written file (a
@@ -149,12 +166,11 @@ finite_rows = $(TSV_AWK) '!data || v("$1") != "nan"' $2
 # named on standard error.
 ensemble_of = $(BIN)/gr-ensemble -q --of $1 --labels $(seed_labels) $3 $2 -o $@
 
-# A fit $1 (a command and its input) to $@, or where it fails the table of
-# gr-fit $2 (the same fit) with nan in the fitted columns (--columns) and the
-# warning $3.
-define fit_or_nan
-	$1 -o $@ || { echo "warning: $3" >&2; $(BIN)/gr-fit $2 --columns -o $@; }
-endef
+# Every fit runs with gr-fit --no-fit nan: where the data hold no peak (or
+# too few points for a power law) it writes a row of nan and says so on
+# standard error; any other failure of the fit (a killed process, a wrong
+# option in FIT_PEAK) fails the study, and make does the step again next
+# time.
 
 # The tables of figure $1 (mode $2), of each packing and of the ensemble.
 # $(call study_rules,FIGURE,MODE) defines their rules (and expands to
@@ -174,15 +190,21 @@ $(STUDY)/$1/s$3/eta-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*,$3) $(call tool_code,g
 $(STUDY)/$1/s$3/contacts-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*,$3) $(call tool_code,gr-contacts) $$(call tracked,$(STUDY)/$1/s$3,$$($1_SELECT))
 	$(BIN)/gr-contacts -q $$< -o $$@
 
-# A sweep whose peak cannot be fitted (at an edge, or not resolved) gives a
-# row of nan and a warning, not a failed study.
-$(STUDY)/$1/s$3/peak-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,FIT_PEAK)
-	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted for $$* of packing $3)
+# A sweep that holds no peak (its largest eta at an edge, a fit that does
+# not settle) gives a row of nan and a message, not a failed study; a fit
+# that fails otherwise fails the study.
+$(STUDY)/$1/s$3/peak-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,FIT_PEAK PEAK_BRANCH)
+	$$(FIT_PEAK) --no-fit nan $$(branch_flags) $$< -o $$@
+
+# Where the sweeps go up and down: where each branch jumps, and the area
+# between them.
+$(STUDY)/$1/s$3/hysteresis-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(call tool_code,gr-fit)
+	$(BIN)/gr-fit -q --hysteresis $$< -o $$@
 
 # The fitted curve of a peak, for the figures (the same fit again, with
 # --curve); a table of comment lines only where no peak was fitted.
 $(STUDY)/$1/s$3/curve-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(STUDY)/$1/s$3/peak-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,FIT_PEAK)
-	if $$(call peak_fitted,$(STUDY)/$1/s$3/peak-$$*.tsv); then $$(FIT_PEAK) -q $$< --curve $$@ -o - > /dev/null; \
+	if $$(call peak_fitted,$(STUDY)/$1/s$3/peak-$$*.tsv); then $$(FIT_PEAK) -q $$(branch_flags) $$< --curve $$@ -o - > /dev/null; \
 	else echo "# no peak fitted to $$<" $$(TO_TARGET); fi
 
 # The linear response of the loaded state at p (gr-modes --response), the
@@ -191,7 +213,7 @@ $(STUDY)/$1/s$3/linear-eta-%.tsv: $$$$(call loaded_of,$1,$$$$*,$3) $(call tool_c
 	$(BIN)/gr-modes -q --response --mode $2 --omega $$(call omega_grid,$$*,$1,4) $$< -o $$@
 
 $(STUDY)/$1/s$3/linear-peak-%.tsv: $(STUDY)/$1/s$3/linear-eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,FIT_PEAK)
-	$$(call fit_or_nan,$$(FIT_PEAK) $$<,--peak $$<,no peak fitted to the linear response at p = $$* of packing $3)
+	$$(FIT_PEAK) --no-fit nan $$< -o $$@
 endef
 
 # The ensemble of figure $1's peaks: each packing's peak of the pair P-A,
@@ -202,16 +224,16 @@ $(STUDY)/$1/peak-%.tsv: $(foreach s,$(SEEDS),$(STUDY)/$1/s$s/peak-%.tsv) $(call 
 endef
 
 # Figure $1 (PNG and PDF) drawn by pipelines/$2.gp from the data $3; gnuplot
-# gets dir, name, preset and n, seeds (the packings) and pdir (the tables of
-# the packing whose eta it draws), the assignments $4, and out, the name of
+# gets dir, name, preset and n, seeds (the packings), readout (READOUT) and
+# pdir (the tables of the packing whose eta it draws), the assignments $4, and out, the name of
 # the files it writes (less .png, .pdf), which are renamed when both are
 # done. `make $1` draws it and prints where; a figure adds its summary with a
 # `$1::` rule of its own.
 define draw_figure
-$1_DRAW = $(PRESET) $(STUDY_N) $(SEEDS) $4
+$1_DRAW = $(PRESET) $(STUDY_N) $(SEEDS) $(READOUT) $4
 $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf &: $3 $(PIPELINES)/$2.gp $(PIPELINES)/style.gp $$(call tracked,$(STUDY)/$1,$1_DRAW)
 	gnuplot -e "dir='$(STUDY)/$1'; name='$1'; out='$(STUDY)/$1/$1.part'; preset='$(PRESET)'; n='$(STUDY_N)'; \
-	  seeds='$(SEEDS)'; pdir='$(STUDY)/$1/s$(SHOWN_SEED)'; tsv='$(TSV_AWK)'; $4" $(PIPELINES)/$2.gp
+	  seeds='$(SEEDS)'; readout='$(READOUT)'; pdir='$(STUDY)/$1/s$(SHOWN_SEED)'; tsv='$(TSV_AWK)'; $4" $(PIPELINES)/$2.gp
 	mv -f $(STUDY)/$1/$1.part.pdf $(STUDY)/$1/$1.pdf && mv -f $(STUDY)/$1/$1.part.png $(STUDY)/$1/$1.png
 $1:: $(STUDY)/$1/$1.png $(STUDY)/$1/$1.pdf
 	@echo "$1 ($(PRESET), $(words $(SEEDS)) packing$(if $(word 2,$(SEEDS)),s)): $(STUDY)/$1/$1.png, $(STUDY)/$1/$1.pdf"
@@ -221,8 +243,8 @@ endef
 # A power law of omega_0 against column $2 (p or amplitude) in table $3, to
 # $@, or a row of nan and a warning: a command. $1 is omega0 (a packing's
 # table) or omega0_mean (the ensemble's, weighted by ensemble_err).
-powerlaw_fit = $(call fit_or_nan,$(call finite_rows,$1,$3) | $(BIN)/gr-fit --power-law --x $2 --y $1 \
-  $(if $(filter omega0_mean,$1),--y-err $(call ensemble_err,omega0)) -,--power-law --x $2 --y $1 $3,no power law fitted to $3)
+powerlaw_fit = $(call finite_rows,$1,$3) | $(BIN)/gr-fit --power-law --no-fit nan --x $2 --y $1 \
+  $(if $(filter omega0_mean,$1),--y-err $(call ensemble_err,omega0)) - -o $@
 
 # Packing $2's tables of the powerlaw figure $1: omega_0 against p at each A
 # of $1_P_AMPS, and against A at each p of $1_A_PRESS, and their fits.
@@ -285,3 +307,14 @@ $1::
 	@$$(call print_powerlaw,p,$$(foreach a,$$($1_P_AMPS),$$($1_DIR)/fit-p-$$a.tsv))
 	@$$(call print_powerlaw,A,$$(foreach p,$$($1_A_PRESS),$$($1_DIR)/fit-a-$$p.tsv))
 endef
+
+# The study read by each readout of READOUTS (gr-fit(1), READOUTS), side by
+# side: figures READOUT_FIGURES of each in STUDY/readout-R, from the same
+# sweeps (the store is shared); pipelines/check-trends prints the trends of
+# all of them.
+READOUTS ?= max local lorentzian
+READOUT_FIGURES ?= figure2 figure5 figure6 figure7
+readouts:
+	@for r in $(READOUTS); do \
+	  $(MAKE) --no-print-directory $(READOUT_FIGURES) READOUT=$$r STUDY=$(STUDY)/readout-$$r STORE=$(STORE) || exit 1; done
+.PHONY: readouts

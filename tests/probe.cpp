@@ -34,6 +34,21 @@
 //       p = 0.002 1.5^i, i < 8, sigma = y (0.01 + 0.005 i)); with TABLE, the
 //       first replica's table too (omega, eta, eta_sem or p, omega0,
 //       omega0_err) for gr-fit to fit
+//   gr-probe duffing OUT FORCE NOISE SEED COUNT   an up and a down sweep of a
+//       softening oscillator of known backbone, as gr-spectrum writes them
+//       (omega, eta, eta_sem, branch, amplitude, p): the steady amplitude a
+//       of x'' + 2 z x' + w_b(a)^2 x = FORCE cos(W t) by harmonic balance,
+//       a^2 [(w_b^2 - W^2)^2 + (2 z W)^2] = FORCE^2, w_b(a)^2 = 1 - 0.85 u /
+//       (1 + u), u = a^2, z = 0.1 (a backbone that softens to 0.15 of its
+//       linear stiffness; no escape to infinity), at COUNT frequencies W
+//       from 0.4 to 1.6, each branch following the root it came from (up:
+//       the smallest of three, down: the largest); omega = 0.02 W, eta =
+//       u / FORCE^2 times (1 + NOISE x a standard normal) and eta_sem =
+//       NOISE x the true eta. Prints the truth: where the up branch ends
+//       (omega_up) and the down branch (omega_down), the top of the upper
+//       branch (omega_top), the area between the two (integral of eta_down
+//       - eta_up), the grid frequency of each branch's largest true eta
+//       (max_up, max_down) and the grid spacing
 //   gr-probe spikes STATE OUT SEED NOISE COUNT HEIGHT   a one-frequency record whose
 //       delta r_i are a smooth field times (1 + NOISE x a standard normal), and
 //       COUNT grains apart raised by HEIGHT x NOISE x the field; prints their positions
@@ -52,7 +67,8 @@
 //       /hertz_g or /walls/piston_mass, set to doubles), text PATH STRING, element
 //       DATASET INDEX=NUMBER (one element of a dataset, flattened), legacy
 //       VERSION (a state or record as older tools wrote it, to test that
-//       they still read: 2, texts fixed-length ASCII and neither units nor
+//       they still read: 3, a record without /sweep/branch; 2, also texts
+//       fixed-length ASCII and neither units nor
 //       /sweep/omega; 1, also counts and format_version as doubles and no
 //       frequencies, input_digest or sweep_settings; a modes file to 1)
 #include <gsl/gsl_randist.h>
@@ -63,6 +79,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -440,7 +457,8 @@ void to_legacy(hid_t loc, const std::string& in, int version) {
     children.push_back(buf);
   }
   for (const std::string& child : children) {
-    if (child == "omega" && H5Aexists(loc, "omega") <= 0) {  // /sweep/omega, new in version 3
+    // /sweep/omega, new in version 3, and /sweep/branch, new in version 4
+    if ((child == "omega" || child == "branch") && H5Aexists(loc, "omega") <= 0) {
       H5Ldelete(loc, child.c_str(), H5P_DEFAULT);
       continue;
     }
@@ -448,6 +466,105 @@ void to_legacy(hid_t loc, const std::string& in, int version) {
     to_legacy(object, in, version);
     H5Oclose(object);
   }
+}
+
+// The synthetic softening resonance of "duffing" (see the top of the file).
+struct Duffing {
+  double force;
+  static constexpr double z = 0.1, kappa = 0.85;
+  double g(double u, double w) const {
+    const double b = 1 - kappa * u / (1 + u);
+    return u * ((b - w * w) * (b - w * w) + 4 * z * z * w * w) - force * force;
+  }
+  // Every root u > 0 of g at w, rising.
+  std::vector<double> roots(double w) const {
+    std::vector<double> r;
+    double a = 1e-14, ga = g(a, w);
+    for (int i = 1; i <= 1500; ++i) {
+      const double b = 1e-14 * std::pow(10.0, 18.0 * i / 1500.0), gb = g(b, w);
+      if ((ga < 0) != (gb < 0)) {
+        double lo = a, hi = b;
+        for (int k = 0; k < 200; ++k) {
+          const double m = 0.5 * (lo + hi);
+          ((g(m, w) < 0) == (ga < 0) ? lo : hi) = m;
+        }
+        r.push_back(0.5 * (lo + hi));
+      }
+      a = b;
+      ga = gb;
+    }
+    return r;
+  }
+  double up(double w) const { return roots(w).front(); }
+  double down(double w) const { return roots(w).back(); }
+  bool bistable(double w) const { return roots(w).size() >= 3; }
+};
+
+int duffing(const std::string& out, double force, double noise, unsigned long seed, long count) {
+  const Duffing d{force};
+  const double w0 = 0.02, lo = 0.4, hi = 1.6;
+  // The bistable band [down, up], found on a fine scan, its edges bisected.
+  double band_lo = NAN, band_hi = NAN;
+  const int fine = 3000;
+  auto at = [&](int i) { return lo + (hi - lo) * i / fine; };
+  auto edge = [&](double a, double b) {
+    const bool in_a = d.bistable(a);
+    for (int k = 0; k < 60; ++k) {
+      const double m = 0.5 * (a + b);
+      (d.bistable(m) == in_a ? a : b) = m;
+    }
+    return 0.5 * (a + b);
+  };
+  for (int i = 0; i < fine; ++i) {
+    const bool now = d.bistable(at(i)), next = d.bistable(at(i + 1));
+    if (!now && next) band_lo = edge(at(i), at(i + 1));
+    if (now && !next) band_hi = edge(at(i), at(i + 1));
+  }
+  // The top of the upper branch (the down sweep's curve), and the area
+  // between the branches over the band.
+  double top = lo, top_u = 0;
+  for (int i = 0; i <= fine; ++i)
+    if (d.down(at(i)) > top_u) {
+      top_u = d.down(at(i));
+      top = at(i);
+    }
+  for (double step = (hi - lo) / fine; step > 1e-12; step /= 2)
+    for (double c : {top - step, top + step})
+      if (d.down(c) > top_u) {
+        top_u = d.down(c);
+        top = c;
+      }
+  double area = 0;
+  if (std::isfinite(band_lo)) {
+    const int m = 20000;
+    for (int i = 0; i <= m; ++i) {
+      const double w = band_lo + (band_hi - band_lo) * i / m;
+      const std::vector<double> r = d.roots(w);
+      area += (i == 0 || i == m ? 0.5 : 1.0) * (r.back() - r.front()) * (band_hi - band_lo) / m;
+    }
+  }
+  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+  gsl_rng_set(rng.get(), seed);
+  gr::Table t({{"omega", "rad/t0", ""}, {"eta", "1", ""}, {"eta_sem", "1", ""}, {"branch", "1", ""},
+               {"amplitude", "f0", ""}, {"p", "f0", ""}});
+  double best[2] = {0, 0}, where[2] = {0, 0};
+  for (int b = 0; b < 2; ++b)
+    for (long k = 0; k < count; ++k) {
+      const double w = lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(count - 1);
+      const double eta = (b == 0 ? d.up(w) : d.down(w)) / (force * force);
+      if (eta > best[b]) {
+        best[b] = eta;
+        where[b] = w0 * w;
+      }
+      t.add({{"omega", w0 * w}, {"eta", eta * (1 + noise * gsl_ran_gaussian(rng.get(), 1.0))}, {"eta_sem", noise * eta},
+             {"branch", b == 0 ? 1.0 : -1.0}, {"amplitude", force}, {"p", 0.0}});
+    }
+  t.add_history({"gr-probe duffing " + std::to_string(force) + " " + std::to_string(noise)});
+  gr::write_atomic(out, gr::format_tsv(t), false);
+  std::printf("omega_up\tomega_down\tomega_top\tarea\tmax_up\tmax_down\tspacing\n%.12g\t%.12g\t%.12g\t%.12g\t%.12g\t%.12g\t%.12g\n",
+              w0 * band_hi, w0 * band_lo, w0 * top, w0 * area / (force * force), where[0], where[1],
+              w0 * (hi - lo) / static_cast<double>(count - 1));
+  return 0;
 }
 
 // Opens a copy of in as out, read-write, on disk (the library's image of a
@@ -481,6 +598,10 @@ int damage(const std::string& in, const std::string& out, const std::string& wha
       gr::h5::write_attr(loc, name, numbers);
     }
     H5Oclose(loc);
+  } else if (what == "legacy" && a == "3") {
+    if (H5Ldelete(file, "/sweep/branch", H5P_DEFAULT) < 0) throw gr::data_error(in, "not a record of version 4");
+    H5Adelete(file, "format_version");
+    gr::h5::write_count(file, "format_version", 3);
   } else if (what == "legacy") {
     to_legacy(file, in, std::atoi(a.c_str()));
   } else if (what == "drop") {
@@ -614,6 +735,8 @@ int main(int argc, char** argv) {
     if (what == "fits" && (argc == 6 || argc == 7))
       return fits(argv[2], std::strtoul(argv[3], nullptr, 10), std::atol(argv[4]), std::atof(argv[5]),
                   argc == 7 ? argv[6] : "");
+    if (what == "duffing" && argc == 7)
+      return duffing(argv[2], std::atof(argv[3]), std::atof(argv[4]), std::strtoul(argv[5], nullptr, 10), std::atol(argv[6]));
     if (what == "spikes" && argc == 8)
       return spikes(argv[2], argv[3], std::strtoul(argv[4], nullptr, 10), std::atof(argv[5]), std::atoi(argv[6]),
                     std::atof(argv[7]));

@@ -10,6 +10,7 @@
 #include "io/record.hpp"
 #include "cli/record_tool.hpp"
 #include "io/state_io.hpp"
+#include "analysis/branches.hpp"
 #include "cli/tool.hpp"
 #include "table/tsv.hpp"
 
@@ -22,7 +23,8 @@ gr::ToolSpec spec() {
   t.synopsis = "[options] [RECORD... | STATE] [-o TABLE]";
   t.max_inputs = -1;
   t.description = {
-      "For drive records (gr-record(5)) gr-contacts writes one row per frequency, sorted by omega: the "
+      "For drive records (gr-record(5)) gr-contacts writes one row per frequency, sorted by omega within its "
+      "branch (the up branch first; see gr-spectrum(1)): the "
       "grain-grain contact number <Z_c> = N^-1 sum_i Z_i averaged over the measured samples (z_mean), and "
       "its smallest and largest sample values (z_min, z_max); each sample is itself the mean over its "
       "interval.",
@@ -67,6 +69,7 @@ int main(int argc, char** argv) {
 
     gr::Table table(gr::frequency_contact_columns());
     gr::SweepRecords records(args, tool.name);
+    gr::FrequencySet measured;
     for (const auto& path : inputs) {
       const gr::H5File file = gr::H5File::read(path);
       if (file.format() == gr::state_format) {
@@ -76,11 +79,12 @@ int main(int argc, char** argv) {
         table.add_history(s.history);
       } else {
         const gr::DriveRecord r = records.read(file);
+        measured.add(r, file.source());
         gr::add_frequency_contact_rows(table, r);
         table.add_history(r.history);
       }
     }
-    if (table.columns.front() == "omega") table.sort_by(0);
+    if (table.columns.front() == "omega") gr::sort_by_branch(table);
     table.add_history({gr::history_line(tool, args)});
     gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
   });

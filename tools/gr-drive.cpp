@@ -32,10 +32,11 @@ gr::ToolSpec spec() {
       "and the mean grain-grain contact number, SAMPLES times per cycle; and per grain its mean position and "
       "its largest displacement from it, delta r_i = max_t |r_i(t) - r_i(0)|. The output is a drive record "
       "(gr-record(5)) for gr-spectrum(1), gr-contacts(1) and gr-softspots(1).",
-      "The frequencies are swept in the order given (give them rising, as the paper does); each starts from "
-      "the state the previous one left, the drive phase starting at zero. With --independent every frequency "
-      "starts from the input state instead, so a sweep can be split across processes and the records merged "
-      "by gr-spectrum.",
+      "The frequencies are swept in the order given (give them rising, as the paper does), or in the order "
+      "--direction names; each starts from the state the previous one left, the drive phase starting at zero. "
+      "With --independent every frequency starts from the input state instead, so a sweep can be split across "
+      "processes and the records merged by gr-spectrum. Each frequency of the record is marked with its "
+      "branch, up (reached from below) or down (from above): see DIRECTIONS.",
       "The amplitude convention: the drive force on the piston is A/10. The paper says that p = 0.005 puts "
       "1.92e-4 on each grain touching the piston (so 26 such grains and p the total force) and that A = 0.030 "
       "puts 1.15e-4 on each; the two agree only if the total drive force is A/10, and that is what this tool "
@@ -66,6 +67,11 @@ gr::ToolSpec spec() {
        "Angular drive frequencies: w1,w2,... or START:STOP:COUNT (evenly spaced) or START:STOP:COUNT:log, or "
        "auto[:N]: N (default 31) evenly spaced from 0.4 to 1.6 times the omega_0 that the linear response of the "
        "input state predicts (see AUTOMATIC WINDOW). Required.",
+       Bound::none},
+      {"direction", 0, OptionKind::text, "", "up|down|updown",
+       "Sweep the frequencies of --omega rising (up), falling (down), or rising and then falling back over the "
+       "same ones (updown: one record holding both branches, the highest frequency measured at the end of "
+       "each); see DIRECTIONS. Default: in the order given, which must rise or fall throughout.",
        Bound::none},
       {"amplitude", 'A', OptionKind::real, "0.025", "A", "Drive amplitude A; the force on the piston is A/10.",
        Bound::non_negative},
@@ -126,6 +132,30 @@ gr::ToolSpec spec() {
                   "loaded state's omega_0 lay 3% and 9% above the driven peak at A = 1e-5 (seeds 1 and 3): "
                   "the first shear cycles open weak contacts; the state after ten of them predicts it to 0.2% "
                   "(gr-modes(1), AGAINST A DRIVEN SWEEP)."}},
+                {"Directions",
+                 {"A softening resonance driven hard enough is bistable over a band of frequencies: below the "
+                  "peak of the response curve, which leans to lower frequencies, a state of small response and "
+                  "one of large response both persist. Which one a sweep finds depends on where it came from. "
+                  "Swept up it stays on the lower branch until that branch ends and jumps up onto the upper one; "
+                  "swept down it stays on the upper branch past the peak until that branch ends, at a lower "
+                  "frequency, and jumps down. The two jumps and the area between the two branches measure the "
+                  "hysteresis (gr-fit --hysteresis). The paper swept up.",
+                  "--direction up or down sorts the frequencies of --omega; updown sweeps them up and then down "
+                  "again without a break, so that 2N frequencies are measured for N given, the highest twice "
+                  "(the last of the up branch, then the first of the down branch, which starts from the state "
+                  "the up branch left). Every frequency is recorded with its branch (/sweep/branch, "
+                  "gr-record(5)), which gr-spectrum(1) and gr-contacts(1) write as the column branch, 1 for up "
+                  "and -1 for down, and by which gr-fit(1) keeps the branches apart. Without --direction the "
+                  "branch is the direction of the order given. --independent frequencies all start from the input "
+                  "state, have no history and no branch of their own: they are marked up, and --direction "
+                  "does not combine with --independent.",
+                  "A jump found on a coarse grid is placed to within its bracket, the two frequencies it lies "
+                  "between. To place it to a finer step, sweep again from the same loaded state with the same "
+                  "frequencies up to the lower end of the bracket and then the finer steps across it "
+                  "(--omega w1,w2,...): every frequency up to the bracket then repeats the first sweep bit for "
+                  "bit, so the fine steps start from the same state with the same history, and the second sweep "
+                  "costs the frequencies up to the bracket again plus the fine ones (bench/refine prints both "
+                  "and what they find)."}},
                 {"Noise",
                  {"Without gravity (gr-load's default) a driven packing keeps its rattlers and, at the paper's "
                   "amplitudes, is often chaotic or settles in one of several states: eta of one frequency then "
@@ -228,6 +258,16 @@ int main(int argc, char** argv) {
     ds.independent = args.flag("independent");
     ds.dt = args.real("dt");
     ds.steps_per_sample = args.integer("steps-per-sample");
+    gr::Direction direction = gr::Direction::given;
+    if (args.has("direction")) {
+      if (ds.independent)
+        throw gr::usage_error("--direction", "does not combine with --independent (every frequency starts from the input state)");
+      try {
+        direction = gr::parse_direction(args.text("direction"));
+      } catch (const std::invalid_argument& e) {
+        throw gr::usage_error("--direction", e.what());
+      }
+    }
     const std::string output = args.text("output");
     const std::string checkpoint =
         args.has("checkpoint") ? args.text("checkpoint") : output == "-" ? "" : output + ".partial";
@@ -252,6 +292,7 @@ int main(int argc, char** argv) {
       history += " " + a.history_note();
       if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), a.summary().c_str());
     }
+    gr::plan_sweep(ds, ds.omegas, direction);
     gr::check_settings(ds, loaded);
     if (!ds.shear && gr::drive_force_per_amplitude * ds.amplitude > loaded.piston.static_load && !quiet)
       std::fprintf(stderr, "%s: the drive force A/10 = %.4g exceeds the static load p = %.4g: the piston leaves the "

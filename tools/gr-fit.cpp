@@ -1,10 +1,16 @@
-// gr-fit: the resonance omega_0 from eta(omega), or a power-law exponent.
+// gr-fit: the resonance omega_0 of a swept eta(omega), its jumps and
+// hysteresis, or a power-law exponent.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
+#include "analysis/branches.hpp"
+#include "analysis/fit.hpp"
+#include "analysis/hysteresis.hpp"
+#include "analysis/jumps.hpp"
+#include "analysis/readout.hpp"
 #include "base/byte_stream.hpp"
 #include "base/error.hpp"
-#include "analysis/fit.hpp"
 #include "cli/tool.hpp"
 #include "table/tsv.hpp"
 
@@ -15,71 +21,159 @@ gr::ToolSpec spec() {
   using gr::OptionKind;
   gr::ToolSpec t;
   t.name = "gr-fit";
-  t.purpose = "fit the resonance peak of eta(omega), or a power law, to a table";
-  t.synopsis = "--peak | --power-law [options] [TABLE...] [-o TABLE]";
+  t.purpose = "read the resonance peak of eta(omega), its jumps and hysteresis, or fit a power law, from a table";
+  t.synopsis = "--peak | --jumps | --hysteresis | --power-law [options] [TABLE...] [-o TABLE]";
   t.max_inputs = -1;
   t.description = {
       "gr-fit reads TSV tables (none or - reads standard input; several are joined, and must name the same "
-      "columns) and picks two columns by name.",
-      "With --peak it finds the resonance of Y (default eta) against X (default omega): around the largest "
-      "Y it takes the contiguous points above a quarter of the peak's height over the lowest Y, one point "
-      "more on each side, and at least 6 in all, and fits by nonlinear least squares (GSL, trust region) a "
-      "split Lorentzian, Y = baseline + height / (1 + u^2) with u = (X - omega0) / h_left below omega0 and "
-      "(X - omega0) / h_right above it. The two half widths let a lopsided peak, such as the jump of a "
-      "softening resonance swept upward, keep its maximum at omega0; for a symmetric peak they agree. It "
-      "writes omega0, width = h_left + h_right (the full width at half height), Q = omega0 / width, each "
-      "with its standard error, the two half widths, the height and baseline, the window lo..hi, the number "
-      "of points and chi2_dof. A maximum at the first or last "
-      "point, or a fit that does not settle inside the window, is an error: the sweep does not resolve a "
-      "peak.",
+      "columns) and picks two columns by name, Y (default eta) against X (default omega).",
+      "With --peak it reads the resonance omega0 off the curve as --readout says (see READOUTS; default max, "
+      "the paper's reading) and writes omega0 with its standard error, split into its statistical part and "
+      "what the frequency grid cannot resolve, the peak's height over a baseline, its full width at half "
+      "height and Q = omega0 / width, each with its error where defined, the range of X the readout used, "
+      "and the bracket of the curve's largest jump (see JUMPS). A table with a branch column (gr-spectrum of "
+      "an updown sweep, or of an up and a down record) is read branch by branch, one row each, the up "
+      "branch first; --branch reads one. A curve whose largest Y is its first or last point holds no peak "
+      "(extend the sweep past it), nor does one the lorentzian fit cannot settle on: gr-fit then fails "
+      "(exit 1), or with --no-fit nan writes that branch's row of nan, says so on standard error, and exits "
+      "0.",
+      "With --jumps it writes the table it read with the column jump added, 1 on each row whose Y jumped "
+      "from the previous frequency of its branch (see JUMPS): eta of gr-spectrum, or z_mean of gr-contacts "
+      "with --y z_mean. With --hysteresis it reads a table holding both branches and writes one row: where "
+      "each jumps, their difference, and the area between the two curves (see HYSTERESIS).",
       "With --power-law it fits Y = c X^beta by linear least squares on log Y against log X (GSL) and writes "
-      "beta and c with their standard errors, the number of points and chi2_dof.",
-      "Both fits weight each point by its error of Y, sigma, when the table has one (--y-err: by default "
-      "the column Y_sem or else Y_err, so eta_sem of gr-spectrum for a peak and omega0_err of gr-fit --peak "
-      "for a power law of omega0; a power law takes sigma / Y as the error of log Y), and every point fitted "
-      "has a finite sigma > 0: weighted least squares, by 1 / sigma^2. The standard errors are then those "
-      "the sigmas give (the covariance (J^T W J)^-1, not scaled by the scatter), which cover the truth at "
-      "their stated rate when the sigmas are right; chi2_dof, the chi^2 per degree of freedom, says whether "
-      "they are: near 1 within about sqrt(2 / dof). Where chi^2 is so large that it has probability below "
-      "0.001 with the sigmas right, the points scatter more than their errors say or the model does not "
-      "describe them: the errors are then scaled up by sqrt(chi2_dof), to those the scatter about the fit "
-      "gives, and gr-fit says so. Otherwise (no such column, as "
-      "in tables of older gr-spectrum, or a sigma that is nan or 0, as in gr-modes --response) the fit is "
-      "unweighted and the errors come from the scatter of the points about the fit; chi2_dof is nan. Which "
-      "errors were used is said on standard error (unless --quiet) and in the history of the output.",
-      "Every input column other than X and Y whose value is the same in all rows (say amplitude or p in a "
-      "gr-spectrum table) is copied into the output row, after the columns listed below, so that fits of "
-      "several sweeps can be joined into a table of omega0 against p or A. Units written X and Y below are "
-      "those of the fitted columns (taken from the input's units line).",
+      "beta and c with their standard errors, the number of points and chi2_dof. Fewer than 3 points fail, "
+      "or with --no-fit nan give the row of nan.",
+      "The lorentzian readout and the power law weight each point by its error of Y, sigma, when the table "
+      "has one (--y-err: by default the column Y_sem or else Y_err, so eta_sem of gr-spectrum for a peak and "
+      "omega0_err of gr-fit --peak for a power law of omega0; a power law takes sigma / Y as the error of "
+      "log Y), and every point fitted has a finite sigma > 0: weighted least squares, by 1 / sigma^2. The "
+      "standard errors are then those the sigmas give (the covariance (J^T W J)^-1, not scaled by the "
+      "scatter), which cover the truth at their stated rate when the sigmas are right; chi2_dof, the chi^2 "
+      "per degree of freedom, says whether they are: near 1 within about sqrt(2 / dof). Where chi^2 is so "
+      "large that it has probability below 0.001 with the sigmas right, the points scatter more than their "
+      "errors say or the model does not describe them: the errors are then scaled up by sqrt(chi2_dof), to "
+      "those the scatter about the fit gives, and gr-fit says so. Otherwise (no such column, as in tables of "
+      "older gr-spectrum, or a sigma that is nan or 0, as in gr-modes --response) the fit is unweighted and "
+      "the errors come from the scatter of the points about the fit; chi2_dof is nan. The readouts max and "
+      "local weight nothing: they use sigma only for their statistical error. Which errors were used is said "
+      "on standard error (unless --quiet) and in the history of the output.",
+      "Every input column other than X, Y and its error whose value is the same in all rows (say amplitude "
+      "or p in a gr-spectrum table) is copied into the output row, after the columns listed below, and so is "
+      "the branch of each row, so that fits of several sweeps can be joined into a table of omega0 against "
+      "p or A. Units written X and Y below are those of the fitted columns (taken from the input's units "
+      "line).",
       "With --columns no fit is made: the table the fit would write for these inputs is written with nan "
-      "in every fitted column (the copied columns keep their values), so that a pipeline can stand it in "
-      "for a sweep whose peak cannot be fitted.",
+      "in every fitted column (the copied columns keep their values).",
       gr::table_format};
   t.options = {
-      {"peak", 0, OptionKind::flag, "", "", "Fit the resonance peak.", Bound::none},
+      {"peak", 0, OptionKind::flag, "", "", "Read the resonance peak.", Bound::none},
+      {"jumps", 0, OptionKind::flag, "", "", "Mark the jumps of Y in the table.", Bound::none},
+      {"hysteresis", 0, OptionKind::flag, "", "", "The hysteresis between the up and the down branch.", Bound::none},
       {"power-law", 0, OptionKind::flag, "", "", "Fit a power law.", Bound::none},
-      {"x", 0, OptionKind::text, "", "NAME", "Column of X; default omega with --peak.", Bound::none},
-      {"y", 0, OptionKind::text, "", "NAME", "Column of Y; default eta with --peak.", Bound::none},
+      {"readout", 0, OptionKind::text, gr::readout_name(gr::default_readout), "max|local|lorentzian",
+       "With --peak, how omega0 is read off the curve (see READOUTS).", Bound::none},
+      {"branch", 0, OptionKind::text, "", "up|down",
+       "With --peak or --jumps, read only the rows of this branch; default every branch present, one after "
+       "the other.",
+       Bound::none},
+      {"x", 0, OptionKind::text, "", "NAME", "Column of X; default omega, but for --power-law.", Bound::none},
+      {"y", 0, OptionKind::text, "", "NAME", "Column of Y; default eta, but for --power-law.", Bound::none},
       {"y-err", 0, OptionKind::text, "", "NAME",
-       "Column of the standard errors of Y to weight by; none: unweighted. Default Y_sem, else Y_err, when "
-       "the table has it.",
+       "Column of the standard errors of Y; none: none. Default Y_sem, else Y_err, when the table has it.",
        Bound::none},
       {"curve", 0, OptionKind::text, "", "FILE",
-       "With --peak, also write the fitted curve (columns X and Y, 200 points over the fitted window lo..hi) "
-       "to FILE, for plotting.",
+       "With --peak, also write the curve omega0 is read off (columns X and Y, and branch: the fitted split "
+       "Lorentzian over its window for lorentzian, the parabola through the largest Y and its neighbours for "
+       "local; none for max, nor where local read a jump) to FILE, for plotting.",
        Bound::none, gr::FileRole::output},
+      {"no-fit", 0, OptionKind::text, "fail", "fail|nan",
+       "Where the data hold no peak (--peak) or fewer than 3 points (--power-law): fail (exit 1), or nan: "
+       "write the row of nan, say why on standard error and exit 0. A table that cannot be read, a missing "
+       "column or a usage error fail either way.",
+       Bound::none},
       {"columns", 0, OptionKind::flag, "", "",
        "Write the table of the fit with a row of nan instead of fitting (see above).", Bound::none},
-      gr::output_option("the fitted parameters"),
+      gr::output_option("the table"),
       gr::quiet_option(),
   };
-  t.sections = {gr::columns_section("Columns", "With --peak, one row:", gr::peak_columns()),
-                gr::columns_section("Columns with --power-law", "One row:", gr::power_law_columns())};
-  t.examples = {{"gr-spectrum sweep.h5 | gr-fit --peak", "omega_0 of a sweep."},
+  t.sections = {
+      {"Readouts",
+       {"A softening resonance driven hard is not a Lorentzian (gr-drive(1), DIRECTIONS). Swept up, eta climbs "
+        "on the lower branch, jumps up between two neighbouring frequencies where that branch ends, and falls "
+        "slowly over the upper branch; swept down it climbs the upper branch past its top and jumps down at a "
+        "lower frequency. The readouts mean different things on such a curve; each error omega0_err is its "
+        "statistical part omega0_stat and what the grid cannot resolve, omega0_grid, in quadrature.",
+        "max: the frequency of the largest eta measured, the paper's \"peak value omega_0\" read off each "
+        "curve. Swept up, the first frequency after the jump; swept down, the measured frequency nearest the "
+        "top of the upper branch; on a smooth peak, its grid point. omega0_grid is half the mean spacing to "
+        "its two neighbours (the maximum of the curve the sweep followed lies between them, and the grid "
+        "does not say where); omega0_stat is the spread of that frequency over 1000 resamplings of eta "
+        "within eta_sem (seeded: the same table gives the same numbers), nonzero where a neighbour comes "
+        "within noise of the largest eta. The peak's height is its eta over the lowest eta of the branch; "
+        "width is where the curve, interpolated linearly, crosses half that height (nan on a side where it "
+        "does not fall so far), its grid part half the interval each crossing lies in.",
+        "local: the top of the curve the sweep followed, resolved between grid points. Where no jump lies "
+        "beside the largest eta, the vertex of the parabola through it and its two neighbours; omega0_grid "
+        "is how far that vertex moves when the quadratic is fitted to the five points about the maximum "
+        "instead (the model's dependence on which grid points enter; half the spacing where fewer than five "
+        "of one branch lie there). Where the sweep jumped onto the largest eta (its previous frequency, in "
+        "the order swept, lies across a jump), the curve it followed was highest just after the jump: omega0 "
+        "is the middle of the jump's bracket and omega0_grid half the bracket; swept up on a softening peak "
+        "this is the jump-up frequency. Where the sweep jumped off its branch right after the largest eta "
+        "(swept down on a softening peak, at the top), the top lies between the two neighbours: omega0 is "
+        "the largest eta's frequency and omega0_grid half the interval between the neighbours. omega0_stat "
+        "as for max. Between grid points the only better answer is a finer grid (gr-drive(1), DIRECTIONS).",
+        "lorentzian: the maximum of the split Lorentzian Y = baseline + height / (1 + u^2), u = (X - omega0) "
+        "/ h_left below omega0 and (X - omega0) / h_right above it, fitted by nonlinear least squares (GSL, "
+        "trust region) to the contiguous points above a quarter of the peak's height over the lowest Y, one "
+        "point more on each side and at least 6 in all. It models a peak of one shape; on the up sweep of a "
+        "softening peak it puts omega0 inside the plateau after the jump, where neither branch has its top, "
+        "and chi2_dof says the model does not describe the curve (4353 on the demo's sweep). Weighted by "
+        "eta_sem, which is smallest where eta is smallest, such a fit follows the low flanks: weighting is "
+        "right for a peak the model describes (the errors then cover the truth at their stated rate), and "
+        "on these curves the choice of weights decides which part of the wrong model matches; --y-err none "
+        "fits every point alike. omega0_stat is the fit's error; omega0_grid is half the spacing at omega0 "
+        "where a fitted half width is narrower than it (the fitted maximum then lies between points that do "
+        "not sample it), else 0.",
+        "Why max is the default: it is what the paper reads (\"the peak value omega_0\" of each curve, its "
+        "Fig. 2), it is defined on every curve that has a largest point inside the sweep, whatever its shape, "
+        "and its error is what the grid leaves open. On the jumping sweeps of a 700-grain packing at p = "
+        "0.005 and the paper's amplitudes its omega0 is the first frequency past the jump, while the "
+        "lorentzian's lies up to a fifth higher, inside the plateau (README, Trends, gives the trends under "
+        "each readout side by side). local is the readout to use where the grid is coarse against a smooth "
+        "peak, or to place a jump to its bracket's middle."}},
+      {"Jumps",
+       {"A step of Y between two neighbouring frequencies of one branch (in X) is a jump when it is at least 4 "
+        "times the larger of the steps beside it, the curve's local trend, and, where the points have errors, "
+        "at least 4 standard errors of the step. Two neighbouring steps cannot both be jumps. A peak narrower "
+        "than about the grid spacing (a Lorentzian of half width below 0.78 spacings, at the worst placing of "
+        "the grid) looks like a jump to this rule: the grid does not resolve it. On a 700-grain packing at p = "
+        "0.005, A = 0.025 eta jumps by 2.5 times (6 against steps of 0.8 and 0.5 beside it) and <Z_c> drops "
+        "from 3.52 to 2.89 at the same step. --peak writes the bracket of each branch's largest jump "
+        "(jump_lo, jump_hi), --jumps marks every jump in the table, --hysteresis uses the largest of each "
+        "branch."}},
+      {"Hysteresis",
+       {"--hysteresis reads the up and the down branch of one sweep (an updown record, or an up and a down "
+        "record given to gr-spectrum together) and writes where each jumps (the middle of the bracket of its "
+        "largest jump, with half the bracket as its error: a jump of many standard errors is placed by the "
+        "grid, not moved by the noise), their difference (positive for a softening resonance, which jumps up "
+        "at a higher frequency than it jumps down), and the area between the two curves, the integral of "
+        "(Y_down - Y_up) dX by trapezoids of each branch over the range both span. The area's error holds the "
+        "errors of Y propagated through the trapezoids and, for each jump, its height times half its bracket: "
+        "where in the bracket the curve steps the grid does not say."}},
+      gr::columns_section("Columns", "With --peak, one row per branch:", gr::peak_columns()),
+      gr::columns_section("Columns with --hysteresis", "One row:", gr::hysteresis_columns()),
+      gr::columns_section("Columns with --jumps", "The input's columns, and:", {gr::jump_column()}),
+      gr::columns_section("Columns with --power-law", "One row:", gr::power_law_columns())};
+  t.examples = {{"gr-spectrum sweep.h5 | gr-fit --peak", "omega_0 of a sweep, as the paper reads it."},
+                {"gr-spectrum sweep.h5 | gr-fit --peak --readout lorentzian --y-err none",
+                 "The split Lorentzian fitted to every point alike."},
+                {"gr-spectrum updown.h5 | gr-fit --hysteresis", "Where the two branches jump, and the area between them."},
+                {"gr-contacts sweep.h5 | gr-fit --jumps --y z_mean", "Where <Z_c> jumps."},
                 {"gr-fit --power-law --x p --y omega0 fits.tsv", "The exponent of omega_0 ~ p^beta."},
-                {"gr-fit --peak eta.tsv -o peak.tsv || gr-fit --peak --columns eta.tsv -o peak.tsv",
-                 "A row of nan where no peak can be fitted."}};
-  t.see_also = {"gr-spectrum(1)"};
+                {"gr-fit --peak --no-fit nan eta.tsv -o peak.tsv", "A row of nan where the sweep holds no peak."}};
+  t.see_also = {"gr-spectrum(1)", "gr-drive(1)", "gr-contacts(1)"};
   return t;
 }
 
@@ -99,73 +193,172 @@ gr::Table read_tables(const std::vector<std::string>& inputs, const std::string&
   return all;
 }
 
+// Copies the columns of in that label the data set (the same in every row,
+// other than skip) into every row of out.
+void copy_labels(const gr::Table& in, gr::Table& out, const std::vector<std::string>& skip) {
+  if (in.rows.empty()) return;
+  for (size_t c = 0; c < in.columns.size(); ++c) {
+    const std::string& name = in.columns[c];
+    if (out.has_column(name) || std::find(skip.begin(), skip.end(), name) != skip.end()) continue;
+    bool constant = true;
+    for (const auto& row : in.rows) constant = constant && row[c] == in.rows[0][c];
+    if (constant) out.add_column(name, in.unit_of(c), in.rows[0][c]);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    const bool peak = args.flag("peak");
-    if (peak == args.flag("power-law")) throw gr::usage_error("", "give exactly one of --peak and --power-law");
-    if (!peak && (!args.has("x") || !args.has("y"))) throw gr::usage_error("--power-law", "needs --x and --y");
+    const bool peak = args.flag("peak"), jumps = args.flag("jumps"), hyst = args.flag("hysteresis");
+    const bool law = args.flag("power-law");
+    if (peak + jumps + hyst + law != 1)
+      throw gr::usage_error("", "give exactly one of --peak, --jumps, --hysteresis and --power-law");
+    if (law && (!args.has("x") || !args.has("y"))) throw gr::usage_error("--power-law", "needs --x and --y");
     if (!peak && args.has("curve")) throw gr::usage_error("--curve", "goes with --peak");
+    if (!peak && args.given("readout")) throw gr::usage_error("--readout", "goes with --peak");
+    if (!peak && !jumps && args.has("branch")) throw gr::usage_error("--branch", "goes with --peak or --jumps");
+    gr::Readout readout = gr::default_readout;
+    try {
+      readout = gr::parse_readout(args.text("readout"));
+    } catch (const std::invalid_argument& e) {
+      throw gr::usage_error("--readout", e.what());
+    }
+    const std::string no_fit = args.text("no-fit");
+    if (no_fit != "fail" && no_fit != "nan") throw gr::usage_error("--no-fit", "must be fail or nan, got '" + no_fit + "'");
+    int only = 0;
+    if (args.has("branch")) {
+      if (args.text("branch") != "up" && args.text("branch") != "down")
+        throw gr::usage_error("--branch", "must be up or down, got '" + args.text("branch") + "'");
+      only = args.text("branch") == "up" ? gr::branch_up : gr::branch_down;
+    }
+    const bool nan_row = args.flag("columns");
+    if (nan_row && args.has("curve")) throw gr::usage_error("--curve", "has no meaning with --columns");
     const std::string xname = args.has("x") ? args.text("x") : "omega";
     const std::string yname = args.has("y") ? args.text("y") : "eta";
     std::vector<std::string> inputs = args.inputs();
     if (inputs.empty()) inputs.push_back("-");
     const std::string source = inputs.size() == 1 ? (inputs[0] == "-" ? "standard input" : inputs[0]) : "input";
-
-    const bool nan_row = args.flag("columns");
-    if (nan_row && args.has("curve")) throw gr::usage_error("--curve", "has no meaning with --columns");
+    const bool quiet = args.flag("quiet");
 
     const gr::Table in = read_tables(inputs, tool.name);
     const size_t cx = in.column(xname, source), cy = in.column(yname, source);
     const std::string ename = gr::error_column(in, yname, args.has("y-err") ? args.text("y-err") : "");
-    const size_t ce = ename.empty() ? cy : in.column(ename, source);
-    std::vector<double> x, y, sigma;
-    for (const auto& row : in.rows) {
-      x.push_back(row[cx]);
-      y.push_back(row[cy]);
-      if (!ename.empty()) sigma.push_back(row[ce]);
-    }
+    if (!ename.empty()) in.column(ename, source);
+    const std::vector<std::string> fitted = {xname, yname, ename, "branch"};
 
-    gr::Table out(peak ? gr::peak_columns() : gr::power_law_columns());
+    std::vector<gr::Table> branches = gr::split_branches(in, source);
+    if (only != 0) {
+      std::vector<gr::Table> kept;
+      for (auto& b : branches)
+        if (gr::swept_curve(b, xname, yname, "", source).direction == only) kept.push_back(std::move(b));
+      if (kept.empty()) throw gr::data_error(source, "has no rows of the " + gr::branch_name(only) + " branch");
+      branches = std::move(kept);
+    }
+    auto said = [&](const std::string& branch_note, const std::string& what) {
+      if (!quiet) std::cerr << tool.name << ": " << source << ": " << branch_note << what << "\n";
+    };
+    const bool named = branches.size() > 1 || (in.has_column("branch") && !in.rows.empty() &&
+                                               gr::swept_curve(branches[0], xname, yname, "", source).direction < 0);
+
+    gr::Table out;
+    std::vector<std::string> notes;  // for the history
     std::vector<gr::OutputFile> files;
-    std::string used;  // which errors the fit used
-    if (nan_row) {
-      out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
-    } else if (peak) {
-      const gr::PeakFit f = gr::fit_peak(x, y, sigma, source);
-      gr::add_peak_row(out, f);
-      used = gr::errors_used(ename, f.weighted, f.chi2_dof, f.points - gr::peak_parameters);
-      if (args.has("curve")) {
-        gr::Table curve({{xname, in.unit_of(cx), ""}, {yname, in.unit_of(cy), ""}});
-        for (int k = 0; k < 200; ++k) {
-          const double u = f.lo + (f.hi - f.lo) * k / 199.0;
-          curve.rows.push_back({u, gr::lorentzian(f, u)});
+    if (law) {
+      out = gr::Table(gr::power_law_columns());
+      std::vector<double> x, y, sigma;
+      const size_t ce = ename.empty() ? cy : in.column(ename, source);
+      for (const auto& row : in.rows) {
+        x.push_back(row[cx]);
+        y.push_back(row[cy]);
+        if (!ename.empty()) sigma.push_back(row[ce]);
+      }
+      if (nan_row || (x.size() < 3 && no_fit == "nan")) {
+        out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
+        if (!nan_row) said("", "no power law: " + std::to_string(x.size()) + " points, at least 3 are needed; a row of nan");
+      } else {
+        const gr::PowerLawFit f = gr::fit_power_law(x, y, sigma, source);
+        gr::add_power_law_row(out, f);
+        const std::string used = gr::errors_used(ename, f.weighted, f.chi2_dof, f.points - gr::power_law_parameters);
+        notes.push_back("errors of gr-fit --power-law: " + used);
+        said("", used);
+      }
+      copy_labels(in, out, fitted);
+    } else if (jumps) {
+      out.columns = in.columns;
+      out.units = in.units;
+      const gr::Column j = gr::jump_column();
+      out.columns.push_back(j.name);
+      out.units.push_back(j.unit);
+      for (const gr::Table& b : branches) {
+        const gr::SweptCurve c = gr::swept_curve(b, xname, yname, ename, source);
+        std::vector<double> marks(c.x.size(), 0.0);
+        for (const gr::Jump& jp : gr::find_jumps(c.x, c.y, c.sigma))
+          for (size_t i = jp.at + 1; i <= jp.end; ++i) marks[i] = 1;
+        for (size_t i = 0; i < b.rows.size(); ++i) {
+          out.rows.push_back(b.rows[i]);
+          out.rows.back().push_back(marks[i]);
         }
+      }
+    } else if (hyst) {
+      out = gr::Table(gr::hysteresis_columns());
+      const gr::SweptCurve* up = nullptr;
+      const gr::SweptCurve* down = nullptr;
+      std::vector<gr::SweptCurve> curves;
+      for (const gr::Table& b : branches) curves.push_back(gr::swept_curve(b, xname, yname, ename, source));
+      for (const auto& c : curves) (c.direction < 0 ? down : up) = &c;
+      if (!up || !down)
+        throw gr::data_error(source, std::string("has no ") + (up ? "down" : "up") +
+                                         " branch: --hysteresis needs both (gr-drive --direction updown)");
+      if (nan_row) out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
+      else gr::add_hysteresis_row(out, gr::hysteresis(*up, *down, source));
+      copy_labels(in, out, fitted);
+    } else {
+      out = gr::Table(gr::peak_columns());
+      gr::Table curve({{xname, in.unit_of(cx), ""}, {yname, in.unit_of(cy), ""}, {"branch", "1", ""}});
+      std::vector<double> row_branch;
+      notes.push_back("readout of gr-fit --peak: " + gr::readout_name(readout) + ": " + gr::readout_meaning(readout));
+      for (const gr::Table& b : branches) {
+        const gr::SweptCurve c = gr::swept_curve(b, xname, yname, ename, source);
+        row_branch.push_back(c.direction);
+        const std::string note = named ? "branch " + gr::branch_name(c.direction) + ": " : "";
+        if (nan_row) {
+          out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
+          continue;
+        }
+        const gr::PeakReadout p = gr::read_peak(c, readout, source);
+        if (!p.found) {
+          if (no_fit == "fail") throw gr::data_error(source, (named ? note : "") + p.why);
+          out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
+          said(note, "no peak: " + p.why + "; a row of nan (--no-fit nan)");
+          notes.push_back("gr-fit --peak: " + note + "no peak: " + p.why);
+          continue;
+        }
+        gr::add_peak_row(out, p);
+        std::string used = p.errors;
+        if (readout == gr::Readout::lorentzian)
+          used = gr::errors_used(ename, p.weighted, p.chi2_dof, p.points - gr::peak_parameters) +
+                 (p.errors.empty() ? "" : "; " + p.errors);
+        notes.push_back("errors of gr-fit --peak: " + note + used);
+        said(note, used);
+        for (const auto& [u, v] : p.curve) curve.rows.push_back({u, v, static_cast<double>(c.direction)});
+      }
+      copy_labels(in, out, fitted);
+      if (in.has_column("branch")) {
+        out.add_column("branch", "1", 0);
+        for (size_t r = 0; r < out.rows.size(); ++r) out.rows[r].back() = row_branch[r];
+      }
+      if (args.has("curve")) {
         curve.add_history(in.history);
         curve.add_history({gr::history_line(tool, args)});
         files.push_back({args.text("curve"), gr::format_tsv(curve), false});
       }
-    } else {
-      const gr::PowerLawFit f = gr::fit_power_law(x, y, sigma, source);
-      gr::add_power_law_row(out, f);
-      used = gr::errors_used(ename, f.weighted, f.chi2_dof, f.points - gr::power_law_parameters);
     }
     gr::resolve_units(out, in.unit_of(cx), in.unit_of(cy));
-    // Columns that label the data set travel with the fit.
-    for (size_t c = 0; c < in.columns.size(); ++c) {
-      if (c == cx || c == cy || (!ename.empty() && c == ce) || in.rows.empty() || out.has_column(in.columns[c])) continue;
-      bool constant = true;
-      for (const auto& row : in.rows) constant = constant && row[c] == in.rows[0][c];
-      if (constant) out.add_column(in.columns[c], in.unit_of(c), in.rows[0][c]);
-    }
     out.add_history(in.history);
     out.add_history({gr::history_line(tool, args)});
-    if (!used.empty()) {
-      out.add_history({std::string("errors of ") + tool.name + (peak ? " --peak: " : " --power-law: ") + used});
-      if (!args.flag("quiet")) std::cerr << tool.name << ": " << source << ": " << used << "\n";
-    }
+    out.add_history(notes);
     files.insert(files.begin(), {args.text("output"), gr::format_tsv(out), false});
     gr::write_outputs(files);
   });

@@ -7,6 +7,7 @@
 #include "base/error.hpp"
 #include "io/record.hpp"
 #include "cli/record_tool.hpp"
+#include "analysis/branches.hpp"
 #include "analysis/spectrum.hpp"
 #include "cli/tool.hpp"
 #include "table/tsv.hpp"
@@ -28,6 +29,12 @@ gr::ToolSpec spec() {
       "drive line falls in one bin, bin CYCLES, and does not leak). It writes one row per frequency, sorted "
       "by omega: eta = S_b(nu_d) / S_t(nu_d) at the drive frequency nu_d = omega / 2 pi, both powers, and "
       "the phase of f_b relative to f_t there.",
+      "Each row carries the branch of its frequency (1 up, -1 down: gr-drive --direction). The branches are "
+      "kept apart: the rows of the up branch come first, then those of the down branch, each sorted by "
+      "omega, so that an updown record, or an up and a down record given together, gives one table whose "
+      "branches gr-fit(1) reads apart. A frequency measured twice on one branch is an error (exit 1), not "
+      "two rows: a record given twice, or two sweeps over the same frequencies (split sweeps of "
+      "--independent must not overlap).",
       "The component is y for a compressional record and x for a shear one, unless --component says "
       "otherwise. S(nu_k) = 2 |X_k|^2 / n^2 for n samples: a sine of amplitude a has power a^2 / 2 in its "
       "bin (the DC and Nyquist bins carry |X_k|^2 / n^2).",
@@ -55,7 +62,7 @@ gr::ToolSpec spec() {
       gr::output_option("the table"),
       gr::quiet_option(),
   };
-  t.sections = {gr::columns_section("Columns", "One row per frequency, sorted by omega:", gr::transmission_columns()),
+  t.sections = {gr::columns_section("Columns", "One row per frequency, the up branch first, each branch sorted by omega:", gr::transmission_columns()),
                 gr::columns_section("Columns with --full", "One row per bin and frequency:", gr::spectrum_columns())};
   t.examples = {{"gr-spectrum sweep.h5 > eta.tsv", "eta(omega) of one sweep."},
                 {"gr-spectrum part1.h5 part2.h5 -o eta.tsv", "A sweep split with gr-drive --independent."}};
@@ -80,8 +87,10 @@ int main(int argc, char** argv) {
     gr::Table table(full ? gr::spectrum_columns() : gr::transmission_columns());
     gr::SweepRecords records(args, tool.name);
     std::vector<std::string> warnings;  // said once every record has been read
+    gr::FrequencySet measured;
     for (const auto& path : inputs) {
       const gr::DriveRecord r = records.read(gr::H5File::read(path));
+      measured.add(r, path == "-" ? "standard input" : path);
       const int c = component == "x" ? 0 : component == "y" ? 1 : (r.mode == "shear" ? 0 : 1);
       if (!full && !gr::blocks_resolved(r, blocks))
         warnings.push_back(path + ": " + std::to_string(r.cycles) + " cycles make fewer than " + std::to_string(blocks) +
@@ -96,7 +105,7 @@ int main(int argc, char** argv) {
     table.add_history({gr::history_line(tool, args)});
     if (!args.flag("quiet"))
       for (const auto& w : warnings) std::cerr << tool.name << ": warning: " << w << "\n";
-    table.sort_by(0);
+    gr::sort_by_branch(table);
     gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
   });
 }

@@ -15,6 +15,7 @@ const Columns& frequency_contact_columns() {
       {"z_max", "1", "largest sample of <Z_c>"},
       amplitude_column(),
       load_column(),
+      branch_column(),
   };
   return c;
 }
@@ -26,7 +27,7 @@ void add_frequency_contact_rows(Table& t, const DriveRecord& r) {
     t.add({{"omega", f.omega}, {"z_mean", sum / static_cast<double>(f.contacts.size())},
            {"z_min", *std::min_element(f.contacts.begin(), f.contacts.end())},
            {"z_max", *std::max_element(f.contacts.begin(), f.contacts.end())}, {"amplitude", r.amplitude},
-           {"p", r.state.piston.static_load}});
+           {"p", r.state.piston.static_load}, {"branch", static_cast<double>(f.branch)}});
   }
 }
 

@@ -242,33 +242,6 @@ std::string errors_used(const std::string& column, bool weighted, double chi2_do
          ": the points scatter more than " + column + " says, or the model does not describe them)";
 }
 
-const Columns& peak_columns() {
-  static const Columns c = {
-      {"omega0", "X", "resonance omega_0: the X of the maximum of the fitted curve"},
-      {"omega0_err", "X", "standard error of omega0"},
-      {"width", "X", "full width at half height, half_left + half_right"},
-      {"width_err", "X", "standard error of width"},
-      {"Q", "1", "quality factor omega0 / width"},
-      {"Q_err", "1", "standard error of Q"},
-      {"half_left", "X", "half width below omega0"},
-      {"half_right", "X", "half width above omega0"},
-      {"height", "Y", "height of the peak over the baseline"},
-      {"baseline", "Y", "baseline of the fitted curve"},
-      {"lo", "X", "lowest X of the fitted window"},
-      {"hi", "X", "highest X of the fitted window"},
-      {"points", "1", "number of points fitted"},
-      chi2_column(),
-  };
-  return c;
-}
-
-void add_peak_row(Table& t, const PeakFit& f) {
-  t.add({{"omega0", f.omega0}, {"omega0_err", f.omega0_err}, {"width", f.width}, {"width_err", f.width_err},
-         {"Q", f.q}, {"Q_err", f.q_err}, {"half_left", f.half_left}, {"half_right", f.half_right},
-         {"height", f.height}, {"baseline", f.baseline}, {"lo", f.lo}, {"hi", f.hi},
-         {"points", static_cast<double>(f.points)}, {"chi2_dof", f.chi2_dof}});
-}
-
 const Columns& power_law_columns() {
   static const Columns c = {
       {"beta", "1", "exponent of Y = c X^beta"},
@@ -285,6 +258,7 @@ void resolve_units(Table& t, const std::string& x_unit, const std::string& y_uni
   for (auto& u : t.units) {
     if (u == "X") u = x_unit;
     else if (u == "Y") u = y_unit;
+    else if (u == "X.Y") u = y_unit == "1" || x_unit.empty() ? x_unit : y_unit.empty() ? "" : x_unit + "." + y_unit;
     else if (u == "Y/X^beta") u = "";  // depends on the fitted beta
   }
 }

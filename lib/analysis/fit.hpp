@@ -69,11 +69,10 @@ std::string error_column(const Table& in, const std::string& y, const std::strin
 // whether chi^2 scaled its errors up.
 std::string errors_used(const std::string& column, bool weighted, double chi2_dof, size_t dof);
 
-// gr-fit's tables: one row of the fitted parameters. Units written "X" and
-// "Y" are those of the fitted columns: resolve_units puts them in ("" when
-// not known).
-const Columns& peak_columns();
-void add_peak_row(Table& t, const PeakFit& f);
+// gr-fit's table of a power law: one row of the fitted parameters (the
+// peak's is readout.hpp's). Units written "X" and "Y" (and "X.Y", their
+// product) are those of the fitted columns: resolve_units puts them in (""
+// when not known).
 const Columns& power_law_columns();
 void add_power_law_row(Table& t, const PowerLawFit& f);
 void resolve_units(Table& t, const std::string& x_unit, const std::string& y_unit);

@@ -13,7 +13,8 @@ Table transmission_table(const std::vector<ResponsePoint>& points, double amplit
     const double st = 0.5 * std::norm(p.top), sb = 0.5 * std::norm(p.bottom);
     t.add({{"omega", p.omega}, {"nu", p.omega / (2 * M_PI)}, {"eta", sb / st}, {"S_t", st}, {"S_b", sb},
            {"phase", std::arg(p.bottom / p.top)}, {"amplitude", amplitude}, {"p", static_load},
-           {"eta_sem", std::nan("")}});  // no measured cycles
+           {"eta_sem", std::nan("")},  // no measured cycles
+           {"branch", static_cast<double>(branch_up)}});  // a steady state has no history: one branch
   }
   t.sort_by(0);
   return t;

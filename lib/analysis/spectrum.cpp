@@ -120,6 +120,7 @@ const Columns& transmission_columns() {
       {"eta_sem", "1",
        "standard error of eta: the standard deviation of eta over B contiguous blocks of whole measured cycles, "
        "over sqrt(B) (--blocks); nan with fewer than 2 cycles a block, or where no cycles were measured"},
+      branch_column(),
   };
   return c;
 }
@@ -128,7 +129,7 @@ void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord&
   const Transmission x = transmission(r, f, component);
   t.add({{"omega", x.omega}, {"nu", x.nu}, {"eta", x.eta}, {"S_t", x.s_top}, {"S_b", x.s_bottom},
          {"phase", x.phase}, {"amplitude", r.amplitude}, {"p", r.state.piston.static_load},
-         {"eta_sem", eta_standard_error(r, f, component, blocks)}});
+         {"eta_sem", eta_standard_error(r, f, component, blocks)}, {"branch", static_cast<double>(f.branch)}});
 }
 
 const Columns& spectrum_columns() {
@@ -137,6 +138,7 @@ const Columns& spectrum_columns() {
       {"nu", "1/t0", "frequency of the bin"},
       {"S_t", "f0^2", "power of the force on the top wall in the bin"},
       {"S_b", "f0^2", "power of the force on the bottom wall in the bin"},
+      branch_column(),
   };
   return c;
 }
@@ -144,7 +146,8 @@ const Columns& spectrum_columns() {
 void add_spectrum_rows(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component) {
   const auto [top, bottom] = wall_spectra(r, f, component, 0, f.top_y.size());
   for (size_t k = 0; k < top.nu.size(); ++k)
-    t.add({{"omega", f.omega}, {"nu", top.nu[k]}, {"S_t", top.power[k]}, {"S_b", bottom.power[k]}});
+    t.add({{"omega", f.omega}, {"nu", top.nu[k]}, {"S_t", top.power[k]}, {"S_b", bottom.power[k]},
+           {"branch", static_cast<double>(f.branch)}});
 }
 
 }  // namespace gr

@@ -20,10 +20,11 @@ std::string group_name(size_t k) {
 
 void write_sweep(hid_t root, const DriveRecord& r, h5::Compression c) {
   H5Id sweep = h5::create_group(root, "sweep");
-  std::vector<double> omegas;
+  std::vector<double> omegas, branches;
   for (size_t k = 0; k < r.sweep.size(); ++k) {
     const FrequencyRecord& f = r.sweep[k];
     omegas.push_back(f.omega);
+    branches.push_back(f.branch);
     H5Id g = h5::create_group(sweep.get(), group_name(k));
     hid_t id = g.get();
     const size_t ns = f.time.size(), n = f.mean_x.size();
@@ -41,6 +42,15 @@ void write_sweep(hid_t root, const DriveRecord& r, h5::Compression c) {
   }
   // The frequencies as one vector, in the order driven (the groups' omega).
   h5::write_doubles(sweep.get(), "omega", omegas.data(), omegas.size(), 0, "rad/t0", c);
+  // The branch of each (version 4): +1 reached from below, -1 from above.
+  h5::write_doubles(sweep.get(), "branch", branches.data(), branches.size(), 0, "1", c);
+}
+
+// A record older than version 4 has no branches: it went one way, as its
+// frequencies are ordered (an independent one, rising, by convention).
+void infer_branches(DriveRecord& r) {
+  const bool falling = !r.independent && r.sweep.size() >= 2 && r.sweep[1].omega < r.sweep[0].omega;
+  for (auto& f : r.sweep) f.branch = falling ? branch_down : branch_up;
 }
 
 }  // namespace
@@ -147,6 +157,17 @@ DriveRecord record_of(const H5File& file, bool allow_incomplete) {
       if (omegas[k] != r.sweep[k].omega)
         throw data_error(source, "/sweep/omega[" + std::to_string(k) + "] differs from the omega of /sweep/" +
                                      group_name(k));
+  }
+  if (version >= 4) {
+    const std::vector<double> branches = h5::read_doubles(sweep.get(), "branch", r.sweep.size(), 0, source);
+    for (size_t k = 0; k < branches.size(); ++k) {
+      if (branches[k] != branch_up && branches[k] != branch_down)
+        throw data_error(source, "/sweep/branch[" + std::to_string(k) + "] is " + message_number(branches[k]) +
+                                     ", neither 1 (up) nor -1 (down)");
+      r.sweep[k].branch = static_cast<int>(branches[k]);
+    }
+  } else {
+    infer_branches(r);
   }
   return r;
 }

@@ -1,6 +1,7 @@
-// The drive record's file (man/gr-record.5): layout "gr-record", version 3
-// (version 1, without checksums or a count of its frequencies, and 2, with
-// fixed-length ASCII text, no units and no /sweep/omega, are read too). What
+// The drive record's file (man/gr-record.5): layout "gr-record", version 4
+// (version 1, without checksums or a count of its frequencies, 2, with
+// fixed-length ASCII text, no units and no /sweep/omega, and 3, without
+// /sweep/branch, are read too). What
 // it holds is model/drive_record.hpp.
 #pragma once
 #include <string>
@@ -11,7 +12,7 @@
 namespace gr {
 
 inline constexpr const char* record_format = "gr-record";
-inline constexpr int record_format_version = 3;
+inline constexpr int record_format_version = 4;
 
 std::string record_image(const DriveRecord& r, h5::Compression compression = h5::Compression::none);
 // Reads and checks a record; a state file is refused with a message that

@@ -19,8 +19,14 @@ inline constexpr long max_samples = 100000000;  // per frequency
 inline constexpr long max_frequencies = 100000;
 inline constexpr long max_steps_per_sample = 1000000000;
 
+// The branch of a frequency: the direction the sweep went when it measured
+// it (gr-drive --direction), which on a resonance that jumps decides which
+// of two states the packing is in. Tables write it as a number.
+inline constexpr int branch_up = 1, branch_down = -1;
+
 struct FrequencyRecord {
   double omega = 0;
+  int branch = branch_up;  // branch_up: reached from below; branch_down: from above
   double dt = 0;
   long steps_per_sample = 0;
   double start_time = 0;  // time at the start of the first measured sample

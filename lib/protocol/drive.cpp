@@ -29,7 +29,7 @@ void check_interrupt(double omega) {
   if (interrupt_signal()) throw interrupted_error("during omega = " + message_number(omega));
 }
 
-FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progress& progress, Span span) {
+FrequencyRecord measure(State& s, double omega, int branch, const DriveSettings& ds, Progress& progress, Span span) {
   const double period = 2 * M_PI / omega;
   // From the stiffest contact of the state as it is now: a sweep that goes on
   // from frequency to frequency may have stiffened.
@@ -67,6 +67,7 @@ FrequencyRecord measure(State& s, double omega, const DriveSettings& ds, Progres
 
   FrequencyRecord f;
   f.omega = omega;
+  f.branch = branch;
   f.dt = s.dt;
   f.steps_per_sample = sps;
   f.start_time = s.time;
@@ -160,6 +161,34 @@ std::string settings_text(const DriveSettings& ds) {
 
 }  // namespace
 
+Direction parse_direction(const std::string& text) {
+  if (text == "up") return Direction::up;
+  if (text == "down") return Direction::down;
+  if (text == "updown") return Direction::updown;
+  throw std::invalid_argument("must be up, down or updown, got '" + text + "'");
+}
+
+void plan_sweep(DriveSettings& ds, std::vector<double> w, Direction d) {
+  ds.branches.clear();
+  if (d == Direction::given) {
+    const bool falling = !ds.independent && w.size() >= 2 && w[1] < w[0];
+    ds.omegas = w;
+    ds.branches.assign(w.size(), falling ? branch_down : branch_up);
+    return;
+  }
+  std::sort(w.begin(), w.end());
+  if (d == Direction::down) std::reverse(w.begin(), w.end());
+  ds.omegas = w;
+  ds.branches.assign(w.size(), d == Direction::down ? branch_down : branch_up);
+  if (d == Direction::updown)
+    for (auto it = w.rbegin(); it != w.rend(); ++it) {
+      ds.omegas.push_back(*it);
+      ds.branches.push_back(branch_down);
+    }
+}
+
+int branch_of(const DriveSettings& ds, size_t k) { return ds.branches.empty() ? branch_up : ds.branches.at(k); }
+
 long steps_per_sample(double omega, const DriveSettings& ds, double dt_max) {
   const double k = steps_needed(omega, ds, dt_max);
   if (!(k <= static_cast<double>(max_steps_per_sample)))
@@ -172,18 +201,27 @@ void check_settings(const DriveSettings& ds, const State& loaded) {
   if (w.size() > static_cast<size_t>(max_frequencies))
     throw usage_error("--omega", std::to_string(w.size()) + " frequencies, more than a record may hold (" +
                                      std::to_string(max_frequencies) + ")");
-  std::vector<double> sorted = w;
-  std::sort(sorted.begin(), sorted.end());
-  for (size_t k = 1; k < sorted.size(); ++k)
-    if (sorted[k] == sorted[k - 1]) throw usage_error("--omega", message_number(sorted[k]) + " is given twice");
+  if (!ds.branches.empty() && ds.branches.size() != w.size()) throw std::logic_error("one branch per frequency");
+  // No frequency twice on one branch (the highest of an updown sweep ends
+  // both).
+  for (int b : {branch_up, branch_down}) {
+    std::vector<double> sorted;
+    for (size_t k = 0; k < w.size(); ++k)
+      if (branch_of(ds, k) == b) sorted.push_back(w[k]);
+    std::sort(sorted.begin(), sorted.end());
+    for (size_t k = 1; k < sorted.size(); ++k)
+      if (sorted[k] == sorted[k - 1]) throw usage_error("--omega", message_number(sorted[k]) + " is given twice");
+  }
   // A sweep goes on from frequency to frequency: upward as the paper does,
-  // or downward, but in one direction.
+  // or downward, but in one direction on each branch.
   if (!ds.independent && w.size() > 2) {
     const bool rising = w[1] > w[0];
-    for (size_t k = 2; k < w.size(); ++k)
-      if ((w[k] > w[k - 1]) != rising)
+    for (size_t k = 2; k < w.size(); ++k) {
+      if (branch_of(ds, k) != branch_of(ds, k - 1)) continue;  // the turn of an updown sweep
+      if ((w[k] > w[k - 1]) != (ds.branches.empty() ? rising : branch_of(ds, k) == branch_up))
         throw usage_error("--omega", "a sweep must rise or fall throughout, but " + message_number(w[k]) + " follows " +
                                          message_number(w[k - 1]) + " (use --independent for frequencies in any order)");
+    }
   }
   if (ds.samples < min_samples_per_cycle)
     throw usage_error("--samples", "must be at least " + std::to_string(min_samples_per_cycle) +
@@ -246,7 +284,7 @@ void run_sweep(DriveRecord& rec, const State& loaded, const DriveSettings& ds, P
     State s = ds.independent ? loaded : rec.state;
     const double omega = ds.omegas[k];
     try {
-      rec.sweep.push_back(measure(s, omega, ds, progress, {static_cast<double>(k) / count, (k + 1.0) / count}));
+      rec.sweep.push_back(measure(s, omega, branch_of(ds, k), ds, progress, {static_cast<double>(k) / count, (k + 1.0) / count}));
     } catch (const Error& e) {
       if (interrupt_signal()) throw;
       throw Error(e.code(), e.subject(), "at omega = " + message_number(omega) + ": " + e.what());
@@ -265,16 +303,22 @@ DriveRecord sweep(const State& loaded, const DriveSettings& ds, Progress& progre
 }
 
 std::string sweep_summary(const DriveRecord& r, double seconds) {
-  double steps = 0, lo = 0, hi = 0;
-  for (const auto& f : r.sweep) {
-    steps += static_cast<double>((r.transient + r.cycles) * r.samples_per_cycle * f.steps_per_sample);
-    lo = lo == 0 ? f.omega : std::min(lo, f.omega);
-    hi = std::max(hi, f.omega);
-  }
+  double steps = 0;
+  // The frequencies as driven: "A to B" for each run of one branch, in order.
+  std::string span;
   char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "%zu frequencies, omega %.5g to %.5g, %s, A = %.4g; %ld + %ld cycles each, %.4g steps in %.1f s",
-                r.sweep.size(), lo, hi, r.mode.c_str(), r.amplitude, r.transient, r.cycles, steps, seconds);
+  for (size_t k = 0; k < r.sweep.size(); ++k) {
+    const FrequencyRecord& f = r.sweep[k];
+    steps += static_cast<double>((r.transient + r.cycles) * r.samples_per_cycle * f.steps_per_sample);
+    if (k == 0 || f.branch != r.sweep[k - 1].branch) {
+      size_t e = k;
+      while (e + 1 < r.sweep.size() && r.sweep[e + 1].branch == f.branch) ++e;
+      std::snprintf(buf, sizeof buf, "%s%.5g to %.5g", span.empty() ? "" : ", then ", f.omega, r.sweep[e].omega);
+      span += buf;
+    }
+  }
+  std::snprintf(buf, sizeof buf, "%zu frequencies, omega %s, %s, A = %.4g; %ld + %ld cycles each, %.4g steps in %.1f s",
+                r.sweep.size(), span.c_str(), r.mode.c_str(), r.amplitude, r.transient, r.cycles, steps, seconds);
   return buf;
 }
 

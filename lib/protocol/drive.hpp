@@ -22,6 +22,7 @@ struct DriveSettings {
   bool shear = false;
   double amplitude = 0.0;      // A
   std::vector<double> omegas;  // swept in this order
+  std::vector<int> branches;   // the branch of each (plan_sweep); empty: every one up
   long transient = 20, cycles = 50, samples = 64;
   bool independent = false;  // every frequency from the input state
   double dt = 0.0;           // largest step; 0: the state's
@@ -33,9 +34,23 @@ struct DriveSettings {
   std::function<void(const Frame&)> on_frame;
 };
 
+// The order a sweep takes its frequencies in (gr-drive --direction): as
+// given (rising or falling throughout), up (rising), down (falling), or
+// updown (rising, then falling back over the same frequencies, the highest
+// measured twice, once at the end of each branch), the state carried
+// throughout.
+enum class Direction { given, up, down, updown };
+// "up", "down", "updown"; throws std::invalid_argument with a reason.
+Direction parse_direction(const std::string& text);
+// Sets ds.omegas to the frequencies in the order of direction d and
+// ds.branches to the branch of each: as given, the direction of their order.
+void plan_sweep(DriveSettings& ds, std::vector<double> omegas, Direction d);
+int branch_of(const DriveSettings& ds, size_t k);
+
 // Refuses settings that cannot give a meaningful record for this state,
 // before any step is taken: frequencies repeated, out of order or beyond
-// the packing's contact frequencies, a step above the stability limit, a
+// the packing's contact frequencies (within a branch: the highest frequency
+// of an updown sweep belongs to both), a step above the stability limit, a
 // run too long or too large to hold (usage_error naming the option).
 void check_settings(const DriveSettings& settings, const State& loaded);
 
