@@ -21,7 +21,7 @@ covers() {
           exit !ok }' "$1"
 }
 
-@test "gr-fit --peak weighted by the errors of eta: omega0 and width cover the truth at their stated rate" {
+@test "gr-fit --peak --readout lorentzian weighted by the errors of eta: omega0 and width cover the truth at their stated rate" {
   # 1000 replicas of a peak with noise sigma = 0.1 + 0.03 eta, fitted weighted by sigma.
   gr-probe fits peak 1 1000 1 table.tsv > fits.txt
   covers fits.txt 1 0.0937 2 0.683 0.954
@@ -38,10 +38,10 @@ covers() {
   awk 'function off(a, b) { return (a > b ? a - b : b - a) > 1e-6 * (b < 0 ? -b : b) }
        NR == FNR { w[FNR] = $1; e[FNR] = $2; next } off($1, w[FNR]) || off($2, 2 * e[FNR]) { bad++ } END { exit bad > 0 }' fits.txt wide.txt
   # gr-fit fits the first replica's table as lib/analysis/fit does, and says by what.
-  run gr-fit --peak table.tsv -o peak.tsv
+  run gr-fit --peak --readout lorentzian table.tsv -o peak.tsv
   assert_success
   assert_output --regexp '^gr-fit: table.tsv: weighted by 1 / eta_sem\^2; errors from eta_sem \(chi2_dof [0-9.]+, [0-9]+ degrees of freedom\)$'
-  grep -q '^# errors of gr-fit --peak: weighted by 1 / eta_sem^2' peak.tsv
+  grep -q '^# errors of gr-fit --peak --readout lorentzian: weighted by 1 / eta_sem^2' peak.tsv
   close_to "$(col peak.tsv omega0)" "$(awk 'NR == 1 { print $1 }' fits.txt)" 1e-9
   close_to "$(col peak.tsv omega0_err)" "$(awk 'NR == 1 { print $2 }' fits.txt)" 1e-9
   less_than 0.3 "$(col peak.tsv chi2_dof)" && less_than "$(col peak.tsv chi2_dof)" 3
@@ -71,44 +71,44 @@ covers() {
 @test "gr-fit unweighted without an error column, with --y-err none, or with a sigma that is nan; said so" {
   gr-probe fits peak 3 1 1 table.tsv > fit.txt
   cut -f1,2 table.tsv > older.tsv   # a table of gr-spectrum before eta_sem
-  run gr-fit --peak older.tsv -o older-peak.tsv
+  run gr-fit --peak --readout lorentzian older.tsv -o older-peak.tsv
   assert_success
   assert_output "gr-fit: older.tsv: unweighted (no errors of Y); errors from the scatter about the fit"
   [ "$(col older-peak.tsv chi2_dof)" = nan ]
-  gr-fit -q --peak --y-err none table.tsv -o none.tsv
+  gr-fit -q --peak --readout lorentzian --y-err none table.tsv -o none.tsv
   cmp <(data_of none.tsv) <(data_of older-peak.tsv)
   # A weighted fit differs from it.
-  gr-fit -q --peak table.tsv -o weighted.tsv
+  gr-fit -q --peak --readout lorentzian table.tsv -o weighted.tsv
   run cmp -s <(data_of weighted.tsv) <(data_of older-peak.tsv)
   assert_failure
   # One sigma nan (as gr-modes --response writes): unweighted, said why.
   "$ROOT/pipelines/tsv-awk" -v OFS='\t' 'header { print; next } data { if (++n == 20) $3 = "nan"; print }' table.tsv > holed.tsv
-  run gr-fit --peak holed.tsv -o holed-peak.tsv
+  run gr-fit --peak --readout lorentzian holed.tsv -o holed-peak.tsv
   assert_output "gr-fit: holed.tsv: unweighted (eta_sem is not a finite positive number at every point fitted); errors from the scatter about the fit"
   cmp <(data_of holed-peak.tsv | cut -f1-13) <(data_of older-peak.tsv | cut -f1-13)
   # --y-err names another column; an absent one is bad data.
   "$ROOT/pipelines/tsv-awk" 'header { print $0 "\tsigma"; next } data { print $0 "\t" v("eta_sem") }' table.tsv > named.tsv
-  gr-fit -q --peak --y-err sigma named.tsv -o named-peak.tsv
+  gr-fit -q --peak --readout lorentzian --y-err sigma named.tsv -o named-peak.tsv
   [ "$(col named-peak.tsv omega0_err)" = "$(col weighted.tsv omega0_err)" ]
   # Y_sem before Y_err: a column eta_err of other numbers is not taken.
   "$ROOT/pipelines/tsv-awk" 'header { print $0 "\teta_err"; next } data { print $0 "\t1" }' table.tsv > both.tsv
-  gr-fit -q --peak both.tsv -o both-peak.tsv
+  gr-fit -q --peak --readout lorentzian both.tsv -o both-peak.tsv
   [ "$(col both-peak.tsv omega0_err)" = "$(col weighted.tsv omega0_err)" ]
   # --quiet: nothing said on standard error, the history still says it.
-  run gr-fit -q --peak table.tsv -o quiet.tsv
+  run gr-fit -q --peak --readout lorentzian table.tsv -o quiet.tsv
   assert_output ""
-  grep -q '^# errors of gr-fit --peak: weighted by 1 / eta_sem^2' quiet.tsv
-  fails 1 "^gr-fit: table.tsv: no column 'spread'" gr-fit --peak --y-err spread table.tsv -o x.tsv
+  grep -q '^# errors of gr-fit --peak --readout lorentzian: weighted by 1 / eta_sem^2' quiet.tsv
+  fails 1 "^gr-fit: table.tsv: no column 'spread'" gr-fit --peak --readout lorentzian --y-err spread table.tsv -o x.tsv
 }
 
 @test "gr-fit scales its errors up by sqrt(chi2_dof) where chi^2 rejects the stated errors, and says so" {
   gr-probe fits peak 4 1 1 right.tsv > /dev/null
   gr-probe fits peak 4 1 0.5 half.tsv > /dev/null   # the same points, errors stated half the noise
-  run gr-fit --peak right.tsv -o right-peak.tsv
+  run gr-fit --peak --readout lorentzian right.tsv -o right-peak.tsv
   refute_output --partial 'scaled up'
-  run gr-fit --peak half.tsv -o half-peak.tsv
-  assert_output --regexp "^gr-fit: half.tsv: weighted by 1 / eta_sem\^2; errors from the scatter about the fit, eta_sem's scaled up by sqrt\(chi2_dof\) = [0-9.]+ \(chi2_dof [0-9.]+, [0-9]+ degrees of freedom; chi\^2 this large has probability [0-9.e-]+: the points scatter more than eta_sem says, or the model does not describe them\)$"
-  grep -q "^# errors of gr-fit --peak: .*eta_sem's scaled up" half-peak.tsv
+  run gr-fit --peak --readout lorentzian half.tsv -o half-peak.tsv
+  assert_output --regexp "^gr-fit: half.tsv: weighted by 1 / eta_sem\^2; errors from the scatter about the fit, eta_sem's scaled up by sqrt\(chi2_dof\) = [0-9.]+ \(chi2_dof [0-9.]+, [0-9]+ degrees of freedom; chi\^2 this large has probability [0-9.e-]+: the points scatter more than eta_sem says, or the model does not describe them\)(; omega0_err holds, in quadrature, omega0_grid = [0-9.e-]+, how far omega0 moves without the outermost point of the window on each side)?$"
+  grep -q "^# errors of gr-fit --peak --readout lorentzian: .*eta_sem's scaled up" half-peak.tsv
   # The same fit; chi2_dof four times as large, and the error of the scatter:
   # half the stated errors, times twice the root of chi2_dof.
   close_to "$(col half-peak.tsv omega0)" "$(col right-peak.tsv omega0)" 1e-9
@@ -143,7 +143,7 @@ covers() {
   done
   # Every eta_sem of the record is > 0 and the units line names it.
   grep -q '^# units: .* eta_sem \[1\]' eta.tsv
-  [ "$(header eta.tsv)" = "omega nu eta S_t S_b phase amplitude p eta_sem" ]
+  [ "$(header eta.tsv)" = "omega nu eta S_t S_b phase amplitude p eta_sem branch" ]
 }
 
 @test "gr-spectrum: fewer than 2 cycles a block gives eta_sem nan and a warning; --blocks below 2 is refused" {

@@ -33,7 +33,7 @@ sweep_file() {
   # Every eta table of a sweep: its columns, one row per frequency, finite.
   n=0
   for f in "$dir"/eta-*.tsv; do
-    [ "$(header "$f")" = "omega nu eta S_t S_b phase amplitude p eta_sem" ]
+    [ "$(header "$f")" = "omega nu eta S_t S_b phase amplitude p eta_sem branch" ]
     [ "$(rows "$f")" -eq 10 ]
     all_finite "$f"
     n=$((n + 1))
@@ -41,7 +41,7 @@ sweep_file() {
   [ "$n" -eq 10 ]    # 3 p x 2 A and 2 p x 3 A, sharing (0.005, 0.005) and (0.020, 0.005)
   # The packing's tables of omega_0 (a row for every p, nan where no peak was fitted) and the power-law fits.
   for f in "$dir"/omega0-vs-p-*.tsv; do
-    header "$f" | grep -q '^omega0 omega0_err .* amplitude p$'
+    header "$f" | grep -q '^omega0 omega0_err .* amplitude p branch$'
     [ "$(rows "$f")" -eq 3 ]
     "$ROOT/pipelines/tsv-awk" 'data && v("omega0") != "nan"' "$f" | grep -q .
   done
@@ -66,16 +66,23 @@ sweep_file() {
     grep -q "^# gr-modes .*--response --mode compress" "$f"
     [ "$(col "$dir/linear-peak-$p.tsv" omega0)" = "$(gr-fit -q --peak "$f" | col /dev/stdin omega0)" ]
   done
-  # The fitted curves drawn on panels (a) and (c): each the curve of its sweep's peak, over the fitted
-  # window, its maximum (of 200 samples) the fitted baseline + height; comment lines only where no peak was fitted.
+  # The curves drawn on panels (a) and (c), the curve each sweep's omega_0 is read off: none for the
+  # default readout, max (the largest eta), so no rows; comment lines only where no peak was fitted.
   n=0
   for f in "$dir"/curve-*.tsv; do
-    peak="$dir/peak-${f##*/curve-}"
-    if [ "$(col "$peak" omega0)" = nan ]; then [ "$(rows "$f")" -eq 0 ]; continue; fi
-    [ "$(header "$f")" = "omega eta" ]
-    [ "$(col "$f" omega 1)" = "$(col "$peak" lo)" ]
-    close_to "$(column "$f" omega | tail -1)" "$(col "$peak" hi)" 1e-12
-    close_to "$(column "$f" eta | sort -g | tail -1)" "$(awk -v b="$(col "$peak" baseline)" -v h="$(col "$peak" height)" 'BEGIN { print b + h }')" 5e-3
+    [ "$(rows "$f")" -eq 0 ]
+    n=$((n + 1))
+  done
+  [ "$n" -ge 4 ]
+  # The lorentzian's (FIT_PEAK as the curve rule calls it): the fitted curve over the fitted window, its
+  # maximum (of 200 samples) the fitted baseline + height.
+  n=0
+  for e in "$dir"/eta-*.tsv; do
+    gr-fit -q --peak --readout lorentzian "$e" --curve curve.tsv -o peak.tsv 2> /dev/null || continue
+    [ "$(header curve.tsv)" = "omega eta branch" ]
+    [ "$(col curve.tsv omega 1)" = "$(col peak.tsv lo)" ]
+    close_to "$(column curve.tsv omega | tail -1)" "$(col peak.tsv hi)" 1e-12
+    close_to "$(column curve.tsv eta | sort -g | tail -1)" "$(awk -v b="$(col peak.tsv baseline)" -v h="$(col peak.tsv height)" 'BEGIN { print b + h }')" 5e-3
     n=$((n + 1))
   done
   [ "$n" -ge 4 ]

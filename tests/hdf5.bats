@@ -114,6 +114,23 @@ with open(sys.argv[1], "r+b") as f:
   fails 2 '^gr-modes: --compress: is for the modes, not with --response' gr-modes --response --omega 0.1 --compress l.h5
 }
 
+@test "a record of version 3 (no /sweep/branch) reads as swept one way: its tables the same, marked down where it falls" {
+  make_files  # a falling sweep
+  gr-drive -q --omega 0.2,0.25,0.3 --cycles 2 --transient 1 --samples 16 l.h5 -o up.h5
+  for f in r up; do
+    gr-probe damage $f.h5 ${f}3.h5 legacy 3
+    [ "$(h5dump -a /format_version ${f}3.h5 | awk '/\(0\)/ { print $2 }')" = 3 ]
+    ! h5dump -H ${f}3.h5 | grep -q 'DATASET "branch"'
+    diff <(data_of <(gr-spectrum $f.h5)) <(data_of <(gr-spectrum ${f}3.h5))
+    diff <(data_of <(gr-contacts $f.h5)) <(data_of <(gr-contacts ${f}3.h5))
+  done
+  [ "$(column <(gr-spectrum r3.h5) branch | sort -u)" = -1 ]
+  [ "$(column <(gr-spectrum up3.h5) branch | sort -u)" = 1 ]
+  # a branch that is neither up nor down is refused
+  gr-probe damage r.h5 bad.h5 element /sweep/branch 1=0
+  fails 1 '^gr-spectrum: bad.h5: /sweep/branch\[1\] is 0, neither 1 \(up\) nor -1 \(down\)$' gr-spectrum bad.h5
+}
+
 @test "older layouts still read: versions 2 and 1 of a state and of a record give the same results" {
   make_files
   for v in 2 1; do

@@ -119,12 +119,12 @@ chain_truth() {
   plain_pass_only "long sweeps or relaxations; the shorter tests run these code paths sanitized"
   gr-pack -q -n 60 --seed 3 | gr-load -q -p 0.005 > l.h5
   gr-drive -q -A 1e-5 --omega 0.1 --transient 0 --cycles 10 l.h5 -o state.h5
-  w0=$(gr-modes -q --response --omega 0.02:0.4:77 state.h5 | gr-fit --peak | col /dev/stdin omega0)
+  w0=$(gr-modes -q --response --omega 0.02:0.4:77 state.h5 | gr-fit --peak --readout lorentzian | col /dev/stdin omega0)
   window=$(awk -v w="$w0" 'BEGIN { printf "%.6g:%.6g:13", 0.55 * w, 1.45 * w }')
   gr-drive -q -A 1e-5 --steps-per-sample 8 --omega "$window" state.h5 | gr-spectrum > driven.tsv
   gr-modes -q --response -A 1e-5 --omega "$window" state.h5 > predicted.tsv
   for row in $(seq 1 13); do close_to "$(col driven.tsv eta "$row")" "$(col predicted.tsv eta "$row")" 0.02; done
-  close_to "$(gr-fit --peak driven.tsv | col /dev/stdin omega0)" "$(gr-fit --peak predicted.tsv | col /dev/stdin omega0)" 0.005
+  close_to "$(gr-fit --peak --readout lorentzian driven.tsv | col /dev/stdin omega0)" "$(gr-fit --peak --readout lorentzian predicted.tsv | col /dev/stdin omega0)" 0.005
 }
 
 @test "compressional eta does not depend on the piston mass; shear eta does" {
@@ -192,7 +192,7 @@ chain_truth() {
   paste dense.txt sparse.txt | while read -r a b; do close_to "$b" "$a" 1e-9; done
 }
 
-@test "gr-modes --response writes gr-spectrum's table: the same header, and gr-fit --peak reads it" {
+@test "gr-modes --response writes gr-spectrum's table: the same header, and gr-fit --peak --readout lorentzian reads it" {
   gr-pack -q -n 30 --seed 5 | gr-load -q -p 0.01 > s.h5
   gr-drive -q -A 0.001 --transient 1 --cycles 2 --omega 0.1 s.h5 | gr-spectrum > driven.tsv
   gr-modes -q --response -A 0.001 --omega 0.02:0.4:60 s.h5 > predicted.tsv
@@ -200,7 +200,7 @@ chain_truth() {
   [ "$(col predicted.tsv amplitude)" = 0.001 ] && [ "$(col predicted.tsv p)" = 0.01 ]
   # A prediction has no measured cycles: eta_sem nan, and gr-fit fits it unweighted.
   [ "$(column predicted.tsv eta_sem | sort -u)" = nan ]
-  gr-fit --peak predicted.tsv 2> said.txt > fit.tsv
+  gr-fit --peak --readout lorentzian predicted.tsv 2> said.txt > fit.tsv
   grep -q 'unweighted (eta_sem is not a finite positive number' said.txt
   less_than 0.02 "$(col fit.tsv omega0)" && less_than "$(col fit.tsv omega0)" 0.4
   # A scales the forces, not eta: ten times A, a hundred times S_t
@@ -286,7 +286,7 @@ chain_truth() {
 # window, away from its ends, at a small and at a paper amplitude.
 @test "gr-drive --omega auto:N sweeps N frequencies around the predicted peak, and the driven peak lies inside at A = 1e-5 and 0.025" {
   gr-pack -q -n 60 --seed 1 | gr-load -q -p 0.005 > l.h5
-  w0=$(gr-modes -q --response --omega 0.02:0.4:77 l.h5 | gr-fit --peak | col /dev/stdin omega0)
+  w0=$(gr-modes -q --response --omega 0.02:0.4:77 l.h5 | gr-fit --peak --readout lorentzian | col /dev/stdin omega0)
   for A in 1e-5 0.025; do
     gr-drive -A "$A" --omega auto:13 --transient 10 --cycles 20 l.h5 -o sweep.h5 2> err.txt
     grep -q '^gr-drive: --omega auto: the linear response predicts omega_0 = ' err.txt
@@ -300,7 +300,7 @@ chain_truth() {
     [ "$(wc -l < grid.txt)" -eq 13 ]
     paste grid.txt <(column eta.tsv omega) | awk '{ d = $1 - $2; if (d < 0) d = -d; if (d > 1e-10 * $1) exit 1 }'
     # the driven peak: fitted (gr-fit refuses a maximum at an end), inside the second to the twelfth frequency
-    peak=$(gr-fit --peak eta.tsv | col /dev/stdin omega0)
+    peak=$(gr-fit --peak --readout lorentzian eta.tsv | col /dev/stdin omega0)
     less_than "$(col eta.tsv omega 2)" "$peak"
     less_than "$peak" "$(col eta.tsv omega 12)"
   done
@@ -349,6 +349,6 @@ chain_truth() {
     worst=$(awk -v a="$(col loaded.tsv eta "$row")" -v b="$(col driven.tsv eta "$row")" -v w="$worst" 'BEGIN { d = a / b - 1; if (d < 0) d = -d; print (d > w ? d : w) }')
   done
   # the same fit of both: unweighted (the prediction has no eta_sem)
-  close_to "$(gr-fit --peak predicted.tsv | col /dev/stdin omega0)" "$(gr-fit --peak --y-err none driven.tsv | col /dev/stdin omega0)" 0.005
+  close_to "$(gr-fit --peak --readout lorentzian predicted.tsv | col /dev/stdin omega0)" "$(gr-fit --peak --readout lorentzian --y-err none driven.tsv | col /dev/stdin omega0)" 0.005
   less_than 0.1 "$worst"
 }

@@ -33,7 +33,7 @@ lorentz_table() {
 @test "gr-fit --peak recovers omega_0 and the width of noisy resonances within their standard errors" {
   for seed in $(seq 1 40); do
     lorentz_table "$seed" > peak.tsv
-    gr-fit --peak peak.tsv | "$ROOT/pipelines/tsv-awk" 'data { print v("omega0"), v("omega0_err"), v("width"), v("width_err"), v("Q") }'
+    gr-fit --peak --readout lorentzian peak.tsv | "$ROOT/pipelines/tsv-awk" 'data { print v("omega0"), v("omega0_err"), v("width"), v("width_err"), v("Q") }'
   done > fits.txt
   awk '{ d0 = $1 - 0.0937; dw = $3 - 0.018; if (d0 < 0) d0 = -d0; if (dw < 0) dw = -dw
          one0 += d0 < $2; two0 += d0 < 2 * $2; onew += dw < $4; twow += dw < 2 * $4; far += d0 > 0.002

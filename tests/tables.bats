@@ -19,7 +19,7 @@ setup_file() {
   # A resonance of known centre 0.0937 (width 0.018) on a baseline, with no other column.
   awk 'BEGIN { print "omega\teta"; for (w = 0.05; w <= 0.15001; w += 0.004) { u = 2 * (w - 0.0937) / 0.018
     printf "%.6f\t%.8g\n", w, 0.8 + 12 / (1 + u * u) } }' > lorentz.tsv
-  gr-fit -q --peak lorentz.tsv -o peak.tsv
+  gr-fit -q --peak --readout lorentzian lorentz.tsv -o peak.tsv
   awk 'BEGIN { print "p\tomega0"; for (p = 0.005; p < 0.0145; p += 0.001) printf "%.4f\t%.10g\n", p, 2.5 * p ^ 0.35 }' > w.tsv
   gr-fit -q --power-law --x p --y omega0 w.tsv -o powerlaw.tsv
 }
@@ -124,15 +124,15 @@ print(pandas.read_csv(sys.argv[1], sep="\t", comment="#")["diameter"].iloc[0])' 
   [ "$(grep -c '^# gr-' p.tsv)" -eq 5 ]
   # Comment lines are never the header, whatever words they hold.
   { echo "# omega0 eta omega"; cat lorentz.tsv; } > commented.tsv
-  gr-fit -q --peak commented.tsv -o again.tsv
+  gr-fit -q --peak --readout lorentzian commented.tsv -o again.tsv
   [ "$(col again.tsv omega0)" = "$(col peak.tsv omega0)" ]
 }
 
 @test "gr-fit --columns: the header of the fit, nan where fitted, the copied columns kept" {
   gr-fit --peak --columns eta.tsv -o nan.tsv
-  gr-fit --peak lorentz.tsv -o fit.tsv
-  # The fitted columns and then the input's constant ones (amplitude, p).
-  [ "$(header nan.tsv)" = "$(header fit.tsv) amplitude p" ]
+  gr-fit --peak --readout lorentzian lorentz.tsv -o fit.tsv
+  # The fitted columns, then the input's constant ones (amplitude, p), then the branch.
+  [ "$(header nan.tsv)" = "$(header fit.tsv) amplitude p branch" ]
   [ "$(rows nan.tsv)" -eq 1 ]
   for name in $(header fit.tsv); do [ "$(col nan.tsv "$name")" = nan ]; done
   [ "$(col nan.tsv amplitude)" = 0.02 ] && [ "$(col nan.tsv p)" = 0.005 ]
@@ -155,7 +155,7 @@ old_layout() {
 
 @test "the first layout ('# name ...' header) still reads, with one warning, to the same numbers" {
   old_layout lorentz.tsv > old.tsv
-  run gr-fit --peak old.tsv -o oldpeak.tsv
+  run gr-fit --peak --readout lorentzian old.tsv -o oldpeak.tsv
   assert_success
   assert_output "gr-fit: old.tsv: warning: old table layout ('# name ...' header), read for this version only; write the names as a plain first line instead
 gr-fit: old.tsv: unweighted (no errors of Y); errors from the scatter about the fit"

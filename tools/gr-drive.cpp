@@ -71,7 +71,8 @@ gr::ToolSpec spec() {
       {"direction", 0, OptionKind::text, "", "up|down|updown",
        "Sweep the frequencies of --omega rising (up), falling (down), or rising and then falling back over the "
        "same ones (updown: one record holding both branches, the highest frequency measured at the end of "
-       "each); see DIRECTIONS. Default: in the order given, which must rise or fall throughout.",
+       "each); see DIRECTIONS. Default: in the order given, which must rise or fall throughout, or rise and "
+       "then fall.",
        Bound::none},
       {"amplitude", 'A', OptionKind::real, "0.025", "A", "Drive amplitude A; the force on the piston is A/10.",
        Bound::non_negative},
@@ -146,14 +147,17 @@ gr::ToolSpec spec() {
                   "the up branch left). Every frequency is recorded with its branch (/sweep/branch, "
                   "gr-record(5)), which gr-spectrum(1) and gr-contacts(1) write as the column branch, 1 for up "
                   "and -1 for down, and by which gr-fit(1) keeps the branches apart. Without --direction the "
-                  "branch is the direction of the order given. --independent frequencies all start from the input "
+                  "branch is the direction of the order given; a list that rises and then falls is an up branch "
+                  "and then, from the first frequency that does not rise (a top given twice starts it), a down "
+                  "branch. --independent frequencies all start from the input "
                   "state, have no history and no branch of their own: they are marked up, and --direction "
                   "does not combine with --independent.",
                   "A jump found on a coarse grid is placed to within its bracket, the two frequencies it lies "
                   "between. To place it to a finer step, sweep again from the same loaded state with the same "
-                  "frequencies up to the lower end of the bracket and then the finer steps across it "
-                  "(--omega w1,w2,...): every frequency up to the bracket then repeats the first sweep bit for "
-                  "bit, so the fine steps start from the same state with the same history, and the second sweep "
+                  "frequencies up to the bracket and then finer steps across it (--omega w1,w2,...; for the "
+                  "down branch of an updown sweep, the whole up branch, the top again and the down branch to the "
+                  "bracket first): every frequency up to the bracket then repeats the first sweep bit for bit, "
+                  "so the fine steps start from the same state with the same history, and the second sweep "
                   "costs the frequencies up to the bracket again plus the fine ones (bench/refine prints both "
                   "and what they find)."}},
                 {"Noise",

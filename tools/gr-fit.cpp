@@ -138,11 +138,14 @@ gr::ToolSpec spec() {
         "not sample it), else 0.",
         "Why max is the default: it is what the paper reads (\"the peak value omega_0\" of each curve, its "
         "Fig. 2), it is defined on every curve that has a largest point inside the sweep, whatever its shape, "
-        "and its error is what the grid leaves open. On the jumping sweeps of a 700-grain packing at p = "
-        "0.005 and the paper's amplitudes its omega0 is the first frequency past the jump, while the "
-        "lorentzian's lies up to a fifth higher, inside the plateau (README, Trends, gives the trends under "
-        "each readout side by side). local is the readout to use where the grid is coarse against a smooth "
-        "peak, or to place a jump to its bracket's middle."}},
+        "and its error is what the grid leaves open. On the demo's sweep (700 grains, p = 0.005, A = 0.025, "
+        "31 frequencies) max reads 0.019 +- 0.0005, the first frequency past the jump, local 0.0185 +- "
+        "0.0005, the middle of the jump, and the lorentzian 0.0225 +- 0.009, 18% higher, inside the plateau "
+        "(README, Trends, gives the paper's trends under each readout side by side). local is the readout "
+        "to use where the grid is coarse against a smooth peak, or to place a jump to its bracket's "
+        "middle. On the linear peak of a damped oscillator (Q = 5, tests/readout.bats) max and local cover "
+        "its top, and the split Lorentzian's maximum lies 0.2-0.8% above it, beyond its error: the model's "
+        "own bias."}},
       {"Jumps",
        {"A step of Y between two neighbouring frequencies of one branch (in X) is a jump when it is at least 4 "
         "times the larger of the steps beside it, the curve's local trend, and, where the points have errors, "

@@ -11,9 +11,8 @@ void FrequencySet::add(const DriveRecord& r, const std::string& source) {
     const auto [it, fresh] = seen_.insert({{f.branch, f.omega}, source});
     if (!fresh)
       throw data_error(source, "omega = " + message_number(f.omega) + " on the " + branch_name(f.branch) +
-                                   " branch is measured twice (" +
-                                   (it->second == source ? "in this record" : "also in " + it->second) +
-                                   "): a record given twice? Each frequency of a branch must be measured once");
+                                   " branch is measured twice (in " + it->second + " and in " + source +
+                                   "): a record given twice? A table holds each frequency of a branch once");
   }
 }
 

@@ -280,11 +280,12 @@ void lorentzian_readout(const SweptCurve& c, PeakReadout& p, const std::string& 
   const PeakFit& f = p.fit;
   p.omega0 = f.omega0;
   p.omega0_stat = f.omega0_err;
-  // What the grid leaves open. Where chi^2 rejects the model (or cannot
-  // judge it: unweighted), the points the window holds decide where a model
-  // that does not describe the curve puts its maximum: how far omega0 moves
-  // when the outermost point of the window on each side is left out (a fit
-  // chi^2 accepts has its covariance for that). And where a half width is
+  // What the grid leaves open. Where chi^2 rejects the model, the points
+  // the window holds decide where a model that does not describe the curve
+  // puts its maximum: how far omega0 moves when the outermost point of the
+  // window on each side is left out (a fit chi^2 accepts has its covariance
+  // for that; an unweighted one, its scatter, which a model that does not
+  // describe the curve makes large). And where a half width is
   // narrower than the grid's spacing at omega0, the fitted maximum lies
   // between points that do not sample it: half that spacing, at least.
   size_t i = 0;
@@ -295,7 +296,7 @@ void lorentzian_readout(const SweptCurve& c, PeakReadout& p, const std::string& 
   size_t a = 0, b = c.x.size() - 1;
   while (c.x[a] < f.lo) ++a;
   while (c.x[b] > f.hi) --b;
-  const bool rejected = !f.weighted || chi2_improbable(f.chi2_dof, f.points - peak_parameters);
+  const bool rejected = f.weighted && chi2_improbable(f.chi2_dof, f.points - peak_parameters);
   if (rejected && b - a + 1 >= 8) {
     auto part = [&](const std::vector<double>& v) {
       return std::vector<double>(v.begin() + static_cast<long>(a + 1), v.begin() + static_cast<long>(b));
@@ -324,9 +325,10 @@ void lorentzian_readout(const SweptCurve& c, PeakReadout& p, const std::string& 
     p.curve.push_back({u, lorentzian(f, u)});
   }
   // The fit's own errors are said by the caller, who knows what it weighted by.
-  p.errors = "omega0_err holds, in quadrature, omega0_grid = " + message_number(p.omega0_grid) +
-             (narrow >= moved ? ", half the spacing at omega0: a fitted half width is narrower than the grid"
-                              : ", how far omega0 moves without the outermost point of the window on each side");
+  if (p.omega0_grid > 0)
+    p.errors = "omega0_err holds, in quadrature, omega0_grid = " + message_number(p.omega0_grid) +
+               (narrow >= moved ? ", half the spacing at omega0: a fitted half width is narrower than the grid"
+                                : ", how far omega0 moves without the outermost point of the window on each side");
 }
 
 }  // namespace

@@ -174,6 +174,13 @@ void plan_sweep(DriveSettings& ds, std::vector<double> w, Direction d) {
     const bool falling = !ds.independent && w.size() >= 2 && w[1] < w[0];
     ds.omegas = w;
     ds.branches.assign(w.size(), falling ? branch_down : branch_up);
+    // A rise that turns into a fall: up, then down from the first frequency
+    // that does not rise (a top given twice starts the down branch).
+    if (!falling && !ds.independent) {
+      size_t k = 1;
+      while (k < w.size() && w[k] > w[k - 1]) ++k;
+      for (size_t j = k; j < w.size(); ++j) ds.branches[j] = branch_down;
+    }
     return;
   }
   std::sort(w.begin(), w.end());
@@ -220,7 +227,8 @@ void check_settings(const DriveSettings& ds, const State& loaded) {
       if (branch_of(ds, k) != branch_of(ds, k - 1)) continue;  // the turn of an updown sweep
       if ((w[k] > w[k - 1]) != (ds.branches.empty() ? rising : branch_of(ds, k) == branch_up))
         throw usage_error("--omega", "a sweep must rise or fall throughout, but " + message_number(w[k]) + " follows " +
-                                         message_number(w[k - 1]) + " (use --independent for frequencies in any order)");
+                                         message_number(w[k - 1]) + " (a rise may turn into a fall once, up and then "
+                                         "down; --independent takes frequencies in any order)");
     }
   }
   if (ds.samples < min_samples_per_cycle)

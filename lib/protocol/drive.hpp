@@ -35,7 +35,8 @@ struct DriveSettings {
 };
 
 // The order a sweep takes its frequencies in (gr-drive --direction): as
-// given (rising or falling throughout), up (rising), down (falling), or
+// given (rising or falling throughout, or rising and then falling: up, then
+// down from the first frequency that does not rise), up (rising), down (falling), or
 // updown (rising, then falling back over the same frequencies, the highest
 // measured twice, once at the end of each branch), the state carried
 // throughout.
