@@ -41,7 +41,7 @@ covers() {
   run gr-fit --peak --readout lorentzian table.tsv -o peak.tsv
   assert_success
   assert_output --regexp '^gr-fit: table.tsv: weighted by 1 / eta_sem\^2; errors from eta_sem \(chi2_dof [0-9.]+, [0-9]+ degrees of freedom\)$'
-  grep -q '^# errors of gr-fit --peak --readout lorentzian: weighted by 1 / eta_sem^2' peak.tsv
+  grep -q '^# errors of gr-fit --peak: weighted by 1 / eta_sem^2' peak.tsv
   close_to "$(col peak.tsv omega0)" "$(awk 'NR == 1 { print $1 }' fits.txt)" 1e-9
   close_to "$(col peak.tsv omega0_err)" "$(awk 'NR == 1 { print $2 }' fits.txt)" 1e-9
   less_than 0.3 "$(col peak.tsv chi2_dof)" && less_than "$(col peak.tsv chi2_dof)" 3
@@ -97,7 +97,7 @@ covers() {
   # --quiet: nothing said on standard error, the history still says it.
   run gr-fit -q --peak --readout lorentzian table.tsv -o quiet.tsv
   assert_output ""
-  grep -q '^# errors of gr-fit --peak --readout lorentzian: weighted by 1 / eta_sem^2' quiet.tsv
+  grep -q '^# errors of gr-fit --peak: weighted by 1 / eta_sem^2' quiet.tsv
   fails 1 "^gr-fit: table.tsv: no column 'spread'" gr-fit --peak --readout lorentzian --y-err spread table.tsv -o x.tsv
 }
 
@@ -108,12 +108,13 @@ covers() {
   refute_output --partial 'scaled up'
   run gr-fit --peak --readout lorentzian half.tsv -o half-peak.tsv
   assert_output --regexp "^gr-fit: half.tsv: weighted by 1 / eta_sem\^2; errors from the scatter about the fit, eta_sem's scaled up by sqrt\(chi2_dof\) = [0-9.]+ \(chi2_dof [0-9.]+, [0-9]+ degrees of freedom; chi\^2 this large has probability [0-9.e-]+: the points scatter more than eta_sem says, or the model does not describe them\)(; omega0_err holds, in quadrature, omega0_grid = [0-9.e-]+, how far omega0 moves without the outermost point of the window on each side)?$"
-  grep -q "^# errors of gr-fit --peak --readout lorentzian: .*eta_sem's scaled up" half-peak.tsv
+  grep -q "^# errors of gr-fit --peak: .*eta_sem's scaled up" half-peak.tsv
   # The same fit; chi2_dof four times as large, and the error of the scatter:
-  # half the stated errors, times twice the root of chi2_dof.
+  # half the stated errors, times twice the root of chi2_dof (the fit's error, omega0_stat; omega0_err
+  # adds what the grid leaves open where chi^2 rejects the model).
   close_to "$(col half-peak.tsv omega0)" "$(col right-peak.tsv omega0)" 1e-9
   close_to "$(col half-peak.tsv chi2_dof)" "$(awk -v c="$(col right-peak.tsv chi2_dof)" 'BEGIN { print 4 * c }')" 1e-6
-  close_to "$(col half-peak.tsv omega0_err)" \
+  close_to "$(col half-peak.tsv omega0_stat)" \
     "$(awk -v e="$(col right-peak.tsv omega0_err)" -v c="$(col right-peak.tsv chi2_dof)" 'BEGIN { printf "%.12g", e * sqrt(c) }')" 1e-6
 }
 

@@ -80,7 +80,7 @@ print(",".join(repr(float(x)) for x in w))' r.h5)
   # every dataset deflated, shuffled and checksummed
   h5dump -p -H r1.h5 > props.txt
   n=$(grep -c '^ *DATASET "' props.txt)
-  [ "$n" -eq 22 ]  # 7 of the state, 7 per frequency, /sweep/omega
+  [ "$n" -eq 23 ]  # 7 of the state, 7 per frequency, /sweep/omega and /sweep/branch
   [ "$(grep -c 'COMPRESSION DEFLATE { LEVEL 6 }' props.txt)" -eq "$n" ]
   [ "$(grep -c 'PREPROCESSING SHUFFLE' props.txt)" -eq "$n" ]
   [ "$(grep -c 'CHECKSUM FLETCHER32' props.txt)" -eq "$n" ]

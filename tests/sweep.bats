@@ -126,7 +126,7 @@ chain_resonance() {
   # Unweighted: at A = 0.04 the split Lorentzian misses the lopsided peak by some 24 eta_sem (chi2_dof
   # near 600 with 4 degrees of freedom), and the weighted fit's error, scaled by sqrt(chi2_dof), is then
   # 0.0047, beside a softening of 0.011: this checks the trend against the errors of the scatter, as before.
-  sweep() { gr-load -q -p "$1" packed.h5 | gr-drive -q -A "$2" --omega 0.03:0.3:28 | gr-spectrum | gr-fit --peak --y-err none > "$3"; }
+  sweep() { gr-load -q -p "$1" packed.h5 | gr-drive -q -A "$2" --omega 0.03:0.3:28 | gr-spectrum | gr-fit --peak --readout lorentzian --y-err none > "$3"; }
   sweep 0.005 0.005 base.tsv
   sweep 0.02 0.005 hard.tsv
   sweep 0.005 0.04 soft.tsv

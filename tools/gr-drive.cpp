@@ -154,8 +154,9 @@ gr::ToolSpec spec() {
                   "does not combine with --independent.",
                   "A jump found on a coarse grid is placed to within its bracket, the two frequencies it lies "
                   "between. To place it to a finer step, sweep again from the same loaded state with the same "
-                  "frequencies up to the bracket and then finer steps across it (--omega w1,w2,...; for the "
-                  "down branch of an updown sweep, the whole up branch, the top again and the down branch to the "
+                  "frequencies up to the bracket and then finer steps across it (--omega w1,w2,..., each to 17 "
+                  "digits as /sweep/omega holds it: one part in 1e16 of omega changes the run; for the down "
+                  "branch of an updown sweep, the whole up branch, the top again and the down branch to the "
                   "bracket first): every frequency up to the bracket then repeats the first sweep bit for bit, "
                   "so the fine steps start from the same state with the same history, and the second sweep "
                   "costs the frequencies up to the bracket again plus the fine ones (bench/refine prints both "

@@ -17,15 +17,16 @@ struct Jump {
   size_t at = 0, end = 0;
   double lo = 0, hi = 0;      // x[at], x[end]: the bracket the jump lies in
   double from = 0, to = 0;    // y[at], y[end]
-  double ratio = 0;           // |to - from| over the larger of the neighbouring steps
+  double ratio = 0;           // its slope over the larger of the neighbouring slopes
   double size() const { return to - from; }
   double middle() const { return 0.5 * (lo + hi); }
   bool holds(size_t i) const { return i >= at && i < end; }  // the step from point i to i + 1 is part of it
 };
 
-// A step is a jump when it is at least jump_ratio times the larger of the
-// steps next to it (the local trend: a smooth curve, sampled finely enough
-// to show its shape, changes its steps gradually), and at least jump_noise
+// A step is a jump when its slope is at least jump_ratio times the larger
+// of the slopes next to it (the local trend: a smooth curve, sampled finely
+// enough to show its shape, changes its slope gradually; slopes, so that a
+// grid of mixed spacing is judged as a uniform one), and at least jump_noise
 // times the standard error of the step (so that noise on a flat stretch is
 // no jump): from the points' errors, or where they have none (<Z_c>), from
 // the curve's own scatter, the median of its second differences. Two neighbouring steps
@@ -33,11 +34,12 @@ struct Jump {
 // half done (its eta between the branches, its eta_sem large: the state
 // changed during its measured cycles), two steps of one sign make the jump:
 // they are one when, on the grid of every second point, they would be a
-// one-step jump, their sum at least 2 jump_ratio times the larger of the
-// steps beside the pair (and jump_noise standard errors of the sum). A peak
+// one-step jump, the slope across the pair at least jump_ratio times the
+// larger of the slopes beside it (and the change jump_noise standard
+// errors). A peak
 // narrower than about the grid's spacing looks like a jump to these rules
 // (a Lorentzian of half width below 0.78 spacings, at the worst placing of
-// the grid, to the first; below 1.2 to the second): the grid does not
+// the grid, to the first; below 1.2 to the second, on a uniform grid): the grid does not
 // resolve it.
 inline constexpr double jump_ratio = 4;
 inline constexpr double jump_noise = 4;
