@@ -133,9 +133,12 @@ gr::ToolSpec spec() {
         "eta_sem, which is smallest where eta is smallest, such a fit follows the low flanks: weighting is "
         "right for a peak the model describes (the errors then cover the truth at their stated rate), and "
         "on these curves the choice of weights decides which part of the wrong model matches; --y-err none "
-        "fits every point alike. omega0_stat is the fit's error; omega0_grid is half the spacing at omega0 "
-        "where a fitted half width is narrower than it (the fitted maximum then lies between points that do "
-        "not sample it), else 0.",
+        "fits every point alike. omega0_stat is the fit's error. omega0_grid is what the points the window "
+        "holds leave open: where chi^2 rejects the model, how far omega0 moves when the outermost point of "
+        "the window on each side is left out (half the window where the narrower window holds no peak the "
+        "fit settles on: 0.009 on the demo's sweep); and at least half the spacing at omega0 where a fitted "
+        "half width is narrower than it (the fitted maximum then lies between points that do not sample "
+        "it). A fit chi^2 accepts has its covariance for both: omega0_grid is then 0.",
         "Why max is the default: it is what the paper reads (\"the peak value omega_0\" of each curve, its "
         "Fig. 2), it is defined on every curve that has a largest point inside the sweep, whatever its shape, "
         "and its error is what the grid leaves open. On the demo's sweep (700 grains, p = 0.005, A = 0.025, "
@@ -147,15 +150,21 @@ gr::ToolSpec spec() {
         "its top, and the split Lorentzian's maximum lies 0.2-0.8% above it, beyond its error: the model's "
         "own bias."}},
       {"Jumps",
-       {"A step of Y between two neighbouring frequencies of one branch (in X) is a jump when it is at least 4 "
-        "times the larger of the steps beside it, the curve's local trend, and, where the points have errors, "
-        "at least 4 standard errors of the step. Two neighbouring steps cannot both be jumps. A peak narrower "
-        "than about the grid spacing (a Lorentzian of half width below 0.78 spacings, at the worst placing of "
-        "the grid) looks like a jump to this rule: the grid does not resolve it. On a 700-grain packing at p = "
-        "0.005, A = 0.025 eta jumps by 2.5 times (6 against steps of 0.8 and 0.5 beside it) and <Z_c> drops "
-        "from 3.52 to 2.89 at the same step. --peak writes the bracket of each branch's largest jump "
-        "(jump_lo, jump_hi), --jumps marks every jump in the table, --hysteresis uses the largest of each "
-        "branch."}},
+       {"A step of Y between two neighbouring frequencies of one branch (in X) is a jump when its slope is at "
+        "least 4 times the larger of the slopes beside it, the curve's local trend (slopes, so that a grid of "
+        "mixed spacing, a finer sweep across a bracket, is judged as a uniform one), and it is at least 4 "
+        "standard errors of the step: from the errors of Y, or where the points have none (z_mean) from the "
+        "curve's own scatter, the median of its second differences. Two neighbouring steps cannot both be "
+        "one-step jumps. Where the frequency in the middle of a jump caught the packing changing (its eta "
+        "between the branches, its eta_sem large), two steps of one sign together are the jump when their "
+        "slope is at least 4 times the slopes beside the pair: on the grid of every second point they would be "
+        "a one-step jump; --jumps then marks both rows. A peak narrower than about the grid spacing (a "
+        "Lorentzian of half width below 0.78 spacings, at the worst placing of a uniform grid; below 1.2 "
+        "for two steps) looks like a jump to these rules: the grid does not resolve it. On a 700-grain "
+        "packing at p = 0.005, A = 0.025 eta jumps by 2.5 times (6 against steps of 0.8 and 0.5 beside it) "
+        "and <Z_c> drops from 3.52 to 2.89 at the same step. --peak writes the bracket of each branch's "
+        "largest jump (jump_lo, jump_hi), --jumps marks every jump in the table, --hysteresis uses the "
+        "largest of each branch."}},
       {"Hysteresis",
        {"--hysteresis reads the up and the down branch of one sweep (an updown record, or an up and a down "
         "record given to gr-spectrum together) and writes where each jumps (the middle of the bracket of its "
@@ -164,7 +173,10 @@ gr::ToolSpec spec() {
         "at a higher frequency than it jumps down), and the area between the two curves, the integral of "
         "(Y_down - Y_up) dX by trapezoids of each branch over the range both span. The area's error holds the "
         "errors of Y propagated through the trapezoids and, for each jump, its height times half its bracket: "
-        "where in the bracket the curve steps the grid does not say."}},
+        "where in the bracket the curve steps the grid does not say. On the demo's packing (N = 700, p = 0.005, A = "
+        "0.025) the grid of 0.001 puts both jumps in one bracket (0.0005 +- 0.0011 apart); a second sweep of ten "
+        "steps across each bracket (bench/refine) places them at 0.01875 +- 0.00005 (up) and 0.0181 +- "
+        "0.0001 (down): a hysteresis of 0.00065 +- 0.00011, 3.5% of omega0."}},
       gr::columns_section("Columns", "With --peak, one row per branch:", gr::peak_columns()),
       gr::columns_section("Columns with --hysteresis", "One row:", gr::hysteresis_columns()),
       gr::columns_section("Columns with --jumps", "The input's columns, and:", {gr::jump_column()}),
