@@ -130,9 +130,10 @@ chain_resonance() {
   sweep 0.005 0.005 base.tsv
   sweep 0.02 0.005 hard.tsv
   sweep 0.005 0.04 soft.tsv
-  awk -v a="$(col base.tsv omega0)" -v ea="$(col base.tsv omega0_err)" \
-      -v b="$(col hard.tsv omega0)" -v eb="$(col hard.tsv omega0_err)" \
-      -v c="$(col soft.tsv omega0)" -v ec="$(col soft.tsv omega0_err)" 'BEGIN {
+  # The fit errors, omega0_stat (omega0_err adds half the grid spacing where a half width is narrower than it).
+  awk -v a="$(col base.tsv omega0)" -v ea="$(col base.tsv omega0_stat)" \
+      -v b="$(col hard.tsv omega0)" -v eb="$(col hard.tsv omega0_stat)" \
+      -v c="$(col soft.tsv omega0)" -v ec="$(col soft.tsv omega0_stat)" 'BEGIN {
     printf "omega0: base %g +- %g, p x4 %g +- %g, A x8 %g +- %g\n", a, ea, b, eb, c, ec > "/dev/stderr"
     up = b - a; down = a - c
     exit !(up > 3 * sqrt(ea * ea + eb * eb) && down > 3 * sqrt(ea * ea + ec * ec) && up > 0.1 * a && down > 0.05 * a) }'
