@@ -85,7 +85,7 @@ f.close()" "$1"
   fails 1 '^gr-softspots: negd.h5: /sweep/0000: max_displacement of grain 3 is -1: a displacement is not negative$' gr-softspots negd.h5 -o sp.tsv
   # a record of one frequency twice (a group copied whole): every group agrees with itself, and still
   cp r.h5 twice.h5; h5py_edit twice.h5 'del f["sweep/0001"]; f.copy(f["sweep/0000"], f["sweep"], "0001"); f["sweep/omega"][1] = f["sweep/omega"][0]'
-  fails 1 '^gr-spectrum: twice.h5: /sweep/0000 and /sweep/0001 both hold omega = 0.2: a record measures each frequency once$' gr-spectrum twice.h5 -o e.tsv
+  fails 1 '^gr-spectrum: twice.h5: /sweep/0000 and /sweep/0001 both hold omega = 0.2 on one branch: a sweep measures each frequency once a branch$' gr-spectrum twice.h5 -o e.tsv
   # the time base: constant, reversed, or of another omega
   cp r.h5 constant.h5; h5py_edit constant.h5 'd = f["sweep/0000/time"]; d[...] = d[0]'
   fails 1 '^gr-spectrum: constant.h5: /sweep/0000: time\[1\] = [0-9.]+ where omega 0.2 and start_time [0-9.]+ put sample 1 at [0-9.]+: the time base is not that of the frequency$' \

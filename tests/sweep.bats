@@ -77,7 +77,7 @@ lorentz_table() {
 @test "gr-fit --peak recovers omega_0 and the width of noisy resonances within their standard errors" {
   for seed in $(seq 1 40); do
     lorentz_table "$seed" > peak.tsv
-    gr-fit --peak peak.tsv | "$ROOT/pipelines/tsv-awk" 'data { print v("omega0"), v("omega0_err"), v("width"), v("width_err"), v("Q") }'
+    gr-fit --peak --readout lorentzian peak.tsv | "$ROOT/pipelines/tsv-awk" 'data { print v("omega0"), v("omega0_err"), v("width"), v("width_err"), v("Q") }'
   done > fits.txt
   awk '{ d0 = $1 - 0.0937; dw = $3 - 0.018; if (d0 < 0) d0 = -d0; if (dw < 0) dw = -dw
          one0 += d0 < $2; two0 += d0 < 2 * $2; onew += dw < $4; twow += dw < 2 * $4; far += d0 > 0.002
@@ -170,13 +170,14 @@ chain_resonance() {
   # Unweighted: at A = 0.04 the split Lorentzian misses the lopsided peak by some 24 eta_sem (chi2_dof
   # near 600 with 4 degrees of freedom), and the weighted fit's error, scaled by sqrt(chi2_dof), is then
   # 0.0047, beside a softening of 0.011: this checks the trend against the errors of the scatter, as before.
-  sweep() { gr-load -q -p "$1" packed.h5 | gr-drive -q -A "$2" --omega 0.03:0.3:28 | gr-spectrum | gr-fit --peak --y-err none > "$3"; }
+  sweep() { gr-load -q -p "$1" packed.h5 | gr-drive -q -A "$2" --omega 0.03:0.3:28 | gr-spectrum | gr-fit --peak --readout lorentzian --y-err none > "$3"; }
   sweep 0.005 0.005 base.tsv
   sweep 0.02 0.005 hard.tsv
   sweep 0.005 0.04 soft.tsv
-  awk -v a="$(col base.tsv omega0)" -v ea="$(col base.tsv omega0_err)" \
-      -v b="$(col hard.tsv omega0)" -v eb="$(col hard.tsv omega0_err)" \
-      -v c="$(col soft.tsv omega0)" -v ec="$(col soft.tsv omega0_err)" 'BEGIN {
+  # The fit errors, omega0_stat (omega0_err adds half the grid spacing where a half width is narrower than it).
+  awk -v a="$(col base.tsv omega0)" -v ea="$(col base.tsv omega0_stat)" \
+      -v b="$(col hard.tsv omega0)" -v eb="$(col hard.tsv omega0_stat)" \
+      -v c="$(col soft.tsv omega0)" -v ec="$(col soft.tsv omega0_stat)" 'BEGIN {
     printf "omega0: base %g +- %g, p x4 %g +- %g, A x8 %g +- %g\n", a, ea, b, eb, c, ec > "/dev/stderr"
     up = b - a; down = a - c
     exit !(up > 3 * sqrt(ea * ea + eb * eb) && down > 3 * sqrt(ea * ea + ec * ec) && up > 0.1 * a && down > 0.05 * a) }'

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 #include "base/error.hpp"
 #include "io/h5file.hpp"
@@ -21,10 +22,11 @@ std::string group_name(size_t k) {
 
 void write_sweep(hid_t root, const DriveRecord& r, h5::Compression c) {
   H5Id sweep = h5::create_group(root, "sweep");
-  std::vector<double> omegas;
+  std::vector<double> omegas, branches;
   for (size_t k = 0; k < r.sweep.size(); ++k) {
     const FrequencyRecord& f = r.sweep[k];
     omegas.push_back(f.omega);
+    branches.push_back(f.branch);
     H5Id g = h5::create_group(sweep.get(), group_name(k));
     hid_t id = g.get();
     const size_t ns = f.time.size(), n = f.mean_x.size();
@@ -42,6 +44,15 @@ void write_sweep(hid_t root, const DriveRecord& r, h5::Compression c) {
   }
   // The frequencies as one vector, in the order driven (the groups' omega).
   h5::write_doubles(sweep.get(), "omega", omegas.data(), omegas.size(), 0, "rad/t0", c);
+  // The branch of each (version 4): +1 reached from below, -1 from above.
+  h5::write_doubles(sweep.get(), "branch", branches.data(), branches.size(), 0, "1", c);
+}
+
+// A record older than version 4 has no branches: it went one way, as its
+// frequencies are ordered (an independent one, rising, by convention).
+void infer_branches(DriveRecord& r) {
+  const bool falling = !r.independent && r.sweep.size() >= 2 && r.sweep[1].omega < r.sweep[0].omega;
+  for (auto& f : r.sweep) f.branch = falling ? branch_down : branch_up;
 }
 
 }  // namespace
@@ -108,16 +119,18 @@ void check_frequency(const FrequencyRecord& f, long samples_per_cycle, const std
                 ": a displacement is not negative");
 }
 
-// No frequency twice: each is measured once, and the readers' tables have a
-// row per frequency.
+// No frequency twice in one branch: a branch measures each once, and the
+// readers' tables have a row per frequency and branch (an updown record
+// holds each frequency once going up and once coming down).
 void distinct_frequencies(const std::vector<FrequencyRecord>& sweep, const std::string& source) {
-  std::vector<std::pair<double, size_t>> order;
-  for (size_t k = 0; k < sweep.size(); ++k) order.push_back({sweep[k].omega, k});
+  std::vector<std::tuple<int, double, size_t>> order;
+  for (size_t k = 0; k < sweep.size(); ++k) order.push_back({sweep[k].branch, sweep[k].omega, k});
   std::sort(order.begin(), order.end());
   for (size_t k = 1; k < order.size(); ++k)
-    if (order[k].first == order[k - 1].first)
-      throw data_error(source, "/sweep/" + group_name(order[k - 1].second) + " and /sweep/" + group_name(order[k].second) +
-                                   " both hold omega = " + message_number(order[k].first) + ": a record measures each frequency once");
+    if (std::get<0>(order[k]) == std::get<0>(order[k - 1]) && std::get<1>(order[k]) == std::get<1>(order[k - 1]))
+      throw data_error(source, "/sweep/" + group_name(std::get<2>(order[k - 1])) + " and /sweep/" +
+                                   group_name(std::get<2>(order[k])) + " both hold omega = " +
+                                   message_number(std::get<1>(order[k])) + " on one branch: a sweep measures each frequency once a branch");
 }
 
 // A checkpoint's content against the digest it was written with (a record
@@ -197,8 +210,6 @@ DriveRecord record_of(const H5File& file, bool allow_incomplete) {
   }
   if (version >= 2 && h5::exists(sweep.get(), group_name(static_cast<size_t>(count))))
     throw data_error(source, "/sweep holds more frequencies than its count says");
-  distinct_frequencies(r.sweep, source);
-  check_content_digest(root, r, source);
   if (version >= 3) {
     const std::vector<double> omegas = h5::read_doubles(sweep.get(), "omega", r.sweep.size(), 0, source);
     for (size_t k = 0; k < omegas.size(); ++k)
@@ -206,6 +217,19 @@ DriveRecord record_of(const H5File& file, bool allow_incomplete) {
         throw data_error(source, "/sweep/omega[" + std::to_string(k) + "] differs from the omega of /sweep/" +
                                      group_name(k));
   }
+  if (version >= 4) {
+    const std::vector<double> branches = h5::read_doubles(sweep.get(), "branch", r.sweep.size(), 0, source);
+    for (size_t k = 0; k < branches.size(); ++k) {
+      if (branches[k] != branch_up && branches[k] != branch_down)
+        throw data_error(source, "/sweep/branch[" + std::to_string(k) + "] is " + message_number(branches[k]) +
+                                     ", neither 1 (up) nor -1 (down)");
+      r.sweep[k].branch = static_cast<int>(branches[k]);
+    }
+  } else {
+    infer_branches(r);
+  }
+  distinct_frequencies(r.sweep, source);
+  check_content_digest(root, r, source);
   return r;
 }
 

@@ -28,7 +28,8 @@ std::string record_digest(const DriveRecord& r) {
                    static_cast<double>(r.sweep.size())})
     d.add(v);
   for (const FrequencyRecord& f : r.sweep) {
-    for (double v : {f.omega, f.dt, static_cast<double>(f.steps_per_sample), f.start_time}) d.add(v);
+    for (double v : {f.omega, f.dt, static_cast<double>(f.steps_per_sample), f.start_time, static_cast<double>(f.branch)})
+      d.add(v);
     for (const auto* v : {&f.time, &f.top_x, &f.top_y, &f.bottom_x, &f.bottom_y, &f.piston_x, &f.piston_y, &f.contacts,
                           &f.mean_x, &f.mean_y, &f.max_displacement})
       d.add(*v);
