@@ -36,7 +36,8 @@ gr::ToolSpec spec() {
       {"piston-mass", 0, OptionKind::real, "0", "M", "Piston mass; 0 keeps the state's.", Bound::non_negative},
       {"ftol", 0, OptionKind::real, "1e-4", "TOL",
        "Settle criterion: at rest when every grain's net force is below TOL times the mean grain-grain contact "
-       "force and the piston's net force below TOL times the current load.",
+       "force (where no two grains touch, as with a single grain between the walls: the mean force of the wall "
+       "contacts) and the piston's net force below TOL times the current load.",
        Bound::positive},
       gr::report_option(),
       gr::output_option("the loaded state"),

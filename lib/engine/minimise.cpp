@@ -8,6 +8,23 @@
 
 namespace gr {
 
+namespace {
+
+// The mean g delta^1.5 of the image-grain contacts with the walls.
+double mean_wall_force(const Forces& f) {
+  double sum = 0.0;
+  long count = 0;
+  for (const WallContacts& c : f.wall)
+    for (double d : c.delta)
+      if (d > 0) {
+        sum += hertz_force(f.hertz_g, d);
+        ++count;
+      }
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
+}  // namespace
+
 RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_free, const RelaxSettings& settings) {
   // FIRE's usual constants.
   const double f_inc = 1.1, f_dec = 0.5, alpha_start = 0.1, f_alpha = 0.99;
@@ -43,7 +60,10 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
     result.max_residual = std::sqrt(max2);
     result.piston_residual = std::fabs(fp);
     result.mean_contact_force = f.mean_contact_force();
-    const double scale = result.mean_contact_force;
+    // Grain-grain contacts set the scale wherever there are any (every
+    // packing); without them the walls' contacts do.
+    result.force_scale = f.contacts > 0 ? result.mean_contact_force : mean_wall_force(f);
+    const double scale = result.force_scale;
     if (scale > 0 && result.max_residual < settings.grain_limit(scale) &&
         result.piston_residual <= settings.piston_limit(load, scale)) {
       result.converged = true;
@@ -99,9 +119,10 @@ std::string RelaxResult::not_at_rest(const RelaxSettings& settings, double load)
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "did not come to rest in %ld FIRE iterations (largest grain force %.3g, piston %.3g; at rest below "
-                "%.3g and %.3g, ftol times the mean contact force %.3g and the load)",
-                iterations, max_residual, piston_residual, settings.grain_limit(mean_contact_force),
-                settings.piston_limit(load, mean_contact_force), mean_contact_force);
+                "%.3g and %.3g, ftol times the %s %.3g and the load)",
+                iterations, max_residual, piston_residual, settings.grain_limit(force_scale),
+                settings.piston_limit(load, force_scale),
+                mean_contact_force > 0 || force_scale == 0 ? "mean contact force" : "mean wall contact force", force_scale);
   return buf;
 }
 

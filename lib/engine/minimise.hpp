@@ -11,15 +11,15 @@
 namespace gr {
 
 struct RelaxSettings {
-  // At rest when every grain's net force is below ftol times the mean
-  // grain-grain contact force, and the piston's below ftol times the load.
+  // At rest when every grain's net force is below ftol times the force
+  // scale (RelaxResult::force_scale: the mean grain-grain contact force, or
+  // with no grain-grain contact the mean wall contact force), and the
+  // piston's below ftol times the larger of the load and that scale.
   double ftol = 1e-4;
   long max_iterations = 2000000;
 
-  double grain_limit(double mean_contact_force) const { return ftol * mean_contact_force; }
-  double piston_limit(double load, double mean_contact_force) const {
-    return ftol * std::max(load, mean_contact_force);
-  }
+  double grain_limit(double force_scale) const { return ftol * force_scale; }
+  double piston_limit(double load, double force_scale) const { return ftol * std::max(load, force_scale); }
 };
 
 struct RelaxResult {
@@ -27,6 +27,10 @@ struct RelaxResult {
   double max_residual = 0.0;      // largest net force on a grain
   double piston_residual = 0.0;   // net force on the piston
   double mean_contact_force = 0.0;
+  // The force the residuals are measured against: the mean grain-grain
+  // contact force, or, where no two grains touch (a single grain between
+  // the walls), the mean force of the wall contacts; 0 with no contact.
+  double force_scale = 0.0;
   bool converged = false;
 
   // For the error of a relaxation that did not converge: "did not come to
