@@ -9,6 +9,7 @@
 #include "analysis/hysteresis.hpp"
 #include "analysis/jumps.hpp"
 #include "analysis/readout.hpp"
+#include "analysis/strain.hpp"
 #include "base/byte_stream.hpp"
 #include "base/error.hpp"
 #include "cli/tool.hpp"
@@ -163,6 +164,11 @@ gr::ToolSpec spec() {
         "errors of Y propagated through the trapezoids and, for each jump, its height times half its bracket: "
         "where in the bracket the curve steps the grid does not say."}},
       gr::columns_section("Columns", "With --peak, one row per branch:", gr::peak_columns()),
+      gr::columns_section("Columns at the peak",
+                          "With --peak, after the copied columns and branch, where the input has them (gr-spectrum's "
+                          "table), each at omega0, interpolated linearly between the two frequencies about it (at a "
+                          "measured frequency, its own value; nan where no peak was read):",
+                          gr::at_peak_columns()),
       gr::columns_section("Columns with --hysteresis", "One row:", gr::hysteresis_columns()),
       gr::columns_section("Columns with --jumps", "The input's columns, and:", {gr::jump_column()}),
       gr::columns_section("Columns with --power-law", "One row:", gr::power_law_columns())};
@@ -246,7 +252,8 @@ int main(int argc, char** argv) {
     const size_t cx = in.column(xname, source), cy = in.column(yname, source);
     const std::string ename = gr::error_column(in, yname, args.has("y-err") ? args.text("y-err") : "");
     if (!ename.empty()) in.column(ename, source);
-    const std::vector<std::string> fitted = {xname, yname, ename, "branch"};
+    std::vector<std::string> fitted = {xname, yname, ename, "branch"};
+    for (const gr::Column& c : gr::at_peak_columns()) fitted.push_back(c.name);
 
     std::vector<gr::Table> branches = gr::split_branches(in, source);
     if (only != 0) {
@@ -318,10 +325,13 @@ int main(int argc, char** argv) {
       out = gr::Table(gr::peak_columns());
       gr::Table curve({{xname, in.unit_of(cx), ""}, {yname, in.unit_of(cy), ""}, {"branch", "1", ""}});
       std::vector<double> row_branch;
+      const gr::Columns at_peak = gr::at_peak_columns();
+      std::vector<std::vector<double>> row_at_peak;  // their values at each row's omega0
       notes.push_back("readout of gr-fit --peak: " + gr::readout_name(readout) + ": " + gr::readout_meaning(readout));
       for (const gr::Table& b : branches) {
         const gr::SweptCurve c = gr::swept_curve(b, xname, yname, ename, source);
         row_branch.push_back(c.direction);
+        row_at_peak.push_back(std::vector<double>(at_peak.size(), std::nan("")));
         const std::string note = named ? "branch " + gr::branch_name(c.direction) + ": " : "";
         if (nan_row) {
           out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
@@ -336,6 +346,8 @@ int main(int argc, char** argv) {
           continue;
         }
         gr::add_peak_row(out, p);
+        for (size_t k = 0; k < at_peak.size(); ++k)
+          row_at_peak.back()[k] = gr::value_at(b, xname, at_peak[k].name, p.omega0, at_peak[k].name == "phase");
         std::string used = p.errors;
         if (readout == gr::Readout::lorentzian)
           used = gr::errors_used(ename, p.weighted, p.chi2_dof, p.points - gr::peak_parameters) +
@@ -349,6 +361,12 @@ int main(int argc, char** argv) {
         out.add_column("branch", "1", 0);
         for (size_t r = 0; r < out.rows.size(); ++r) out.rows[r].back() = row_branch[r];
       }
+      // The phase, strain and stress at the peak, where the table has them (gr-spectrum's).
+      for (size_t k = 0; k < at_peak.size(); ++k)
+        if (in.has_column(at_peak[k].name)) {
+          out.add_column(at_peak[k].name, at_peak[k].unit, 0);
+          for (size_t r = 0; r < out.rows.size(); ++r) out.rows[r].back() = row_at_peak[r][k];
+        }
       if (args.has("curve")) {
         curve.add_history(in.history);
         curve.add_history({gr::history_line(tool, args)});

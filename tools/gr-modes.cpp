@@ -214,7 +214,8 @@ int main(int argc, char** argv) {
       const double amplitude = args.real("amplitude");
       const auto points = gr::linear_response(L, gr::drive_force_per_amplitude * amplitude, omegas);
       if (!args.flag("quiet")) report(tool, s, L, nullptr);
-      gr::Table table = gr::transmission_table(points, amplitude, s.piston.static_load);
+      gr::Table table = gr::transmission_table(points, amplitude, s.piston.static_load, s.piston.y - s.walls.bottom,
+                                                 s.walls.right - s.walls.left);
       table.add_history(s.history);
       gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
       return;

@@ -63,6 +63,23 @@ gr::ToolSpec spec() {
       gr::quiet_option(),
   };
   t.sections = {gr::columns_section("Columns", "One row per frequency, the up branch first, each branch sorted by omega:", gr::transmission_columns()),
+                {"Strain",
+                 {"epsilon and stress put a sweep in the terms of nonlinear resonant ultrasound spectroscopy, whose "
+                  "experiments give the resonance against the dynamic strain (gr-nrus(1)). epsilon = a_p / H: a_p "
+                  "is the amplitude of the piston's displacement along the analysed component at the drive line, "
+                  "sqrt(2 S) of the power S of the sampled piston position in bin CYCLES (the piston is sampled at "
+                  "the end of each interval, its own value: no box-car enters), and H the packing's height, the "
+                  "mean piston position over the measured cycles above the bottom wall. Compressional, epsilon is "
+                  "the amplitude of the axial strain of the column; shearing (the x component), of the shear strain. "
+                  "The experiments measure the strain at the sample's free end (an accelerometer, an "
+                  "interferometer): the piston is that end here.",
+                  "stress = F_b / L: F_b is the amplitude of the force of the grains on the bottom wall at the drive "
+                  "line, sqrt(2 S_b), divided by sin(pi / S) / (pi / S) for S samples a cycle (the box-car of the "
+                  "sample means, which scales eta's two powers alike, is undone here), and L = right - left the "
+                  "wall's length: a stress of the 2D packing, force per length, in f0/a0.",
+                  "Both are amplitudes of the first harmonic: a response with harmonics (a jumping, chaotic "
+                  "packing) has more in other bins (--full). gr-fit --peak writes them at the peak, and gr-modes "
+                  "--response, the linear response, writes them to linear order in A."}},
                 gr::columns_section("Columns with --full", "One row per bin and frequency:", gr::spectrum_columns())};
   t.examples = {{"gr-spectrum sweep.h5 > eta.tsv", "eta(omega) of one sweep."},
                 {"gr-spectrum part1.h5 part2.h5 -o eta.tsv", "A sweep split with gr-drive --independent."}};

@@ -8,9 +8,12 @@
 
 namespace gr {
 
-// gr-spectrum's table (omega nu eta S_t S_b phase amplitude p), so that
+// gr-spectrum's table (omega nu eta S_t S_b phase amplitude p ...), so that
 // gr-fit(1) reads it unchanged: S = |a|^2 / 2, the power of a sine of
-// amplitude |a| in its bin; phase = arg(a_b / a_t).
-Table transmission_table(const std::vector<ResponsePoint>& points, double amplitude, double static_load);
+// amplitude |a| in its bin; phase = arg(a_b / a_t); epsilon = |a_piston| /
+// height and stress = |a_b| / width, the strain and stress the drive of this
+// amplitude gives to linear order (height: the piston above the bottom wall).
+Table transmission_table(const std::vector<ResponsePoint>& points, double amplitude, double static_load,
+                         double height, double width);
 
 }  // namespace gr

@@ -87,24 +87,61 @@ Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int co
 
 bool blocks_resolved(const DriveRecord& r, long blocks) { return blocks >= 2 && r.cycles >= 2 * blocks; }
 
+namespace {
+
+// The drive line of each of `blocks` contiguous blocks of whole measured
+// cycles: block j holds cycles floor(j C / B) to floor((j + 1) C / B).
+std::vector<DriveLine> block_lines(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
+  const size_t per_cycle = static_cast<size_t>(r.samples_per_cycle);
+  std::vector<DriveLine> lines;
+  for (long j = 0; j < blocks; ++j) {
+    const long c0 = j * r.cycles / blocks, c1 = (j + 1) * r.cycles / blocks;
+    lines.push_back(drive_line(r, f, component, static_cast<size_t>(c0) * per_cycle,
+                               static_cast<size_t>(c1) * per_cycle, c1 - c0));
+  }
+  return lines;
+}
+
+// The standard error of the mean of values (at least 2).
+double standard_error(const std::vector<double>& values) {
+  const double b = static_cast<double>(values.size());
+  double mean = 0, var = 0;
+  for (double e : values) mean += e / b;
+  for (double e : values) var += (e - mean) * (e - mean) / (b - 1);
+  return std::sqrt(var / b);
+}
+
+}  // namespace
+
 double eta_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
   if (!blocks_resolved(r, blocks)) return std::nan("");
-  const size_t per_cycle = static_cast<size_t>(r.samples_per_cycle);
   std::vector<double> etas;
-  for (long j = 0; j < blocks; ++j) {
-    // Block j: cycles floor(j C / B) to floor((j + 1) C / B), whole cycles.
-    const long c0 = j * r.cycles / blocks, c1 = (j + 1) * r.cycles / blocks;
-    const DriveLine line = drive_line(r, f, component, static_cast<size_t>(c0) * per_cycle,
-                                      static_cast<size_t>(c1) * per_cycle, c1 - c0);
+  for (const DriveLine& line : block_lines(r, f, component, blocks)) {
     const double eta = line.s_bottom / line.s_top;
     if (!std::isfinite(eta)) return std::nan("");
     etas.push_back(eta);
   }
-  const double b = static_cast<double>(blocks);
-  double mean = 0, var = 0;
-  for (double e : etas) mean += e / b;
-  for (double e : etas) var += (e - mean) * (e - mean) / (b - 1);
-  return std::sqrt(var / b);
+  return standard_error(etas);
+}
+
+double phase_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
+  if (!blocks_resolved(r, blocks)) return std::nan("");
+  const double whole = transmission(r, f, component).phase;
+  std::vector<double> offsets;
+  for (const DriveLine& line : block_lines(r, f, component, blocks)) {
+    const double phase = std::arg(line.x_bottom / line.x_top);
+    if (!std::isfinite(phase)) return std::nan("");
+    offsets.push_back(std::remainder(phase - whole, 2 * M_PI));
+  }
+  return standard_error(offsets);
+}
+
+Strain drive_strain(const DriveRecord& r, const FrequencyRecord& f, int component) {
+  const double interval = 2 * M_PI / f.omega / static_cast<double>(r.samples_per_cycle);
+  const size_t k = static_cast<size_t>(r.cycles);  // the drive bin
+  const double piston = bin_amplitude(power_spectrum(component == 0 ? f.piston_x : f.piston_y, interval).power.at(k));
+  const double bottom = bin_amplitude(power_spectrum(component == 0 ? f.bottom_x : f.bottom_y, interval).power.at(k));
+  return strain_of(r, f, piston, bottom);
 }
 
 const Columns& transmission_columns() {
@@ -121,15 +158,19 @@ const Columns& transmission_columns() {
        "standard error of eta: the standard deviation of eta over B contiguous blocks of whole measured cycles, "
        "over sqrt(B) (--blocks); nan with fewer than 2 cycles a block, or where no cycles were measured"},
       branch_column(),
+      epsilon_column(),
+      stress_column(),
   };
   return c;
 }
 
 void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
   const Transmission x = transmission(r, f, component);
+  const Strain strain = drive_strain(r, f, component);
   t.add({{"omega", x.omega}, {"nu", x.nu}, {"eta", x.eta}, {"S_t", x.s_top}, {"S_b", x.s_bottom},
          {"phase", x.phase}, {"amplitude", r.amplitude}, {"p", r.state.piston.static_load},
-         {"eta_sem", eta_standard_error(r, f, component, blocks)}, {"branch", static_cast<double>(f.branch)}});
+         {"eta_sem", eta_standard_error(r, f, component, blocks)}, {"branch", static_cast<double>(f.branch)},
+         {"epsilon", strain.epsilon}, {"stress", strain.stress}});
 }
 
 const Columns& spectrum_columns() {

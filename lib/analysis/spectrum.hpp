@@ -4,6 +4,7 @@
 #include <complex>
 #include <vector>
 
+#include "analysis/strain.hpp"
 #include "model/drive_record.hpp"
 #include "table/tsv.hpp"
 
@@ -40,11 +41,19 @@ Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int co
 // not finite.
 bool blocks_resolved(const DriveRecord& r, long blocks);
 double eta_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
+// The same for the phase of f_b relative to f_t at the drive line: each
+// block's phase taken as its offset from the whole window's, in (-pi, pi].
+double phase_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
 // Blocks of eta_sem unless told otherwise: 50 cycles (gr-drive's default)
 // give blocks of 5, long against the ring-down of a resonance with Q of a
 // few (Q / pi cycles), and the standard error itself to about 1 / sqrt(2 (B
 // - 1)), 24%.
 inline constexpr long default_blocks = 10;
+
+// The dynamic strain and stress of f (analysis/strain.hpp) along component:
+// the amplitudes of the drive lines of the piston's position and of the
+// bottom wall's force, over the whole measured window.
+Strain drive_strain(const DriveRecord& r, const FrequencyRecord& f, int component);
 
 // gr-spectrum's table, one row per frequency of a record.
 const Columns& transmission_columns();

@@ -61,6 +61,7 @@ std::vector<ResponsePoint> linear_response(const Linearised& L, double force, co
     p.omega = w;
     p.top = L.top.k.cast<Complex>().dot(q) + iw * L.top.c.cast<Complex>().dot(q);
     p.bottom = L.bottom.k.cast<Complex>().dot(q) + iw * L.bottom.c.cast<Complex>().dot(q);
+    p.piston = q[L.drive];
     out.push_back(p);
   }
   return out;

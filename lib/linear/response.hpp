@@ -14,6 +14,8 @@ struct ResponsePoint {
   // Complex amplitudes, f(t) = Re(a e^{i omega t}), of the dynamic force of
   // the grains on the top wall (the piston) and on the bottom wall.
   std::complex<double> top, bottom;
+  // And of the piston's displacement along the drive.
+  std::complex<double> piston;
 };
 
 // Sparse LU at each frequency (one symbolic analysis for all). force is the

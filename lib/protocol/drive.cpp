@@ -296,6 +296,11 @@ void run_sweep(DriveRecord& rec, const State& loaded, const DriveSettings& ds, P
   progress.finish();
 }
 
+FrequencyRecord drive_frequency(State& s, double omega, const DriveSettings& ds, Progress& progress, double from,
+                                double to) {
+  return measure(s, omega, branch_up, ds, progress, {from, to});
+}
+
 DriveRecord sweep(const State& loaded, const DriveSettings& ds, Progress& progress, const SweepCallback& after_each) {
   DriveRecord rec = start_record(loaded, ds);
   run_sweep(rec, loaded, ds, progress, after_each);
@@ -322,7 +327,7 @@ std::string sweep_summary(const DriveRecord& r, double seconds) {
   return buf;
 }
 
-std::vector<double> parse_frequencies(const std::string& text) {
+std::vector<double> parse_frequencies(const std::string& text, const std::string& what) {
   auto number = [&](const std::string& w) {
     size_t used = 0;
     double v = 0;
@@ -332,7 +337,7 @@ std::vector<double> parse_frequencies(const std::string& text) {
       used = 0;
     }
     if (w.empty() || used != w.size() || !std::isfinite(v)) throw std::invalid_argument("'" + w + "' is not a number");
-    if (!(v > 0)) throw std::invalid_argument("frequencies must be positive, got " + w);
+    if (!(v > 0)) throw std::invalid_argument(what + " must be positive, got " + w);
     return v;
   };
   std::vector<double> out;
@@ -366,7 +371,7 @@ std::vector<double> parse_frequencies(const std::string& text) {
       out.push_back(number(text.substr(a, b - a)));
     }
   }
-  if (out.empty()) throw std::invalid_argument("no frequencies");
+  if (out.empty()) throw std::invalid_argument("no " + what);
   return out;
 }
 

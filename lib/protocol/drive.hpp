@@ -71,6 +71,13 @@ using SweepCallback = std::function<void(const DriveRecord&)>;
 void run_sweep(DriveRecord& rec, const State& loaded, const DriveSettings& settings, Progress& progress,
                const SweepCallback& after_each);
 
+// One frequency, as a sweep measures each: from s, which it advances, the
+// transient and then the measured cycles of settings (its omegas unused),
+// recorded on the up branch; progress runs from `from` to `to` over it.
+// Resonance tracking (protocol/tracking.hpp) drives through this.
+FrequencyRecord drive_frequency(State& s, double omega, const DriveSettings& settings, Progress& progress,
+                                double from = 0.0, double to = 1.0);
+
 // The whole sweep from the start.
 DriveRecord sweep(const State& loaded, const DriveSettings& settings, Progress& progress,
                   const SweepCallback& after_each);
@@ -83,7 +90,7 @@ long steps_per_sample(double omega, const DriveSettings& settings, double dt_max
 std::string sweep_summary(const DriveRecord& r, double seconds);
 
 // Parses "w1,w2,..." or "start:stop:count" or "start:stop:count:log";
-// throws std::invalid_argument with a reason.
-std::vector<double> parse_frequencies(const std::string& text);
+// throws std::invalid_argument with a reason, naming the values `what`.
+std::vector<double> parse_frequencies(const std::string& text, const std::string& what = "frequencies");
 
 }  // namespace gr

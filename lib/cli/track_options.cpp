@@ -1,0 +1,125 @@
+#include "cli/track_options.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "base/error.hpp"
+#include "model/drive_record.hpp"
+#include "table/tsv.hpp"
+
+namespace gr {
+
+std::vector<OptionSpec> tracking_options(const std::string& what) {
+  return {
+      {"mode", 0, OptionKind::text, "compress", "compress|shear", "Drive along y (compress) or x (shear).", Bound::none},
+      {"omega", 0, OptionKind::text, "auto", "W|auto",
+       "Where " + what + " starts: a frequency, or auto, the peak of the linear response of the input state "
+       "(gr-modes --response; see TRACKING).",
+       Bound::none},
+      {"phase", 0, OptionKind::text, "auto", "PHI|auto",
+       "The phase held, arg(f_b / f_t) at the drive line in radians, or auto: the linear response's phase at its "
+       "peak (see TRACKING).",
+       Bound::none},
+      {"transient", 0, OptionKind::integer, "20", "CYCLES", "Cycles discarded at each step of " + what + ".",
+       Bound::non_negative, FileRole::none, static_cast<double>(max_cycles)},
+      {"cycles", 0, OptionKind::integer, "20", "CYCLES", "Cycles measured at each step.", Bound::positive,
+       FileRole::none, static_cast<double>(max_cycles)},
+      {"samples", 0, OptionKind::integer, "64", "N", "Samples per cycle, at least 3.", Bound::positive, FileRole::none,
+       static_cast<double>(max_samples_per_cycle)},
+      {"blocks", 0, OptionKind::integer, "5", "B",
+       "Blocks of the measured cycles for the standard errors of the phase and eta, at least 2, of 2 cycles or more.",
+       Bound::positive},
+      {"dt", 0, OptionKind::real, "0", "DT", "Largest time step; 0: gr-drive's default (gr-drive(1), TIME STEP).",
+       Bound::non_negative},
+      {"steps-per-sample", 0, OptionKind::integer, "0", "K", "Exactly K steps per sample, as gr-drive's; 0: from DT.",
+       Bound::non_negative, FileRole::none, static_cast<double>(max_steps_per_sample)},
+      {"tolerance", 0, OptionKind::real, "1e-3", "TOL",
+       "Done when the next step would move the frequency by less than TOL of itself.", Bound::positive},
+      {"max-steps", 0, OptionKind::integer, "12", "K", "At most K steps; then the tracking has not converged.",
+       Bound::positive, FileRole::none, 1e4},
+      {"first-step", 0, OptionKind::real, "0.02", "F",
+       "Without a slope yet, the first step moves the frequency by F of itself towards the target.", Bound::positive},
+  };
+}
+
+namespace {
+
+double number_or_auto(const Args& args, const std::string& name, bool& is_auto) {
+  const std::string& text = args.text(name);
+  is_auto = text == "auto";
+  if (is_auto) return 0;
+  double v = 0;
+  if (!parse_number(text, v) || !std::isfinite(v)) throw usage_error("--" + name, "must be a number or auto, got '" + text + "'");
+  return v;
+}
+
+}  // namespace
+
+TrackSettings tracking_from(const Args& args, const State& s, const std::string& source, std::string& note) {
+  TrackSettings ts;
+  const std::string mode = args.text("mode");
+  if (mode != "compress" && mode != "shear") throw usage_error("--mode", "must be compress or shear, got '" + mode + "'");
+  ts.drive.shear = mode == "shear";
+  ts.drive.transient = args.integer("transient");
+  ts.drive.cycles = args.integer("cycles");
+  ts.drive.samples = args.integer("samples");
+  ts.drive.dt = args.real("dt");
+  ts.drive.steps_per_sample = args.integer("steps-per-sample");
+  ts.blocks = args.integer("blocks");
+  if (ts.blocks < 2) throw usage_error("--blocks", "must be at least 2, got " + std::to_string(ts.blocks));
+  if (ts.drive.cycles < 2 * ts.blocks)
+    throw usage_error("--cycles", "must be at least twice --blocks (" + std::to_string(ts.blocks) + "), so that each block holds 2 cycles");
+  ts.tolerance = args.real("tolerance");
+  ts.max_steps = args.integer("max-steps");
+  ts.first_step = args.real("first-step");
+  if (!(ts.first_step < 1)) throw usage_error("--first-step", "must be below 1");
+  bool omega_auto = false, phase_auto = false;
+  ts.omega = number_or_auto(args, "omega", omega_auto);
+  ts.phase = number_or_auto(args, "phase", phase_auto);
+  if (!omega_auto && !(ts.omega > 0)) throw usage_error("--omega", "must be positive");
+  note.clear();
+  if (omega_auto || phase_auto) {
+    const LinearResonance r = linear_resonance(s, ts.drive.shear, source);
+    if (omega_auto) ts.omega = r.omega0;
+    if (phase_auto) ts.phase = r.phase;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "[the linear response's peak: omega0 %.17g, phase %.17g%s%s]", r.omega0, r.phase,
+                  omega_auto ? "; --omega auto starts there" : "", phase_auto ? "; --phase auto holds it" : "");
+    note = buf;
+  }
+  ts.drive.omegas = {ts.omega};
+  check_settings(ts.drive, s);
+  return ts;
+}
+
+ManSection tracking_section() {
+  return {"Tracking",
+          {"A tracking drives the packing as gr-drive(1) does, one frequency after another, each going on from the "
+           "state the previous left (the drive phase starting at zero at each: every step holds whole cycles, "
+           "so the drive force is continuous): TRANSIENT cycles discarded, then CYCLES measured. From the "
+           "measured cycles it takes the phase of the bottom wall's force relative to the top wall's at the "
+           "drive line, as gr-spectrum(1) writes it (arg(X_b / X_t) of the drive bin), and its standard error "
+           "over BLOCKS blocks of whole cycles. The next frequency is where the phase error, (phase - PHI) "
+           "wrapped to (-pi, pi], vanishes on the secant through the last two steps; before a second step, or "
+           "where the secant rises, by the last slope that fell, or a first step of --first-step towards the "
+           "target. The phase falls through a resonance, so a phase above PHI means a frequency below it. Steps "
+           "are kept within a tenth of the frequency and, once steps on both sides of the target are known, "
+           "between the nearest two. The tracking has converged when the next step would move the frequency "
+           "by less than TOL of itself: omega0 is that next frequency, and omega0_err the last step's phase "
+           "error over |slope|.",
+           "Fixed-phase resonance tracking holds the phase the resonance has (after Kober, Zeman and "
+           "Scalerandi): what that phase is must come from elsewhere. --phase auto takes the phase of the "
+           "linear response of the input state (gr-modes --response, the same code) at its peak, the "
+           "frequency of the largest eta: for one grain between the walls this is pi/2 plus a damping term, "
+           "since the forces of the grains on the two walls point in opposite directions (their phase is pi "
+           "below the resonance and 0 far above it). A tracking holds that phase also where the drive moves "
+           "the peak; for a single oscillator, whose phase at the peak of the response does not depend on the "
+           "amplitude (the backbone, where the drive balances the damping alone), it finds the driven peak. "
+           "For a packing the phase at the driven peak may differ from the linear one; give it with --phase "
+           "(the phase column of a sweep at its peak).",
+           "Its cost is (TRANSIENT + CYCLES) cycles a step, a few steps per amplitude: 40 cycles a step by "
+           "default, against 70 for each frequency of a sweep (bench/tracking prints both for the same "
+           "packings)."}};
+}
+
+}  // namespace gr

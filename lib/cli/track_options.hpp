@@ -1,0 +1,28 @@
+// The options of a resonance tracking (protocol/tracking.hpp), shared by
+// gr-track(1), which tracks at each amplitude, and gr-recover(1), whose
+// probes are trackings: defined once here.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "cli/options.hpp"
+#include "model/state.hpp"
+#include "protocol/tracking.hpp"
+
+namespace gr {
+
+// --mode, --omega, --phase, --transient, --cycles, --samples, --blocks,
+// --dt, --steps-per-sample, --tolerance, --max-steps, --first-step;
+// `what` names the tracking in their texts ("each tracking", "each probe").
+std::vector<OptionSpec> tracking_options(const std::string& what);
+
+// The settings of those options for state s (the amplitude is the
+// caller's). --omega auto and --phase auto come from the linear response of
+// s (linear_resonance), which source names in errors; note gets a line on
+// them for the history and standard error ("" when neither was auto).
+TrackSettings tracking_from(const Args& args, const State& s, const std::string& source, std::string& note);
+
+// The man page section on the tracking (gr-track(1) and gr-recover(1)).
+ManSection tracking_section();
+
+}  // namespace gr
