@@ -143,7 +143,7 @@ covers() {
   done
   # Every eta_sem of the record is > 0 and the units line names it.
   grep -q '^# units: .* eta_sem \[1\]' eta.tsv
-  [ "$(header eta.tsv)" = "omega nu eta S_t S_b phase amplitude p eta_sem branch" ]
+  [ "$(header eta.tsv)" = "omega nu eta S_t S_b phase amplitude p eta_sem branch epsilon stress" ]
 }
 
 @test "gr-spectrum: fewer than 2 cycles a block gives eta_sem nan and a warning; --blocks below 2 is refused" {

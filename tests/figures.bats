@@ -33,7 +33,7 @@ sweep_file() {
   # Every eta table of a sweep: its columns, one row per frequency, finite.
   n=0
   for f in "$dir"/eta-*.tsv; do
-    [ "$(header "$f")" = "omega nu eta S_t S_b phase amplitude p eta_sem branch" ]
+    [ "$(header "$f")" = "omega nu eta S_t S_b phase amplitude p eta_sem branch epsilon stress" ]
     [ "$(rows "$f")" -eq 10 ]
     all_finite "$f"
     n=$((n + 1))
@@ -41,7 +41,7 @@ sweep_file() {
   [ "$n" -eq 10 ]    # 3 p x 2 A and 2 p x 3 A, sharing (0.005, 0.005) and (0.020, 0.005)
   # The packing's tables of omega_0 (a row for every p, nan where no peak was fitted) and the power-law fits.
   for f in "$dir"/omega0-vs-p-*.tsv; do
-    header "$f" | grep -q '^omega0 omega0_err .* amplitude p branch$'
+    header "$f" | grep -q '^omega0 omega0_err .* amplitude p branch phase epsilon stress$'
     [ "$(rows "$f")" -eq 3 ]
     "$ROOT/pipelines/tsv-awk" 'data && v("omega0") != "nan"' "$f" | grep -q .
   done
@@ -111,7 +111,7 @@ is_png_pdf() {
   for k in 4 5 6 7; do is_png_pdf "$out/figure$k/figure$k"; done
   # Shear: the drive and the analysis along x.
   h5dump -a /mode "$(sweep_file 0.5 3.0 shear)" | grep -q '"shear"'
-  for f in "$out"/figure4/s1/eta-*.tsv; do finite_table "$f" '^omega nu eta S_t S_b phase amplitude p eta_sem$'; done
+  for f in "$out"/figure4/s1/eta-*.tsv; do finite_table "$f" '^omega nu eta S_t S_b phase amplitude p eta_sem branch epsilon stress$'; done
   finite_table "$out/figure5/s1/delta-omega0.tsv" '^p omega0_low omega0_low_err omega0_high omega0_high_err delta delta_err$'
   finite_table "$out/figure6/s1/zc-vs-a-0.005.tsv" '^amplitude p omega0 z_c$'
   for f in "$out"/figure6/s1/contacts-*.tsv; do finite_table "$f" '^omega z_mean z_min z_max amplitude p$'; done

@@ -131,8 +131,9 @@ print(pandas.read_csv(sys.argv[1], sep="\t", comment="#")["diameter"].iloc[0])' 
 @test "gr-fit --columns: the header of the fit, nan where fitted, the copied columns kept" {
   gr-fit --peak --columns eta.tsv -o nan.tsv
   gr-fit --peak --readout lorentzian lorentz.tsv -o fit.tsv
-  # The fitted columns, then the input's constant ones (amplitude, p), then the branch.
-  [ "$(header nan.tsv)" = "$(header fit.tsv) amplitude p branch" ]
+  # The fitted columns, then the input's constant ones (amplitude, p), then the branch, then the phase,
+  # strain and stress at the peak.
+  [ "$(header nan.tsv)" = "$(header fit.tsv) amplitude p branch phase epsilon stress" ]
   [ "$(rows nan.tsv)" -eq 1 ]
   for name in $(header fit.tsv); do [ "$(col nan.tsv "$name")" = nan ]; done
   [ "$(col nan.tsv amplitude)" = 0.02 ] && [ "$(col nan.tsv p)" = 0.005 ]
