@@ -47,7 +47,7 @@ else
   BIN = bin
 endif
 
-TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots gr-modes gr-ensemble gr-export gr-track gr-nrus
+TOOLS = gr-pack gr-load gr-drive gr-spectrum gr-fit gr-contacts gr-softspots gr-modes gr-ensemble gr-export gr-track gr-nrus gr-recover
 BINS = $(TOOLS:%=$(BIN)/%)
 LIB_OBJ = $(patsubst lib/%.cpp,$(BUILD)/lib/%.o,$(wildcard lib/*/*.cpp))
 PROBE = $(BUILD)/tests/gr-probe

@@ -180,9 +180,12 @@ study_rules = $(foreach s,$(SEEDS),$(eval $(call packing_rules,$1,$2,$s)))$(eval
 # Packing $3's tables of figure $1 (mode $2) from the store, in
 # $(STUDY)/$1/s$3. What selects a sweep besides p, A and the packing (the
 # grid) is tracked for the tables made from it, so that a table follows its
-# sweep when the grid changes back.
+# sweep when the grid changes back. A figure that reads its peaks its own
+# way sets $1_FIT_PEAK (nrus: another readout) before its study_rules.
 define packing_rules
 $1_SELECT = STUDY_N OMEGA_COUNT OMEGA_REF_$1 P_REF_$1 SWEEP_DIRECTION
+$1_PEAK_CMD = $$(or $$($1_FIT_PEAK),$$(FIT_PEAK))
+$1_PEAK_PARAMS = FIT_PEAK $(if $($1_FIT_PEAK),$1_FIT_PEAK)
 
 $(STUDY)/$1/s$3/eta-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*,$3) $(call tool_code,gr-spectrum) $$(call tracked,$(STUDY)/$1/s$3,$$($1_SELECT) FILTER_ETA)
 	$(BIN)/gr-spectrum -q $$< | $$(FILTER_ETA) $$(TO_TARGET)
@@ -193,8 +196,8 @@ $(STUDY)/$1/s$3/contacts-%.tsv: $$$$(call sweep_of,$1,$2,$$$$*,$3) $(call tool_c
 # A sweep that holds no peak (its largest eta at an edge, a fit that does
 # not settle) gives a row of nan and a message, not a failed study; a fit
 # that fails otherwise fails the study.
-$(STUDY)/$1/s$3/peak-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,FIT_PEAK PEAK_BRANCH)
-	$$(FIT_PEAK) --no-fit nan $$(branch_flags) $$< -o $$@
+$(STUDY)/$1/s$3/peak-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,$$($1_PEAK_PARAMS) PEAK_BRANCH)
+	$$($1_PEAK_CMD) --no-fit nan $$(branch_flags) $$< -o $$@
 
 # Where the sweeps go up and down: where each branch jumps, and the area
 # between them.
@@ -203,8 +206,8 @@ $(STUDY)/$1/s$3/hysteresis-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(call tool_code,gr-
 
 # The fitted curve of a peak, for the figures (the same fit again, with
 # --curve); a table of comment lines only where no peak was fitted.
-$(STUDY)/$1/s$3/curve-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(STUDY)/$1/s$3/peak-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,FIT_PEAK)
-	if $$(call peak_fitted,$(STUDY)/$1/s$3/peak-$$*.tsv); then $$(FIT_PEAK) -q $$(branch_flags) $$< --curve $$@ -o - > /dev/null; \
+$(STUDY)/$1/s$3/curve-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(STUDY)/$1/s$3/peak-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,$$($1_PEAK_PARAMS))
+	if $$(call peak_fitted,$(STUDY)/$1/s$3/peak-$$*.tsv); then $$($1_PEAK_CMD) -q $$(branch_flags) $$< --curve $$@ -o - > /dev/null; \
 	else echo "# no peak fitted to $$<" $$(TO_TARGET); fi
 
 # The linear response of the loaded state at p (gr-modes --response), the
@@ -212,8 +215,8 @@ $(STUDY)/$1/s$3/curve-%.tsv: $(STUDY)/$1/s$3/eta-%.tsv $(STUDY)/$1/s$3/peak-%.ts
 $(STUDY)/$1/s$3/linear-eta-%.tsv: $$$$(call loaded_of,$1,$$$$*,$3) $(call tool_code,gr-modes) $$(call tracked,$(STUDY)/$1/s$3,$$($1_SELECT))
 	$(BIN)/gr-modes -q --response --mode $2 --omega $$(call omega_grid,$$*,$1,4) $$< -o $$@
 
-$(STUDY)/$1/s$3/linear-peak-%.tsv: $(STUDY)/$1/s$3/linear-eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,FIT_PEAK)
-	$$(FIT_PEAK) --no-fit nan $$< -o $$@
+$(STUDY)/$1/s$3/linear-peak-%.tsv: $(STUDY)/$1/s$3/linear-eta-%.tsv $(call tool_code,gr-fit) $$(call tracked,$(STUDY)/$1/s$3,$$($1_PEAK_PARAMS))
+	$$($1_PEAK_CMD) --no-fit nan $$< -o $$@
 endef
 
 # The ensemble of figure $1's peaks: each packing's peak of the pair P-A,

@@ -39,7 +39,8 @@ gr::ToolSpec spec() {
       "that row is the reference and enters no fit), or the first row of FILE (--reference FILE): gr-fit "
       "--peak of gr-modes --response of the same loaded state, the linear response, read with the same "
       "readout on the same grid as the sweeps. See REFERENCE for which to take. Rows whose omega0 is nan (a "
-      "sweep that held no peak, a tracking that did not converge) are left out and named on standard error. "
+      "sweep that held no peak, a tracking that did not converge) stay as rows of nan, enter no fit, and are "
+      "named on standard error (the reference is then the smallest amplitude with a resonance). "
       "Rows of different p, or of both branches of updown sweeps without --branch, are refused (exit 1); so "
       "are tables without the columns, and fewer than 2 rows. With fewer than 3 softening points the fit "
       "row's slope is nan (alpha needs one), and the tool says why on standard error.",
@@ -174,22 +175,25 @@ int main(int argc, char** argv) {
         gr::NrusInput in{value(t, row, "amplitude"), value(t, row, "epsilon"), value(t, row, "stress"),
                          value(t, row, "omega0"), value(t, row, "omega0_err")};
         if (!std::isfinite(in.omega0)) {
-          if (!quiet) std::cerr << tool.name << ": " << source << ": A = " << in.amplitude << ": no omega0; left out\n";
-          history.push_back("gr-nrus: " + source + ": A = " + gr::message_number(in.amplitude) + ": no omega0; left out");
-          continue;
+          if (!quiet) std::cerr << tool.name << ": " << source << ": A = " << in.amplitude << ": no omega0; a row of nan\n";
+          history.push_back("gr-nrus: " + source + ": A = " + gr::message_number(in.amplitude) + ": no omega0; a row of nan");
         }
         rows.push_back(in);
       }
       for (const auto& h : t.history) history.push_back(h);
     }
     if (!p_shared) throw gr::data_error("input", "rows of different p: one packing at one load at a time");
-    if (rows.size() < 2) throw gr::data_error("input", std::to_string(rows.size()) + " rows with omega0: at least 2 are needed");
+    size_t finite = 0;
+    const gr::NrusInput* smallest = nullptr;
+    for (const auto& r : rows)
+      if (std::isfinite(r.omega0)) {
+        ++finite;
+        if (!smallest || r.amplitude < smallest->amplitude) smallest = &r;
+      }
+    if (finite < 2) throw gr::data_error("input", std::to_string(finite) + " rows with omega0: at least 2 are needed");
 
     gr::NrusReference ref;
     if (reference == "smallest") {
-      const gr::NrusInput* smallest = &rows[0];
-      for (const auto& r : rows)
-        if (r.amplitude < smallest->amplitude) smallest = &r;
       ref.omega0 = smallest->omega0;
       ref.omega0_err = smallest->omega0_err;
       ref.epsilon = smallest->epsilon;

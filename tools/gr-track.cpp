@@ -75,14 +75,7 @@ int main(int argc, char** argv) {
     const bool ramp = args.flag("ramp");
 
     gr::State loaded = gr::load_state(args.input());
-    std::string note;
-    gr::TrackSettings ts = gr::tracking_from(args, loaded, args.input() == "-" ? "standard input" : args.input(), note);
-    std::string history = gr::history_line(tool, args);
-    if (!note.empty()) {
-      history += " " + note;
-      if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), note.c_str());
-    }
-    loaded.history.push_back(history);
+    gr::TrackSettings ts = gr::tracking_from(tool, args, loaded);
 
     gr::catch_interrupts();
     gr::Progress progress(tool.name, gr::progress_mode(args));

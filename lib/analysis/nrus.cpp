@@ -16,15 +16,18 @@ std::vector<NrusPoint> nrus_points(std::vector<NrusInput> inputs, const NrusRefe
   std::stable_sort(inputs.begin(), inputs.end(),
                    [](const NrusInput& a, const NrusInput& b) { return a.amplitude < b.amplitude; });
   std::vector<NrusPoint> out;
+  bool referenced = !ref.from_rows;
   for (size_t k = 0; k < inputs.size(); ++k) {
     NrusPoint p;
     p.in = inputs[k];
-    p.reference = ref.from_rows && k == 0;
+    // The reference's row: the smallest amplitude with a resonance.
+    p.reference = !referenced && std::isfinite(p.in.omega0);
+    referenced = referenced || p.reference;
     p.shift = (p.in.omega0 - ref.omega0) / ref.omega0;
     p.own_err = p.in.omega0_err / ref.omega0;
     // d shift / d ref = -omega0 / ref^2.
     p.shift_err = p.reference ? 0.0 : std::hypot(p.own_err, p.in.omega0 / ref.omega0 * ref.omega0_err / ref.omega0);
-    p.used = !p.reference && p.shift < 0 && p.in.epsilon > 0;
+    p.used = !p.reference && p.shift < 0 && p.in.epsilon > 0;  // false for nan
     out.push_back(p);
   }
   return out;

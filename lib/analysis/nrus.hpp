@@ -34,8 +34,9 @@ struct NrusPoint {
   bool used = false;                // in the log-log fit (a softening: shift < 0)
 };
 
-// The points of inputs against ref (the reference's row, if it is one of
-// them, marked), sorted by amplitude.
+// The points of inputs against ref, sorted by amplitude; with ref from the
+// rows, the smallest amplitude whose omega0 is finite is the reference's
+// row. A row whose omega0 is nan (no peak) stays, its shift nan, unused.
 std::vector<NrusPoint> nrus_points(std::vector<NrusInput> inputs, const NrusReference& ref);
 
 // A weighted least-squares fit of y = c x^k at a fixed k (through the

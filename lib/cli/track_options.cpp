@@ -55,7 +55,8 @@ double number_or_auto(const Args& args, const std::string& name, bool& is_auto) 
 
 }  // namespace
 
-TrackSettings tracking_from(const Args& args, const State& s, const std::string& source, std::string& note) {
+TrackSettings tracking_from(const ToolSpec& tool, const Args& args, State& s) {
+  const std::string source = args.input() == "-" ? "standard input" : args.input();
   TrackSettings ts;
   const std::string mode = args.text("mode");
   if (mode != "compress" && mode != "shear") throw usage_error("--mode", "must be compress or shear, got '" + mode + "'");
@@ -77,7 +78,7 @@ TrackSettings tracking_from(const Args& args, const State& s, const std::string&
   ts.omega = number_or_auto(args, "omega", omega_auto);
   ts.phase = number_or_auto(args, "phase", phase_auto);
   if (!omega_auto && !(ts.omega > 0)) throw usage_error("--omega", "must be positive");
-  note.clear();
+  std::string history = history_line(tool, args);
   if (omega_auto || phase_auto) {
     const LinearResonance r = linear_resonance(s, ts.drive.shear, source);
     if (omega_auto) ts.omega = r.omega0;
@@ -85,10 +86,12 @@ TrackSettings tracking_from(const Args& args, const State& s, const std::string&
     char buf[200];
     std::snprintf(buf, sizeof buf, "[the linear response's peak: omega0 %.17g, phase %.17g%s%s]", r.omega0, r.phase,
                   omega_auto ? "; --omega auto starts there" : "", phase_auto ? "; --phase auto holds it" : "");
-    note = buf;
+    history += std::string(" ") + buf;
+    if (!args.flag("quiet")) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), buf);
   }
   ts.drive.omegas = {ts.omega};
   check_settings(ts.drive, s);
+  s.history.push_back(history);
   return ts;
 }
 
@@ -105,8 +108,11 @@ ManSection tracking_section() {
            "target. The phase falls through a resonance, so a phase above PHI means a frequency below it. Steps "
            "are kept within a tenth of the frequency and, once steps on both sides of the target are known, "
            "between the nearest two. The tracking has converged when the next step would move the frequency "
-           "by less than TOL of itself: omega0 is that next frequency, and omega0_err the last step's phase "
-           "error over |slope|.",
+           "by less than TOL of itself: omega0 is that next frequency. Its error omega0_err holds the last step's "
+           "phase_sem over |slope| and, in quadrature, that last move: a driven packing's state depends on the "
+           "frequencies it was driven at, and a tracking of one 700-grain packing at A = 0.002 (p = 0.005) "
+           "started at 0.0272, 0.02739 and 0.0276 ended 0.11% apart, several times its phase_sem over |slope| "
+           "and about as far as its steps still moved it. A smaller TOL costs steps.",
            "Fixed-phase resonance tracking holds the phase the resonance has (after Kober, Zeman and "
            "Scalerandi): what that phase is must come from elsewhere. --phase auto takes the phase of the "
            "linear response of the input state (gr-modes --response, the same code) at its peak, the "

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/options.hpp"
+#include "cli/tool.hpp"
 #include "model/state.hpp"
 #include "protocol/tracking.hpp"
 
@@ -16,11 +17,12 @@ namespace gr {
 // `what` names the tracking in their texts ("each tracking", "each probe").
 std::vector<OptionSpec> tracking_options(const std::string& what);
 
-// The settings of those options for state s (the amplitude is the
-// caller's). --omega auto and --phase auto come from the linear response of
-// s (linear_resonance), which source names in errors; note gets a line on
-// them for the history and standard error ("" when neither was auto).
-TrackSettings tracking_from(const Args& args, const State& s, const std::string& source, std::string& note);
+// The settings of those options for the input state s (the amplitude is
+// the caller's). --omega auto and --phase auto come from the linear
+// response of s (linear_resonance); what they gave is said on standard
+// error (unless --quiet) and goes with tool's history line, which this
+// appends to s's history.
+TrackSettings tracking_from(const ToolSpec& tool, const Args& args, State& s);
 
 // The man page section on the tracking (gr-track(1) and gr-recover(1)).
 ManSection tracking_section();

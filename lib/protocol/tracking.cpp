@@ -16,11 +16,7 @@
 
 namespace gr {
 
-namespace {
-
-// What one driven frequency gives the tracking, through the analysis a
-// sweep's record gets (gr-spectrum's): a record of that one frequency.
-TrackStep step_of(const State& s, const DriveSettings& ds, FrequencyRecord f, long blocks) {
+TrackStep measured_step(const State& s, const DriveSettings& ds, const FrequencyRecord& f, long blocks) {
   DriveRecord r;
   r.mode = ds.shear ? "shear" : "compress";
   r.amplitude = ds.amplitude;
@@ -42,8 +38,6 @@ TrackStep step_of(const State& s, const DriveSettings& ds, FrequencyRecord f, lo
   return k;
 }
 
-}  // namespace
-
 Tracked track_resonance(State& s, const TrackSettings& ts, Progress& progress, double from, double to) {
   Tracked out;
   double omega = ts.omega, slope = ts.slope;
@@ -53,10 +47,10 @@ Tracked track_resonance(State& s, const TrackSettings& ts, Progress& progress, d
   double last_omega = 0, last_error = 0;
   const double share = (to - from) / static_cast<double>(ts.max_steps);
   for (long k = 0; k < ts.max_steps; ++k) {
-    FrequencyRecord f = drive_frequency(s, omega, ts.drive, progress, from + share * static_cast<double>(k),
+    const FrequencyRecord f = drive_frequency(s, omega, ts.drive, progress, from + share * static_cast<double>(k),
                                         from + share * static_cast<double>(k + 1));
     out.cycles += ts.drive.transient + ts.drive.cycles;
-    const TrackStep step = step_of(s, ts.drive, std::move(f), ts.blocks);
+    const TrackStep step = measured_step(s, ts.drive, f, ts.blocks);
     out.steps.push_back(step);
     const double error = std::remainder(step.phase - ts.phase, 2 * M_PI);
     if (error > 0) below = std::max(below, omega);
@@ -84,7 +78,10 @@ Tracked track_resonance(State& s, const TrackSettings& ts, Progress& progress, d
     if (std::fabs(next - omega) <= ts.tolerance * omega && slope < 0) {
       out.converged = true;
       out.omega0 = next;
-      out.omega0_err = step.phase_sem / std::fabs(slope);
+      // The phase's noise over |slope|, and the last move: the state a
+      // driven packing is in depends on the frequencies it was driven at,
+      // which moves the zero by about as much as the steps still move it.
+      out.omega0_err = std::hypot(step.phase_sem / std::fabs(slope), next - omega);
       return out;
     }
     last_omega = omega;
@@ -107,7 +104,9 @@ const Columns& tracked_columns() {
       {"omega0", "rad/t0",
        "the tracked resonance: where the phase reaches phase_target, by the secant of the last two steps; nan where the "
        "tracking did not converge"},
-      {"omega0_err", "rad/t0", "standard error of omega0: the last step's phase_sem over |slope|"},
+      {"omega0_err", "rad/t0",
+       "standard error of omega0: the last step's phase_sem over |slope| and the last move of the frequency, in "
+       "quadrature (see TRACKING)"},
       {"phase_target", "rad", "the phase held, arg(f_b / f_t) at the drive line"},
       {"slope", "t0", "d phase / d omega of the last update (the secant of the last two steps)"},
       epsilon_column(),

@@ -41,12 +41,17 @@ struct TrackStep {
   double time = 0;  // the state's time at the end of the step
 };
 
+// What frequency f, driven from s by settings, gives as a step: the
+// analysis gr-spectrum gives a record of that one frequency (the state's
+// walls for the strain and stress, its time).
+TrackStep measured_step(const State& s, const DriveSettings& settings, const FrequencyRecord& f, long blocks);
+
 struct Tracked {
   std::vector<TrackStep> steps;
   bool converged = false;
   // Where the phase error vanishes, by the secant of the last two steps
-  // (by the slope when one step was enough), and its standard error from
-  // the last step's phase_sem over |slope|.
+  // (by the slope when one step was enough), and its standard error: the
+  // last step's phase_sem over |slope| and the last move, in quadrature.
   double omega0 = 0, omega0_err = 0;
   double slope = 0;  // d phase / d omega the last update used
   long cycles = 0;   // driven in all
