@@ -22,17 +22,19 @@
 # smallest, is each packing's reference, omega_0 at epsilon -> 0: small
 # against the others, see gr-nrus(1), REFERENCE), the load of the
 # recovery, and gr-recover's waits.
+# The ensemble preset's amplitudes above the reference are figure 2's (its
+# sweeps at p = 0.005 are shared); 10 sweeps a packing.
 ifneq ($(filter paper paper-ensemble,$(PRESET)),)
   nrus_P = 0.005 0.010
-  nrus_A = 0.001 0.0025 0.005 0.0075 0.010 0.015 0.020 0.025 0.030 0.040
+  nrus_A = 0.0005 0.0025 0.005 0.0075 0.010 0.015 0.020 0.025 0.030 0.040
   nrus_WAITS = 100:1000000:11:log
 else ifeq ($(PRESET),ensemble)
   nrus_P = 0.005 0.010
-  nrus_A = 0.001 0.005 0.010 0.015 0.020 0.030
+  nrus_A = 0.0005 0.005 0.010 0.020 0.030
   nrus_WAITS = 100:100000:7:log
 else ifeq ($(PRESET),quick)
   nrus_P = 0.005 0.010
-  nrus_A = 0.001 0.005 0.010 0.020 0.030
+  nrus_A = 0.0005 0.005 0.010 0.020 0.030
   nrus_WAITS = 100:100000:4:log
 else
   nrus_P = 0.005 0.010

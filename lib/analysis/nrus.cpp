@@ -162,8 +162,13 @@ Crossover crossover_of(const LogData& d, double chi2_line) {
   }
   const double dof = static_cast<double>(n - 4);
   const double per_dof = best.chi2 / dof;
+  // A straight line through every point to rounding has nothing to
+  // improve; a broken one through every point (per_dof 0) against a
+  // straight one that misses them is a break beyond any probability.
   const double f = ((chi2_line - best.chi2) / 2) / per_dof;
-  c.probability = f > 0 && std::isfinite(f) ? gsl_cdf_fdist_Q(f, 2, dof) : 1.0;
+  if (chi2_line <= 1e-12 * static_cast<double>(n)) c.probability = 1.0;
+  else if (per_dof == 0) c.probability = 0.0;
+  else c.probability = f > 0 && std::isfinite(f) ? gsl_cdf_fdist_Q(f, 2, dof) : 1.0;
   c.found = c.probability < crossover_probability;
   if (!c.found) return c;
   // The knot's interval: where chi^2 stays within chi2_dof (or 1) of its
