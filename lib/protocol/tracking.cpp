@@ -73,7 +73,9 @@ Tracked track_resonance(State& s, const TrackSettings& ts, Progress& progress, d
     next = std::clamp(next, omega * (1 - ts.max_step), omega * (1 + ts.max_step));
     // Inside the bracket, where it is closed: the secant of two noisy
     // points may throw the next step past a frequency already on the other side.
-    if (below > 0 && above < HUGE_VAL && !(next > below && next < above)) next = 0.5 * (below + above);
+    // (A bracket upside down, above below below, is a phase that does not
+    // fall through one resonance here: no bracket then.)
+    if (below > 0 && above < HUGE_VAL && below < above && !(next > below && next < above)) next = 0.5 * (below + above);
     out.slope = slope;
     if (std::fabs(next - omega) <= ts.tolerance * omega && slope < 0) {
       out.converged = true;
