@@ -133,6 +133,26 @@ double eta_standard_error(const DriveRecord& r, const FrequencyRecord& f, int co
   });
 }
 
+// The blocks' phases as offsets from the whole window's, taken into
+// (-pi, pi], so that a phase near +-pi does not spread by 2 pi.
+double phase_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
+  if (!blocks_resolved(r, blocks)) return std::nan("");
+  const double whole = transmission(r, f, component).phase;
+  return block_standard_error(r, f, component, blocks, [whole](const Spectrum& top, const Spectrum& bottom, long cycles) {
+    line_power(top, cycles);  // refuses a drive line at or above the Nyquist bin
+    const size_t k = static_cast<size_t>(cycles);
+    return std::remainder(std::arg(bottom.coefficient[k] / top.coefficient[k]) - whole, 2 * M_PI);
+  });
+}
+
+Strain drive_strain(const DriveRecord& r, const FrequencyRecord& f, int component) {
+  const double interval = 2 * M_PI / f.omega / static_cast<double>(r.samples_per_cycle);
+  const size_t k = static_cast<size_t>(r.cycles);  // the drive bin
+  const double piston = bin_amplitude(power_spectrum(component == 0 ? f.piston_x : f.piston_y, interval).power.at(k));
+  const double bottom = bin_amplitude(power_spectrum(component == 0 ? f.bottom_x : f.bottom_y, interval).power.at(k));
+  return strain_of(r, f, piston, bottom);
+}
+
 namespace {
 
 double sinc(double x) { return x == 0 ? 1.0 : std::sin(x) / x; }
@@ -206,15 +226,19 @@ const Columns& transmission_columns() {
        "standard error of eta: the standard deviation of eta over B contiguous blocks of whole measured cycles, "
        "over sqrt(B) (--blocks); nan with fewer than 2 cycles a block, or where no cycles were measured"},
       branch_column(),
+      epsilon_column(),
+      stress_column(),
   };
   return c;
 }
 
 void add_transmission_row(Table& t, const DriveRecord& r, const FrequencyRecord& f, int component, long blocks) {
   const Transmission x = transmission(r, f, component);
+  const Strain strain = drive_strain(r, f, component);
   t.add({{"omega", x.omega}, {"nu", x.nu}, {"eta", x.eta}, {"S_t", x.s_top}, {"S_b", x.s_bottom},
          {"phase", x.phase}, {"amplitude", r.amplitude}, {"p", r.state.piston.static_load},
-         {"eta_sem", eta_standard_error(r, f, component, blocks)}, {"branch", static_cast<double>(f.branch)}});
+         {"eta_sem", eta_standard_error(r, f, component, blocks)}, {"branch", static_cast<double>(f.branch)},
+         {"epsilon", strain.epsilon}, {"stress", strain.stress}});
 }
 
 const Columns& spectrum_columns() {

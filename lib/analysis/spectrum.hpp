@@ -4,6 +4,7 @@
 #include <complex>
 #include <vector>
 
+#include "analysis/strain.hpp"
 #include "model/drive_record.hpp"
 #include "table/tsv.hpp"
 
@@ -40,6 +41,9 @@ Transmission transmission(const DriveRecord& r, const FrequencyRecord& f, int co
 // not finite.
 bool blocks_resolved(const DriveRecord& r, long blocks);
 double eta_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
+// The same for the phase of f_b relative to f_t at the drive line: each
+// block's phase taken as its offset from the whole window's, in (-pi, pi].
+double phase_standard_error(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
 // Blocks of eta_sem unless told otherwise: 50 cycles (gr-drive's default)
 // give blocks of 5, long against the ring-down of a resonance with Q of a
 // few (Q / pi cycles), and the standard error itself to about 1 / sqrt(2 (B
@@ -59,6 +63,11 @@ struct Harmonics {
   double h2_top_sem, h3_top_sem, h2_bottom_sem, h3_bottom_sem;  // over blocks, as eta_sem
 };
 Harmonics harmonics(const DriveRecord& r, const FrequencyRecord& f, int component, long blocks);
+
+// The dynamic strain and stress of f (analysis/strain.hpp) along component:
+// the amplitudes of the drive lines of the piston's position and of the
+// bottom wall's force, over the whole measured window.
+Strain drive_strain(const DriveRecord& r, const FrequencyRecord& f, int component);
 
 // gr-spectrum's table, one row per frequency of a record.
 const Columns& transmission_columns();
