@@ -35,12 +35,12 @@ load helpers
 @test "another layout, another version, a missing dataset or group: exit 1, no output" {
   gr-pack -q -n 20 -o good.h5
   gr-probe damage good.h5 other.h5 format gr-record
-  gr-probe damage good.h5 future.h5 version 4
+  gr-probe damage good.h5 future.h5 version 5
   gr-probe damage good.h5 nan.h5 version nan
   gr-probe damage good.h5 nomass.h5 drop /grains/mass
   gr-probe damage good.h5 nowalls.h5 drop /walls
   fails 1 "^gr-load: other.h5: layout 'gr-record' where a gr-state was expected$" gr-load other.h5 -o out.h5
-  fails 1 '^gr-load: future.h5: gr-state format_version 4 is not supported \(this build reads 1 to 3\)$' gr-load future.h5 -o out.h5
+  fails 1 '^gr-load: future.h5: gr-state format_version 5 is not supported \(this build reads 1 to 4\)$' gr-load future.h5 -o out.h5
   fails 1 '^gr-load: nan.h5: gr-state format_version nan is not supported' gr-load nan.h5 -o out.h5
   fails 1 '^gr-load: nomass.h5: missing dataset /grains/mass$' gr-load nomass.h5 -o out.h5
   fails 1 '^gr-load: nowalls.h5: missing group /walls$' gr-load nowalls.h5 -o out.h5

@@ -114,15 +114,20 @@ with open(sys.argv[1], "r+b") as f:
   fails 2 '^gr-modes: --compress: is for the modes, not with --response' gr-modes --response --omega 0.1 --compress l.h5
 }
 
-@test "older layouts still read: versions 2 and 1 of a state and of a record give the same results" {
+@test "older layouts still read: versions 3, 2 and 1 of a state and of a record give the same results" {
   make_files
-  for v in 2 1; do
+  for v in 3 2 1; do
     gr-probe damage l.h5 l$v.h5 legacy $v
     gr-probe damage r.h5 r$v.h5 legacy $v
-    # they are the old layouts: fixed-length ASCII, no units, no /sweep/omega
-    [ "$(h5dump -a /format_version r$v.h5 | awk '/\(0\)/ { print $2 }')" = $v ]
-    h5dump -H r$v.h5 | grep -q 'STRSIZE [0-9]'
-    ! h5dump -H r$v.h5 | grep -q 'H5T_VARIABLE\|"units"\|_units"\|DATASET "omega"'
+    # they are the old layouts: no law named; from 2 down fixed-length ASCII, no units, no /sweep/omega
+    [ "$(h5dump -a /format_version l$v.h5 | awk '/\(0\)/ { print $2 }')" = $v ]
+    [ "$(h5dump -a /state/format_version r$v.h5 | awk '/\(0\)/ { print $2 }')" = $v ]
+    ! h5dump -H l$v.h5 r$v.h5 | grep -q '"contact_law"'
+    if [ $v -lt 3 ]; then
+      [ "$(h5dump -a /format_version r$v.h5 | awk '/\(0\)/ { print $2 }')" = $v ]
+      h5dump -H r$v.h5 | grep -q 'STRSIZE [0-9]'
+      ! h5dump -H r$v.h5 | grep -q 'H5T_VARIABLE\|"units"\|_units"\|DATASET "omega"'
+    fi
     # a state: gr-load and gr-drive continue from it as from the new one
     gr-load -q -p 0.006 l$v.h5 -o next$v.h5
     gr-load -q -p 0.006 l.h5 -o next.h5

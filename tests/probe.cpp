@@ -52,7 +52,7 @@
 //       /hertz_g or /walls/piston_mass, set to doubles), text PATH STRING, element
 //       DATASET INDEX=NUMBER (one element of a dataset, flattened), legacy
 //       VERSION (a state or record as older tools wrote it, to test that
-//       they still read: 2, texts fixed-length ASCII and neither units nor
+//       they still read: 3, the state's law not named; 2, texts fixed-length ASCII and neither units nor
 //       /sweep/omega; 1, also counts and format_version as doubles and no
 //       frequencies, input_digest or sweep_settings; a modes file to 1)
 #include <gsl/gsl_randist.h>
@@ -147,7 +147,7 @@ int run_for(gr::State s, double dt, double duration, long parallel_min, double s
 }
 
 int energy(gr::State s, long steps, unsigned long seed, double speed, double dt_scale) {
-  s.model.gamma_n = s.model.gamma_s = 0.0;
+  s.model.law = gr::conservative(s.model.law);
   s.model.gravity_x = s.model.gravity_y = 0.0;
   gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, seed);
@@ -159,7 +159,7 @@ int energy(gr::State s, long steps, unsigned long seed, double speed, double dt_
   gsl_rng_free(rng);
   // The tools' rule for the step: resolve an impact at twice the speed.
   const double v = 2 * 3 * speed;
-  s.dt = dt_scale * gr::stable_dt(s, std::pow(5 * 0.5 * v * v / (4 * s.model.hertz_g), 0.4));
+  s.dt = dt_scale * gr::stable_dt(s, std::visit([&](const auto& law) { return law.impact_depth(0.5, v); }, s.model.law));
   gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{});
   const double e0 = run.total_energy();
   const double ke0 = run.kinetic_energy();
@@ -208,9 +208,12 @@ int forces(gr::State s, unsigned long seed, double shift, double speed, const st
   gr::Forces f;
   const gr::ForceConfig config = gr::ForceConfig::of(s);
   gr::ForceField(s, config).compute(s, nl, f);
-  std::printf("# walls left right bottom piston dt g gamma_n gamma_s\n# %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
-              s.walls.left, s.walls.right, s.walls.bottom, s.piston.y, s.dt, s.model.hertz_g, s.model.gamma_n,
-              s.model.gamma_s);
+  std::printf("# walls left right bottom piston dt\n# %.17g %.17g %.17g %.17g %.17g\n# law %s", s.walls.left,
+              s.walls.right, s.walls.bottom, s.piston.y, s.dt, gr::law_name(s.model.law).c_str());
+  std::visit([](const auto& law) {
+    law.parameters(law, [](const char* name, const char*, double v) { std::printf(" %s %.17g", name, v); });
+  }, s.model.law);
+  std::printf("\n");
   // The force of the grains on each wall, so that a test compares those too.
   std::printf("# on_left on_right on_bottom on_top (x, y)\n# %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
               f.on_left.x, f.on_left.y, f.on_right.x, f.on_right.y, f.on_bottom.x, f.on_bottom.y, f.on_top.x,
@@ -416,7 +419,14 @@ void to_legacy(hid_t loc, const std::string& in, int version) {
     const H5T_class_t kind = H5Tget_class(type);
     H5Tclose(type);
     H5Aclose(attr);
-    if (units || (version < 2 && (name == "frequencies" || name == "input_digest" || name == "sweep_settings"))) {
+    if (version >= 3) {  // a state of version 3: its law not named (read as the paper's)
+      if (name == "contact_law") H5Adelete(loc, name.c_str());
+      if (root && name == "format_version" && gr::h5::read_attr_string(loc, "format", in) == gr::state_format) {
+        H5Adelete(loc, name.c_str());
+        gr::h5::write_count(loc, name, version);
+      }
+    } else if (units || name == "contact_law" ||
+               (version < 2 && (name == "frequencies" || name == "input_digest" || name == "sweep_settings"))) {
       H5Adelete(loc, name.c_str());
     } else if (kind == H5T_STRING) {
       const std::string text = gr::h5::read_attr_string(loc, name, in);
@@ -440,7 +450,7 @@ void to_legacy(hid_t loc, const std::string& in, int version) {
     children.push_back(buf);
   }
   for (const std::string& child : children) {
-    if (child == "omega" && H5Aexists(loc, "omega") <= 0) {  // /sweep/omega, new in version 3
+    if (version < 3 && child == "omega" && H5Aexists(loc, "omega") <= 0) {  // /sweep/omega, new in version 3
       H5Ldelete(loc, child.c_str(), H5P_DEFAULT);
       continue;
     }

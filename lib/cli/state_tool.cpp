@@ -26,15 +26,17 @@ std::vector<OptionSpec> model_options() {
 }
 
 Model model_from(const Args& args) {
-  Model m;
-  m.hertz_g = args.real("hertz-g");
-  m.gamma_n = args.real("gamma-n");
-  m.gamma_s = args.real("gamma-s");
+  HertzLaw law;
+  law.g = args.real("hertz-g");
+  law.gamma_n = args.real("gamma-n");
+  law.gamma_s = args.real("gamma-s");
   try {
-    m.tangential = tangential_from_string(args.text("tangential"));
+    law.tangential = tangential_from_string(args.text("tangential"));
   } catch (const std::invalid_argument& e) {
     throw usage_error("--tangential", e.what());
   }
+  Model m;
+  m.law = law;
   return m;
 }
 

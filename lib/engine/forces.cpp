@@ -8,8 +8,7 @@ namespace gr {
 
 ForceConfig ForceConfig::of(const State& s) {
   ForceConfig c;
-  c.law = {s.model.hertz_g, s.model.gamma_n, s.model.gamma_s};
-  c.surface_velocity = s.model.tangential == TangentialVelocity::surface;
+  c.law = s.model.law;
   c.gravity_x = s.model.gravity_x;
   c.gravity_y = s.model.gravity_y;
   return c;
@@ -17,13 +16,13 @@ ForceConfig ForceConfig::of(const State& s) {
 
 ForceConfig ForceConfig::conservative() const {
   ForceConfig c = *this;
-  c.law.gamma_n = 0.0;
-  c.law.gamma_s = 0.0;
+  c.law = gr::conservative(law);
   c.drag = 0.0;
   return c;
 }
 
-ForceField::ForceField(const State& s, const ForceConfig& config) : config_(config), radius_(s.size()) {
+ForceField::ForceField(const State& s, const ForceConfig& config)
+    : config_(config), spins_(std::visit([](const auto& law) { return law.spins(); }, config.law)), radius_(s.size()) {
   for (size_t i = 0; i < s.size(); ++i) radius_[i] = 0.5 * s.diameter[i];
 }
 
@@ -34,19 +33,26 @@ namespace {
 // point-reflected through the contact point, so the pair has |r| = 2d,
 // overlap 2(R - d), reduced mass m/2 and relative velocity twice the slip.
 // Sets delta to that overlap (0 when apart).
-inline ContactForce wall_contact(const ContactLaw& law, bool surface, const State& s, double radius, int i, double d,
-                                 double nx, double ny, double wvx, double wvy, double& delta) {
-  if (d >= radius) {
-    delta = 0.0;
-    return {0.0, 0.0, 0.0, 0.0};
-  }
+inline Contact wall_pair(bool spins, const State& s, double radius, int i, double d, double nx, double ny, double wvx,
+                         double wvy) {
   // A centre on or past the wall only happens in a run already unstable;
   // keep the numbers finite so that the integrator can report it.
   const double r = 2.0 * std::max(d, 1e-9 * radius);
-  delta = 2.0 * (radius - d);
-  const double spin_arm = surface ? 2.0 * radius * s.spin[i] : 0.0;
-  return hertz_contact(law, r * nx, r * ny, r, delta, 0.5 * s.mass[i], 2.0 * (s.vx[i] - wvx), 2.0 * (s.vy[i] - wvy),
-                       spin_arm);
+  const double spin_arm = spins ? 2.0 * radius * s.spin[i] : 0.0;
+  return {r * nx, r * ny, r, 2.0 * (radius - d), 0.5 * s.mass[i], 2.0 * (s.vx[i] - wvx), 2.0 * (s.vy[i] - wvy),
+          spin_arm};
+}
+
+template <class Law>
+inline ContactForce wall_contact(const Law& law, bool spins, const State& s, double radius, int i, double d,
+                                 double nx, double ny, double wvx, double wvy, double& delta) {
+  if (d >= radius) {
+    delta = 0.0;
+    return {0.0, 0.0, 0.0, 0.0, 0.0};
+  }
+  const Contact c = wall_pair(spins, s, radius, i, d, nx, ny, wvx, wvy);
+  delta = c.delta;
+  return law.template evaluate<false>(c, nullptr);
 }
 
 // Each pair's separation, relative velocity and spin arm R_i w_i + R_j w_j
@@ -80,10 +86,12 @@ __attribute__((target_clones("avx2", "default"))) void gather_pairs(
 
 // The contact law over contiguous pair arrays, with no branch and no
 // indirection, so that the compiler vectorises it (restrict parameters: GCC
-// ignores restrict on locals). The two square roots and the division bound
-// the cost, and go two or four at a time. Returns the number of touching pairs.
+// ignores restrict on locals). For the paper's law the two square roots and
+// the division bound the cost, and go two or four at a time. Returns the
+// number of touching pairs.
+template <class Law>
 __attribute__((target_clones("avx2", "default"))) double apply_law(
-    size_t pairs, ContactLaw law, const double* __restrict rx, const double* __restrict ry,
+    size_t pairs, const Law law, const double* __restrict rx, const double* __restrict ry,
     const double* __restrict dvx, const double* __restrict dvy, const double* __restrict arm,
     const double* __restrict reach, const double* __restrict meff, double* __restrict fx, double* __restrict fy,
     double* __restrict ft, double* __restrict overlap) {
@@ -95,7 +103,8 @@ __attribute__((target_clones("avx2", "default"))) double apply_law(
     // A factor, not a select: GCC vectorises this form.
     const double touching = gap > 0.0 ? 1.0 : 0.0;
     const double delta = gap * touching;
-    const ContactForce c = hertz_contact(law, rx[k], ry[k], r, delta, meff[k], dvx[k], dvy[k], arm[k]);
+    const ContactForce c =
+        law.template evaluate<false>(Contact{rx[k], ry[k], r, delta, meff[k], dvx[k], dvy[k], arm[k]}, nullptr);
     fx[k] = c.fx * touching;
     fy[k] = c.fy * touching;
     ft[k] = c.ft * touching;
@@ -154,7 +163,7 @@ void ForceField::prepare(const State& s, const Neighbours& nl, Forces& out) cons
     out.wall[w].fy.resize(near);
     out.wall[w].delta.resize(near);
   }
-  out.hertz_g = config_.law.g;
+  out.law = config_.law;
 }
 
 void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) const {
@@ -167,7 +176,7 @@ void ForceField::compute(const State& s, const Neighbours& nl, Forces& out) cons
 
 void ForceField::surface_speeds(const State& s, Forces& out, size_t first, size_t count) const {
   // Each grain's R w once, not twice per pair (2% of a step at N = 700).
-  const double surface = config_.surface_velocity ? 1.0 : 0.0;
+  const double surface = spins_ ? 1.0 : 0.0;
   for (size_t i = first; i < first + count; ++i) out.surface_speed[i] = surface * radius_[i] * s.spin[i];
 }
 
@@ -177,16 +186,21 @@ long ForceField::pair_forces(const State& s, const Neighbours& nl, Forces& out, 
   // to memory and back.
   constexpr size_t chunk = 256;
   double rx[chunk], ry[chunk], dvx[chunk], dvy[chunk], arm[chunk];
-  long touching = 0;
-  for (size_t a = first; a < first + count; a += chunk) {
-    const size_t m = std::min(chunk, first + count - a);
-    gather_pairs(m, nl.pair_i.data() + a, nl.pair_j.data() + a, s.x.data(), s.y.data(), s.vx.data(), s.vy.data(),
-                 out.surface_speed.data(), rx, ry, dvx, dvy, arm);
-    touching += static_cast<long>(apply_law(m, config_.law, rx, ry, dvx, dvy, arm, nl.pair_reach.data() + a,
-                                            nl.pair_meff.data() + a, out.pair_fx.data() + a, out.pair_fy.data() + a,
-                                            out.pair_ft.data() + a, out.pair_delta.data() + a));
-  }
-  return touching;
+  return std::visit(
+      [&](const auto& law) {
+        long touching = 0;
+        for (size_t a = first; a < first + count; a += chunk) {
+          const size_t m = std::min(chunk, first + count - a);
+          gather_pairs(m, nl.pair_i.data() + a, nl.pair_j.data() + a, s.x.data(), s.y.data(), s.vx.data(),
+                       s.vy.data(), out.surface_speed.data(), rx, ry, dvx, dvy, arm);
+          touching += static_cast<long>(apply_law(m, law, rx, ry, dvx, dvy, arm, nl.pair_reach.data() + a,
+                                                  nl.pair_meff.data() + a, out.pair_fx.data() + a,
+                                                  out.pair_fy.data() + a, out.pair_ft.data() + a,
+                                                  out.pair_delta.data() + a));
+        }
+        return touching;
+      },
+      config_.law);
 }
 
 void ForceField::grain_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const {
@@ -197,25 +211,29 @@ void ForceField::grain_forces(const State& s, const Neighbours& nl, Forces& out,
             s.vx.data() + first, s.vy.data() + first, config_.gravity_x, config_.gravity_y, config_.drag,
             out.fx.data() + first, out.fy.data() + first, out.torque.data() + first);
   const int lo = static_cast<int>(first), hi = static_cast<int>(first + count);
-  for (int w = 0; w < 4; ++w) {
-    const std::vector<int>& near = nl.near(w);
-    const bool top = w == top_wall;
-    WallContacts& c = out.wall[w];
-    // The lists ascend: this block's grains are one range of each.
-    for (size_t k = std::lower_bound(near.begin(), near.end(), lo) - near.begin(); k < near.size() && near[k] < hi;
-         ++k) {
-      const int i = near[k];
-      const double radius = radius_[i];
-      const ContactForce f = wall_contact(config_.law, config_.surface_velocity, s, radius, i, wall_distance(s, w, i),
-                                          wall_normal(w)[0], wall_normal(w)[1], top ? s.piston.vx : 0.0,
-                                          top ? s.piston.vy : 0.0, c.delta[k]);
-      out.fx[i] += f.fx;
-      out.fy[i] += f.fy;
-      out.torque[i] -= radius * f.ft;
-      c.fx[k] = f.fx;
-      c.fy[k] = f.fy;
-    }
-  }
+  std::visit(
+      [&](const auto& law) {
+        for (int w = 0; w < 4; ++w) {
+          const std::vector<int>& near = nl.near(w);
+          const bool top = w == top_wall;
+          WallContacts& c = out.wall[w];
+          // The lists ascend: this block's grains are one range of each.
+          for (size_t k = std::lower_bound(near.begin(), near.end(), lo) - near.begin();
+               k < near.size() && near[k] < hi; ++k) {
+            const int i = near[k];
+            const double radius = radius_[i];
+            const ContactForce f = wall_contact(law, spins_, s, radius, i, wall_distance(s, w, i), wall_normal(w)[0],
+                                                wall_normal(w)[1], top ? s.piston.vx : 0.0, top ? s.piston.vy : 0.0,
+                                                c.delta[k]);
+            out.fx[i] += f.fx;
+            out.fy[i] += f.fy;
+            out.torque[i] -= radius * f.ft;
+            c.fx[k] = f.fx;
+            c.fy[k] = f.fy;
+          }
+        }
+      },
+      config_.law);
 }
 
 void ForceField::finish(Forces& out, long contacts) const {
@@ -241,25 +259,39 @@ double Forces::max_overlap() const {
 
 double Forces::mean_contact_force() const {
   double sum = 0.0;
-  for (double d : pair_delta) sum += hertz_force(hertz_g, d);
+  std::visit([&](const auto& l) {
+    for (double d : pair_delta) sum += l.normal_force(d);
+  }, law);
   return contacts ? sum / static_cast<double>(contacts) : 0.0;
 }
 
 double ForceField::elastic_energy(const State& s, const Neighbours& nl) const {
-  const double g = config_.law.g;
+  // The law's energy at rest: velocities do not enter it.
+  const ContactLaw at_rest = gr::conservative(config_.law);
   double e = 0.0;
-  for (size_t k = 0; k < nl.pair_i.size(); ++k) {
-    const int i = nl.pair_i[k], j = nl.pair_j[k];
-    const double rx = s.x[i] - s.x[j], ry = s.y[i] - s.y[j];
-    const double r = std::sqrt(rx * rx + ry * ry);
-    if (r < nl.pair_reach[k]) e += hertz_energy(g, nl.pair_reach[k] - r);
-  }
-  // Moving a grain by dd changes its image overlap by 2 dd: half the pair energy.
-  for (int w = 0; w < 4; ++w)
-    for (int i : nl.near(w)) {
-      const double d = wall_distance(s, w, i);
-      if (d < radius_[i]) e += 0.5 * hertz_energy(g, 2.0 * (radius_[i] - d));
-    }
+  std::visit(
+      [&](const auto& law) {
+        for (size_t k = 0; k < nl.pair_i.size(); ++k) {
+          const int i = nl.pair_i[k], j = nl.pair_j[k];
+          const double rx = s.x[i] - s.x[j], ry = s.y[i] - s.y[j];
+          const double r = std::sqrt(rx * rx + ry * ry);
+          if (r < nl.pair_reach[k])
+            e += law.template evaluate<false>(Contact{rx, ry, r, nl.pair_reach[k] - r, nl.pair_meff[k], 0.0, 0.0, 0.0},
+                                              nullptr)
+                     .energy;
+        }
+        // Moving a grain by dd changes its image overlap by 2 dd: half the pair energy.
+        for (int w = 0; w < 4; ++w)
+          for (int i : nl.near(w)) {
+            const double d = wall_distance(s, w, i);
+            if (d < radius_[i])
+              e += 0.5 * law.template evaluate<false>(
+                                wall_pair(false, s, radius_[i], i, d, wall_normal(w)[0], wall_normal(w)[1], 0.0, 0.0),
+                                nullptr)
+                             .energy;
+          }
+      },
+      at_rest);
   return e;
 }
 

@@ -11,8 +11,7 @@
 namespace gr {
 
 struct ForceConfig {
-  ContactLaw law{10.0, 0.1, 0.1};
-  bool surface_velocity = true;
+  ContactLaw law;
   double gravity_x = 0.0, gravity_y = 0.0;
   double drag = 0.0;       // background drag rate: force -drag * m * v (preparation only)
   bool left_wall = true;   // false while the packing is poured (doc/design.md 2, step 1)
@@ -71,11 +70,11 @@ struct Forces {
   std::vector<double> pair_fx, pair_fy, pair_ft, pair_delta;
   WallContacts wall[4];  // indexed by Wall
   std::vector<double> surface_speed;  // R w of each grain: scratch of the evaluation
-  double hertz_g = 0.0;
+  ContactLaw law;  // of the evaluation
 
   // Summaries the dynamics does not need, computed when asked.
   double max_overlap() const;  // of a pair or grain-image pair
-  double mean_contact_force() const;  // mean g delta^1.5 over grain-grain contacts
+  double mean_contact_force() const;  // mean elastic normal force (g delta^1.5) over grain-grain contacts
 };
 
 class ForceField {
@@ -105,6 +104,7 @@ class ForceField {
 
  private:
   ForceConfig config_;
+  bool spins_;  // whether the law's tangential velocity includes the spins
   std::vector<double> radius_;
 };
 

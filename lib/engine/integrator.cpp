@@ -261,7 +261,7 @@ double contact_period(const State& s, double min_overlap) {
   // The floor keeps the step finite for a state with no contact at all.
   const double delta = std::max({f.max_overlap(), min_overlap, 1e-6});
   const double m_small = *std::min_element(s.mass.begin(), s.mass.end());
-  const double stiffness = hertz_stiffness(s.model.hertz_g, delta);
+  const double stiffness = std::visit([&](const auto& law) { return law.step_stiffness(delta); }, s.model.law);
   return 2.0 * M_PI * std::sqrt(0.5 * m_small / stiffness);
 }
 

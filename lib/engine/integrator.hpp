@@ -95,9 +95,10 @@ class Integrator {
   double piston_fx_ = 0.0, piston_fy_ = 0.0;
 };
 
-// The period T of the stiffest contact: two small grains joined by the Hertz
-// tangent stiffness 1.5 g delta^(1/2), delta the largest of the current
-// overlaps and min_overlap.
+// The period T of the stiffest contact: two small grains joined by the
+// law's stiffness for the time step (the paper's: the Hertz tangent
+// stiffness 1.5 g delta^(1/2)), delta the largest of the current overlaps
+// and min_overlap.
 double contact_period(const State& s, double min_overlap);
 
 // The step of the preparation (pour, FIRE, loading): T/40, which conserves

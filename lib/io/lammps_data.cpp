@@ -17,18 +17,7 @@ namespace {
 // being a readable input.
 constexpr size_t max_types = 64;
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-// LAMMPS' granular hertz law for a contact of radii (or, for a flat wall,
-// the image grain's) given as stiffness and damping: "hertz k eta ...".
-std::string hertz_law(double k, double eta, double tangential_ratio) {
-  return "hertz " + number(k) + " " + number(eta) + " damping mass_velocity tangential linear_nohistory " +
-         number(tangential_ratio) + " 1e10";
-}
+std::string number(double v) { return lammps_number(v); }
 
 const char* const walls_title = "walls left right bottom piston:";
 
@@ -50,12 +39,8 @@ std::string lammps_data(const State& s, const std::string& source) {
   if (sizes.size() > max_types)
     throw data_error(source, std::to_string(sizes.size()) + " grain sizes: LAMMPS needs an atom type for each, and " +
                                  "this writer takes at most " + std::to_string(max_types));
-  if (s.model.tangential != TangentialVelocity::surface)
-    throw data_error(source, "LAMMPS' tangential damping sees the surface velocity; this state's model uses the "
-                             "centre velocity (--tangential centre)");
-  if (s.model.gamma_n == 0 && s.model.gamma_s != 0)
-    throw data_error(source, "LAMMPS' tangential damping is a multiple of the normal one, which this state's "
-                             "model sets to 0 (gamma_n = 0, gamma_s > 0)");
+  const std::string refused = std::visit([](const auto& law) { return law.lammps_refusal(); }, s.model.law);
+  if (!refused.empty()) throw data_error(source, refused);
   const double margin = sizes.back();
   std::string out = "gr-tools state, " + std::string(walls_title) + " " + number(s.walls.left) + " " +
                     number(s.walls.right) + " " + number(s.walls.bottom) + " " + number(s.piston.y) + "\n\n";
@@ -77,17 +62,17 @@ std::string lammps_data(const State& s, const std::string& source) {
 std::string lammps_input(const State& s, const std::string& data_path) {
   std::vector<double> sizes;
   size_types(s.diameter, sizes);
-  const double g = s.model.hertz_g, gn = s.model.gamma_n;
-  const double ratio = gn > 0 ? s.model.gamma_s / gn : 0.0;
-  std::string out =
-      "# gr-tools' contact model in LAMMPS (gr-export(1)): Hertz F = g delta^1.5 is LAMMPS' hertz with\n"
-      "# k_n = g / sqrt(R_eff) per pair of sizes; our damping -gamma_n m_eff |r_ij| v_n is mass_velocity with\n"
-      "# eta = gamma_n (R_i + R_j), exact at contact and off by delta / (R_i + R_j) when overlapping; the\n"
-      "# tangential damping is linear_nohistory with x_gamma_t = gamma_s / gamma_n and no Coulomb limit\n"
-      "# (mu = 1e10). A wall is our image grain: k_n = 2^1.5 g / sqrt(R_i), eta = 2 gamma_n R_i. The piston\n"
-      "# is a wall at rest at its position (LAMMPS' walls carry no mass or load). LAMMPS' fix nve/sphere\n"
-      "# evaluates the damping with the half-step velocity, ours with the predicted one (gr-drive(1), TIME\n"
-      "# STEP): the forces agree, trajectories differ at order dt.\n"
+  // The law's coefficients for a pair of radii ri, rj (wall: ri alone, its image pair).
+  auto pair_law = [&](double ri, double rj) {
+    return std::visit([&](const auto& law) { return law.lammps(ri * rj / (ri + rj), 1.0, ri + rj); }, s.model.law);
+  };
+  auto wall_law = [&](double r) {
+    return std::visit([&](const auto& law) { return law.lammps(r, 2.0, 2 * r); }, s.model.law);
+  };
+  std::string out = std::visit([](const auto& law) { return law.lammps_comment(); }, s.model.law) +
+      "# The piston is a wall at rest at its position (LAMMPS' walls carry no mass or load). LAMMPS' fix\n"
+      "# nve/sphere evaluates the damping with the half-step velocity, ours with the predicted one\n"
+      "# (gr-drive(1), TIME STEP): the forces agree, trajectories differ at order dt.\n"
       "units lj\ndimension 2\natom_style sphere\nboundary f f p\ncomm_modify vel yes\n";
   out += "read_data " + data_path + "\n";
   for (size_t a = 0; a < sizes.size(); ++a) {
@@ -98,8 +83,7 @@ std::string lammps_input(const State& s, const std::string& data_path) {
   for (size_t a = 0; a < sizes.size(); ++a)
     for (size_t b = a; b < sizes.size(); ++b) {
       const double ri = 0.5 * sizes[a], rj = 0.5 * sizes[b];
-      out += "pair_coeff " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " +
-             hertz_law(g / std::sqrt(ri * rj / (ri + rj)), gn * (ri + rj), ratio) + "\n";
+      out += "pair_coeff " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " + pair_law(ri, rj) + "\n";
     }
   out += "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes\ntimestep " + number(s.dt) + "\n";
   out += "fix integrate all nve/sphere disc\nfix plane all enforce2d\n";
@@ -108,7 +92,7 @@ std::string lammps_input(const State& s, const std::string& data_path) {
   for (size_t a = 0; a < sizes.size(); ++a) {
     const std::string t = std::to_string(a + 1);
     const double r = 0.5 * sizes[a];
-    const std::string law = hertz_law(std::pow(2.0, 1.5) * g / std::sqrt(r), 2 * gn * r, ratio);
+    const std::string law = wall_law(r);
     out += "fix sides" + t + " size" + t + " wall/gran granular " + law + " xplane " + number(s.walls.left) + " " +
            number(s.walls.right) + "\n";
     out += "fix floor" + t + " size" + t + " wall/gran granular " + law + " yplane " + number(s.walls.bottom) + " NULL\n";

@@ -1,6 +1,7 @@
 #include "io/state_io.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "base/error.hpp"
 #include "io/h5file.hpp"
@@ -8,16 +9,52 @@
 
 namespace gr {
 
+namespace {
+
+// The contact law (version 4 on): its name, contact_law, and its parameters
+// as root attributes, each with its unit (model/contact_law.hpp); the
+// tangential velocity, which every law has, as text.
+void write_law(hid_t loc, const ContactLaw& law) {
+  h5::write_attr(loc, "contact_law", law_name(law));
+  std::visit(
+      [&](const auto& l) {
+        l.parameters(l, [&](const char* name, const char* unit, double value) { h5::write_attr(loc, name, value, unit); });
+        h5::write_attr(loc, "tangential_velocity", to_string(l.tangential));
+      },
+      law);
+}
+
+// Versions 1 to 3 hold the paper's law alone, without its name.
+ContactLaw read_law(hid_t loc, int version, const std::string& source) {
+  ContactLaw law;
+  if (version >= 4) {
+    try {
+      law = law_named(h5::read_attr_string(loc, "contact_law", source));
+    } catch (const std::invalid_argument& e) {
+      throw data_error(source, e.what());
+    }
+  }
+  std::visit(
+      [&](auto& l) {
+        l.parameters(l, [&](const char* name, const char*, double& value) { value = h5::read_attr_double(loc, name, source); });
+        try {
+          l.tangential = tangential_from_string(h5::read_attr_string(loc, "tangential_velocity", source));
+        } catch (const std::invalid_argument& e) {
+          throw data_error(source, e.what());
+        }
+      },
+      law);
+  return law;
+}
+
+}  // namespace
+
 void write_state(hid_t loc, const State& s, h5::Compression compression) {
   const size_t n = s.size();
   h5::write_attr(loc, "format", std::string(state_format));
   h5::write_count(loc, "format_version", state_format_version);
-  // F = g delta^(3/2); the damping multiplies r_ij . v_ij, r_ij not a unit vector.
-  h5::write_attr(loc, "hertz_g", s.model.hertz_g, "f0/a0^(3/2)");
-  h5::write_attr(loc, "gamma_n", s.model.gamma_n, "1/(a0.t0)");
-  h5::write_attr(loc, "gamma_s", s.model.gamma_s, "1/(a0.t0)");
+  write_law(loc, s.model.law);
   h5::write_attr(loc, "gravity", std::vector<double>{s.model.gravity_x, s.model.gravity_y}, "a0/t0^2");
-  h5::write_attr(loc, "tangential_velocity", to_string(s.model.tangential));
   h5::write_attr(loc, "time", s.time, "t0");
   h5::write_attr(loc, "dt", s.dt, "t0");
   h5::write_lines(loc, "history", s.history);
@@ -46,19 +83,12 @@ void write_state(hid_t loc, const State& s, h5::Compression compression) {
 }
 
 State read_state(hid_t loc, const std::string& source) {
-  h5::check_layout(loc, state_format, 1, state_format_version, source);
+  const int version = h5::check_layout(loc, state_format, 1, state_format_version, source);
   State s;
-  s.model.hertz_g = h5::read_attr_double(loc, "hertz_g", source);
-  s.model.gamma_n = h5::read_attr_double(loc, "gamma_n", source);
-  s.model.gamma_s = h5::read_attr_double(loc, "gamma_s", source);
+  s.model.law = read_law(loc, version, source);
   auto gravity = h5::read_attr_doubles(loc, "gravity", 2, source);
   s.model.gravity_x = gravity[0];
   s.model.gravity_y = gravity[1];
-  try {
-    s.model.tangential = tangential_from_string(h5::read_attr_string(loc, "tangential_velocity", source));
-  } catch (const std::invalid_argument& e) {
-    throw data_error(source, e.what());
-  }
   s.time = h5::read_attr_double(loc, "time", source);
   s.dt = h5::read_attr_double(loc, "dt", source);
   s.history = h5::read_lines(loc, "history", source);

@@ -1,7 +1,7 @@
-// The state file (man/gr-state.5): layout "gr-state", version 3 (versions 1,
-// without checksums, and 2, with fixed-length ASCII text and no units, are
-// read too). A drive record (gr-record) holds a state
-// at /state, which is read in its place.
+// The state file (man/gr-state.5): layout "gr-state", version 4 (versions 1,
+// without checksums, 2, with fixed-length ASCII text and no units, and 3,
+// without the law's name, are read too, as the paper's law). A drive record
+// (gr-record) holds a state at /state, which is read in its place.
 #pragma once
 #include <hdf5.h>
 
@@ -13,7 +13,7 @@
 namespace gr {
 
 inline constexpr const char* state_format = "gr-state";
-inline constexpr int state_format_version = 3;
+inline constexpr int state_format_version = 4;
 // More grains than any state may hold (10^8: 7 GB of grain data).
 inline constexpr size_t max_grains = 100000000;
 

@@ -36,34 +36,10 @@ void add_to(Eigen::VectorXd& v, const Functional& a, double coefficient) {
   for (int p = 0; p < a.n; ++p) v[a.index[p]] += coefficient * a.value[p];
 }
 
-}  // namespace
-
-Linearised linearise(const State& s, bool shear) {
-  const size_t n = s.size();
-  Linearised L;
-  L.grains = n;
-  L.shear = shear;
-  L.piston_y = static_cast<int>(3 * n);
-  L.piston_x = shear ? static_cast<int>(3 * n + 1) : -1;
-  L.drive = shear ? L.piston_x : L.piston_y;
-  L.component = shear ? 0 : 1;
-  const Eigen::Index size = static_cast<Eigen::Index>(3 * n) + (shear ? 2 : 1);
-  L.mass.resize(size);
-  for (size_t i = 0; i < n; ++i) {
-    L.mass[3 * i] = L.mass[3 * i + 1] = s.mass[i];
-    L.mass[3 * i + 2] = s.inertia[i];
-  }
-  L.mass[L.piston_y] = s.piston.mass;
-  if (shear) L.mass[L.piston_x] = s.piston.mass;
-  for (WallResponse* w : {&L.top, &L.bottom}) {
-    w->k = Eigen::VectorXd::Zero(size);
-    w->c = Eigen::VectorXd::Zero(size);
-  }
-
-  const ContactLaw law{s.model.hertz_g, s.model.gamma_n, s.model.gamma_s};
-  const double spins = s.model.tangential == TangentialVelocity::surface ? 1.0 : 0.0;
+template <class Law>
+void add_contacts(const State& s, const Law& law, Linearised& L, Triplets& k, Triplets& c) {
+  const double spins = law.spins() ? 1.0 : 0.0;
   auto gx = [](size_t i) { return static_cast<int>(3 * i); };
-  Triplets k, c;
   Neighbours nl(0.0);
   nl.build(s, true);
 
@@ -85,10 +61,12 @@ Linearised linearise(const State& s, bool shear) {
     surface = slide;
     surface.add(gx(i) + 2, -spins * 0.5 * s.diameter[i]);
     surface.add(gx(j) + 2, -spins * 0.5 * s.diameter[j]);
-    add_outer(k, normal, hertz_stiffness(law.g, delta));
-    add_outer(k, slide, -hertz_force(law.g, delta) / r);
-    add_outer(c, normal, normal_damping(law, meff, r));
-    add_outer(c, surface, tangential_damping(law, meff, r));
+    const LinearContact f = law.linear(Contact{rx, ry, r, delta, meff, 0.0, 0.0, 0.0}, nullptr);
+    add_outer(k, normal, f.kn);
+    add_outer(k, slide, -f.fn / r);
+    if (f.kt != 0.0) add_outer(k, surface, f.kt);
+    add_outer(c, normal, f.cn);
+    add_outer(c, surface, f.ct);
   }
 
   // A wall: the image grain gives a pair with r = 2d along the wall's normal
@@ -114,9 +92,11 @@ Linearised linearise(const State& s, bool shear) {
         surface.add(L.piston_y, -ty);
         surface.add(L.piston_x, -tx);
       }
-      const double kn = 2.0 * hertz_stiffness(law.g, delta);
-      const double cn = 2.0 * normal_damping(law, meff, r), ct = 2.0 * tangential_damping(law, meff, r);
+      const LinearContact f = law.linear(Contact{r * nw[0], r * nw[1], r, delta, meff, 0.0, 0.0, 0.0}, nullptr);
+      const double kn = 2.0 * f.kn, kt = 2.0 * f.kt;
+      const double cn = 2.0 * f.cn, ct = 2.0 * f.ct;
       add_outer(k, normal, kn);
+      if (kt != 0.0) add_outer(k, surface, kt);
       add_outer(c, normal, cn);
       add_outer(c, surface, ct);
       // The force on the wall is minus that on the grain:
@@ -124,11 +104,40 @@ Linearised linearise(const State& s, bool shear) {
       if (measured) {
         const int a = L.component;
         add_to(measured->k, normal, kn * nw[a]);
+        if (kt != 0.0) add_to(measured->k, surface, kt * (a == 0 ? tx : ty));
         add_to(measured->c, normal, cn * nw[a]);
         add_to(measured->c, surface, ct * (a == 0 ? tx : ty));
       }
     }
   }
+}
+
+}  // namespace
+
+Linearised linearise(const State& s, bool shear) {
+  const size_t n = s.size();
+  Linearised L;
+  L.grains = n;
+  L.shear = shear;
+  L.piston_y = static_cast<int>(3 * n);
+  L.piston_x = shear ? static_cast<int>(3 * n + 1) : -1;
+  L.drive = shear ? L.piston_x : L.piston_y;
+  L.component = shear ? 0 : 1;
+  const Eigen::Index size = static_cast<Eigen::Index>(3 * n) + (shear ? 2 : 1);
+  L.mass.resize(size);
+  for (size_t i = 0; i < n; ++i) {
+    L.mass[3 * i] = L.mass[3 * i + 1] = s.mass[i];
+    L.mass[3 * i + 2] = s.inertia[i];
+  }
+  L.mass[L.piston_y] = s.piston.mass;
+  if (shear) L.mass[L.piston_x] = s.piston.mass;
+  for (WallResponse* w : {&L.top, &L.bottom}) {
+    w->k = Eigen::VectorXd::Zero(size);
+    w->c = Eigen::VectorXd::Zero(size);
+  }
+
+  Triplets k, c;
+  std::visit([&](const auto& law) { add_contacts(s, law, L, k, c); }, s.model.law);
   L.stiffness.resize(size, size);
   L.damping.resize(size, size);
   L.stiffness.setFromTriplets(k.begin(), k.end());

@@ -1,16 +1,6 @@
 #include "model/state.hpp"
 
-#include <stdexcept>
-
 namespace gr {
-
-std::string to_string(TangentialVelocity t) { return t == TangentialVelocity::surface ? "surface" : "centre"; }
-
-TangentialVelocity tangential_from_string(const std::string& s) {
-  if (s == "surface") return TangentialVelocity::surface;
-  if (s == "centre" || s == "center") return TangentialVelocity::centre;
-  throw std::invalid_argument("tangential velocity must be 'surface' or 'centre', got '" + s + "'");
-}
 
 void State::add_grain(double px, double py, double d) {
   x.push_back(px);

@@ -4,23 +4,14 @@
 #include <string>
 #include <vector>
 
+#include "model/contact_law.hpp"
+
 namespace gr {
 
-// How the tangential damping sees the relative velocity (doc/design.md 1).
-enum class TangentialVelocity {
-  surface,  // of the two surfaces at the contact point, spins included (default)
-  centre,   // of the two centres, the paper's literal reading
-};
-std::string to_string(TangentialVelocity t);
-TangentialVelocity tangential_from_string(const std::string& s);  // throws std::invalid_argument
-
 struct Model {
-  double hertz_g = 10.0;
-  double gamma_n = 0.1;
-  double gamma_s = 0.1;
+  ContactLaw law;  // the paper's unless chosen otherwise
   double gravity_x = 0.0;  // acceleration; the force on grain i is m_i * gravity
   double gravity_y = 0.0;
-  TangentialVelocity tangential = TangentialVelocity::surface;
 };
 
 struct Walls {

@@ -71,9 +71,7 @@ struct Digest {
 
 void check_state(const State& s, const std::string& source) {
   const Model& m = s.model;
-  require(std::isfinite(m.hertz_g) && m.hertz_g > 0, source, "hertz_g is " + message_number(m.hertz_g) + ": it must be positive");
-  require(std::isfinite(m.gamma_n) && m.gamma_n >= 0, source, "gamma_n is " + message_number(m.gamma_n) + ": it must not be negative");
-  require(std::isfinite(m.gamma_s) && m.gamma_s >= 0, source, "gamma_s is " + message_number(m.gamma_s) + ": it must not be negative");
+  check_law(m.law, source);
   require(std::isfinite(m.gravity_x) && std::isfinite(m.gravity_y), source, "gravity is not finite");
   require(std::isfinite(s.time), source, "time is not finite");
   require(std::isfinite(s.dt) && s.dt >= 0, source, "dt is " + message_number(s.dt) + ": it must be finite, not negative");
@@ -106,11 +104,19 @@ std::string state_digest(const State& s) {
   Digest d;
   for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.angle, &s.spin, &s.diameter, &s.mass, &s.inertia}) d.add(*v);
   for (double v : {s.walls.left, s.walls.right, s.walls.bottom, s.piston.y, s.piston.x, s.piston.vy, s.piston.vx,
-                   s.piston.mass, s.piston.static_load, s.model.hertz_g, s.model.gamma_n, s.model.gamma_s,
-                   s.model.gravity_x, s.model.gravity_y, s.time, s.dt})
+                   s.piston.mass, s.piston.static_load})
     d.add(v);
-  const double tangential = s.model.tangential == TangentialVelocity::surface ? 0.0 : 1.0;
-  d.add(tangential);
+  // The law's parameters where the paper's three stood, so that a state of
+  // the paper's law keeps the digest it had before laws were named.
+  std::visit([&](const auto& law) { law.parameters(law, [&](const char*, const char*, double v) { d.add(v); }); },
+             s.model.law);
+  for (double v : {s.model.gravity_x, s.model.gravity_y, s.time, s.dt}) d.add(v);
+  const bool spins = std::visit([](const auto& law) { return law.spins(); }, s.model.law);
+  d.add(spins ? 0.0 : 1.0);
+  if (s.model.law.index() != 0) {
+    const std::string name = law_name(s.model.law);
+    d.add(name.data(), name.size());
+  }
   return d.hex();
 }
 

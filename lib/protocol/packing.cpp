@@ -92,9 +92,9 @@ State pour(const PackSettings& ps, Progress& progress) {
   const double gas_width = std::ceil(static_cast<double>(n) / static_cast<double>(rows)) * spacing;
 
   // The step resolves a head-on impact of two small grains at twice the
-  // terminal speed (doc/design.md 5: delta_max = (5 m v^2 / 4k)^(2/5)).
+  // terminal speed: the law's impact depth (doc/design.md 5).
   const double v = 2 * std::max(pour_terminal_speed, ps.gas_speed);
-  const double impact = std::pow(5 * 0.5 * v * v / (4 * s.model.hertz_g), 0.4);
+  const double impact = std::visit([&](const auto& law) { return law.impact_depth(0.5, v); }, s.model.law);
   s.dt = stable_dt(s, impact);
 
   const double drag = ps.gravity / pour_terminal_speed;

@@ -1,0 +1,58 @@
+#include "model/contact_law.hpp"
+
+#include <stdexcept>
+
+namespace gr {
+
+namespace {
+
+// Calls f with a default-constructed law of each registered type, in order.
+template <size_t k = 0, class F> void each_law(F&& f) {
+  if constexpr (k < std::variant_size_v<ContactLaw>) {
+    f(std::variant_alternative_t<k, ContactLaw>{});
+    each_law<k + 1>(f);
+  }
+}
+
+}  // namespace
+
+std::string law_name(const ContactLaw& law) {
+  return std::visit([](const auto& l) { return std::string(l.name); }, law);
+}
+
+std::vector<std::string> law_names() {
+  std::vector<std::string> names;
+  each_law([&](const auto& l) { names.push_back(l.name); });
+  return names;
+}
+
+ContactLaw law_named(const std::string& name) {
+  ContactLaw found;
+  bool known = false;
+  each_law([&](const auto& l) {
+    if (!known && name == l.name) {
+      found = l;
+      known = true;
+    }
+  });
+  if (!known) {
+    std::string list;
+    for (const std::string& n : law_names()) list += (list.empty() ? "'" : ", '") + n + "'";
+    throw std::invalid_argument("contact law '" + name + "' is none of the laws the tools know (" + list + ")");
+  }
+  return found;
+}
+
+int history_width(const ContactLaw& law) {
+  return std::visit([](const auto& l) { return static_cast<int>(l.history); }, law);
+}
+
+void check_law(const ContactLaw& law, const std::string& source) {
+  std::visit([&](const auto& l) { l.check(source); }, law);
+}
+
+ContactLaw conservative(const ContactLaw& law) {
+  return std::visit([](const auto& l) { return ContactLaw(l.conservative()); }, law);
+}
+
+}  // namespace gr
