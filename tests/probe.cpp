@@ -450,6 +450,11 @@ void to_legacy(hid_t loc, const std::string& in, int version) {
     children.push_back(buf);
   }
   for (const std::string& child : children) {
+    if (version < 4 && child == "contacts" && root &&
+        gr::h5::read_attr_string(loc, "format", in) == gr::state_format) {  // a state's contact history, new in version 4
+      H5Ldelete(loc, child.c_str(), H5P_DEFAULT);
+      continue;
+    }
     if (version < 3 && child == "omega" && H5Aexists(loc, "omega") <= 0) {  // /sweep/omega, new in version 3
       H5Ldelete(loc, child.c_str(), H5P_DEFAULT);
       continue;

@@ -71,20 +71,45 @@ struct Forces {
   WallContacts wall[4];  // indexed by Wall
   std::vector<double> surface_speed;  // R w of each grain: scratch of the evaluation
   ContactLaw law;  // of the evaluation
+  // A one-off evaluation's copy of the state's contact history, in the
+  // order of its neighbour lists: read, never advanced.
+  ContactHistory history;
 
   // Summaries the dynamics does not need, computed when asked.
   double max_overlap() const;  // of a pair or grain-image pair
   double mean_contact_force() const;  // mean elastic normal force (g delta^1.5) over grain-grain contacts
 };
 
+// How the grains moved since the contact history last advanced: grain i by
+// scale (ux[i], uy[i]) and turned by scale turn[i] (the integrator's
+// half-step velocities and its step; FIRE's displacements and 1), the
+// piston by (piston_x, piston_y).
+struct Motion {
+  const double *ux, *uy, *turn;
+  double scale;
+  double piston_x, piston_y;
+};
+
+// A step's evaluation: the motion that advances the history, and the
+// history itself (the state's, in the order of the neighbour lists:
+// Neighbours::align), which the evaluation advances.
+struct Advance {
+  Motion motion;
+  ContactHistory* history;
+};
+
 class ForceField {
  public:
   ForceField(const State& s, const ForceConfig& config);
   // One whole evaluation, on the calling thread: the relaxations and the
-  // one-off evaluations. (Threads for FIRE's force pass alone lost: gr-load
+  // one-off evaluations, which read the state's contact history and never
+  // advance it. (Threads for FIRE's force pass alone lost: gr-load
   // --increments 1 --ftol 3e-2 of 10^4 grains took 7.7 s on two threads, 7.3 s
   // on one, and 39 s each for two such loads side by side.)
   void compute(const State& s, const Neighbours& nl, Forces& out) const;
+  // The same as a step of a minimiser: the contact history advanced by the
+  // motion (s.contacts aligned with nl), once.
+  void compute(State& s, const Neighbours& nl, Forces& out, const Motion& motion) const;
 
   // The same evaluation in stages, for a caller that runs them on threads of
   // its own (Integrator::step): prepare (after every neighbour rebuild);
@@ -92,12 +117,17 @@ class ForceField {
   // blocks of pairs (each returns its number of touching pairs); when all are
   // done, grain_forces over blocks of grains; when all are done, finish. Each
   // element is computed from its inputs alone, in a fixed order, so the
-  // blocks change no number.
+  // blocks change no number. With advance (a step), the history advances;
+  // without (nullptr), out.history is read.
   void prepare(const State& s, const Neighbours& nl, Forces& out) const;
   void surface_speeds(const State& s, Forces& out, size_t first, size_t count) const;
-  long pair_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const;
-  void grain_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count) const;
+  long pair_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count,
+                   const Advance* advance = nullptr) const;
+  void grain_forces(const State& s, const Neighbours& nl, Forces& out, size_t first, size_t count,
+                    const Advance* advance = nullptr) const;
   void finish(Forces& out, long contacts) const;
+  // Whether the law keeps a contact history (which steps must advance).
+  bool keeps_history() const { return history_ > 0; }
   // Elastic energy of the contacts (not needed by the dynamics, so apart).
   double elastic_energy(const State& s, const Neighbours& nl) const;
   const ForceConfig& config() const { return config_; }
@@ -105,6 +135,7 @@ class ForceField {
  private:
   ForceConfig config_;
   bool spins_;  // whether the law's tangential velocity includes the spins
+  int history_;  // numbers the law keeps per contact
   std::vector<double> radius_;
 };
 

@@ -25,6 +25,10 @@ Integrator::Integrator(State& s, const ForceConfig& config, const PistonLoad& lo
   half_vy_.resize(s_.size());
   half_spin_.resize(s_.size());
   nl_.build(s_, config.left_wall);
+  if (field_.keeps_history()) {
+    fit_history(s_.contacts, config.law);
+    nl_.align(s_.contacts);
+  }
   evaluate();
 }
 
@@ -119,6 +123,7 @@ void Integrator::advance_block(size_t lo, size_t count, StepTotals& totals, doub
 #pragma omp single
     try {
       nl_.build(s_, left_wall);
+      if (field_.keeps_history()) nl_.align(s_.contacts);
       field_.prepare(s_, nl_, forces_);
     } catch (...) {
       totals.failure = std::current_exception();
@@ -128,13 +133,19 @@ void Integrator::advance_block(size_t lo, size_t count, StepTotals& totals, doub
   // The pairs whose first grain is in this block: their forces are summed
   // mostly by this thread, from its own cache.
   const size_t first_pair = nl_.first_pair[lo], pairs = nl_.first_pair[lo + count] - first_pair;
-  const long touching = field_.pair_forces(s_, nl_, forces_, first_pair, pairs);
+  // A law with history advances it here, once a step, by the step's motion:
+  // the half-step velocities that drifted the grains (and the piston).
+  const Advance step{{half_vx_.data(), half_vy_.data(), half_spin_.data(), dt, freedom_.x ? dt * half_piston_vx_ : 0.0,
+                      freedom_.y ? dt * half_piston_vy_ : 0.0},
+                     &s_.contacts};
+  const Advance* advance = field_.keeps_history() ? &step : nullptr;
+  const long touching = field_.pair_forces(s_, nl_, forces_, first_pair, pairs, advance);
 #pragma omp atomic
   totals.contacts += touching;
   work_done();
 #pragma omp barrier
   work_starts();
-  field_.grain_forces(s_, nl_, forces_, lo, count);
+  field_.grain_forces(s_, nl_, forces_, lo, count, advance);
   kick(count, h, forces_.fx.data() + lo, forces_.fy.data() + lo, forces_.torque.data() + lo, inv_mass_.data() + lo,
        inv_inertia_.data() + lo, half_vx_.data() + lo, half_vy_.data() + lo, half_spin_.data() + lo,
        s_.vx.data() + lo, s_.vy.data() + lo, s_.spin.data() + lo);

@@ -23,13 +23,35 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
   std::fill(s.vy.begin(), s.vy.end(), 0.0);
   std::fill(s.spin.begin(), s.spin.end(), 0.0);
   s.piston.vx = s.piston.vy = 0.0;
+  // A law with a contact history (a tangential spring) makes tangential
+  // forces and torques: then the grains turn as well, each with (R w, tau /
+  // R) beside (v, F), and the history advances at every iteration by the
+  // grains' motion since the one before (FIRE has no line search: each
+  // iteration is a step). Without, no grain turns and nothing is kept.
+  const bool turning = field.keeps_history();
+  std::vector<double> ux, uy, turn, radius;
+  if (turning) {
+    fit_history(s.contacts, c.law);
+    ux.assign(n, 0.0);
+    uy.assign(n, 0.0);
+    turn.assign(n, 0.0);
+    for (double d : s.diameter) radius.push_back(0.5 * d);
+  }
 
   double dt = s.dt, alpha = alpha_start;
   int positive = 0;
   RelaxResult result;
   for (long it = 0; it < settings.max_iterations; ++it) {
-    nl.update(s, c.left_wall);
-    field.compute(s, nl, f);
+    const bool rebuilt = nl.update(s, c.left_wall);
+    if (turning) {
+      if (rebuilt) nl.align(s.contacts);
+      field.compute(s, nl, f, Motion{ux.data(), uy.data(), turn.data(), 1.0, 0.0, 0.0});
+      std::fill(ux.begin(), ux.end(), 0.0);
+      std::fill(uy.begin(), uy.end(), 0.0);
+      std::fill(turn.begin(), turn.end(), 0.0);
+    } else {
+      field.compute(s, nl, f);
+    }
     const double fp = piston_free ? f.on_top.y - load : 0.0;
 
     double max2 = 0.0, power = fp * s.piston.vy, f2 = fp * fp;
@@ -39,6 +61,13 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
       power += f.fx[i] * s.vx[i] + f.fy[i] * s.vy[i];
       f2 += g2;
     }
+    if (turning)
+      for (size_t i = 0; i < n; ++i) {
+        const double q = f.torque[i] / radius[i];
+        max2 = std::max(max2, q * q);
+        power += f.torque[i] * s.spin[i];
+        f2 += q * q;
+      }
     result.iterations = it;
     result.max_residual = std::sqrt(max2);
     result.piston_residual = std::fabs(fp);
@@ -61,6 +90,13 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
       dt *= f_dec;
       alpha = alpha_start;
       for (size_t i = 0; i < n; ++i) {
+        if (turning) {
+          ux[i] -= 0.5 * dt * s.vx[i];
+          uy[i] -= 0.5 * dt * s.vy[i];
+          turn[i] -= 0.5 * dt * s.spin[i];
+          s.angle[i] -= 0.5 * dt * s.spin[i];
+          s.spin[i] = 0.0;
+        }
         s.x[i] -= 0.5 * dt * s.vx[i];
         s.y[i] -= 0.5 * dt * s.vy[i];
         s.vx[i] = s.vy[i] = 0.0;
@@ -74,9 +110,13 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
       s.vx[i] += dt * f.fx[i] / s.mass[i];
       s.vy[i] += dt * f.fy[i] / s.mass[i];
     }
+    if (turning)
+      for (size_t i = 0; i < n; ++i) s.spin[i] += dt * f.torque[i] / s.inertia[i];
     if (piston_free) s.piston.vy += dt * fp / s.piston.mass;
     double vnorm2 = s.piston.vy * s.piston.vy;
     for (size_t i = 0; i < n; ++i) vnorm2 += s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i];
+    if (turning)
+      for (size_t i = 0; i < n; ++i) vnorm2 += radius[i] * s.spin[i] * radius[i] * s.spin[i];
     const double mix = f2 > 0 ? alpha * std::sqrt(vnorm2 / f2) : 0.0;
     for (size_t i = 0; i < n; ++i) {
       s.vx[i] = (1 - alpha) * s.vx[i] + mix * f.fx[i];
@@ -84,6 +124,15 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
       s.x[i] += dt * s.vx[i];
       s.y[i] += dt * s.vy[i];
     }
+    if (turning)
+      for (size_t i = 0; i < n; ++i) {
+        // R w' = (1 - alpha) R w + mix tau / R
+        s.spin[i] = (1 - alpha) * s.spin[i] + mix * f.torque[i] / (radius[i] * radius[i]);
+        s.angle[i] += dt * s.spin[i];
+        ux[i] += dt * s.vx[i];
+        uy[i] += dt * s.vy[i];
+        turn[i] += dt * s.spin[i];
+      }
     if (piston_free) {
       s.piston.vy = (1 - alpha) * s.piston.vy + mix * fp;
       s.piston.y += dt * s.piston.vy;
@@ -91,6 +140,7 @@ RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_
   }
   std::fill(s.vx.begin(), s.vx.end(), 0.0);
   std::fill(s.vy.begin(), s.vy.end(), 0.0);
+  std::fill(s.spin.begin(), s.spin.end(), 0.0);
   s.piston.vy = 0.0;
   return result;
 }

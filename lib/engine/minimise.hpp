@@ -11,7 +11,8 @@
 namespace gr {
 
 struct RelaxSettings {
-  // At rest when every grain's net force is below ftol times the mean
+  // At rest when every grain's net force (and, under a law with tangential
+  // forces, its torque over its radius) is below ftol times the mean
   // grain-grain contact force, and the piston's below ftol times the load.
   double ftol = 1e-4;
   long max_iterations = 2000000;
@@ -36,7 +37,9 @@ struct RelaxResult {
 
 // Relaxes s in place with the forces of config (its damping is ignored);
 // load is the total downward force on the piston, which moves only when
-// piston_free. Velocities and spins are zero on return.
+// piston_free. Velocities and spins are zero on return. A law with a
+// contact history turns the grains too, and its history advances once an
+// iteration.
 RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_free, const RelaxSettings& settings);
 
 }  // namespace gr

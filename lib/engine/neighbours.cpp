@@ -167,4 +167,39 @@ void Neighbours::build(const State& s, bool left_wall) {
   }
 }
 
+void Neighbours::align(ContactHistory& h) const {
+  const size_t width = static_cast<size_t>(h.width);
+  const size_t n = first_pair.empty() ? 0 : first_pair.size() - 1;
+  // h's pairs by their first grain (a counting sort), so that each listed
+  // pair looks among the few of its own first grain.
+  std::vector<int> start(n + 1, 0), entries(h.pair_i.size());
+  for (int i : h.pair_i) ++start[static_cast<size_t>(i) + 1];
+  for (size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (size_t e = 0; e < h.pair_i.size(); ++e) entries[static_cast<size_t>(fill[h.pair_i[e]]++)] = static_cast<int>(e);
+  std::vector<double> values(pair_i.size() * width, 0.0);
+  for (size_t k = 0; k < pair_i.size(); ++k)
+    for (int a = start[pair_i[k]]; a < start[pair_i[k] + 1]; ++a) {
+      const size_t e = static_cast<size_t>(entries[static_cast<size_t>(a)]);
+      if (h.pair_j[e] != pair_j[k]) continue;
+      std::copy_n(h.pair.begin() + static_cast<long>(e * width), width, values.begin() + static_cast<long>(k * width));
+      break;
+    }
+  h.pair_i = pair_i;
+  h.pair_j = pair_j;
+  h.pair.swap(values);
+  std::vector<int> at(n, -1);  // a grain's entry in h's list of one wall
+  for (int w = 0; w < 4; ++w) {
+    for (size_t e = 0; e < h.wall_grain[w].size(); ++e) at[static_cast<size_t>(h.wall_grain[w][e])] = static_cast<int>(e);
+    const std::vector<int>& listed = near(w);
+    std::vector<double> v(listed.size() * width, 0.0);
+    for (size_t k = 0; k < listed.size(); ++k)
+      if (at[listed[k]] >= 0)
+        std::copy_n(h.wall[w].begin() + at[listed[k]] * static_cast<long>(width), width, v.begin() + static_cast<long>(k * width));
+    for (int g : h.wall_grain[w]) at[static_cast<size_t>(g)] = -1;
+    h.wall_grain[w] = listed;
+    h.wall[w].swap(v);
+  }
+}
+
 }  // namespace gr

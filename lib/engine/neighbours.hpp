@@ -5,6 +5,7 @@
 #pragma once
 #include <vector>
 
+#include "model/contact_history.hpp"
 #include "model/state.hpp"
 
 namespace gr {
@@ -22,6 +23,12 @@ class Neighbours {
   bool stale(const State& s, bool left_wall, double max_displacement2) const;
   void build(const State& s, bool left_wall);
   long builds() const { return builds_; }
+  // Puts a contact history in the order of these lists: an entry for each
+  // listed pair and wall grain, its numbers found by its key (0 for a
+  // contact h does not hold), the entries of contacts not listed dropped
+  // (none touching: a list holds every pair that can touch until the next
+  // rebuild). After every build of a list whose law keeps a history.
+  void align(ContactHistory& h) const;
 
   // The listed pairs, i < j, ordered by i (pairs first_pair[i] ..
   // first_pair[i+1] - 1 have grain i first), with their constants: contact

@@ -295,6 +295,11 @@ void write_longs(hid_t loc, const std::string& name, const long* data, size_t ro
   write_array(loc, name, H5T_STD_I64LE, H5T_NATIVE_LONG, data, rows, 0, "", Compression::none);
 }
 
+void write_longs(hid_t loc, const std::string& name, const long* data, size_t rows, size_t cols,
+                 const std::string& units, Compression compression) {
+  write_array(loc, name, H5T_STD_I64LE, H5T_NATIVE_LONG, data, rows, cols, units, compression);
+}
+
 void write_pairs(hid_t loc, const std::string& name, const std::vector<double>& a, const std::vector<double>& b,
                  const std::string& units, Compression compression) {
   std::vector<double> out(2 * a.size());
@@ -340,8 +345,10 @@ size_t length(hid_t loc, const std::string& name, const std::string& source) {
   return static_cast<size_t>(dims[0]);
 }
 
-std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t rows, size_t cols,
-                                 const std::string& source) {
+namespace {
+template <class T>
+std::vector<T> read_array(hid_t loc, const std::string& name, size_t rows, size_t cols, const std::string& source,
+                          hid_t memory_type) {
   std::vector<hsize_t> dims;
   H5Id set = open_dataset(loc, name, source, dims);
   bool shape_ok = cols == 0 ? (dims.size() == 1 && dims[0] == rows)
@@ -349,10 +356,20 @@ std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t rows
   if (!shape_ok)
     throw data_error(source, object_name(loc, name) + " should be " + std::to_string(rows) +
                                  (cols ? " x " + std::to_string(cols) : std::string(" long")));
-  std::vector<double> out(rows * (cols ? cols : 1));
-  if (!out.empty() && H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+  std::vector<T> out(rows * (cols ? cols : 1));
+  if (!out.empty() && H5Dread(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
     throw data_error(source, "cannot read " + object_name(loc, name) + ": damaged (checksum) or truncated file");
   return out;
+}
+}  // namespace
+
+std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t rows, size_t cols,
+                                 const std::string& source) {
+  return read_array<double>(loc, name, rows, cols, source, H5T_NATIVE_DOUBLE);
+}
+
+std::vector<long> read_longs(hid_t loc, const std::string& name, size_t rows, size_t cols, const std::string& source) {
+  return read_array<long>(loc, name, rows, cols, source, H5T_NATIVE_LONG);
 }
 
 void write_attr(hid_t loc, const std::string& name, double value) { write_attr(loc, name, std::vector<double>{value}); }

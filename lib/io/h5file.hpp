@@ -81,6 +81,10 @@ void write_doubles(hid_t loc, const std::string& name, const double* data, size_
 void write_doubles(hid_t loc, const std::string& name, const double* data, size_t rows, size_t cols);
 // A 1-D dataset of 64-bit integers (indices, for readers that want integers).
 void write_longs(hid_t loc, const std::string& name, const long* data, size_t rows);
+// rows x cols of them (cols == 0: 1-D) with a "units" attribute, and back.
+void write_longs(hid_t loc, const std::string& name, const long* data, size_t rows, size_t cols,
+                 const std::string& units, Compression compression = Compression::none);
+std::vector<long> read_longs(hid_t loc, const std::string& name, size_t rows, size_t cols, const std::string& source);
 // Reads a dataset, which must be 1-D of length rows (cols == 0) or rows x cols.
 std::vector<double> read_doubles(hid_t loc, const std::string& name, size_t rows, size_t cols,
                                  const std::string& source);

@@ -41,6 +41,13 @@ std::string lammps_data(const State& s, const std::string& source) {
                                  "this writer takes at most " + std::to_string(max_types));
   const std::string refused = std::visit([](const auto& law) { return law.lammps_refusal(); }, s.model.law);
   if (!refused.empty()) throw data_error(source, refused);
+  const ContactHistory kept = s.contacts.kept();
+  size_t remembered = kept.pair_i.size();
+  for (const auto& w : kept.wall_grain) remembered += w.size();
+  if (remembered > 0)
+    throw data_error(source, "LAMMPS' data file holds no contact history, and this state's law remembers " +
+                                 std::to_string(remembered) + " contacts (their tangential springs stretched): "
+                                 "LAMMPS would start them unstretched");
   const double margin = sizes.back();
   std::string out = "gr-tools state, " + std::string(walls_title) + " " + number(s.walls.left) + " " +
                     number(s.walls.right) + " " + number(s.walls.bottom) + " " + number(s.piston.y) + "\n\n";

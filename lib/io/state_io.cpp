@@ -47,6 +47,69 @@ ContactLaw read_law(hid_t loc, int version, const std::string& source) {
   return law;
 }
 
+// The contact history of a law that keeps one (version 4 on), in /contacts:
+// pairs (i, j) and walls (wall, grain) as integers, their numbers beside
+// them; only the entries that are not all 0.
+void write_contacts(hid_t loc, const State& s, h5::Compression compression) {
+  const int width = history_width(s.model.law);
+  if (width == 0) return;
+  ContactHistory h = s.contacts;
+  fit_history(h, s.model.law);
+  h = h.kept();
+  const std::string units = std::visit(
+      [](const auto& l) {
+        if constexpr (std::decay_t<decltype(l)>::history > 0) return std::string(l.history_units);
+        else return std::string();
+      },
+      s.model.law);
+  std::vector<long> pairs, walls;
+  std::vector<double> wall_values;
+  for (size_t e = 0; e < h.pair_i.size(); ++e) pairs.insert(pairs.end(), {h.pair_i[e], h.pair_j[e]});
+  for (int w = 0; w < 4; ++w) {
+    for (int g : h.wall_grain[w]) walls.insert(walls.end(), {w, g});
+    wall_values.insert(wall_values.end(), h.wall[w].begin(), h.wall[w].end());
+  }
+  H5Id group = h5::create_group(loc, "contacts");
+  const size_t w = static_cast<size_t>(width);
+  h5::write_longs(group.get(), "pairs", pairs.data(), h.pair_i.size(), 2, "1", compression);
+  h5::write_doubles(group.get(), "pair_history", h.pair.data(), h.pair_i.size(), w, units, compression);
+  h5::write_longs(group.get(), "walls", walls.data(), walls.size() / 2, 2, "1", compression);
+  h5::write_doubles(group.get(), "wall_history", wall_values.data(), walls.size() / 2, w, units, compression);
+}
+
+// Checked by check_state, with the rest of the state.
+ContactHistory read_contacts(hid_t loc, int version, const ContactLaw& law, const std::string& source) {
+  ContactHistory h;
+  fit_history(h, law);
+  if (version < 4 || h.width == 0) return h;
+  H5Id group = h5::open_group(loc, "contacts", source);
+  const hid_t g = group.get();
+  const size_t w = static_cast<size_t>(h.width);
+  const size_t pairs = h5::length(g, "pairs", source), walls = h5::length(g, "walls", source);
+  if (pairs > 4 * max_grains || walls > 4 * max_grains)
+    throw data_error(source, "/contacts holds more contacts than a state may");
+  const std::vector<long> p = h5::read_longs(g, "pairs", pairs, 2, source);
+  h.pair = h5::read_doubles(g, "pair_history", pairs, w, source);
+  const std::vector<long> k = h5::read_longs(g, "walls", walls, 2, source);
+  const std::vector<double> values = h5::read_doubles(g, "wall_history", walls, w, source);
+  auto index = [&](long v) {
+    require(v >= 0 && v <= static_cast<long>(max_grains), source, "/contacts names grain " + std::to_string(v));
+    return static_cast<int>(v);
+  };
+  for (size_t e = 0; e < pairs; ++e) {
+    h.pair_i.push_back(index(p[2 * e]));
+    h.pair_j.push_back(index(p[2 * e + 1]));
+  }
+  for (size_t e = 0; e < walls; ++e) {
+    const long wall = k[2 * e];
+    require(wall >= 0 && wall < 4, source, "/contacts/walls names wall " + std::to_string(wall) + ", not 0 to 3");
+    h.wall_grain[wall].push_back(index(k[2 * e + 1]));
+    h.wall[wall].insert(h.wall[wall].end(), values.begin() + static_cast<long>(e * w),
+                        values.begin() + static_cast<long>((e + 1) * w));
+  }
+  return h;
+}
+
 }  // namespace
 
 void write_state(hid_t loc, const State& s, h5::Compression compression) {
@@ -80,6 +143,7 @@ void write_state(hid_t loc, const State& s, h5::Compression compression) {
   h5::write_attr(w, "piston_vx", s.piston.vx, "a0/t0");
   h5::write_attr(w, "piston_mass", s.piston.mass, "m0");
   h5::write_attr(w, "static_load", s.piston.static_load, "f0");
+  write_contacts(loc, s, compression);
 }
 
 State read_state(hid_t loc, const std::string& source) {
@@ -117,6 +181,7 @@ State read_state(hid_t loc, const std::string& source) {
   s.piston.vx = h5::read_attr_double(w, "piston_vx", source);
   s.piston.mass = h5::read_attr_double(w, "piston_mass", source);
   s.piston.static_load = h5::read_attr_double(w, "static_load", source);
+  s.contacts = read_contacts(loc, version, s.model.law, source);
   check_state(s, source);
   return s;
 }

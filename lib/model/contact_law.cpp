@@ -47,6 +47,13 @@ int history_width(const ContactLaw& law) {
   return std::visit([](const auto& l) { return static_cast<int>(l.history); }, law);
 }
 
+void fit_history(ContactHistory& h, const ContactLaw& law) {
+  const int width = history_width(law);
+  if (h.width == width) return;
+  h = ContactHistory();
+  h.width = width;
+}
+
 void check_law(const ContactLaw& law, const std::string& source) {
   std::visit([&](const auto& l) { l.check(source); }, law);
 }

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "model/contact_history.hpp"
 #include "model/hertz_law.hpp"
 
 namespace gr {
@@ -25,6 +26,10 @@ std::vector<std::string> law_names();
 
 // Numbers a law keeps per contact between steps (model/contact_history.hpp), 0 for none.
 int history_width(const ContactLaw& law);
+
+// Makes h a history of law: as it is if it is one (its width the law's),
+// else empty with the law's width (another law's history means nothing).
+void fit_history(ContactHistory& h, const ContactLaw& law);
 
 // Throws data_error naming source unless the law's parameters make one.
 void check_law(const ContactLaw& law, const std::string& source);

@@ -30,11 +30,19 @@ void HertzLaw::check(const std::string& source) const {
 // LAMMPS' hertz is F = k_n sqrt(R_eff delta_L) delta_L; ours g (s delta_L)^(3/2),
 // s = overlap_scale. Its mass_velocity damping is -eta m_eff v_n, ours
 // -gamma_n m_eff |r_ij| v_n, equal at contact for eta = gamma_n |r_ij|.
+double HertzLaw::lammps_stiffness(double reff, double overlap_scale) const {
+  return std::pow(overlap_scale, 1.5) * g / std::sqrt(reff);
+}
+
+std::string HertzLaw::lammps_normal(double reff, double overlap_scale, double length) const {
+  return "hertz " + lammps_number(lammps_stiffness(reff, overlap_scale)) + " " + lammps_number(gamma_n * length) +
+         " damping mass_velocity";
+}
+
+// No Coulomb limit: mu = 1e10.
 std::string HertzLaw::lammps(double reff, double overlap_scale, double length) const {
-  const double k = std::pow(overlap_scale, 1.5) * g / std::sqrt(reff);
-  const double ratio = gamma_n > 0 ? gamma_s / gamma_n : 0.0;
-  return "hertz " + lammps_number(k) + " " + lammps_number(gamma_n * length) +
-         " damping mass_velocity tangential linear_nohistory " + lammps_number(ratio) + " 1e10";
+  return lammps_normal(reff, overlap_scale, length) + " tangential linear_nohistory " +
+         lammps_number(lammps_damping_ratio()) + " 1e10";
 }
 
 std::string HertzLaw::lammps_refusal() const {

@@ -98,14 +98,25 @@ struct HertzLaw {
   // step may change it (never in a diagnostic evaluation).
   template <bool advance>
   ContactForce evaluate(const Contact& c, double* /*history*/) const {
+    const Resolved q = resolve(c);
+    return q.force(-tangential_damping(c.meff, c.r) * q.vt, normal_energy(c.delta));
+  }
+
+  // What a law built on this one starts from: the contact's normal n_hat,
+  // its tangential relative speed at the contact point, and the normal
+  // force, elastic and with its damping; and the force on grain i of
+  // normal component fn and tangential ft.
+  struct Resolved {
+    double nx, ny, vt, fel, fn;
+    ContactForce force(double ft, double energy) const { return {fn * nx - ft * ny, fn * ny + ft * nx, ft, fel, energy}; }
+  };
+  Resolved resolve(const Contact& c) const {
     const double inv_r = 1.0 / c.r;
     const double nx = c.rx * inv_r, ny = c.ry * inv_r;
     const double vn = nx * c.vx + ny * c.vy;
     const double vt = nx * c.vy - ny * c.vx - c.spin_arm;
     const double fel = normal_force(c.delta);
-    const double fn = fel - normal_damping(c.meff, c.r) * vn;
-    const double ft = -tangential_damping(c.meff, c.r) * vt;
-    return {fn * nx - ft * ny, fn * ny + ft * nx, ft, fel, normal_energy(c.delta)};
+    return {nx, ny, vt, fel, fel - normal_damping(c.meff, c.r) * vn};
   }
 
   LinearContact linear(const Contact& c, const double* /*history*/) const {
@@ -118,6 +129,11 @@ struct HertzLaw {
   // for a wall: our image pair overlaps twice the grain's penetration), and
   // whose damping length |r_ij| at contact is length: gr-export(1).
   std::string lammps(double reff, double overlap_scale, double length) const;
+  // Its parts that other laws share: LAMMPS' k_n for such a contact, the
+  // words of the normal force and damping, and LAMMPS' x_gamma_t.
+  double lammps_stiffness(double reff, double overlap_scale) const;
+  std::string lammps_normal(double reff, double overlap_scale, double length) const;
+  double lammps_damping_ratio() const { return gamma_n > 0 ? gamma_s / gamma_n : 0.0; }
   // Why LAMMPS cannot reproduce the law, or "".
   std::string lammps_refusal() const;
   // Comment lines for the LAMMPS input: how its coefficients are ours.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "model/contact_history.hpp"
 #include "model/contact_law.hpp"
 
 namespace gr {
@@ -29,6 +30,7 @@ struct State {
   Walls walls;
   Piston piston;
   Model model;
+  ContactHistory contacts;  // what the law keeps of each contact; empty for the paper's law
   double time = 0.0;
   double dt = 0.0;
   std::vector<std::string> history;  // one line per tool invocation, oldest first

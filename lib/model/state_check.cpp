@@ -47,6 +47,43 @@ void no_coincident_grains(const State& s, const std::string& source) {
   }
 }
 
+// The contact history: the law's width, every key a grain of the state
+// (pairs i < j), none twice, every number finite.
+void check_contacts(const State& s, const std::string& source) {
+  const ContactHistory& h = s.contacts;
+  const size_t n = s.size();
+  const int width = history_width(s.model.law);
+  if (h.empty() && h.pair.empty()) return;
+  require(h.width == width, source, "the contact history holds " + std::to_string(h.width) +
+                                        " numbers a contact, the law " + std::to_string(width));
+  const size_t w = static_cast<size_t>(width);
+  require(h.pair_j.size() == h.pair_i.size() && h.pair.size() == w * h.pair_i.size(), source,
+          "the contact history's pairs and their numbers differ in length");
+  std::vector<std::pair<int, int>> keys;
+  for (size_t e = 0; e < h.pair_i.size(); ++e) {
+    const int i = h.pair_i[e], j = h.pair_j[e];
+    require(i >= 0 && i < j && static_cast<size_t>(j) < n, source,
+            "/contacts/pairs holds (" + std::to_string(i) + ", " + std::to_string(j) + "): not two grains i < j of " +
+                std::to_string(n));
+    keys.emplace_back(i, j);
+  }
+  std::sort(keys.begin(), keys.end());
+  require(std::adjacent_find(keys.begin(), keys.end()) == keys.end(), source, "/contacts/pairs holds a pair twice");
+  for (int wall = 0; wall < 4; ++wall) {
+    std::vector<int> grains = h.wall_grain[wall];
+    require(h.wall[wall].size() == w * grains.size(), source,
+            "the contact history's wall grains and their numbers differ in length");
+    for (int g : grains)
+      require(g >= 0 && static_cast<size_t>(g) < n, source,
+              "/contacts/walls names grain " + std::to_string(g) + " of " + std::to_string(n));
+    std::sort(grains.begin(), grains.end());
+    require(std::adjacent_find(grains.begin(), grains.end()) == grains.end(), source,
+            "/contacts/walls holds a grain twice at one wall");
+    for (double v : h.wall[wall]) require(std::isfinite(v), source, "/contacts/wall_history holds a number not finite");
+  }
+  for (double v : h.pair) require(std::isfinite(v), source, "/contacts/pair_history holds a number not finite");
+}
+
 // FNV-1a over bytes: short, fixed, the same on every machine.
 struct Digest {
   uint64_t h = 1469598103934665603ull;
@@ -98,6 +135,7 @@ void check_state(const State& s, const std::string& source) {
          "grain " + std::to_string(i) + " lies outside the box");
   }
   no_coincident_grains(s, source);
+  check_contacts(s, source);
 }
 
 std::string state_digest(const State& s) {
@@ -116,6 +154,20 @@ std::string state_digest(const State& s) {
   if (s.model.law.index() != 0) {
     const std::string name = law_name(s.model.law);
     d.add(name.data(), name.size());
+  }
+  if (history_width(s.model.law) > 0) {
+    ContactHistory h = s.contacts;
+    fit_history(h, s.model.law);
+    h = h.kept();
+    for (size_t e = 0; e < h.pair_i.size(); ++e) {
+      d.add(static_cast<double>(h.pair_i[e]));
+      d.add(static_cast<double>(h.pair_j[e]));
+    }
+    d.add(h.pair);
+    for (int w = 0; w < 4; ++w) {
+      for (int g : h.wall_grain[w]) d.add(static_cast<double>(g));
+      d.add(h.wall[w]);
+    }
   }
   return d.hex();
 }
