@@ -8,16 +8,6 @@ load helpers
 small_state() { gr-pack -q -n 40 --seed 3 | gr-load -q -p 0.005 > s.h5; }
 short_sweep() { gr-drive -q --omega 0.2,0.3 --cycles 4 --transient 1 s.h5 -o "${1:-r.h5}"; }
 
-# same_record A B: every dataset and attribute equal, bit for bit, but the histories.
-same_record() {
-  local status=0
-  h5diff -v "$1" "$2" > diff.txt || status=$?
-  [ $status -le 1 ] || { echo "h5diff failed" >&2; return 1; }
-  awk '/^(attribute|dataset): </ { what = $0 } /differences found/ && $1 > 0 && what !~ /<history of/ { print what ": " $0; bad = 1 }
-       END { exit bad }' diff.txt
-  grep -q '^dataset: </sweep/0000/top_force>' diff.txt
-}
-
 @test "outputs: a failing run leaves an existing good output as it was" {
   small_state
   short_sweep r.h5

@@ -78,3 +78,14 @@ only_files() {
   want=$(printf '%s\n' "$@" | sort | tr '\n' ' ')
   [ "$have" = "$want" ] || { echo "files here: $have; expected: $want" >&2; return 1; }
 }
+
+# same_record A B: every dataset and attribute equal, bit for bit, but the
+# histories (h5diff's listing in diff.txt).
+same_record() {
+  local status=0
+  h5diff -v "$1" "$2" > diff.txt || status=$?
+  [ $status -le 1 ] || { echo "h5diff failed" >&2; return 1; }
+  awk '/^(attribute|dataset): </ { what = $0 } /differences found/ && $1 > 0 && what !~ /<history of/ { print what ": " $0; bad = 1 }
+       END { exit bad }' diff.txt
+  grep -q '^dataset: </sweep/0000/top_force>' diff.txt
+}

@@ -1,11 +1,14 @@
 # Our forces against LAMMPS' on the same grains (tests/exchange.bats, bench/engine):
-#   awk -f tests/lammps-forces.awk OURS DUMP
-# OURS from gr-probe forces, DUMP a LAMMPS dump of id fx fy tqz sorted by id.
+#   awk [-v torque=COLUMN] -f tests/lammps-forces.awk OURS DUMP
+# OURS from gr-probe forces (or stepped), DUMP a LAMMPS dump of id fx fy tqz
+# sorted by id; the torque is OURS' column 11 (12: gr-probe stepped's torque
+# at LAMMPS' contact point).
 # Prints: grains, mean |F|, largest |dF| / mean |F| (a grain's own |F| can be ~0
 # by balance), largest |dF| / |F| over grains with |F| > mean / 10, and largest
 # |d torque| / mean |torque|.
+BEGIN { if (!torque) torque = 11 }
 FNR == 1 { file++ }
-file == 1 && !/^#/ { fx[$1 + 1] = $9; fy[$1 + 1] = $10; tq[$1 + 1] = $11; n++ }
+file == 1 && !/^#/ { fx[$1 + 1] = $9; fy[$1 + 1] = $10; tq[$1 + 1] = $torque; n++ }
 file == 2 && FNR > 9 { dx[$1] = $2 - fx[$1]; dy[$1] = $3 - fy[$1]; dt[$1] = $4 - tq[$1]; seen++ }
 END {
   if (seen != n) { print "the dump holds " seen " grains, ours " n > "/dev/stderr"; exit 1 }

@@ -58,6 +58,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -73,6 +74,8 @@
 #include "base/error.hpp"
 #include "analysis/fit.hpp"
 #include "io/h5file.hpp"
+#include "engine/diagnostics.hpp"
+#include "engine/frame.hpp"
 #include "engine/integrator.hpp"
 #include "linear/linearise.hpp"
 #include "io/record.hpp"
@@ -222,6 +225,33 @@ int forces(gr::State s, unsigned long seed, double shift, double speed, const st
   for (size_t i = 0; i < s.size(); ++i)
     std::printf("%zu\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", i, s.x[i], s.y[i],
                 s.vx[i], s.vy[i], s.spin[i], s.diameter[i], s.mass[i], f.fx[i], f.fy[i], f.torque[i]);
+  return 0;
+}
+
+// The same state run STEPS steps twice from the same start (Gaussian
+// velocities of scale SPEED): once alone, once with every one-off
+// evaluation the tools make between the steps (a frame with its own force
+// evaluation, the energy, the step size, the linearisation, a summary).
+// Prints "identical" when the two end bit for bit alike, contact history
+// included, else the largest difference of a position.
+int untouched(gr::State s, long steps, double speed) {
+  perturb(s, 2, 0.0, speed);
+  gr::State a = s, b = s;
+  gr::Integrator plain(a, gr::ForceConfig::of(a), gr::PistonLoad{}, gr::PistonFreedom{});
+  plain.run(steps);
+  gr::Integrator looked_at(b, gr::ForceConfig::of(b), gr::PistonLoad{}, gr::PistonFreedom{});
+  double sink = 0.0;
+  for (long k = 0; k < steps; ++k) {
+    looked_at.step();
+    sink += gr::frame_of(b).force[0] + looked_at.total_energy() + gr::contact_period(b, 0.0);
+    if (k % 50 == 0) sink += gr::linearise(b, false).stiffness.sum() + gr::summarise(b).mean_contact_force;
+  }
+  double worst = 0.0;
+  for (size_t i = 0; i < s.size(); ++i) worst = std::max({worst, std::fabs(a.x[i] - b.x[i]), std::fabs(a.y[i] - b.y[i])});
+  const bool same = worst == 0.0 && a.vx == b.vx && a.spin == b.spin && a.contacts.kept().pair == b.contacts.kept().pair &&
+                    a.contacts.kept().wall[gr::bottom_wall] == b.contacts.kept().wall[gr::bottom_wall];
+  size_t kept = a.contacts.kept().pair_i.size();
+  std::printf("%s\t%.3g\t%zu\t%d\n", same ? "identical" : "different", worst, kept, std::isfinite(sink) ? 1 : 0);
   return 0;
 }
 
@@ -527,13 +557,34 @@ struct Generalised {
   double top = 0.0, bottom = 0.0;
 };
 
-Generalised generalised(const gr::State& s, const gr::Linearised& L, bool damped) {
+// Coordinate `moved` of s was moved by shift from where the state's contact
+// history holds: under a law with history the evaluation advances a copy
+// of it by that motion, as a step would (a one-off evaluation never does).
+Generalised generalised(const gr::State& s, const gr::Linearised& L, bool damped, int moved, double shift) {
   gr::ForceConfig config = gr::ForceConfig::of(s);
   if (!damped) config = config.conservative();
   gr::Neighbours nl(0.0);
   nl.build(s, true);
   gr::Forces f;
-  gr::ForceField(s, config).compute(s, nl, f);
+  const gr::ForceField field(s, config);
+  if (field.keeps_history() && moved >= 0) {
+    gr::State step = s;
+    gr::fit_history(step.contacts, config.law);
+    nl.align(step.contacts);
+    std::vector<double> u(3 * s.size(), 0.0);
+    double piston_x = 0.0;
+    if (moved == L.piston_x) piston_x = shift;
+    else if (moved < static_cast<int>(3 * s.size())) u[static_cast<size_t>(moved)] = shift;
+    std::vector<double> ux(s.size()), uy(s.size()), turn(s.size());
+    for (size_t i = 0; i < s.size(); ++i) {
+      ux[i] = u[3 * i];
+      uy[i] = u[3 * i + 1];
+      turn[i] = u[3 * i + 2];
+    }
+    field.compute(step, nl, f, gr::Motion{ux.data(), uy.data(), turn.data(), 1.0, piston_x, 0.0});
+  } else {
+    field.compute(s, nl, f);
+  }
   Generalised g;
   g.q.assign(static_cast<size_t>(L.size()), 0.0);
   for (size_t i = 0; i < s.size(); ++i) {
@@ -571,9 +622,9 @@ int jacobian(gr::State s, const std::string& mode) {
       double& x = coordinate(s, L, a, velocity);
       const double x0 = x;
       x = x0 + h;
-      const Generalised plus = generalised(s, L, velocity);
+      const Generalised plus = generalised(s, L, velocity, velocity ? -1 : a, h);
       x = x0 - h;
-      const Generalised minus = generalised(s, L, velocity);
+      const Generalised minus = generalised(s, L, velocity, velocity ? -1 : a, -h);
       x = x0;
       const Eigen::MatrixXd& M = velocity ? C : K;
       double& d = velocity ? dc : dk;
@@ -643,6 +694,8 @@ int main(int argc, char** argv) {
       return forces(gr::load_state(argv[2]), std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]),
                     std::atof(argv[5]), argc == 7 ? argv[6] : "");
     if (what == "jacobian" && argc == 4) return jacobian(gr::load_state(argv[2]), argv[3]);
+    if (what == "untouched" && argc == 5)
+      return untouched(gr::load_state(argv[2]), std::atol(argv[3]), std::atof(argv[4]));
     std::cerr << "usage: see the comment at the top of tests/probe.cpp\n";
     return 2;
   } catch (const gr::Error& e) {

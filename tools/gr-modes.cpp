@@ -170,10 +170,11 @@ void report(const gr::ToolSpec& tool, const gr::State& s, const gr::Linearised& 
                    static_cast<long>(m->omega2.size()), z.zero, z.unstable, m->decoupled);
     } else {
       const long piston = L.shear ? 1 : 0;
-      std::fprintf(stderr, "; %ld modes: %ld zero (%zu angles, %ld rattler translations, %ld piston x, %ld more), "
+      const long angles = gr::free_angles(L);
+      std::fprintf(stderr, "; %ld modes: %ld zero (%ld angles, %ld rattler translations, %ld piston x, %ld more), "
                    "%ld unstable",
-                   static_cast<long>(m->omega2.size()), z.zero, s.size(), loose, piston,
-                   z.zero - static_cast<long>(s.size()) - loose - piston, z.unstable);
+                   static_cast<long>(m->omega2.size()), z.zero, angles, loose, piston, z.zero - angles - loose - piston,
+                   z.unstable);
     }
   }
   std::fprintf(stderr, "\n");

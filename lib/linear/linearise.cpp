@@ -145,4 +145,15 @@ Linearised linearise(const State& s, bool shear) {
   return L;
 }
 
+long free_angles(const Linearised& L) {
+  std::vector<char> held(L.grains, 0);
+  for (Eigen::Index c = 0; c < L.stiffness.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L.stiffness, c); it; ++it)
+      if (it.value() != 0.0 && it.row() < static_cast<Eigen::Index>(3 * L.grains) && it.row() % 3 == 2)
+        held[static_cast<size_t>(it.row() / 3)] = 1;
+  long free = 0;
+  for (char h : held) free += !h;
+  return free;
+}
+
 }  // namespace gr

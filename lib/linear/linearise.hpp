@@ -38,4 +38,8 @@ struct Linearised {
 // The piston moves in y; when shearing in x as well, as in gr-drive(1).
 Linearised linearise(const State& s, bool shear);
 
+// The grains' angles that no stiffness acts on: all of them without a
+// tangential spring, else those of the grains without contact.
+long free_angles(const Linearised& L);
+
 }  // namespace gr
