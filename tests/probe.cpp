@@ -228,6 +228,141 @@ int forces(gr::State s, unsigned long seed, double shift, double speed, const st
   return 0;
 }
 
+// A grain on the bottom wall, pressed onto it by the state's gravity (its
+// normal load N = m |g_y|) and set at the overlap that carries it, pushed
+// along it by a force m PUSH at its centre and started at SPEED along +x;
+// "block" keeps it from turning (an inertia of 1e30), "disc" lets it roll.
+// Runs DURATION at the state's step and prints what the contact did: the
+// steps it slid (its tangential force at the Coulomb limit) and stuck, the
+// mean tangential force over the sliding steps over mu N, the grain's
+// acceleration over the middle half of the run, its shift, its last
+// velocity and spin, and the energy lost against the work the sliding
+// contact dissipated (|F_t| times the slip of the contact point, summed over
+// the steps it slid); for a grain started along +x, when and where it
+// first stopped (vx <= 0), with the energy lost and the work until then
+// (nan if it did not).
+int slide(gr::State s, double push, double speed, double duration, const std::string& kind) {
+  if (s.size() != 1) throw gr::usage_error("slide", "needs a state of one grain");
+  const double mu = std::visit([](const auto& law) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(law)>, gr::FrictionLaw>) return law.mu;
+    else return 0.0;
+  }, s.model.law);
+  if (!(mu > 0)) throw gr::usage_error("slide", "needs a state of the friction law");
+  if (kind == "block") s.inertia[0] = 1e30;
+  else if (kind != "disc") throw gr::usage_error("slide", "block or disc, got '" + kind + "'");
+  const double radius = 0.5 * s.diameter[0], load = -s.mass[0] * s.model.gravity_y;
+  // The image pair's overlap that carries the load, by bisection on the law.
+  double lo = 0.0, hi = radius;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const double f = std::visit([&](const auto& law) { return law.normal_force(mid); }, s.model.law);
+    (f < load ? lo : hi) = mid;
+  }
+  s.y[0] = s.walls.bottom + radius - 0.5 * lo;
+  s.x[0] = 0.5 * (s.walls.left + s.walls.right);
+  s.vx[0] = speed;
+  s.vy[0] = s.spin[0] = 0.0;
+  s.model.gravity_x = push;
+  s.contacts = gr::ContactHistory();
+  gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{});
+  const double e0 = run.total_energy(), x0 = s.x[0];
+  const long steps = static_cast<long>(duration / s.dt);
+  long slid = 0, stuck = 0;
+  double ft_slid = 0.0, work = 0.0, normal = 0.0, v_early = 0.0, t_early = 0.0, v_late = 0.0, t_late = 0.0;
+  double stop_time = NAN, stop_shift = NAN, stop_lost = NAN, stop_work = NAN;
+  for (long k = 0; k < steps; ++k) {
+    const double x = s.x[0], angle = s.angle[0];
+    run.step();
+    if (speed > 0 && std::isnan(stop_time) && s.vx[0] <= 0) {
+      stop_time = s.time;
+      stop_shift = s.x[0] - x0;
+      stop_lost = e0 - run.total_energy();
+      stop_work = work;
+    }
+    const gr::WallContacts& c = run.forces().wall[gr::bottom_wall];
+    const auto at = std::find(run.neighbours().near_bottom.begin(), run.neighbours().near_bottom.end(), 0);
+    if (at == run.neighbours().near_bottom.end()) continue;
+    const size_t e = static_cast<size_t>(at - run.neighbours().near_bottom.begin());
+    if (!(c.delta[e] > 0)) continue;
+    const double ft = c.fx[e], fn = c.fy[e];
+    normal += fn;
+    if (std::fabs(ft) >= mu * std::fabs(fn) * (1 - 1e-12)) {
+      ++slid;
+      ft_slid += std::fabs(ft);
+      work += std::fabs(ft) * std::fabs(s.x[0] - x + radius * (s.angle[0] - angle));
+    } else {
+      ++stuck;
+    }
+    if (k == steps / 4) v_early = s.vx[0], t_early = s.time;
+    if (k == 3 * steps / 4) v_late = s.vx[0], t_late = s.time;
+  }
+  gr::check_bounded(s, true);
+  const long touching = slid + stuck;
+  std::printf("slid\tstuck\tft_over_mu_n\tnormal_over_load\taccel\tshift\tvx\tspin\tenergy_lost\twork\t"
+              "stop_time\tstop_shift\tstop_lost\tstop_work\n");
+  std::printf("%ld\t%ld\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\n", slid,
+              stuck, slid ? ft_slid / static_cast<double>(slid) / (mu * load) : 0.0,
+              touching ? normal / static_cast<double>(touching) / load : 0.0, (v_late - v_early) / (t_late - t_early),
+              s.x[0] - x0, s.vx[0], s.spin[0], e0 - run.total_energy(), work, stop_time, stop_shift, stop_lost,
+              stop_work);
+  return 0;
+}
+
+// Gaussian velocities and spins of scale speed (seeded) on the state (with
+// "blocks", no spin and grains that cannot turn), the state so started to OUT (for gr-export to hand it to LAMMPS), then STEPS
+// steps of its model with the walls and the piston held; the forces of the
+// last step per grain as gr-probe forces prints them, then each torque as
+// LAMMPS takes it (the force at the contact point, R - delta/2 from the
+// centre), and on stderr the neighbour list builds and the contacts at
+// their Coulomb limit.
+int stepped(gr::State s, long steps, unsigned long seed, double speed, const std::string& out, bool blocks) {
+  perturb(s, seed, 0.0, speed);
+  if (blocks)  // grains that do not turn (LAMMPS: fix nve for nve/sphere)
+    for (size_t i = 0; i < s.size(); ++i) {
+      s.spin[i] = 0.0;
+      s.inertia[i] = 1e30;
+    }
+  gr::H5File file = gr::H5File::create();
+  gr::write_state(file.id(), s);
+  gr::write_atomic(out, file.image(), true);
+  gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{});
+  run.run(steps);
+  const gr::Forces& f = run.forces();
+  const double mu = std::visit([](const auto& law) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(law)>, gr::FrictionLaw>) return law.mu;
+    else return 0.0;
+  }, s.model.law);
+  const gr::Neighbours& nl = run.neighbours();
+  // LAMMPS' granular styles turn a grain by its tangential force at the
+  // contact point, R - delta/2 from its centre (a wall's penetration being
+  // half our image pair's overlap), ours at R: its torques, from our forces.
+  std::vector<double> arm_torque(s.size(), 0.0);
+  long sliding = 0, touching = 0;
+  for (size_t k = 0; k < f.pair_delta.size(); ++k) {
+    if (!(f.pair_delta[k] > 0)) continue;
+    ++touching;
+    const double all = f.pair_fx[k] * f.pair_fx[k] + f.pair_fy[k] * f.pair_fy[k];
+    const double fn = std::sqrt(std::max(0.0, all - f.pair_ft[k] * f.pair_ft[k]));
+    if (mu > 0 && std::fabs(f.pair_ft[k]) >= mu * fn * (1 - 1e-9)) ++sliding;
+    for (int g : {nl.pair_i[k], nl.pair_j[k]}) arm_torque[g] -= (0.5 * s.diameter[g] - 0.5 * f.pair_delta[k]) * f.pair_ft[k];
+  }
+  for (int w = 0; w < 4; ++w)
+    for (size_t k = 0; k < nl.near(w).size(); ++k) {
+      const int g = nl.near(w)[k];
+      const double* n = gr::wall_normal(w);
+      const double ft = -n[1] * f.wall[w].fx[k] + n[0] * f.wall[w].fy[k];
+      arm_torque[g] -= 0.5 * s.diameter[g] * ft;
+    }
+  std::fprintf(stderr, "gr-probe stepped: %ld steps, %ld neighbour list builds, %ld of %ld grain contacts sliding\n",
+               steps, nl.builds(), sliding, touching);
+  std::printf("# i x y vx vy spin diameter mass fx fy torque torque_at_contact\n");
+  for (size_t i = 0; i < s.size(); ++i)
+    std::printf("%zu\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", i, s.x[i],
+                s.y[i], s.vx[i], s.vy[i], s.spin[i], s.diameter[i], s.mass[i], f.fx[i], f.fy[i], f.torque[i],
+                arm_torque[i]);
+  return 0;
+}
+
 // The same state run STEPS steps twice from the same start (Gaussian
 // velocities of scale SPEED): once alone, once with every one-off
 // evaluation the tools make between the steps (a frame with its own force
@@ -694,6 +829,11 @@ int main(int argc, char** argv) {
       return forces(gr::load_state(argv[2]), std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]),
                     std::atof(argv[5]), argc == 7 ? argv[6] : "");
     if (what == "jacobian" && argc == 4) return jacobian(gr::load_state(argv[2]), argv[3]);
+    if (what == "slide" && argc == 7)
+      return slide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]), argv[6]);
+    if (what == "stepped" && (argc == 7 || (argc == 8 && std::string(argv[7]) == "blocks")))
+      return stepped(gr::load_state(argv[2]), std::atol(argv[3]), std::strtoul(argv[4], nullptr, 10),
+                     std::atof(argv[5]), argv[6], argc == 8);
     if (what == "untouched" && argc == 5)
       return untouched(gr::load_state(argv[2]), std::atol(argv[3]), std::atof(argv[4]));
     std::cerr << "usage: see the comment at the top of tests/probe.cpp\n";

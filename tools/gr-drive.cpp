@@ -144,7 +144,8 @@ gr::ToolSpec spec() {
                   "offsets: 8 bytes x N x CYCLES x SAMPLES (18 MB for N = 700 and the defaults)."}},
                 {"Time step",
                  {"By default the step is T/10, T the period of two small grains joined by the Hertz tangent "
-                  "stiffness of the largest overlap of the state being driven, taken at the start of each "
+                  "stiffness of the largest overlap of the state being driven (under friction, by three times the "
+                  "tangential spring's if that is stiffer: gr-load(1)), taken at the start of each "
                   "frequency (gr-load(1) prepares with T/40); the step used is the largest below it that fits a "
                   "whole number K of times in a sample. T/10 stays a factor 3 below velocity Verlet's stability "
                   "limit T/pi, as driven overlaps exceed the loaded ones.",

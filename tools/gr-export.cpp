@@ -59,6 +59,14 @@ gr::ToolSpec spec() {
         "k_n = 2^1.5 g / sqrt(R_i) and eta = 2 gamma_n R_i per size; gravity, when the state has any, is a "
         "fix gravity. fix nve/sphere disc (I = m R^2 / 2, as ours) and enforce2d integrate, with the state's "
         "step and our neighbour skin, 0.2.",
+        "Under friction (the Cundall-Strack law, gr-load(1) --friction) the tangential model is mindlin, whose "
+        "spring k_t a xi (a = sqrt(R_eff delta) the contact radius) is ours for k_t = 1.5 RATIO k_n, with "
+        "x_gamma_t = gamma_s / gamma_n and mu; the walls likewise. LAMMPS' data file holds no contact "
+        "history, so a state whose springs are stretched is refused (exit 1): export one whose springs are "
+        "not, such as gr-pack --import of the grains with --friction. LAMMPS turns a grain by the tangential "
+        "force of a grain-grain contact at its contact point, R - delta/2 from the centre, ours at R "
+        "(doc/design.md 1): the torques differ by delta / 2R, and so do turning trajectories; "
+        "tests/friction.bats compares 300 steps of grains that do not turn, and one step of grains that do.",
         "At rest the forces agree to rounding: tests/exchange.bats runs LAMMPS for zero steps on an exported "
         "packing and compares its forces with ours grain by grain (1e-6 of the mean force; bench/engine does "
         "the same for 700 grains). What LAMMPS cannot hold: the piston is a wall at rest at its position "

@@ -25,7 +25,9 @@ gr::ToolSpec spec() {
       "applies from then on.",
       "The output is at rest: all velocities and spins are zero, and its time step dt is chosen afresh from "
       "the stiffest contact (a fortieth of the period of two small grains joined by the Hertz tangent "
-      "stiffness 1.5 g delta^(1/2) of the largest overlap)."};
+      "stiffness 1.5 g delta^(1/2) of the largest overlap, or with friction by three times the tangential "
+      "spring's, if that is stiffer: a spring at the rim moves a disk's contact point three times as far as "
+      "its centre)."};
   t.options = {
       {"pressure", 'p', OptionKind::real, "0.005", "P", "Total static force on the piston; 0 only with --gravity on.",
        Bound::non_negative},
@@ -38,18 +40,26 @@ gr::ToolSpec spec() {
        "Settle criterion: at rest when every grain's net force is below TOL times the mean grain-grain contact "
        "force and the piston's net force below TOL times the current load.",
        Bound::positive},
+  };
+  for (auto& o : gr::friction_options()) t.options.push_back(o);
+  t.options.insert(t.options.end(), {
       gr::report_option(),
       gr::output_option("the loaded state"),
       gr::compress_option("the state"),
       gr::progress_option(),
       gr::quiet_option(),
-  };
+  });
   t.sections = {{"Settle criterion",
                  {"Each increment is brought to rest by FIRE (Bitzek et al., PRL 97, 170201, 2006) on the "
                   "conservative forces (contacts, gravity when on, the load on the piston); the damping of the "
                   "contact law plays no part in a static state. The criterion is the force one of --ftol, "
                   "checked at every FIRE iteration; velocities are then set to zero. A packing that does not "
-                  "come to rest in 2e6 iterations is an error (exit 3)."}},
+                  "come to rest in 2e6 iterations is an error (exit 3).",
+                  "With friction (--friction, or a state poured with it) the grains turn under FIRE as well, their "
+                  "torques held to the same criterion (a torque over the grain's radius), and each FIRE "
+                  "iteration stretches the tangential springs by the slip it makes: the springs end holding the "
+                  "static tangential forces, within the Coulomb limit, and the state keeps them (gr-state(5), "
+                  "/contacts) for gr-drive."}},
                 gr::summary_section()};
   t.examples = {{"gr-load -p 0.005 packed.h5 -o loaded.h5", "The paper's base pressure."},
                 {"gr-pack -n 100 | gr-load -p 0.01 --report summary.tsv > loaded.h5",
@@ -77,6 +87,7 @@ int main(int argc, char** argv) {
     gr::Progress progress(tool.name, gr::progress_mode(args));
 
     gr::State s = gr::load_state(args.input());
+    gr::choose_law(args, s);
 
     gr::load(s, ls, progress);
 

@@ -95,12 +95,23 @@ gr::ToolSpec spec() {
         "forces from it; its dynamic part is linear in q and q', and gives f_t and f_b. Gravity and the static "
         "load p are constant forces: they enter only through the state they hold at rest.",
         "No tangential spring means no stiffness on any angle: every angle is a zero mode of K, and the "
-        "rotations enter the response only through the tangential damping."}},
+        "rotations enter the response only through the tangential damping.",
+        "Under friction (the Cundall-Strack law, gr-load(1) --friction) every contact also adds its tangential "
+        "spring k_t b b^T on the contact point's slip b (twice k_t at a wall), every contact taken as "
+        "sticking: the angles of grains in contact are held, and a grain with one contact keeps one zero "
+        "mode, rolling on it. The terms of the springs' static tangential forces (the turning of t under "
+        "them, k_t changing with delta at a fixed stretch) make K unsymmetric and are left out; so are the "
+        "slides of contacts that sit at their Coulomb limit. Both are of the order of mu times the normal "
+        "terms at the contacts they touch: with stretched springs (a state loaded with friction) K and C "
+        "differ from central differences of the engine by up to a tenth of their largest entries, and the "
+        "linear response is an estimate; about unstretched springs they agree to 1e-9 "
+        "(tests/friction.bats)."}},
       {"Zero modes",
        {"Coordinates that no stiffness acts on are exact zero modes and are kept out of the eigensolver: the N "
-        "angles, and both translations of a grain with no contact. In the dense listing they appear as unit "
+        "angles (under friction, those of grains without contact), and both translations of a grain with no "
+        "contact. In the dense listing they appear as unit "
         "modes of omega^2 = 0; with --count they are counted but not listed. The summary counts the zero modes "
-        "(|omega^2| below 1e-7 times the largest) and explains them: the N angles; the rattlers' translations, "
+        "(|omega^2| below 1e-7 times the largest) and explains them: the free angles; the rattlers' translations, "
         "2 for a grain with no contact and 1 for a grain with one (it can slide across its contact); when "
         "shearing, the piston's x, which no stiffness holds (a flat wall); and what is left, if any, as "
         "floppy modes of the backbone. Modes with omega^2 < 0 are unstable (a buckling chain, a state not at "

@@ -72,6 +72,7 @@ gr::ToolSpec spec() {
        "With --import: left, right and bottom walls and the piston height.", Bound::none},
   };
   for (auto& o : gr::model_options()) t.options.push_back(o);
+  for (auto& o : gr::friction_options()) t.options.push_back(o);
   t.options.push_back(gr::report_option());
   t.options.push_back(gr::output_option("the state"));
   t.options.push_back(gr::compress_option("the state"));
@@ -106,6 +107,7 @@ int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
     gr::Model model = gr::model_from(args);
+    model.law = gr::law_from(args, model.law);
     gr::State s;
     if (args.has("import")) {
       for (const char* o : {"grains", "ratio", "large-fraction", "seed", "aspect", "gas-speed"})

@@ -25,6 +25,50 @@ std::vector<OptionSpec> model_options() {
   };
 }
 
+std::vector<OptionSpec> friction_options() {
+  return {
+      {"friction", 0, OptionKind::real, "", "MU",
+       "Coulomb friction at every contact, grains and walls (doc/design.md 1): MU > 0 chooses the Cundall-Strack "
+       "law, a tangential spring on each contact's slip (see --stiffness-ratio) with the tangential force held "
+       "within MU |F_n|, the normal law and the damping as without; 0, the paper's frictionless law. gr-pack "
+       "makes the paper's law unless given; gr-load keeps the state's law unless given, and then starts every "
+       "spring unstretched.",
+       Bound::non_negative},
+      {"stiffness-ratio", 0, OptionKind::real, "0.8", "RATIO",
+       "With --friction: the tangential spring's stiffness over the normal tangent stiffness, k_t = RATIO (3/2) g "
+       "delta^(1/2) (Mindlin's ratio 2 (1 - nu) / (2 - nu) of a Poisson ratio nu: 0.8 for nu = 1/3, 0.87 for "
+       "glass, nu = 0.22).",
+       Bound::positive},
+  };
+}
+
+ContactLaw law_from(const Args& args, const ContactLaw& law) {
+  if (!args.given("friction")) {
+    if (args.given("stiffness-ratio")) throw usage_error("--stiffness-ratio", "needs --friction MU");
+    return law;
+  }
+  // The normal law and damping the state has, whatever its law.
+  const HertzLaw paper = std::visit([](const auto& l) -> HertzLaw { return l; }, law);
+  const double mu = args.real("friction");
+  if (mu == 0) {
+    if (args.given("stiffness-ratio")) throw usage_error("--stiffness-ratio", "has no meaning without friction (--friction 0)");
+    return paper;
+  }
+  if (paper.tangential != TangentialVelocity::surface)
+    throw usage_error("--friction", "acts on the slip of the contact point: it needs --tangential surface");
+  FrictionLaw f;
+  static_cast<HertzLaw&>(f) = paper;
+  f.mu = mu;
+  f.stiffness_ratio = args.real("stiffness-ratio");
+  return f;
+}
+
+void choose_law(const Args& args, State& s) {
+  if (!args.given("friction") && !args.given("stiffness-ratio")) return;
+  s.model.law = law_from(args, s.model.law);
+  s.contacts = ContactHistory();
+}
+
 Model model_from(const Args& args) {
   HertzLaw law;
   law.g = args.real("hertz-g");

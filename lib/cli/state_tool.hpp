@@ -12,6 +12,13 @@ namespace gr {
 
 std::vector<OptionSpec> model_options();
 Model model_from(const Args& args);
+// --friction and --stiffness-ratio (gr-pack, gr-load), and the law they
+// make of a state's law: law itself unless --friction is given.
+std::vector<OptionSpec> friction_options();
+ContactLaw law_from(const Args& args, const ContactLaw& law);
+// The same for a state that has a law: given --friction, the state's law
+// becomes the one chosen, its contact history cleared (springs unstretched).
+void choose_law(const Args& args, State& s);
 
 OptionSpec report_option();
 // Appends this invocation to the history, writes the state to --output and

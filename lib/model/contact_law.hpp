@@ -11,12 +11,13 @@
 #include <vector>
 
 #include "model/contact_history.hpp"
+#include "model/friction_law.hpp"
 #include "model/hertz_law.hpp"
 
 namespace gr {
 
 // The registered laws; the first is the default, the paper's.
-using ContactLaw = std::variant<HertzLaw>;
+using ContactLaw = std::variant<HertzLaw, FrictionLaw>;
 
 // The name a state stores (the law's name), and the law of a name with its
 // default parameters (std::invalid_argument naming the laws, for another).
