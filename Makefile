@@ -171,7 +171,8 @@ check:
 # (tests/fuzz/readers.cpp; bench/fuzz runs them), built with clang and the
 # sanitizers, and their seed corpora, made by the tools.
 FUZZ_READERS = state record table
-FUZZ_LIB = io/h5file base/byte_stream model/state io/state_io model/state_check io/record table/tsv
+FUZZ_LIB = io/h5file base/byte_stream model/state io/state_io model/state_check io/record table/tsv \
+  model/contact_law model/contact_history model/hertz_law model/friction_law
 # (UBSan's vptr check is left out: with ASan, clang 14 then corrupted a
 # reference on the stack when an error was thrown after a failed HDF5 call,
 # in the fuzz builds only; neither sanitizer alone did.)
@@ -187,6 +188,7 @@ build/fuzz/seeds-state/.made: bin/gr-pack bin/gr-load
 	@mkdir -p $(@D)
 	bin/gr-pack -q -n 12 --seed 2 -o $(@D)/packed.h5
 	bin/gr-load -q $(@D)/packed.h5 -o $(@D)/loaded.h5
+	bin/gr-load -q --friction 0.3 $(@D)/packed.h5 -o $(@D)/friction.h5
 	touch $@
 build/fuzz/seeds-record/.made: build/fuzz/seeds-state/.made bin/gr-drive
 	@mkdir -p $(@D)
