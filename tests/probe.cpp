@@ -72,13 +72,14 @@
 //       /hertz_g or /walls/piston_mass, set to doubles), text PATH STRING, element
 //       DATASET INDEX=NUMBER (one element of a dataset, flattened), legacy
 //       VERSION (a state or record as older tools wrote it, to test that
-//       they still read: 3, a record without /sweep/branch; 2, also texts
-//       fixed-length ASCII and neither units nor
+//       they still read: 3, a record without /sweep/branch and a state whose law is not named; 2, also
+//       texts fixed-length ASCII and neither units nor
 //       /sweep/omega; 1, also counts and format_version as doubles and no
 //       frequencies, input_digest or sweep_settings; a modes file to 1)
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -95,6 +96,8 @@
 #include "base/error.hpp"
 #include "analysis/fit.hpp"
 #include "io/h5file.hpp"
+#include "engine/diagnostics.hpp"
+#include "engine/frame.hpp"
 #include "engine/integrator.hpp"
 #include "linear/linearise.hpp"
 #include "io/record.hpp"
@@ -169,7 +172,7 @@ int run_for(gr::State s, double dt, double duration, long parallel_min, double s
 }
 
 int energy(gr::State s, long steps, unsigned long seed, double speed, double dt_scale) {
-  s.model.gamma_n = s.model.gamma_s = 0.0;
+  s.model.law = gr::conservative(s.model.law);
   s.model.gravity_x = s.model.gravity_y = 0.0;
   gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, seed);
@@ -181,7 +184,7 @@ int energy(gr::State s, long steps, unsigned long seed, double speed, double dt_
   gsl_rng_free(rng);
   // The tools' rule for the step: resolve an impact at twice the speed.
   const double v = 2 * 3 * speed;
-  s.dt = dt_scale * gr::stable_dt(s, std::pow(5 * 0.5 * v * v / (4 * s.model.hertz_g), 0.4));
+  s.dt = dt_scale * gr::stable_dt(s, std::visit([&](const auto& law) { return law.impact_depth(0.5, v); }, s.model.law));
   gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{});
   const double e0 = run.total_energy();
   const double ke0 = run.kinetic_energy();
@@ -230,9 +233,12 @@ int forces(gr::State s, unsigned long seed, double shift, double speed, const st
   gr::Forces f;
   const gr::ForceConfig config = gr::ForceConfig::of(s);
   gr::ForceField(s, config).compute(s, nl, f);
-  std::printf("# walls left right bottom piston dt g gamma_n gamma_s\n# %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
-              s.walls.left, s.walls.right, s.walls.bottom, s.piston.y, s.dt, s.model.hertz_g, s.model.gamma_n,
-              s.model.gamma_s);
+  std::printf("# walls left right bottom piston dt\n# %.17g %.17g %.17g %.17g %.17g\n# law %s", s.walls.left,
+              s.walls.right, s.walls.bottom, s.piston.y, s.dt, gr::law_name(s.model.law).c_str());
+  std::visit([](const auto& law) {
+    law.parameters(law, [](const char* name, const char*, double v) { std::printf(" %s %.17g", name, v); });
+  }, s.model.law);
+  std::printf("\n");
   // The force of the grains on each wall, so that a test compares those too.
   std::printf("# on_left on_right on_bottom on_top (x, y)\n# %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
               f.on_left.x, f.on_left.y, f.on_right.x, f.on_right.y, f.on_bottom.x, f.on_bottom.y, f.on_top.x,
@@ -241,6 +247,168 @@ int forces(gr::State s, unsigned long seed, double shift, double speed, const st
   for (size_t i = 0; i < s.size(); ++i)
     std::printf("%zu\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", i, s.x[i], s.y[i],
                 s.vx[i], s.vy[i], s.spin[i], s.diameter[i], s.mass[i], f.fx[i], f.fy[i], f.torque[i]);
+  return 0;
+}
+
+// A grain on the bottom wall, pressed onto it by the state's gravity (its
+// normal load N = m |g_y|) and set at the overlap that carries it, pushed
+// along it by a force m PUSH at its centre and started at SPEED along +x;
+// "block" keeps it from turning (an inertia of 1e30), "disc" lets it roll.
+// Runs DURATION at the state's step and prints what the contact did: the
+// steps it slid (its tangential force at the Coulomb limit) and stuck, the
+// mean tangential force over the sliding steps over mu N, the grain's
+// acceleration over the middle half of the run, its shift, its last
+// velocity and spin, and the energy lost against the work the sliding
+// contact dissipated (|F_t| times the slip of the contact point, summed over
+// the steps it slid); for a grain started along +x, when and where it
+// first stopped (vx <= 0), with the energy lost and the work until then
+// (nan if it did not).
+int slide(gr::State s, double push, double speed, double duration, const std::string& kind) {
+  if (s.size() != 1) throw gr::usage_error("slide", "needs a state of one grain");
+  const double mu = std::visit([](const auto& law) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(law)>, gr::FrictionLaw>) return law.mu;
+    else return 0.0;
+  }, s.model.law);
+  if (!(mu > 0)) throw gr::usage_error("slide", "needs a state of the friction law");
+  if (kind == "block") s.inertia[0] = 1e30;
+  else if (kind != "disc") throw gr::usage_error("slide", "block or disc, got '" + kind + "'");
+  const double radius = 0.5 * s.diameter[0], load = -s.mass[0] * s.model.gravity_y;
+  // The image pair's overlap that carries the load, by bisection on the law.
+  double lo = 0.0, hi = radius;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const double f = std::visit([&](const auto& law) { return law.normal_force(mid); }, s.model.law);
+    (f < load ? lo : hi) = mid;
+  }
+  s.y[0] = s.walls.bottom + radius - 0.5 * lo;
+  s.x[0] = 0.5 * (s.walls.left + s.walls.right);
+  s.vx[0] = speed;
+  s.vy[0] = s.spin[0] = 0.0;
+  s.model.gravity_x = push;
+  s.contacts = gr::ContactHistory();
+  gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{});
+  const double e0 = run.total_energy(), x0 = s.x[0];
+  const long steps = static_cast<long>(duration / s.dt);
+  long slid = 0, stuck = 0;
+  double ft_slid = 0.0, work = 0.0, normal = 0.0, v_early = 0.0, t_early = 0.0, v_late = 0.0, t_late = 0.0;
+  double stop_time = NAN, stop_shift = NAN, stop_lost = NAN, stop_work = NAN;
+  for (long k = 0; k < steps; ++k) {
+    const double x = s.x[0], angle = s.angle[0];
+    run.step();
+    if (speed > 0 && std::isnan(stop_time) && s.vx[0] <= 0) {
+      stop_time = s.time;
+      stop_shift = s.x[0] - x0;
+      stop_lost = e0 - run.total_energy();
+      stop_work = work;
+    }
+    const gr::WallContacts& c = run.forces().wall[gr::bottom_wall];
+    const auto at = std::find(run.neighbours().near_bottom.begin(), run.neighbours().near_bottom.end(), 0);
+    if (at == run.neighbours().near_bottom.end()) continue;
+    const size_t e = static_cast<size_t>(at - run.neighbours().near_bottom.begin());
+    if (!(c.delta[e] > 0)) continue;
+    const double ft = c.fx[e], fn = c.fy[e];
+    normal += fn;
+    if (std::fabs(ft) >= mu * std::fabs(fn) * (1 - 1e-12)) {
+      ++slid;
+      ft_slid += std::fabs(ft);
+      work += std::fabs(ft) * std::fabs(s.x[0] - x + radius * (s.angle[0] - angle));
+    } else {
+      ++stuck;
+    }
+    if (k == steps / 4) v_early = s.vx[0], t_early = s.time;
+    if (k == 3 * steps / 4) v_late = s.vx[0], t_late = s.time;
+  }
+  gr::check_bounded(s, true);
+  const long touching = slid + stuck;
+  std::printf("slid\tstuck\tft_over_mu_n\tnormal_over_load\taccel\tshift\tvx\tspin\tenergy_lost\twork\t"
+              "stop_time\tstop_shift\tstop_lost\tstop_work\n");
+  std::printf("%ld\t%ld\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\t%.15g\n", slid,
+              stuck, slid ? ft_slid / static_cast<double>(slid) / (mu * load) : 0.0,
+              touching ? normal / static_cast<double>(touching) / load : 0.0, (v_late - v_early) / (t_late - t_early),
+              s.x[0] - x0, s.vx[0], s.spin[0], e0 - run.total_energy(), work, stop_time, stop_shift, stop_lost,
+              stop_work);
+  return 0;
+}
+
+// Gaussian velocities and spins of scale speed (seeded) on the state (with
+// "blocks", no spin and grains that cannot turn), the state so started to OUT (for gr-export to hand it to LAMMPS), then STEPS
+// steps of its model with the walls and the piston held; the forces of the
+// last step per grain as gr-probe forces prints them, then each torque as
+// LAMMPS takes it (the force at the contact point, R - delta/2 from the
+// centre), and on stderr the neighbour list builds and the contacts at
+// their Coulomb limit.
+int stepped(gr::State s, long steps, unsigned long seed, double speed, const std::string& out, bool blocks) {
+  perturb(s, seed, 0.0, speed);
+  if (blocks)  // grains that do not turn (LAMMPS: fix nve for nve/sphere)
+    for (size_t i = 0; i < s.size(); ++i) {
+      s.spin[i] = 0.0;
+      s.inertia[i] = 1e30;
+    }
+  gr::H5File file = gr::H5File::create();
+  gr::write_state(file.id(), s);
+  gr::write_atomic(out, file.image(), true);
+  gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{});
+  run.run(steps);
+  const gr::Forces& f = run.forces();
+  const double mu = std::visit([](const auto& law) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(law)>, gr::FrictionLaw>) return law.mu;
+    else return 0.0;
+  }, s.model.law);
+  const gr::Neighbours& nl = run.neighbours();
+  // LAMMPS' granular styles turn a grain by its tangential force at the
+  // contact point, R - delta/2 from its centre (a wall's penetration being
+  // half our image pair's overlap), ours at R: its torques, from our forces.
+  std::vector<double> arm_torque(s.size(), 0.0);
+  long sliding = 0, touching = 0;
+  for (size_t k = 0; k < f.pair_delta.size(); ++k) {
+    if (!(f.pair_delta[k] > 0)) continue;
+    ++touching;
+    const double all = f.pair_fx[k] * f.pair_fx[k] + f.pair_fy[k] * f.pair_fy[k];
+    const double fn = std::sqrt(std::max(0.0, all - f.pair_ft[k] * f.pair_ft[k]));
+    if (mu > 0 && std::fabs(f.pair_ft[k]) >= mu * fn * (1 - 1e-9)) ++sliding;
+    for (int g : {nl.pair_i[k], nl.pair_j[k]}) arm_torque[g] -= (0.5 * s.diameter[g] - 0.5 * f.pair_delta[k]) * f.pair_ft[k];
+  }
+  for (int w = 0; w < 4; ++w)
+    for (size_t k = 0; k < nl.near(w).size(); ++k) {
+      const int g = nl.near(w)[k];
+      const double* n = gr::wall_normal(w);
+      const double ft = -n[1] * f.wall[w].fx[k] + n[0] * f.wall[w].fy[k];
+      arm_torque[g] -= 0.5 * s.diameter[g] * ft;
+    }
+  std::fprintf(stderr, "gr-probe stepped: %ld steps, %ld neighbour list builds, %ld of %ld grain contacts sliding\n",
+               steps, nl.builds(), sliding, touching);
+  std::printf("# i x y vx vy spin diameter mass fx fy torque torque_at_contact\n");
+  for (size_t i = 0; i < s.size(); ++i)
+    std::printf("%zu\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", i, s.x[i],
+                s.y[i], s.vx[i], s.vy[i], s.spin[i], s.diameter[i], s.mass[i], f.fx[i], f.fy[i], f.torque[i],
+                arm_torque[i]);
+  return 0;
+}
+
+// The same state run STEPS steps twice from the same start (Gaussian
+// velocities of scale SPEED): once alone, once with every one-off
+// evaluation the tools make between the steps (a frame with its own force
+// evaluation, the energy, the step size, the linearisation, a summary).
+// Prints "identical" when the two end bit for bit alike, contact history
+// included, else the largest difference of a position.
+int untouched(gr::State s, long steps, double speed) {
+  perturb(s, 2, 0.0, speed);
+  gr::State a = s, b = s;
+  gr::Integrator plain(a, gr::ForceConfig::of(a), gr::PistonLoad{}, gr::PistonFreedom{});
+  plain.run(steps);
+  gr::Integrator looked_at(b, gr::ForceConfig::of(b), gr::PistonLoad{}, gr::PistonFreedom{});
+  double sink = 0.0;
+  for (long k = 0; k < steps; ++k) {
+    looked_at.step();
+    sink += gr::frame_of(b).force[0] + looked_at.total_energy() + gr::contact_period(b, 0.0);
+    if (k % 50 == 0) sink += gr::linearise(b, false).stiffness.sum() + gr::summarise(b).mean_contact_force;
+  }
+  double worst = 0.0;
+  for (size_t i = 0; i < s.size(); ++i) worst = std::max({worst, std::fabs(a.x[i] - b.x[i]), std::fabs(a.y[i] - b.y[i])});
+  const bool same = worst == 0.0 && a.vx == b.vx && a.spin == b.spin && a.contacts.kept().pair == b.contacts.kept().pair &&
+                    a.contacts.kept().wall[gr::bottom_wall] == b.contacts.kept().wall[gr::bottom_wall];
+  size_t kept = a.contacts.kept().pair_i.size();
+  std::printf("%s\t%.3g\t%zu\t%d\n", same ? "identical" : "different", worst, kept, std::isfinite(sink) ? 1 : 0);
   return 0;
 }
 
@@ -461,7 +629,14 @@ void to_legacy(hid_t loc, const std::string& in, int version) {
     const H5T_class_t kind = H5Tget_class(type);
     H5Tclose(type);
     H5Aclose(attr);
-    if (units || (version < 2 && (name == "frequencies" || name == "input_digest" || name == "sweep_settings"))) {
+    if (version >= 3) {  // a state of version 3: its law not named (read as the paper's)
+      if (name == "contact_law") H5Adelete(loc, name.c_str());
+      if (root && name == "format_version" && gr::h5::read_attr_string(loc, "format", in) == gr::state_format) {
+        H5Adelete(loc, name.c_str());
+        gr::h5::write_count(loc, name, version);
+      }
+    } else if (units || name == "contact_law" ||
+               (version < 2 && (name == "frequencies" || name == "input_digest" || name == "sweep_settings"))) {
       H5Adelete(loc, name.c_str());
     } else if (kind == H5T_STRING) {
       const std::string text = gr::h5::read_attr_string(loc, name, in);
@@ -485,8 +660,13 @@ void to_legacy(hid_t loc, const std::string& in, int version) {
     children.push_back(buf);
   }
   for (const std::string& child : children) {
+    if (version < 4 && child == "contacts" && root &&
+        gr::h5::read_attr_string(loc, "format", in) == gr::state_format) {  // a state's contact history, new in version 4
+      H5Ldelete(loc, child.c_str(), H5P_DEFAULT);
+      continue;
+    }
     // /sweep/omega, new in version 3, and /sweep/branch, new in version 4
-    if ((child == "omega" || child == "branch") && H5Aexists(loc, "omega") <= 0) {
+    if (((version < 3 && child == "omega") || (version < 4 && child == "branch")) && H5Aexists(loc, "omega") <= 0) {
       H5Ldelete(loc, child.c_str(), H5P_DEFAULT);
       continue;
     }
@@ -661,13 +841,34 @@ struct Generalised {
   double top = 0.0, bottom = 0.0;
 };
 
-Generalised generalised(const gr::State& s, const gr::Linearised& L, bool damped) {
+// Coordinate `moved` of s was moved by shift from where the state's contact
+// history holds: under a law with history the evaluation advances a copy
+// of it by that motion, as a step would (a one-off evaluation never does).
+Generalised generalised(const gr::State& s, const gr::Linearised& L, bool damped, int moved, double shift) {
   gr::ForceConfig config = gr::ForceConfig::of(s);
   if (!damped) config = config.conservative();
   gr::Neighbours nl(0.0);
   nl.build(s, true);
   gr::Forces f;
-  gr::ForceField(s, config).compute(s, nl, f);
+  const gr::ForceField field(s, config);
+  if (field.keeps_history() && moved >= 0) {
+    gr::State step = s;
+    gr::fit_history(step.contacts, config.law);
+    nl.align(step.contacts);
+    std::vector<double> u(3 * s.size(), 0.0);
+    double piston_x = 0.0;
+    if (moved == L.piston_x) piston_x = shift;
+    else if (moved < static_cast<int>(3 * s.size())) u[static_cast<size_t>(moved)] = shift;
+    std::vector<double> ux(s.size()), uy(s.size()), turn(s.size());
+    for (size_t i = 0; i < s.size(); ++i) {
+      ux[i] = u[3 * i];
+      uy[i] = u[3 * i + 1];
+      turn[i] = u[3 * i + 2];
+    }
+    field.compute(step, nl, f, gr::Motion{ux.data(), uy.data(), turn.data(), 1.0, piston_x, 0.0});
+  } else {
+    field.compute(s, nl, f);
+  }
   Generalised g;
   g.q.assign(static_cast<size_t>(L.size()), 0.0);
   for (size_t i = 0; i < s.size(); ++i) {
@@ -705,9 +906,9 @@ int jacobian(gr::State s, const std::string& mode) {
       double& x = coordinate(s, L, a, velocity);
       const double x0 = x;
       x = x0 + h;
-      const Generalised plus = generalised(s, L, velocity);
+      const Generalised plus = generalised(s, L, velocity, velocity ? -1 : a, h);
       x = x0 - h;
-      const Generalised minus = generalised(s, L, velocity);
+      const Generalised minus = generalised(s, L, velocity, velocity ? -1 : a, -h);
       x = x0;
       const Eigen::MatrixXd& M = velocity ? C : K;
       double& d = velocity ? dc : dk;
@@ -784,6 +985,13 @@ int main(int argc, char** argv) {
       return forces(gr::load_state(argv[2]), std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]),
                     std::atof(argv[5]), argc == 7 ? argv[6] : "");
     if (what == "jacobian" && argc == 4) return jacobian(gr::load_state(argv[2]), argv[3]);
+    if (what == "slide" && argc == 7)
+      return slide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]), argv[6]);
+    if (what == "stepped" && (argc == 7 || (argc == 8 && std::string(argv[7]) == "blocks")))
+      return stepped(gr::load_state(argv[2]), std::atol(argv[3]), std::strtoul(argv[4], nullptr, 10),
+                     std::atof(argv[5]), argv[6], argc == 8);
+    if (what == "untouched" && argc == 5)
+      return untouched(gr::load_state(argv[2]), std::atol(argv[3]), std::atof(argv[4]));
     std::cerr << "usage: see the comment at the top of tests/probe.cpp\n";
     return 2;
   } catch (const gr::Error& e) {

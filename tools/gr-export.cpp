@@ -73,6 +73,14 @@ gr::ToolSpec spec() {
         "state's load), A and omega (default 0: the load alone) and shear are LAMMPS index variables, set with "
         "lmp -var; t is LAMMPS' time from step 0, so the drive's phase starts at zero as gr-drive's does at each "
         "frequency.",
+        "Under friction (the Cundall-Strack law, gr-load(1) --friction) the tangential model is mindlin, whose "
+        "spring k_t a xi (a = sqrt(R_eff delta) the contact radius) is ours for k_t = 1.5 RATIO k_n, with "
+        "x_gamma_t = gamma_s / gamma_n and mu; the walls likewise. LAMMPS' data file holds no contact "
+        "history, so a state whose springs are stretched is refused (exit 1): export one whose springs are "
+        "not, such as gr-pack --import of the grains with --friction. LAMMPS turns a grain by the tangential "
+        "force of a grain-grain contact at its contact point, R - delta/2 from the centre, ours at R "
+        "(doc/design.md 1): the torques differ by delta / 2R, and so do turning trajectories; "
+        "tests/friction.bats compares 300 steps of grains that do not turn, and one step of grains that do.",
         "At rest the forces agree to rounding: tests/exchange.bats runs LAMMPS for zero steps on an exported "
         "packing and compares its forces with ours grain by grain (1e-6 of the mean force; bench/engine does "
         "the same for 700 grains). Driven (40 grains at p = 0.005, omega = 0.05, 2 cycles at gr-drive's step "

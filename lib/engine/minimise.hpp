@@ -11,10 +11,11 @@
 namespace gr {
 
 struct RelaxSettings {
-  // At rest when every grain's net force is below ftol times the force
-  // scale (RelaxResult::force_scale: the mean grain-grain contact force, or
-  // with no grain-grain contact the mean wall contact force), and the
-  // piston's below ftol times the larger of the load and that scale.
+  // At rest when every grain's net force (and, under a law with tangential
+  // forces, its torque over its radius) is below ftol times the force scale
+  // (RelaxResult::force_scale: the mean grain-grain contact force, or with no
+  // grain-grain contact the mean wall contact force), and the piston's below
+  // ftol times the larger of the load and that scale.
   double ftol = 1e-4;
   long max_iterations = 2000000;
 
@@ -40,7 +41,9 @@ struct RelaxResult {
 
 // Relaxes s in place with the forces of config (its damping is ignored);
 // load is the total downward force on the piston, which moves only when
-// piston_free. Velocities and spins are zero on return.
+// piston_free. Velocities and spins are zero on return. A law with a
+// contact history turns the grains too, and its history advances once an
+// iteration.
 RelaxResult relax(State& s, const ForceConfig& config, double load, bool piston_free, const RelaxSettings& settings);
 
 }  // namespace gr

@@ -18,18 +18,7 @@ namespace {
 // being a readable input.
 constexpr size_t max_types = 64;
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-// LAMMPS' granular hertz law for a contact of radii (or, for a flat wall,
-// the image grain's) given as stiffness and damping: "hertz k eta ...".
-std::string hertz_law(double k, double eta, double tangential_ratio) {
-  return "hertz " + number(k) + " " + number(eta) + " damping mass_velocity tangential linear_nohistory " +
-         number(tangential_ratio) + " 1e10";
-}
+std::string number(double v) { return lammps_number(v); }
 
 const char* const walls_title = "walls left right bottom piston:";
 
@@ -55,12 +44,15 @@ std::string lammps_data(const State& s, const std::string& source) {
   if (sizes.size() > max_types)
     throw data_error(source, std::to_string(sizes.size()) + " grain sizes: LAMMPS needs an atom type for each, and " +
                                  "this writer takes at most " + std::to_string(max_types));
-  if (s.model.tangential != TangentialVelocity::surface)
-    throw data_error(source, "LAMMPS' tangential damping sees the surface velocity; this state's model uses the "
-                             "centre velocity (--tangential centre)");
-  if (s.model.gamma_n == 0 && s.model.gamma_s != 0)
-    throw data_error(source, "LAMMPS' tangential damping is a multiple of the normal one, which this state's "
-                             "model sets to 0 (gamma_n = 0, gamma_s > 0)");
+  const std::string refused = std::visit([](const auto& law) { return law.lammps_refusal(); }, s.model.law);
+  if (!refused.empty()) throw data_error(source, refused);
+  const ContactHistory kept = s.contacts.kept();
+  size_t remembered = kept.pair_i.size();
+  for (const auto& w : kept.wall_grain) remembered += w.size();
+  if (remembered > 0)
+    throw data_error(source, "LAMMPS' data file holds no contact history, and this state's law remembers " +
+                                 std::to_string(remembered) + " contacts (their tangential springs stretched): "
+                                 "LAMMPS would start them unstretched");
   std::string out = "gr-tools state, " + std::string(walls_title) + " " + number(s.walls.left) + " " +
                     number(s.walls.right) + " " + number(s.walls.bottom) + " " + number(s.piston.y) + "\n\n";
   // The grains, and the piston as a point particle (diameter 0, its density
@@ -90,15 +82,18 @@ std::string lammps_data(const State& s, const std::string& source) {
 std::string lammps_input(const State& s, const std::string& data_path) {
   std::vector<double> sizes;
   size_types(s.diameter, sizes);
-  const double g = s.model.hertz_g, gn = s.model.gamma_n;
-  const double ratio = gn > 0 ? s.model.gamma_s / gn : 0.0;
+  // The law's coefficients for a pair of radii ri, rj (wall: ri alone, its image pair).
+  auto pair_law = [&](double ri, double rj) {
+    return std::visit([&](const auto& law) { return law.lammps(ri * rj / (ri + rj), 1.0, ri + rj); }, s.model.law);
+  };
+  auto wall_law = [&](double r) {
+    return std::visit([&](const auto& law) { return law.lammps(r, 2.0, 2 * r); }, s.model.law);
+  };
+  // The same law with no stiffness and no damping: the piston's particle's pairs, all excluded.
+  const std::string no_law = std::visit([](const auto& law) { return law.lammps(1.0, 0.0, 0.0); }, s.model.law);
   const std::string piston_type = std::to_string(sizes.size() + 1), piston_id = std::to_string(s.size() + 1);
   std::string out =
-      "# gr-tools' contact model in LAMMPS (gr-export(1)): Hertz F = g delta^1.5 is LAMMPS' hertz with\n"
-      "# k_n = g / sqrt(R_eff) per pair of sizes; our damping -gamma_n m_eff |r_ij| v_n is mass_velocity with\n"
-      "# eta = gamma_n (R_i + R_j), exact at contact and off by delta / (R_i + R_j) when overlapping; the\n"
-      "# tangential damping is linear_nohistory with x_gamma_t = gamma_s / gamma_n and no Coulomb limit\n"
-      "# (mu = 1e10). A wall is our image grain: k_n = 2^1.5 g / sqrt(R_i), eta = 2 gamma_n R_i.\n"
+      std::visit([](const auto& law) { return law.lammps_comment(); }, s.model.law) +
       "# The piston is ours: a flat wall (wall/gran/region on a plane region) that moves with a point\n"
       "# particle of the piston's mass (atom " + piston_id + ", type " + piston_type + ", touching nothing), which carries\n"
       "# the static load p, the drive (A/10) sin(omega t) along y (shear = 0) or x (shear = 1), and the\n"
@@ -119,11 +114,10 @@ std::string lammps_input(const State& s, const std::string& data_path) {
   for (size_t a = 0; a < sizes.size(); ++a)
     for (size_t b = a; b < sizes.size(); ++b) {
       const double ri = 0.5 * sizes[a], rj = 0.5 * sizes[b];
-      out += "pair_coeff " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " +
-             hertz_law(g / std::sqrt(ri * rj / (ri + rj)), gn * (ri + rj), ratio) + "\n";
+      out += "pair_coeff " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " + pair_law(ri, rj) + "\n";
     }
   // The piston's particle has no pairs: coefficients of nothing, every pair excluded.
-  out += "pair_coeff * " + piston_type + " " + hertz_law(0, 0, 0) + "\n";
+  out += "pair_coeff * " + piston_type + " " + no_law + "\n";
   out += "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes";
   for (size_t a = 0; a <= sizes.size(); ++a) out += " exclude type " + std::to_string(a + 1) + " " + piston_type;
   out += "\ntimestep " + number(s.dt) + "\n";
@@ -135,7 +129,7 @@ std::string lammps_input(const State& s, const std::string& data_path) {
   for (size_t a = 0; a < sizes.size(); ++a) {
     const std::string t = std::to_string(a + 1);
     const double r = 0.5 * sizes[a];
-    laws.push_back(hertz_law(std::pow(2.0, 1.5) * g / std::sqrt(r), 2 * gn * r, ratio));
+    laws.push_back(wall_law(r));
     out += "fix sides" + t + " size" + t + " wall/gran granular " + laws[a] + " xplane " + number(s.walls.left) + " " +
            number(s.walls.right) + "\n";
     out += "fix floor" + t + " size" + t + " wall/gran granular " + laws[a] + " yplane " + number(s.walls.bottom) + " NULL\n";

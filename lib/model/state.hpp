@@ -4,23 +4,15 @@
 #include <string>
 #include <vector>
 
+#include "model/contact_history.hpp"
+#include "model/contact_law.hpp"
+
 namespace gr {
 
-// How the tangential damping sees the relative velocity (doc/design.md 1).
-enum class TangentialVelocity {
-  surface,  // of the two surfaces at the contact point, spins included (default)
-  centre,   // of the two centres, the paper's literal reading
-};
-std::string to_string(TangentialVelocity t);
-TangentialVelocity tangential_from_string(const std::string& s);  // throws std::invalid_argument
-
 struct Model {
-  double hertz_g = 10.0;
-  double gamma_n = 0.1;
-  double gamma_s = 0.1;
+  ContactLaw law;  // the paper's unless chosen otherwise
   double gravity_x = 0.0;  // acceleration; the force on grain i is m_i * gravity
   double gravity_y = 0.0;
-  TangentialVelocity tangential = TangentialVelocity::surface;
 };
 
 struct Walls {
@@ -38,6 +30,7 @@ struct State {
   Walls walls;
   Piston piston;
   Model model;
+  ContactHistory contacts;  // what the law keeps of each contact; empty for the paper's law
   double time = 0.0;
   double dt = 0.0;
   std::vector<std::string> history;  // one line per tool invocation, oldest first

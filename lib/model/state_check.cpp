@@ -7,6 +7,7 @@
 #include <cstring>
 #include <numeric>
 
+#include "base/digest.hpp"
 #include "base/error.hpp"
 
 namespace gr {
@@ -59,6 +60,43 @@ void within_reach(const State& s, const std::string& source) {
               ") from the origin: double precision cannot resolve the grains' overlaps there");
 }
 
+// The contact history: the law's width, every key a grain of the state
+// (pairs i < j), none twice, every number finite.
+void check_contacts(const State& s, const std::string& source) {
+  const ContactHistory& h = s.contacts;
+  const size_t n = s.size();
+  const int width = history_width(s.model.law);
+  if (h.empty() && h.pair.empty()) return;
+  require(h.width == width, source, "the contact history holds " + std::to_string(h.width) +
+                                        " numbers a contact, the law " + std::to_string(width));
+  const size_t w = static_cast<size_t>(width);
+  require(h.pair_j.size() == h.pair_i.size() && h.pair.size() == w * h.pair_i.size(), source,
+          "the contact history's pairs and their numbers differ in length");
+  std::vector<std::pair<int, int>> keys;
+  for (size_t e = 0; e < h.pair_i.size(); ++e) {
+    const int i = h.pair_i[e], j = h.pair_j[e];
+    require(i >= 0 && i < j && static_cast<size_t>(j) < n, source,
+            "/contacts/pairs holds (" + std::to_string(i) + ", " + std::to_string(j) + "): not two grains i < j of " +
+                std::to_string(n));
+    keys.emplace_back(i, j);
+  }
+  std::sort(keys.begin(), keys.end());
+  require(std::adjacent_find(keys.begin(), keys.end()) == keys.end(), source, "/contacts/pairs holds a pair twice");
+  for (int wall = 0; wall < 4; ++wall) {
+    std::vector<int> grains = h.wall_grain[wall];
+    require(h.wall[wall].size() == w * grains.size(), source,
+            "the contact history's wall grains and their numbers differ in length");
+    for (int g : grains)
+      require(g >= 0 && static_cast<size_t>(g) < n, source,
+              "/contacts/walls names grain " + std::to_string(g) + " of " + std::to_string(n));
+    std::sort(grains.begin(), grains.end());
+    require(std::adjacent_find(grains.begin(), grains.end()) == grains.end(), source,
+            "/contacts/walls holds a grain twice at one wall");
+    for (double v : h.wall[wall]) require(std::isfinite(v), source, "/contacts/wall_history holds a number not finite");
+  }
+  for (double v : h.pair) require(std::isfinite(v), source, "/contacts/pair_history holds a number not finite");
+}
+
 }  // namespace
 
 void check_grains(const State& s, const std::string& source) {
@@ -74,9 +112,7 @@ void check_grains(const State& s, const std::string& source) {
 void check_state(const State& s, const std::string& source) {
   check_grains(s, source);
   const Model& m = s.model;
-  require(std::isfinite(m.hertz_g) && m.hertz_g > 0, source, "hertz_g is " + message_number(m.hertz_g) + ": it must be positive");
-  require(std::isfinite(m.gamma_n) && m.gamma_n >= 0, source, "gamma_n is " + message_number(m.gamma_n) + ": it must not be negative");
-  require(std::isfinite(m.gamma_s) && m.gamma_s >= 0, source, "gamma_s is " + message_number(m.gamma_s) + ": it must not be negative");
+  check_law(m.law, source);
   require(std::isfinite(m.gravity_x) && std::isfinite(m.gravity_y), source, "gravity is not finite");
   require(std::isfinite(s.time), source, "time is not finite");
   require(std::isfinite(s.dt) && s.dt >= 0, source, "dt is " + message_number(s.dt) + ": it must be finite, not negative");
@@ -97,17 +133,40 @@ void check_state(const State& s, const std::string& source) {
          "grain " + std::to_string(i) + " lies outside the box");
   }
   no_coincident_grains(s, source);
+  check_contacts(s, source);
 }
 
 std::string state_digest(const State& s) {
   Digest d;
   for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.angle, &s.spin, &s.diameter, &s.mass, &s.inertia}) d.add(*v);
   for (double v : {s.walls.left, s.walls.right, s.walls.bottom, s.piston.y, s.piston.x, s.piston.vy, s.piston.vx,
-                   s.piston.mass, s.piston.static_load, s.model.hertz_g, s.model.gamma_n, s.model.gamma_s,
-                   s.model.gravity_x, s.model.gravity_y, s.time, s.dt})
+                   s.piston.mass, s.piston.static_load})
     d.add(v);
-  const double tangential = s.model.tangential == TangentialVelocity::surface ? 0.0 : 1.0;
-  d.add(tangential);
+  // The law's parameters where the paper's three stood, so that a state of
+  // the paper's law keeps the digest it had before laws were named.
+  std::visit([&](const auto& law) { law.parameters(law, [&](const char*, const char*, double v) { d.add(v); }); },
+             s.model.law);
+  for (double v : {s.model.gravity_x, s.model.gravity_y, s.time, s.dt}) d.add(v);
+  const bool spins = std::visit([](const auto& law) { return law.spins(); }, s.model.law);
+  d.add(spins ? 0.0 : 1.0);
+  if (s.model.law.index() != 0) {
+    const std::string name = law_name(s.model.law);
+    d.add(name.data(), name.size());
+  }
+  if (history_width(s.model.law) > 0) {
+    ContactHistory h = s.contacts;
+    fit_history(h, s.model.law);
+    h = h.kept();
+    for (size_t e = 0; e < h.pair_i.size(); ++e) {
+      d.add(static_cast<double>(h.pair_i[e]));
+      d.add(static_cast<double>(h.pair_j[e]));
+    }
+    d.add(h.pair);
+    for (int w = 0; w < 4; ++w) {
+      for (int g : h.wall_grain[w]) d.add(static_cast<double>(g));
+      d.add(h.wall[w]);
+    }
+  }
   return d.hex();
 }
 
