@@ -30,4 +30,4 @@ figure5_DATA = $(figure5_DIR)/delta-omega0.tsv $(foreach s,$(SEEDS),$(figure5_DI
   $(foreach p,$(figure5_P),$(foreach a,$(figure5_LOW) $(figure5_HIGH),$(figure5_DIR)/peak-$p-$a.tsv))
 $(eval $(call draw_figure,figure5,figure5,$(figure5_DATA),err='$(call ensemble_err,delta)'))
 figure5::
-	@$(TSV_AWK) -v e=$(call ensemble_err,delta) 'data { printf "  p = %s: Delta omega_0 = %s (%s)\n", v("p"), pm("%.4g", v("delta_mean"), "%.2g", v(e)), packings(v("packings")) }' $(figure5_DIR)/delta-omega0.tsv
+	@$(TSV_AWK) -v e=$(call ensemble_err,delta) 'data { printf "  p = %s: Delta omega_0 = %s (%s)\n", v("p"), pm(v("delta_mean"), v(e), " +- "), packings(v("packings")) }' $(figure5_DIR)/delta-omega0.tsv

@@ -30,5 +30,5 @@ figure6_DATA = $(foreach a,$(figure6_A),$(figure6_SHOWN)/eta-$(figure6_PANEL)-$a
 
 $(eval $(call draw_figure,figure6,figure6,$(figure6_DATA),alist='$(figure6_A)'; plist='$(figure6_P)'; panel='$(figure6_PANEL)'))
 figure6::
-	@for p in $(figure6_P); do $(TSV_AWK) -v p=$$p 'data { s = s " A=" v("amplitude") ":" pm("%.3f", v("z_c_mean"), "%.3f", v("z_c_sem")) } \
+	@for p in $(figure6_P); do $(TSV_AWK) -v p=$$p 'data { s = s " A=" v("amplitude") ":" pm(v("z_c_mean"), v("z_c_sem"), " +- ") } \
 	  END { print "  <Z_c(omega_0)> at p = " p ":" s }' $(figure6_DIR)/zc-vs-a-$$p.tsv; done

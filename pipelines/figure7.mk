@@ -26,4 +26,4 @@ $(figure7_DIR)/spot-count.tsv: $(foreach s,$(SEEDS),$(figure7_DIR)/s$s/spot-coun
 figure7_DATA = $(figure7_DIR)/spot-count.tsv $(foreach s,$(SEEDS),$(figure7_DIR)/s$s/spot-count.tsv)
 $(eval $(call draw_figure,figure7,figure7,$(figure7_DATA),alist='$(figure7_A)'; panel='$(figure7_PANEL)'; criterion='$(figure7_CRITERION)'))
 figure7::
-	@$(TSV_AWK) 'data { printf "  A = %s: %s soft spots (%s)\n", v("amplitude"), pm("%.3g", v("spots_mean"), "%.2g", v("spots_sem")), packings(v("packings")) }' $(figure7_DIR)/spot-count.tsv
+	@$(TSV_AWK) 'data { printf "  A = %s: %s soft spots (%s)\n", v("amplitude"), pm(v("spots_mean"), v("spots_sem"), " +- "), packings(v("packings")) }' $(figure7_DIR)/spot-count.tsv

@@ -277,8 +277,8 @@ endef
 # beside each fit- table).
 print_powerlaw = for f in $2; do $(TSV_AWK) -v f="$$f" 'FNR == 1 { k++ } \
   k == 1 && data { b = v("beta"); e = v("beta_err"); n = v("points") } k == 2 && data && !m++ { bm = v("beta_mean"); bs = v("beta_sem"); np = v("packings") } \
-  END { means = b ~ /nan/ ? "no power law fitted to the means" : "beta = " pm("%.3f", b, "%.3f", e) " (fit of the means at " n " points)"; \
-    per = bm ~ /nan/ ? "no packing gave an exponent" : "per packing " pm("%.3f", bm, "%.3f", bs) " (" packings(np) ")"; \
+  END { means = b ~ /nan/ ? "no power law fitted to the means" : "beta = " pm(b, e, " +- ") " (fit of the means at " n " points)"; \
+    per = bm ~ /nan/ ? "no packing gave an exponent" : "per packing " pm(bm, bs, " +- ") " (" packings(np) ")"; \
     printf "  %s: omega_0 ~ $1^beta, %s; %s\n", f, means, per }' \
   "$$f" "$${f/fit-/beta-}"; done
 

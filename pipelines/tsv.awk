@@ -17,10 +17,9 @@ function v(name) {
 # For summaries of values that may be nan (a peak not fitted, the standard
 # error of one packing), where printf's %d of nan would print -2147483647:
 #   fmt(FORMAT, X)          X by FORMAT, or X as it is when it is not a number
-#   pm(FORMAT, X, EFORMAT, E)   "X +- E", or X alone when E is not a number
 #   packings(N)             "N packing" or "N packings"
+# (a value with its error: pm, below)
 function fmt(format, x) { return x ~ /nan|inf/ ? x : sprintf(format, x) }
-function pm(format, x, eformat, e) { return fmt(format, x) (e ~ /nan|inf/ ? "" : " +- " fmt(eformat, e)) }
 function packings(n) { return fmt("%d", n) " packing" (n == 1 ? "" : "s") }
 FNR == 1 { _tsv_header = 0; split("", col) }
 {

@@ -269,7 +269,7 @@ interrupted_sweep() {  # OUT [gr-drive options]
   fails 2 '^gr-pack: --ratio: grains of diameters 1 and 1e-300 need a box' gr-pack --ratio 1e-300 -n 20 -o p.h5
   fails 2 '^gr-pack: --aspect: the box is lower than one grain$' gr-pack --aspect 1e-6 -n 20 -o p.h5
   # 1e-320 is a number (a subnormal double), refused for what it means; 1e-400 and 1e400 are out of range, and say so
-  gr-pack -q -n 20 -o s.h5
+  gr-pack -q -n 20 | gr-load -q -p 0.005 > s.h5
   fails 2 '^gr-drive: --omega: omega = 0.1 would take inf steps at a step of 9.99989e-321 \(at most 1e11\)$' gr-drive --dt 1e-320 --omega 0.1 s.h5 -o r.h5
   printf 'omega\teta\n1e-320\t1\n' > sub.tsv
   gr-fit --columns --peak sub.tsv > /dev/null
@@ -280,7 +280,7 @@ interrupted_sweep() {  # OUT [gr-drive options]
   fails 2 "^gr-drive: --omega: '1e-400' is too small for a double" gr-drive --omega 1e-400 sub.tsv -o r.h5
   # a UTF-8 byte order mark (a spreadsheet's, pandas' utf-8-sig) is not part of the first name
   printf '\xef\xbb\xbfomega\teta\n0.1\t1\n' > bom.tsv
-  fails 1 '^gr-fit: bom.tsv: no peak resolved: 1 points, at least 6 are needed$' gr-fit --peak bom.tsv
+  fails 1 '^gr-fit: bom.tsv: no peak resolved: 1 points, at least 3 are needed$' gr-fit --peak bom.tsv
   printf '\xef\xbb\xbfx\ty\tdiameter\n1\t1\t1\n' > bom-grains.tsv
   gr-pack -q --import bom-grains.tsv --box 0,5,0,5 -o bom.h5
   # a load's value in six digits, not three hundred
