@@ -114,7 +114,7 @@ is_png_pdf() {
   for f in "$out"/figure4/s1/eta-*.tsv; do finite_table "$f" '^omega nu eta S_t S_b phase amplitude p eta_sem branch epsilon stress$'; done
   finite_table "$out/figure5/s1/delta-omega0.tsv" '^p omega0_low omega0_low_err omega0_high omega0_high_err delta delta_err$'
   finite_table "$out/figure6/s1/zc-vs-a-0.005.tsv" '^amplitude p omega0 z_c$'
-  for f in "$out"/figure6/s1/contacts-*.tsv; do finite_table "$f" '^omega z_mean z_min z_max amplitude p$'; done
+  for f in "$out"/figure6/s1/contacts-*.tsv; do finite_table "$f" '^omega z_mean z_min z_max amplitude p branch$'; done
   finite_table "$out/figure7/s1/spot-count.tsv" '^amplitude p spots$'
   finite_table "$out/figure7/s1/map-0.005-0.030.tsv" '^x y delta_r$'
   # Each map row block spans the box; the spots lie on the map.
@@ -190,8 +190,9 @@ figure_text() {
       [ "$(col "$f" beta)" != nan ] || continue
       key=$(grep -o "p = $p: {/Symbol b} = [-0-9.]* ± [0-9.]*" $fig.txt | head -1 | awk '{ print $7 }')
       [ -n "$key" ] || { echo "$fig: no key for p = $p" >&2; false; }
-      # the key's beta is the table's, to the key's digits (within its error)
-      awk -v k="$key" -v b="$(col "$f" beta)" -v e="$(col "$f" beta_err)" 'BEGIN { d = k - b; exit !(d * d <= e * e && k * b > 0) }' ||
+      # the key's beta is the table's, to the key's digits (within its error), and of its sign (a beta of 0,
+      # omega_0 the same grid point at every A, is written 0)
+      awk -v k="$key" -v b="$(col "$f" beta)" -v e="$(col "$f" beta_err)" 'BEGIN { d = k - b; exit !(d * d <= e * e && (k * b > 0 || k == 0 && b == 0)) }' ||
         { echo "$fig p = $p: key $key, table $(col "$f" beta)" >&2; false; }
       n=$((n + 1))
     done
@@ -239,7 +240,7 @@ digits_agree() {
   digits_agree "$(sed -n 's/^omega_0 = \(.*\) (Q = .*/\1/p' demo.txt)" "$(col "$d/peak.tsv" omega0)" "$(col "$d/peak.tsv" omega0_err)"
   digits_agree "$(sed -n 's/^linear response .*: omega_0 = \(.*\) (Q = .*/\1/p' demo.txt)" "$(col "$d/linear-peak.tsv" omega0)" "$(col "$d/linear-peak.tsv" omega0_err)"
   # the key, drawn in text: the largest error bar, and the same values
-  (cd "$ROOT" && gnuplot -e "dir='$d'; out='$d/key'; terminals='dumb'; A='0.025'; p='0.005'; n='60'; tsv='pipelines/tsv-awk'" pipelines/demo.gp) 2> /dev/null
+  (cd "$ROOT" && gnuplot -e "dir='$d'; out='$d/key'; terminals='dumb'; A='0.025'; p='0.005'; n='60'; readout='max'; tsv='pipelines/tsv-awk'" pipelines/demo.gp) 2> /dev/null
   top=$(column "$d/eta.tsv" eta_sem | sort -g | tail -1)
   grep -qF "error bars: eta_sem, at most $(awk -v t="$top" 'BEGIN { printf "%.2g", t }'), most within the points" "$d/key.txt" ||
     grep -qF "error bars: eta\_sem, at most $(awk -v t="$top" 'BEGIN { printf "%.2g", t }')" "$d/key.txt"
@@ -277,7 +278,7 @@ mean_of() { awk '$1 != "nan" { s += $1; n++ } END { if (n) printf "%.17g %d\n", 
   [ "$n" -ge 6 ]
   # omega_0 against p: each p's row the mean of its (p, A) table; the fit of the means; the packings' exponents.
   f="$S/figure2/omega0-vs-p-0.025.tsv"
-  header "$f" | grep -q ' p omega0_mean omega0_sem omega0_sd packings$'
+  header "$f" | grep -q ' p branch omega0_mean omega0_sem omega0_sd packings$'
   for r in 1 2 3; do
     [ "$(col "$f" omega0_mean $r)" = "$(col "$S/figure2/peak-$(col "$f" p $r | awk '{ printf "%.3f", $1 }')-0.025.tsv" omega0_mean)" ]
   done

@@ -76,12 +76,16 @@ friction_packing() {
   gr-pack -q --import grains.data --gravity 0 --friction 0.3 "$@" -o f.h5
 }
 
-# lammps_after STATE STEPS [SED]: LAMMPS' forces after STEPS steps of the
-# exported input (SED applied to it first), to forces.txt.
+# lammps_after STATE STEPS [SED]: LAMMPS' forces on the grains after STEPS
+# steps of the exported input (SED applied to it first), to forces.txt. The
+# piston is held, as gr-probe stepped holds it: its particle not integrated,
+# so the wall that follows it stays.
 lammps_after() {
   gr-export -q --format lammps "$1" -o start.data --lammps-input in.lmp
+  grep -q '^fix move piston nve$' in.lmp
+  sed -i '/^fix move piston nve$/d' in.lmp
   [ -z "${3:-}" ] || sed -i "$3" in.lmp
-  printf 'thermo 0\nrun %d\nwrite_dump all custom forces.txt id fx fy tqz modify sort id format float %%.17g\n' "$2" >> in.lmp
+  printf 'thermo 0\nrun %d\nwrite_dump grains custom forces.txt id fx fy tqz modify sort id format float %%.17g\n' "$2" >> in.lmp
   lmp -in in.lmp -log none -screen none
 }
 
@@ -100,17 +104,17 @@ probe_counts() { sed 's/.*steps, \([0-9]*\) neighbour list builds, \([0-9]*\) of
   less_than 3 "$builds"
   less_than 5 "$sliding"
   less_than 5 "$((touching - sliding))"
-  lammps_after start.h5 300 's|^fix integrate all nve/sphere disc|fix integrate all nve|'
+  lammps_after start.h5 300 's|^fix integrate grains nve/sphere disc|fix integrate grains nve|'
   read -r n mean worst own torque <<< "$(awk -v torque=12 -f "$ROOT/tests/lammps-forces.awk" ours.tsv forces.txt)"
   [ "$n" -eq 40 ]
   less_than 1e-4 "$mean"
   less_than "$worst" 1e-9
   less_than "$torque" 1e-9
   # the check can fail: LAMMPS with mu 10% off, or without the spring
-  lammps_after start.h5 300 's|^fix integrate all nve/sphere disc|fix integrate all nve|;s| 0.29999999999999999$| 0.33|'
+  lammps_after start.h5 300 's|^fix integrate grains nve/sphere disc|fix integrate grains nve|;s| 0.29999999999999999$| 0.33|'
   read -r n mean worst own torque <<< "$(awk -v torque=12 -f "$ROOT/tests/lammps-forces.awk" ours.tsv forces.txt)"
   less_than 1e-3 "$worst"
-  lammps_after start.h5 300 's|^fix integrate all nve/sphere disc|fix integrate all nve|;s|tangential mindlin [^ ]* |tangential linear_nohistory |;s| 0.29999999999999999$| 1e10|'
+  lammps_after start.h5 300 's|^fix integrate grains nve/sphere disc|fix integrate grains nve|;s|tangential mindlin [^ ]* |tangential linear_nohistory |;s| 0.29999999999999999$| 1e10|'
   read -r n mean worst own torque <<< "$(awk -v torque=12 -f "$ROOT/tests/lammps-forces.awk" ours.tsv forces.txt)"
   less_than 1e-2 "$worst"
 }

@@ -629,9 +629,9 @@ void to_legacy(hid_t loc, const std::string& in, int version) {
     const H5T_class_t kind = H5Tget_class(type);
     H5Tclose(type);
     H5Aclose(attr);
-    if (version >= 3) {  // a state of version 3: its law not named (read as the paper's)
+    if (version >= 3) {  // version 3: a state's law not named (read as the paper's), a record's branches not kept
       if (name == "contact_law") H5Adelete(loc, name.c_str());
-      if (root && name == "format_version" && gr::h5::read_attr_string(loc, "format", in) == gr::state_format) {
+      if (root && name == "format_version") {
         H5Adelete(loc, name.c_str());
         gr::h5::write_count(loc, name, version);
       }
@@ -806,10 +806,6 @@ int damage(const std::string& in, const std::string& out, const std::string& wha
       gr::h5::write_attr(loc, name, numbers);
     }
     H5Oclose(loc);
-  } else if (what == "legacy" && a == "3") {
-    if (H5Ldelete(file, "/sweep/branch", H5P_DEFAULT) < 0) throw gr::data_error(in, "not a record of version 4");
-    H5Adelete(file, "format_version");
-    gr::h5::write_count(file, "format_version", 3);
   } else if (what == "legacy") {
     to_legacy(file, in, std::atoi(a.c_str()));
   } else if (what == "drop") {

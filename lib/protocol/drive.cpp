@@ -383,8 +383,10 @@ std::string sweep_summary(const DriveRecord& r, double seconds) {
     if (k == 0 || f.branch != r.sweep[k - 1].branch) {
       size_t e = k;
       while (e + 1 < r.sweep.size() && r.sweep[e + 1].branch == f.branch) ++e;
+      // One run that falls says so ("0.06 to 0.03, falling"); "then" says it of a down branch after an up one.
+      const bool whole = k == 0 && e + 1 == r.sweep.size();
       std::snprintf(buf, sizeof buf, "%s%.5g to %.5g%s", span.empty() ? "" : ", then ", f.omega, r.sweep[e].omega,
-                    r.sweep[e].omega < f.omega ? ", falling" : "");
+                    whole && r.sweep[e].omega < f.omega ? ", falling" : "");
       span += buf;
     }
   }
