@@ -30,8 +30,9 @@ do for [term_name in terminals] {
   else { set terminal dumb size 200,60; set output out.'.txt' } }
 plot dir.'/eta.tsv' using "omega":"eta":"eta_sem" with yerrorbars pt 7 ps 1 lc rgb c_eta notitle, \
      NaN with points pt 7 ps 1 lc rgb c_eta title sprintf("{/Symbol h} at A = %s (gr-spectrum); %s", A, sem_text), \
-     dir.'/curve.tsv' using "omega":"eta" with lines lw 2 lc rgb c_eta \
-       title sprintf("gr-fit --peak --readout %s: {/Symbol w}_0 = %s", readout, pm(omega0, err)), \
+     dir.'/curve.tsv' using "omega":"eta" with lines lw 2 lc rgb c_eta notitle, \
+     NaN with linespoints pt 2 ps 2 lw 1.5 lc rgb c_eta \
+       title sprintf("gr-fit --peak --readout %s: {/Symbol w}_0 = %s (the cross, the line; its curve where it has one)", readout, pm(omega0, err)), \
      dir.'/linear-eta.tsv' using "omega":"eta" with lines dt 2 lw 2 lc rgb c_lin \
        title sprintf("linear response, A {/Symbol \256} 0 (gr-modes --response): {/Symbol w}_0 = %s", pm(lin0, lin_err)), \
      dir.'/peak.tsv' using "omega0":(column("baseline") + column("height")):"omega0_err" with xerrorbars pt 2 ps 2 lw 1.5 lc rgb c_eta notitle, \

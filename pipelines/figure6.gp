@@ -20,7 +20,7 @@ do for [term_name in "pngcairo pdfcairo"] {
     K, K > 1 ? "s" : "", K > 1 ? sprintf("; (a), (b): packing %s", word(seeds, 1)) : "", L_units)
   set key outside below center Left reverse font ",9"
   set autoscale xy; set xtics autofreq
-  set xlabel L_omega; set ylabel L_eta; set title "(a) {/Symbol h}({/Symbol w}), p = ".panel.", fits and {/Symbol w}_0 ± error"
+  set xlabel L_omega; set ylabel L_eta; set title "(a) {/Symbol h}({/Symbol w}), p = ".panel.", {/Symbol w}_0 ± error by the readout ".readout
   plot for [i = 1:words(alist)] sweep("eta", word(alist, i)) using "omega":"eta":"eta_sem" with yerrorbars pt 7 ps 0.6 \
          lc palette frac hue(real(word(alist, i)), a_lo, a_hi) title sprintf("A = %s: {/Symbol w}_0 = %s", word(alist, i), pm(W[i], WE[i])), \
        for [i = 1:(readout eq "max" ? 0 : words(alist))] sweep("curve", word(alist, i)) using "omega":"eta" with lines lw 1.5 \

@@ -88,7 +88,7 @@ do for [term_name in terminals] {
   unset logscale; set xtics autofreq; set ytics autofreq; set autoscale xy
   if (w_top_a > 0) { set xrange [*:1.8 * w_top_a] }
   set xlabel L_omega; set ylabel L_eta
-  set title sprintf("(a) {/Symbol h}({/Symbol w}) at A = %s; fits and {/Symbol w}_0 ± error; dashed: linear A {/Symbol \256} 0", panel_a)
+  set title sprintf("(a) {/Symbol h}({/Symbol w}) at A = %s; {/Symbol w}_0 ± error by the readout %s; dashed: linear A {/Symbol \256} 0", panel_a, readout)
   # Each p its colour and its marker: filled on the sweep, open at the linear response's peak.
   plot for [i = 1:words(plist)] sweep("eta", word(plist, i), panel_a) using "omega":"eta":"eta_sem" \
          with yerrorbars pt marker(i) ps 0.7 lc palette frac hue_p(word(plist, i)) \
@@ -118,7 +118,7 @@ do for [term_name in terminals] {
   unset logscale; set xtics autofreq; set ytics autofreq; set autoscale xy
   if (w_top_c > 0) { set xrange [*:1.8 * w_top_c] }
   set xlabel L_omega; set ylabel L_eta
-  set title sprintf("(c) {/Symbol h}({/Symbol w}) at p = %s; fits and {/Symbol w}_0 ± error", panel_c)
+  set title sprintf("(c) {/Symbol h}({/Symbol w}) at p = %s; {/Symbol w}_0 ± error by the readout %s", panel_c, readout)
   plot for [i = 1:words(alist)] sweep("eta", panel_c, word(alist, i)) using "omega":"eta":"eta_sem" \
          with yerrorbars pt marker(i) ps 0.7 lc palette frac hue_a(word(alist, i)) \
          title sprintf("A = %s: {/Symbol w}_0 = %s", word(alist, i), pm(Wc[i], WEc[i])), \
