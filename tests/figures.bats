@@ -201,7 +201,7 @@ figure_text() {
   # the summary of make figure2 writes the same signed beta
   make -s -C "$ROOT" ${GR_MAKEFLAGS:-} figure2 PRESET=tiny STUDY="$STUDY_DIR" > summary.txt
   b=$(col "$STUDY_DIR/figure2/fit-a-0.005.tsv" beta)
-  grep "fit-a-0.005.tsv: omega_0 ~ A^beta, beta = " summary.txt | awk -v b="$b" '{ sub(/.*beta = /, ""); exit !($1 * b > 0) }'
+  grep "fit-a-0.005.tsv: omega_0 ~ A^beta, beta = " summary.txt | awk -v b="$b" '{ sub(/.*beta = /, ""); exit !($1 * b > 0 || $1 == 0 && b == 0) }'
 }
 
 @test "figure 7: its maps fill the canvas's rows, and each map's axes span the map and no more" {
