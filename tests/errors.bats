@@ -15,7 +15,7 @@ load helpers
   fails 2 "^gr-pack: --grains: '1.5' is not an integer$" gr-pack -n 1.5 -o out.h5
   fails 2 "^gr-load: --gravity: must be on or off" gr-load --gravity maybe in.h5 -o out.h5
   fails 2 "^gr-load: takes at most 1 input file" gr-load in.h5 in.h5 -o out.h5
-  fails 2 "^gr-pack: --seed: has no meaning with --import" gr-pack --import x.tsv --seed 3 -o out.h5
+  fails 2 "^gr-pack: --seed: does not combine with --import$" gr-pack --import x.tsv --seed 3 -o out.h5
   only_files in.h5
 }
 

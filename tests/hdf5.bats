@@ -111,7 +111,7 @@ with open(sys.argv[1], "r+b") as f:
 @test "gr-modes --compress needs --vectors and is not for --response" {
   gr-pack -q -n 10 | gr-load -q > l.h5
   fails 2 '^gr-modes: --compress: needs --vectors' gr-modes --compress l.h5
-  fails 2 '^gr-modes: --compress: is for the modes, not with --response' gr-modes --response --omega 0.1 --compress l.h5
+  fails 2 '^gr-modes: --vectors: does not combine with --response$' gr-modes --response --omega 0.1 --vectors v.h5 --compress l.h5
 }
 
 @test "a record of version 3 (no /sweep/branch) reads as swept one way: its tables the same, marked down where it falls" {

@@ -56,7 +56,7 @@ setup() {
   gr-drive -q --omega 0.1 --cycles 2 --transient 1 loaded.h5 -o r.h5 2> quiet.txt
   [ ! -s quiet.txt ]
   run gr-drive -q --progress always --omega 0.1 loaded.h5 -o x.h5
-  [ "$status" -eq 2 ] && [[ "$output" =~ "--progress: has no meaning with --quiet" ]]
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--progress: does not combine with --quiet" ]]
   run gr-load --progress sometimes packed.h5 -o x.h5
   [ "$status" -eq 2 ] && [[ "$output" =~ "--progress: must be auto, always or never" ]]
   [ ! -e x.h5 ]

@@ -214,15 +214,15 @@ chain_truth() {
 @test "gr-modes errors: usage (exit 2), bad data (exit 1), one line each, no output" {
   gr-pack -q -n 20 | gr-load -q > s.h5
   run gr-modes --response s.h5 -o r.tsv
-  [ "$status" -eq 2 ] && [[ "$output" =~ "--omega: is required with --response" ]]
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--response: needs --omega LIST" ]]
   run gr-modes --response --omega 0.1:0.2:0 s.h5 -o r.tsv
   [ "$status" -eq 2 ] && [[ "$output" =~ "count must be a positive integer" ]]
   run gr-modes --mode sideways s.h5 -o r.tsv
   [ "$status" -eq 2 ] && [[ "$output" =~ "--mode: must be compress or shear" ]]
   run gr-modes --response --omega 0.1 --count 3 s.h5 -o r.tsv
-  [ "$status" -eq 2 ] && [[ "$output" =~ "--count: is for the modes" ]]
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--count: does not combine with --response" ]]
   run gr-modes --omega 0.1 s.h5 -o r.tsv
-  [ "$status" -eq 2 ] && [[ "$output" =~ "--omega: is for --response" ]]
+  [ "$status" -eq 2 ] && [[ "$output" =~ "--omega: needs --response" ]]
   run gr-modes --near 0.1 s.h5 -o r.tsv
   [ "$status" -eq 2 ] && [[ "$output" =~ "--near: needs --count" ]]
   run gr-modes --count 100000 s.h5 -o r.tsv

@@ -172,7 +172,7 @@ EOF
   fails 1 "^gr-fit: cut.tsv: has no rows of the down branch$" gr-fit --peak --branch down cut.tsv
   fails 2 "^gr-fit: --readout: must be max, local or lorentzian, got 'maximum'$" gr-fit --peak --readout maximum soft.tsv
   fails 2 "^gr-fit: --no-fit: must be fail or nan, got 'skip'$" gr-fit --peak --no-fit skip soft.tsv
-  fails 2 "^gr-fit: --readout: goes with --peak$" gr-fit --hysteresis --readout local soft.tsv
+  fails 2 "^gr-fit: --readout: needs --peak$" gr-fit --hysteresis --readout local soft.tsv
   fails 1 "^gr-fit: soft.tsv: no column 'nonee'" gr-fit --peak --y-err nonee soft.tsv
 }
 

@@ -94,7 +94,7 @@ load helpers
   fails 2 '^gr-softspots: give at most one of --sigmas, --threshold, --prominence and --outliers$' gr-softspots --prominence 2 --threshold 1 r.h5
   fails 2 '^gr-softspots: give at most one of --sigmas, --threshold, --prominence and --outliers$' gr-softspots --prominence 2 --sigmas 1 r.h5
   fails 2 '^gr-softspots: give at most one of --sigmas, --threshold, --prominence and --outliers$' gr-softspots --outliers 5.5 --threshold 1 r.h5
-  fails 2 '^gr-softspots: --radius: is an option of --outliers$' gr-softspots --radius 3 r.h5
+  fails 2 '^gr-softspots: --radius: needs --outliers K$' gr-softspots --radius 3 r.h5
 }
 
 @test "--outliers 5.5: planted single grains are found, exactly they, on a noisy field; noise alone seldom gives a spot" {

@@ -35,7 +35,7 @@ load helpers
   gr-spectrum -q --harmonics six.h5 -o six.tsv
   [ "$(col six.tsv h3_t)" = nan ] && [ "$(col six.tsv h3_b_sem)" = nan ]
   close_to "$(col six.tsv h2_b)" 0.01 1e-9
-  fails 2 '^gr-spectrum: --harmonics: is for the drive lines, not with --full$' gr-spectrum --harmonics --full h.h5 -o f.tsv
+  fails 2 '^gr-spectrum: --harmonics: does not combine with --full$' gr-spectrum --harmonics --full h.h5 -o f.tsv
   [ ! -e f.tsv ]
 }
 

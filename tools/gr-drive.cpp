@@ -79,21 +79,20 @@ gr::ToolSpec spec() {
       "whose piston loses the packing (no force on it over the measured cycles) stops with a message naming "
       "the frequency (exit 3)."};
   t.options = {
-      {"omega", 0, OptionKind::text, "", "LIST",
+      gr::OptionSpec{"omega", 0, OptionKind::text, "", "LIST",
        "Angular drive frequencies: w1,w2,... or START:STOP:COUNT (evenly spaced) or START:STOP:COUNT:log, or "
        "auto[:N]: N (default 31) evenly spaced from 0.4 to 1.6 times the omega_0 that the linear response of the "
-       "input state predicts (see AUTOMATIC WINDOW). Required.",
-       Bound::none},
-      {"direction", 0, OptionKind::text, "", "up|down|updown",
+       "input state predicts (see AUTOMATIC WINDOW).",
+       Bound::none}.as_required(),
+      gr::OptionSpec{"direction", 0, OptionKind::text, "", "",
        "Sweep the frequencies of --omega rising (up), falling (down), or rising and then falling back over the "
        "same ones (updown: one record holding both branches, the highest frequency measured at the end of "
        "each); see DIRECTIONS. Default: in the order given, which must rise or fall throughout, or rise and "
        "then fall.",
-       Bound::none},
+       Bound::none}.with_choices({"up", "down", "updown"}).with_excludes({"independent"}),
       {"amplitude", 'A', OptionKind::real, "0.025", "A", "Drive amplitude A; the force on the piston is A/10.",
        Bound::non_negative},
-      {"mode", 0, OptionKind::text, "compress", "compress|shear", "Drive along y (compress) or x (shear).",
-       Bound::none},
+      gr::choice_option("mode", "compress", {"compress", "shear"}, "Drive along y (compress) or x (shear)."),
       {"transient", 0, OptionKind::integer, "20", "CYCLES", "Cycles discarded at each frequency.",
        Bound::non_negative, gr::FileRole::none, static_cast<double>(gr::max_cycles)},
       {"cycles", 0, OptionKind::integer, "50", "CYCLES", "Cycles recorded at each frequency.", Bound::positive,
@@ -116,13 +115,13 @@ gr::ToolSpec spec() {
        "Go on from the checkpoint of an interrupted run of the same command, if there is one; a checkpoint of "
        "another sweep is set aside for it (see DESCRIPTION).",
        Bound::none},
-      {"trajectory", 0, OptionKind::text, "", "FILE",
+      gr::OptionSpec{"trajectory", 0, OptionKind::text, "", "FILE",
        "Also write frames of the measured cycles to FILE (gr-trajectory(5)) and the XDMF sidecar that ParaView "
        "opens beside it (FILE with its extension replaced by .xdmf); see TRAJECTORY.",
-       Bound::none, gr::FileRole::output},
-      {"every", 0, OptionKind::integer, "64", "K",
+       Bound::none, gr::FileRole::output}.with_excludes({"resume"}),
+      gr::OptionSpec{"every", 0, OptionKind::integer, "64", "K",
        "With --trajectory: a frame at the end of every K-th sample of the measured cycles.", Bound::positive,
-       gr::FileRole::none, static_cast<double>(gr::max_samples)},
+       gr::FileRole::none, static_cast<double>(gr::max_samples)}.with_needs({"trajectory"}),
       gr::output_option("the drive record"),
       gr::compress_option("the record and its checkpoint"),
       gr::progress_option(),
@@ -266,7 +265,6 @@ int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
     gr::DriveSettings ds;
-    if (!args.has("omega")) throw gr::usage_error("--omega", "is required: give the frequencies to sweep");
     long auto_count = 0;
     try {
       auto_count = gr::parse_auto_count(args.text("omega"));
@@ -274,9 +272,7 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       throw gr::usage_error("--omega", e.what());
     }
-    const std::string mode = args.text("mode");
-    if (mode != "compress" && mode != "shear") throw gr::usage_error("--mode", "must be compress or shear, got '" + mode + "'");
-    ds.shear = mode == "shear";
+    ds.shear = args.text("mode") == "shear";
     ds.amplitude = args.real("amplitude");
     ds.transient = args.integer("transient");
     ds.cycles = args.integer("cycles");
@@ -285,15 +281,7 @@ int main(int argc, char** argv) {
     ds.dt = args.real("dt");
     ds.steps_per_sample = args.integer("steps-per-sample");
     gr::Direction direction = gr::Direction::given;
-    if (args.has("direction")) {
-      if (ds.independent)
-        throw gr::usage_error("--direction", "does not combine with --independent (every frequency starts from the input state)");
-      try {
-        direction = gr::parse_direction(args.text("direction"));
-      } catch (const std::invalid_argument& e) {
-        throw gr::usage_error("--direction", e.what());
-      }
-    }
+    if (args.has("direction")) direction = gr::parse_direction(args.text("direction"));  // one of the table's choices
     const std::string output = args.text("output");
     // None for standard output, and none kept on the null device.
     std::string checkpoint =
@@ -303,9 +291,6 @@ int main(int argc, char** argv) {
       throw gr::usage_error("--resume", "needs a checkpoint to go on from: give -o FILE or --checkpoint");
     const std::string trajectory = args.has("trajectory") ? args.text("trajectory") : "";
     if (trajectory == "-") throw gr::usage_error("--trajectory", "needs a file name (the XDMF sidecar points to it)");
-    if (!trajectory.empty() && args.flag("resume"))
-      throw gr::usage_error("--trajectory", "does not combine with --resume: a checkpoint keeps no frames");
-    if (args.given("every") && trajectory.empty()) throw gr::usage_error("--every", "needs --trajectory");
     std::vector<std::string> outputs = {output};
     // A trajectory discarded discards its sidecar too.
     const std::string sidecar = trajectory.empty() ? "" : gr::is_null_device(trajectory) ? trajectory : gr::xdmf_path(trajectory);

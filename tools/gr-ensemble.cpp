@@ -41,7 +41,8 @@ gr::ToolSpec spec() {
       "would count one packing twice in every mean.",
       gr::table_format};
   t.options = {
-      {"of", 0, OptionKind::text, "", "COLUMN", "The column to average over the packings. Required.", Bound::none},
+      gr::OptionSpec{"of", 0, OptionKind::text, "", "COLUMN", "The column to average over the packings.", Bound::none}
+          .as_required(),
       {"labels", 0, OptionKind::text, "", "L1,L2,...",
        "The packings' labels (numbers), one per table in order; default 1, 2, ..., K.", Bound::none},
       {"label", 0, OptionKind::text, "seed", "NAME", "The name of the labels' column.", Bound::none},
@@ -76,7 +77,6 @@ std::vector<std::string> split_labels(const std::string& text) {
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    if (!args.has("of")) throw gr::usage_error("--of", "is required: the column to average");
     const std::vector<std::string>& inputs = args.inputs();
     if (inputs.empty()) throw gr::usage_error("", "no tables: give one per packing");
     std::vector<std::string> labels = args.has("labels") ? split_labels(args.text("labels")) : std::vector<std::string>{};

@@ -40,14 +40,15 @@ gr::ToolSpec spec() {
       "lmp -in FILE [-var A A -var omega W [-var shear 1]]. gr-pack --import reads the data file back into the "
       "same box, and so a file LAMMPS writes from it (write_data), piston included."};
   t.options = {
-      {"format", 0, OptionKind::text, "xyz", "xyz|lammps", "Extended XYZ, or a LAMMPS data file.", Bound::none},
+      gr::choice_option("format", "xyz", {"xyz", "lammps"}, "Extended XYZ, or a LAMMPS data file."),
       {"frame", 0, OptionKind::integer, "", "K",
        "Only frame K of a trajectory (0 the first); default: all for xyz, the last for lammps.",
        Bound::non_negative},
-      {"lammps-input", 0, OptionKind::text, "", "FILE",
-       "With --format lammps: also write the LAMMPS input for the data file to FILE; it reads the data file by "
-       "the name given to -o.",
-       Bound::none, gr::FileRole::output},
+      gr::OptionSpec{"lammps-input", 0, OptionKind::text, "", "FILE",
+                     "With --format lammps: also write the LAMMPS input for the data file to FILE; it reads the "
+                     "data file by the name given to -o.",
+                     Bound::none, gr::FileRole::output}
+          .with_needs({"format=lammps"}),
       gr::output_option("the export"),
       gr::quiet_option(),
   };
@@ -108,9 +109,7 @@ int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
     const std::string format = args.text("format");
-    if (format != "xyz" && format != "lammps") throw gr::usage_error("--format", "must be xyz or lammps, got '" + format + "'");
     const std::string output = args.text("output");
-    if (args.has("lammps-input") && format != "lammps") throw gr::usage_error("--lammps-input", "needs --format lammps");
     if (args.has("lammps-input") && output == "-")
       throw gr::usage_error("--lammps-input", "reads the data file by its name: give -o FILE");
     const bool quiet = args.flag("quiet");

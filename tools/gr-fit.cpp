@@ -71,33 +71,36 @@ gr::ToolSpec spec() {
       {"peak", 0, OptionKind::flag, "", "", "Read the resonance peak.", Bound::none},
       {"jumps", 0, OptionKind::flag, "", "", "Mark the jumps of Y in the table.", Bound::none},
       {"hysteresis", 0, OptionKind::flag, "", "", "The hysteresis between the up and the down branch.", Bound::none},
-      {"power-law", 0, OptionKind::flag, "", "", "Fit a power law.", Bound::none},
-      {"readout", 0, OptionKind::text, gr::readout_name(gr::default_readout), "max|local|lorentzian",
-       "With --peak, how omega0 is read off the curve (see READOUTS).", Bound::none},
-      {"branch", 0, OptionKind::text, "", "up|down",
-       "With --peak or --jumps, read only the rows of this branch; default every branch present, one after "
-       "the other.",
-       Bound::none},
+      gr::OptionSpec{"power-law", 0, OptionKind::flag, "", "", "Fit a power law.", Bound::none}.with_needs({"x", "y"}),
+      gr::choice_option("readout", gr::readout_name(gr::default_readout), {"max", "local", "lorentzian"},
+                        "With --peak, how omega0 is read off the curve (see READOUTS).")
+          .with_needs({"peak"}),
+      gr::choice_option("branch", "", {"up", "down"},
+                        "With --peak or --jumps, read only the rows of this branch; default every branch present, "
+                        "one after the other.")
+          .with_needs({"peak|jumps"}),
       {"x", 0, OptionKind::text, "", "NAME", "Column of X; default omega, but for --power-law.", Bound::none},
       {"y", 0, OptionKind::text, "", "NAME", "Column of Y; default eta, but for --power-law.", Bound::none},
       {"y-err", 0, OptionKind::text, "", "NAME",
        "Column of the standard errors of Y; none: none. Default Y_sem, else Y_err, when the table has it.",
        Bound::none},
-      {"curve", 0, OptionKind::text, "", "FILE",
+      gr::OptionSpec{"curve", 0, OptionKind::text, "", "FILE",
        "With --peak, also write the curve omega0 is read off (columns X and Y, and branch: the fitted split "
        "Lorentzian over its window for lorentzian, the parabola through the largest Y and its neighbours for "
        "local; none for max, nor where local read a jump) to FILE, for plotting.",
-       Bound::none, gr::FileRole::output},
-      {"no-fit", 0, OptionKind::text, "fail", "fail|nan",
-       "Where the data hold no peak (--peak) or fewer than 3 points (--power-law): fail (exit 1), or nan: "
-       "write the row of nan, say why on standard error and exit 0. A table that cannot be read, a missing "
-       "column or a usage error fail either way.",
-       Bound::none},
+       Bound::none, gr::FileRole::output}
+          .with_needs({"peak"})
+          .with_excludes({"columns"}),
+      gr::choice_option("no-fit", "fail", {"fail", "nan"},
+                        "Where the data hold no peak (--peak) or fewer than 3 points (--power-law): fail (exit 1), "
+                        "or nan: write the row of nan, say why on standard error and exit 0. A table that cannot "
+                        "be read, a missing column or a usage error fail either way."),
       {"columns", 0, OptionKind::flag, "", "",
        "Write the table of the fit with a row of nan instead of fitting (see above).", Bound::none},
       gr::output_option("the table"),
       gr::quiet_option(),
   };
+  t.groups = {{gr::GroupRule::exactly_one, {"peak", "jumps", "hysteresis", "power-law"}}};
   t.sections = {
       {"Readouts",
        {"A softening resonance driven hard is not a Lorentzian (gr-drive(1), DIRECTIONS). Swept up, eta climbs "
@@ -232,30 +235,14 @@ void copy_labels(const gr::Table& in, gr::Table& out, const std::vector<std::str
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    const bool peak = args.flag("peak"), jumps = args.flag("jumps"), hyst = args.flag("hysteresis");
+    const bool jumps = args.flag("jumps"), hyst = args.flag("hysteresis");
     const bool law = args.flag("power-law");
-    if (peak + jumps + hyst + law != 1)
-      throw gr::usage_error("", "give exactly one of --peak, --jumps, --hysteresis and --power-law");
-    if (law && (!args.has("x") || !args.has("y"))) throw gr::usage_error("--power-law", "needs --x and --y");
-    if (!peak && args.has("curve")) throw gr::usage_error("--curve", "goes with --peak");
-    if (!peak && args.given("readout")) throw gr::usage_error("--readout", "goes with --peak");
-    if (!peak && !jumps && args.has("branch")) throw gr::usage_error("--branch", "goes with --peak or --jumps");
-    gr::Readout readout = gr::default_readout;
-    try {
-      readout = gr::parse_readout(args.text("readout"));
-    } catch (const std::invalid_argument& e) {
-      throw gr::usage_error("--readout", e.what());
-    }
+    // The table's rules hold: exactly one of the four, and each option with what it needs.
+    const gr::Readout readout = gr::parse_readout(args.text("readout"));
     const std::string no_fit = args.text("no-fit");
-    if (no_fit != "fail" && no_fit != "nan") throw gr::usage_error("--no-fit", "must be fail or nan, got '" + no_fit + "'");
     int only = 0;
-    if (args.has("branch")) {
-      if (args.text("branch") != "up" && args.text("branch") != "down")
-        throw gr::usage_error("--branch", "must be up or down, got '" + args.text("branch") + "'");
-      only = args.text("branch") == "up" ? gr::branch_up : gr::branch_down;
-    }
+    if (args.has("branch")) only = args.text("branch") == "up" ? gr::branch_up : gr::branch_down;
     const bool nan_row = args.flag("columns");
-    if (nan_row && args.has("curve")) throw gr::usage_error("--curve", "has no meaning with --columns");
     const std::string xname = args.has("x") ? args.text("x") : "omega";
     const std::string yname = args.has("y") ? args.text("y") : "eta";
     std::vector<std::string> inputs = args.inputs();

@@ -33,8 +33,8 @@ gr::ToolSpec spec() {
        Bound::non_negative},
       {"increments", 0, OptionKind::integer, "10", "K", "Number of equal load increments.", Bound::positive,
        gr::FileRole::none, 1e6},
-      {"gravity", 0, OptionKind::text, "off", "on|off",
-       "Whether the preparation's gravity stays on during loading and in the output.", Bound::none},
+      gr::choice_option("gravity", "off", {"on", "off"},
+                        "Whether the preparation's gravity stays on during loading and in the output."),
       {"piston-mass", 0, OptionKind::real, "0", "M", "Piston mass; 0 keeps the state's.", Bound::non_negative},
       {"ftol", 0, OptionKind::real, "1e-4", "TOL",
        "Settle criterion: at rest when every grain's net force is below TOL times the mean grain-grain contact "
@@ -77,9 +77,7 @@ int main(int argc, char** argv) {
     gr::LoadSettings ls;
     ls.p = args.real("pressure");
     ls.increments = args.integer("increments");
-    const std::string gravity = args.text("gravity");
-    if (gravity != "on" && gravity != "off") throw gr::usage_error("--gravity", "must be on or off, got '" + gravity + "'");
-    ls.gravity = gravity == "on";
+    ls.gravity = args.text("gravity") == "on";
     if (ls.p == 0 && !ls.gravity)
       throw gr::usage_error("--pressure", "p = 0 with gravity off leaves nothing to hold the packing together: "
                                           "give p > 0 or --gravity on");

@@ -48,36 +48,36 @@ gr::ToolSpec spec() {
       "A summary goes to standard error: the contacts, the rattlers, and the zero modes with where they come "
       "from (see ZERO MODES)."};
   t.options = {
-      {"mode", 0, OptionKind::text, "compress", "compress|shear",
-       "The piston's free coordinates and the drive: y (compress) or y and x with the drive along x (shear).",
-       Bound::none},
-      {"response", 0, OptionKind::flag, "", "", "Write the linear response eta(omega) instead of the modes.",
-       Bound::none},
-      {"omega", 0, OptionKind::text, "", "LIST",
+      gr::choice_option("mode", "compress", {"compress", "shear"},
+                        "The piston's free coordinates and the drive: y (compress) or y and x with the drive along "
+                        "x (shear)."),
+      gr::OptionSpec{"response", 0, OptionKind::flag, "", "", "Write the linear response eta(omega) instead of the modes.",
+       Bound::none}.with_needs({"omega"}),
+      gr::OptionSpec{"omega", 0, OptionKind::text, "", "LIST",
        "With --response: the frequencies, as gr-drive's: w1,w2,... or START:STOP:COUNT[:log], or auto[:N], the "
        "window gr-drive --omega auto sweeps: N (default 31) evenly spaced from 0.4 to 1.6 times the omega_0 this "
-       "response predicts (gr-drive(1), AUTOMATIC WINDOW), the grid at the end of the history line. Required there.",
-       Bound::none},
-      {"amplitude", 'A', OptionKind::real, "0.025", "A",
-       "With --response: the drive amplitude (force A/10). It scales S_t and S_b, not eta.", Bound::non_negative},
-      {"count", 0, OptionKind::integer, "0", "K",
-       "Only the K modes nearest --near, by shift-invert Lanczos; 0: all modes, dense.", Bound::non_negative},
-      {"near", 0, OptionKind::real, "0", "W",
-       "With --count: the modes whose omega^2 lie nearest W^2; 0: the lowest.", Bound::non_negative},
+       "response predicts (gr-drive(1), AUTOMATIC WINDOW), the grid at the end of the history line.",
+       Bound::none}.with_needs({"response"}),
+      gr::OptionSpec{"amplitude", 'A', OptionKind::real, "0.025", "A",
+       "With --response: the drive amplitude (force A/10). It scales S_t and S_b, not eta.", Bound::non_negative}.with_needs({"response"}),
+      gr::OptionSpec{"count", 0, OptionKind::integer, "0", "K",
+       "Only the K modes nearest --near, by shift-invert Lanczos; 0: all modes, dense.", Bound::non_negative}.with_excludes({"response"}),
+      gr::OptionSpec{"near", 0, OptionKind::real, "0", "W",
+       "With --count: the modes whose omega^2 lie nearest W^2; 0: the lowest.", Bound::non_negative}.with_needs({"count"}),
       {"piston-mass", 0, OptionKind::real, "0", "M",
        "Linearise with piston mass M instead of the state's (0: the state's).", Bound::non_negative},
-      {"vectors", 0, OptionKind::text, "", "FILE", "Also write the mode shapes to FILE (HDF5, gr-modes(5)).",
-       Bound::none, gr::FileRole::output},
-      {"shapes", 0, OptionKind::text, "", "FILE",
+      gr::OptionSpec{"vectors", 0, OptionKind::text, "", "FILE", "Also write the mode shapes to FILE (HDF5, gr-modes(5)).",
+       Bound::none, gr::FileRole::output}.with_excludes({"response"}),
+      gr::OptionSpec{"shapes", 0, OptionKind::text, "", "FILE",
        "Also write the grains' displacements in the lowest modes above zero to FILE (see COLUMNS).", Bound::none,
-       gr::FileRole::output},
-      {"shape-count", 0, OptionKind::integer, "4", "K", "Modes in the --shapes table.", Bound::positive},
-      {"dos", 0, OptionKind::text, "", "FILE", "Also write the density of states to FILE (see COLUMNS).",
-       Bound::none, gr::FileRole::output},
-      {"bins", 0, OptionKind::integer, "50", "N", "Bins of the density of states, from 0 to the largest omega.",
-       Bound::positive},
+       gr::FileRole::output}.with_excludes({"response"}),
+      gr::OptionSpec{"shape-count", 0, OptionKind::integer, "4", "K", "Modes in the --shapes table.", Bound::positive}.with_excludes({"response"}),
+      gr::OptionSpec{"dos", 0, OptionKind::text, "", "FILE", "Also write the density of states to FILE (see COLUMNS).",
+       Bound::none, gr::FileRole::output}.with_excludes({"response"}),
+      gr::OptionSpec{"bins", 0, OptionKind::integer, "50", "N", "Bins of the density of states, from 0 to the largest omega.",
+       Bound::positive}.with_excludes({"response"}),
       gr::output_option("the modes or the response table"),
-      gr::compress_option("the --vectors file"),
+      gr::compress_option("the --vectors file").with_needs({"vectors"}),
       gr::quiet_option(),
   };
   t.sections = {
@@ -200,27 +200,19 @@ int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
     const std::string mode = args.text("mode");
-    if (mode != "compress" && mode != "shear") throw gr::usage_error("--mode", "must be compress or shear, got '" + mode + "'");
     const bool response = args.flag("response");
     std::vector<double> omegas;
     long auto_count = 0;
     if (response) {
-      if (!args.has("omega")) throw gr::usage_error("--omega", "is required with --response");
       try {
         auto_count = gr::parse_auto_count(args.text("omega"));
         if (auto_count == 0) omegas = gr::parse_frequencies(args.text("omega"));
       } catch (const std::invalid_argument& e) {
         throw gr::usage_error("--omega", e.what());
       }
-      for (const char* o : {"count", "near", "vectors", "compress", "dos", "bins", "shapes", "shape-count"})
-        if (args.given(o)) throw gr::usage_error(std::string("--") + o, "is for the modes, not with --response");
-    } else {
-      for (const char* o : {"omega", "amplitude"})
-        if (args.given(o)) throw gr::usage_error(std::string("--") + o, "is for --response");
     }
-    if (args.given("near") && args.integer("count") == 0) throw gr::usage_error("--near", "needs --count");
-    if (args.flag("compress") && !args.has("vectors"))
-      throw gr::usage_error("--compress", "needs --vectors (the only HDF5 file gr-modes writes)");
+    // --near needs --count (the table's rule), and one above 0: all modes have no nearest.
+    if (args.given("near") && args.integer("count") == 0) throw gr::usage_error("--near", "needs --count K above 0");
 
     gr::State s = gr::load_state(args.input());
     s.history.push_back(gr::history_line(tool, args));

@@ -51,7 +51,7 @@ gr::ToolSpec spec() {
       {"reference", 0, OptionKind::text, "smallest", "smallest|FILE",
        "omega0 at epsilon -> 0: the smallest amplitude's row, or the first row of table FILE (see REFERENCE).",
        Bound::none, gr::FileRole::none},
-      {"branch", 0, OptionKind::text, "", "up|down", "Read only the rows of this branch (of updown sweeps).", Bound::none},
+      gr::choice_option("branch", "", {"up", "down"}, "Read only the rows of this branch (of updown sweeps)."),
       {"fit", 0, OptionKind::text, "", "FILE", "Also write the fits, one row, to FILE (see COLUMNS OF --FIT).", Bound::none,
        gr::FileRole::output},
       gr::output_option("the table of shifts"),
@@ -135,11 +135,7 @@ int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
     int only = 0;
-    if (args.has("branch")) {
-      if (args.text("branch") != "up" && args.text("branch") != "down")
-        throw gr::usage_error("--branch", "must be up or down, got '" + args.text("branch") + "'");
-      only = args.text("branch") == "up" ? gr::branch_up : gr::branch_down;
-    }
+    if (args.has("branch")) only = args.text("branch") == "up" ? gr::branch_up : gr::branch_down;
     const std::string reference = args.text("reference");
     // A reference file is an input: no output may overwrite it.
     if (reference != "smallest") {

@@ -55,21 +55,21 @@ gr::ToolSpec spec() {
       "piston's mass are made from them, then the state as gr-state(5) says (CHECKS ON READ), which keeps the "
       "walls within 10^6 smallest diameters of the origin."};
   t.options = {
-      {"grains", 'n', OptionKind::integer, "700", "N", "Number of grains.", Bound::positive, gr::FileRole::none,
-       static_cast<double>(gr::max_grains)},
-      {"ratio", 0, OptionKind::real, "1.4", "RATIO", "Diameter of the large grains over that of the small.",
-       Bound::positive},
-      {"large-fraction", 0, OptionKind::real, "0.5", "F", "Fraction of large grains (rounded to a whole number).",
-       Bound::non_negative},
-      {"seed", 0, OptionKind::integer, "1", "SEED",
+      gr::OptionSpec{"grains", 'n', OptionKind::integer, "700", "N", "Number of grains.", Bound::positive, gr::FileRole::none,
+       static_cast<double>(gr::max_grains)}.with_excludes({"import"}),
+      gr::OptionSpec{"ratio", 0, OptionKind::real, "1.4", "RATIO", "Diameter of the large grains over that of the small.",
+       Bound::positive}.with_excludes({"import"}),
+      gr::OptionSpec{"large-fraction", 0, OptionKind::real, "0.5", "F", "Fraction of large grains (rounded to a whole number).",
+       Bound::non_negative}.with_excludes({"import"}),
+      gr::OptionSpec{"seed", 0, OptionKind::integer, "1", "SEED",
        "Seed of the random gas (GSL mt19937, which takes 32-bit seeds).", Bound::non_negative, gr::FileRole::none,
-       4294967295.0},
-      {"aspect", 0, OptionKind::real, "0.57", "H/W", "Height over width of the packed box.", Bound::positive},
+       4294967295.0}.with_excludes({"import"}),
+      gr::OptionSpec{"aspect", 0, OptionKind::real, "0.57", "H/W", "Height over width of the packed box.", Bound::positive}.with_excludes({"import"}),
       {"gravity", 0, OptionKind::real, "1e-4", "G_G",
        "Gravitational acceleration g_g of the preparation; the weight of grain i is m_i g_g.",
        Bound::non_negative},
-      {"gas-speed", 0, OptionKind::real, "0.01", "V", "Initial speed of the grains in the gas.",
-       Bound::non_negative},
+      gr::OptionSpec{"gas-speed", 0, OptionKind::real, "0.01", "V", "Initial speed of the grains in the gas.",
+       Bound::non_negative}.with_excludes({"import"}),
       {"piston-mass", 0, OptionKind::real, "0", "M",
        "Piston mass; 0 gives the mass of one layer of grains across the box: width / mean diameter times the "
        "mean grain mass.",
@@ -79,8 +79,8 @@ gr::ToolSpec spec() {
        Bound::positive},
       {"import", 0, OptionKind::text, "", "FILE", "Read the grains from a TSV or a LAMMPS data file instead of pouring them.",
        Bound::none, gr::FileRole::input},
-      {"box", 0, OptionKind::text, "", "L,R,B,T",
-       "With --import: left, right and bottom walls and the piston height.", Bound::none},
+      gr::OptionSpec{"box", 0, OptionKind::text, "", "L,R,B,T",
+       "With --import: left, right and bottom walls and the piston height.", Bound::none}.with_needs({"import"}),
   };
   for (auto& o : gr::model_options()) t.options.push_back(o);
   for (auto& o : gr::friction_options()) t.options.push_back(o);
@@ -121,15 +121,12 @@ int main(int argc, char** argv) {
     model.law = gr::law_from(args, model.law);
     gr::State s;
     if (args.has("import")) {
-      for (const char* o : {"grains", "ratio", "large-fraction", "seed", "aspect", "gas-speed"})
-        if (args.given(o)) throw gr::usage_error("--" + std::string(o), "has no meaning with --import");
       const std::string path = args.text("import");
       gr::ImportBox box = args.has("box") ? parse_box(args.text("box")) : gr::ImportBox{};
       model.gravity_y = -args.real("gravity");
       const gr::Table grains = gr::read_import(path, tool.name, box);
       s = gr::import_packing(grains, path, box, model, args.real("piston-mass"));
     } else {
-      if (args.has("box")) throw gr::usage_error("--box", "needs --import");
       if (args.real("large-fraction") > 1) throw gr::usage_error("--large-fraction", "must be at most 1");
       if (!(args.real("gravity") > 0)) throw gr::usage_error("--gravity", "pouring needs a positive gravity");
       gr::PackSettings ps;

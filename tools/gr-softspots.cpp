@@ -66,8 +66,8 @@ gr::ToolSpec spec() {
        "Instead: single grains that move more than their neighbours, by K robust spreads (see SINGLE GRAINS; "
        "5.5 is the calibrated value).",
        Bound::positive},
-      {"radius", 0, OptionKind::real, "2", "R", "With --outliers: a grain's neighbours lie within R of it.",
-       Bound::positive},
+      gr::OptionSpec{"radius", 0, OptionKind::real, "2", "R", "With --outliers: a grain's neighbours lie within R of it.",
+       Bound::positive}.with_needs({"outliers"}),
       {"null", 0, OptionKind::integer, "", "SEED", "Map the displacements shuffled among the grains (a null model).",
        Bound::non_negative},
       {"map", 0, OptionKind::text, "", "FILE", "Also write the map to FILE.", Bound::none,
@@ -76,6 +76,8 @@ gr::ToolSpec spec() {
       gr::output_option("the soft spots"),
       gr::quiet_option(),
   };
+  t.groups = {{gr::GroupRule::at_most_one, {"index", "omega", "peak"}},
+              {gr::GroupRule::at_most_one, {"sigmas", "threshold", "prominence", "outliers"}}};
   t.sections = {{"Single grains",
                  {"--outliers asks of each grain whether it moves more than the grains around it, which is what the "
                   "paper calls a soft spot. Its excess (delta r_i less the median delta r of its neighbours) is "
@@ -120,11 +122,6 @@ size_t nearest(const gr::DriveRecord& r, double omega) {
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    const int choices = args.has("index") + args.has("omega") + args.has("peak");
-    if (choices > 1) throw gr::usage_error("", "give at most one of --index, --omega and --peak");
-    if (args.has("prominence") + args.given("sigmas") + args.has("threshold") + args.has("outliers") > 1)
-      throw gr::usage_error("", "give at most one of --sigmas, --threshold, --prominence and --outliers");
-    if (args.given("radius") && !args.has("outliers")) throw gr::usage_error("--radius", "is an option of --outliers");
     double wanted = 0;
     gr::Table fit;  // of --peak
     if (args.has("peak")) {

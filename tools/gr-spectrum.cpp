@@ -60,14 +60,15 @@ gr::ToolSpec spec() {
       "Nyquist frequency (k >= SAMPLES / 2) is nan.",
       "With --full it writes the whole spectra instead, one row per bin and frequency.", gr::table_format};
   t.options = {
-      {"component", 0, OptionKind::text, "auto", "auto|x|y",
-       "Force component analysed; auto: y when compressing, x when shearing.", Bound::none},
+      gr::choice_option("component", "auto", {"auto", "x", "y"},
+                        "Force component analysed; auto: y when compressing, x when shearing."),
       {"blocks", 0, OptionKind::integer, std::to_string(gr::default_blocks), "B",
        "Blocks of cycles for eta_sem, at least 2.", Bound::positive},
-      {"harmonics", 0, OptionKind::flag, "", "",
-       "Also the second and third harmonics of the drive in the forces on the top and the bottom wall, over "
-       "the drive line, with their standard errors (COLUMNS WITH --HARMONICS).",
-       Bound::none},
+      gr::OptionSpec{"harmonics", 0, OptionKind::flag, "", "",
+                     "Also the second and third harmonics of the drive in the forces on the top and the bottom "
+                     "wall, over the drive line, with their standard errors (COLUMNS WITH --HARMONICS).",
+                     Bound::none}
+          .with_excludes({"full"}),
       {"full", 0, OptionKind::flag, "", "", "Write whole spectra rather than the drive line.", Bound::none},
       gr::allow_incomplete_option(),
       gr::mix_option(),
@@ -109,10 +110,7 @@ int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
     const std::string component = args.text("component");
-    if (component != "auto" && component != "x" && component != "y")
-      throw gr::usage_error("--component", "must be auto, x or y, got '" + component + "'");
     const bool full = args.flag("full"), harmonics = args.flag("harmonics");
-    if (full && harmonics) throw gr::usage_error("--harmonics", "is for the drive lines, not with --full");
     const long blocks = args.integer("blocks");
     if (blocks < 2) throw gr::usage_error("--blocks", "must be at least 2, got " + std::to_string(blocks));
     std::vector<std::string> inputs = args.inputs();

@@ -24,10 +24,9 @@ const std::vector<OptionSpec>& common_options() {
   static const std::vector<OptionSpec> common = {
       {"help", 'h', OptionKind::flag, "", "", "Print this help and exit.", Bound::none},
       {"man", 0, OptionKind::flag, "", "", "Print the man page (roff) and exit.", Bound::none},
-      {"completion", 0, OptionKind::text, "", "bash",
-       "Print the bash completion of this tool (from its option table) and exit; make completion writes them "
-       "to completions/.",
-       Bound::none},
+      choice_option("completion", "", {"bash"},
+                    "Print the bash completion of this tool (from its option table) and exit; make completion "
+                    "writes them to completions/."),
       {"version", 0, OptionKind::flag, "", "", "Print the version, the git commit it was built from and the versions of HDF5, FFTW, GSL and Boost, and exit.", Bound::none},
   };
   return common;
@@ -51,11 +50,22 @@ const char* exit_text =
     "the fault is printed on standard error, and no output file is left behind: "
     "an existing one stays as it was.";
 
+std::string joined(const std::vector<std::string>& words, const std::string& sep, const std::string& last) {
+  std::string s;
+  for (size_t i = 0; i < words.size(); ++i) s += (i == 0 ? "" : i + 1 == words.size() ? last : sep) + words[i];
+  return s;
+}
+
+std::string metavar_of(const OptionSpec& o) {
+  if (!o.choices.empty()) return joined(o.choices, "|", "|");
+  return o.metavar.empty() ? std::string("X") : o.metavar;
+}
+
 std::string dashed(const OptionSpec& o) {
   std::string s;
   if (o.short_name) s += std::string("-") + o.short_name + ", ";
   s += "--" + o.name;
-  if (o.kind != OptionKind::flag) s += " " + (o.metavar.empty() ? std::string("X") : o.metavar);
+  if (o.kind != OptionKind::flag) s += " " + metavar_of(o);
   return s;
 }
 
@@ -65,10 +75,68 @@ std::string number_text(double v) {
   return buf;
 }
 
-std::string with_default(const OptionSpec& o) {
+std::vector<const OptionSpec*> all_options(const ToolSpec& tool);
+
+const OptionSpec* find_option(const ToolSpec& tool, const std::string& name) {
+  for (const OptionSpec* o : all_options(tool))
+    if (o->name == name) return o;
+  return nullptr;
+}
+
+// One option a rule names, as messages and help print it: "--friction MU", "--format lammps", "--peak"
+// (with_value), or "--friction".
+std::string named(const ToolSpec& tool, const std::string& ref, bool with_value = true) {
+  const size_t eq = ref.find('=');
+  const std::string name = ref.substr(0, eq);
+  const OptionSpec* o = find_option(tool, name);
+  if (!o) throw std::logic_error("a rule of " + tool.name + " names --" + name + ", which it does not have");
+  if (!with_value || o->kind == OptionKind::flag) return "--" + name;
+  return "--" + name + " " + (eq != std::string::npos ? ref.substr(eq + 1) : metavar_of(*o));
+}
+
+// An entry of needs, "a|b=v": its alternatives as printed, joined by "or".
+std::vector<std::string> alternatives(const std::string& entry) {
+  std::vector<std::string> alt;
+  std::istringstream in(entry);
+  for (std::string a; std::getline(in, a, '|');) alt.push_back(a);
+  return alt;
+}
+
+std::string needs_text(const ToolSpec& tool, const OptionSpec& o) {
+  std::vector<std::string> all;
+  for (const auto& entry : o.needs) {
+    std::vector<std::string> alt;
+    for (const auto& a : alternatives(entry)) alt.push_back(named(tool, a));
+    all.push_back(joined(alt, ", ", " or "));
+  }
+  return joined(all, ", ", " and ");
+}
+
+std::string group_text(const ToolSpec& tool, const OptionGroup& g) {
+  std::vector<std::string> names;
+  for (const auto& n : g.names) names.push_back(named(tool, n, false));
+  return std::string(g.rule == GroupRule::exactly_one ? "give exactly one of " : "give at most one of ") +
+         joined(names, ", ", " and ");
+}
+
+// A group's rule as a sentence of --help and the man page.
+std::string group_sentence(const ToolSpec& tool, const OptionGroup& g) {
+  std::string line = group_text(tool, g) + ".";
+  line[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(line[0])));
+  return line;
+}
+
+std::string with_default(const ToolSpec& tool, const OptionSpec& o) {
   std::string s = o.doc;
   if (o.max < HUGE_VAL) s += " At most " + number_text(o.max) + ".";
   if (!o.default_value.empty() && o.kind != OptionKind::flag) s += " Default: " + o.default_value + ".";
+  if (o.required) s += " Required.";
+  if (!o.needs.empty()) s += " Needs " + needs_text(tool, o) + ".";
+  if (!o.excludes.empty()) {
+    std::vector<std::string> names;
+    for (const auto& n : o.excludes) names.push_back(named(tool, n, false));
+    s += " Not with " + joined(names, ", ", " or ") + ".";
+  }
   return s;
 }
 
@@ -129,6 +197,8 @@ void check_value(const std::string& tool, const OptionSpec& o, const std::string
       throw usage_error(subject, "must not be negative, got " + v);
     if (x > o.max) throw usage_error(subject, "must be at most " + number_text(o.max) + ", got " + v);
   }
+  if (!o.choices.empty() && std::find(o.choices.begin(), o.choices.end(), v) == o.choices.end())
+    throw usage_error(subject, "must be " + joined(o.choices, ", ", " or ") + ", got '" + v + "'");
   (void)tool;
 }
 
@@ -177,6 +247,35 @@ std::string did_you_mean(const ToolSpec& tool, const std::string& given) {
 
 }  // namespace
 
+OptionSpec OptionSpec::with_choices(std::vector<std::string> values) const {
+  OptionSpec o = *this;
+  o.choices = std::move(values);
+  return o;
+}
+
+OptionSpec OptionSpec::with_needs(std::vector<std::string> names) const {
+  OptionSpec o = *this;
+  o.needs = std::move(names);
+  return o;
+}
+
+OptionSpec OptionSpec::with_excludes(std::vector<std::string> names) const {
+  OptionSpec o = *this;
+  o.excludes = std::move(names);
+  return o;
+}
+
+OptionSpec OptionSpec::as_required() const {
+  OptionSpec o = *this;
+  o.required = true;
+  return o;
+}
+
+OptionSpec choice_option(const std::string& name, const std::string& default_value, std::vector<std::string> values,
+                         const std::string& doc) {
+  return OptionSpec{name, 0, OptionKind::text, default_value, "", doc, Bound::none}.with_choices(std::move(values));
+}
+
 OptionSpec output_option(const std::string& what) {
   return {"output", 'o', OptionKind::text, "-", "FILE",
           "Write " + what + " to FILE; - is standard output. The file appears only when "
@@ -200,11 +299,12 @@ OptionSpec quiet_option() {
 }
 
 OptionSpec progress_option() {
-  return {"progress", 0, OptionKind::text, "auto", "auto|always|never",
-          "Progress on standard error. auto: when it is a terminal, one line rewritten in place; always: also "
-          "to a file or pipe (a batch log), one line per stage or frequency with the elapsed and the estimated "
-          "remaining time, and the total at the end; never: none. Not with --quiet, which means never.",
-          Bound::none};
+  return choice_option("progress", "auto", {"auto", "always", "never"},
+                       "Progress on standard error. auto: when it is a terminal, one line rewritten in place; "
+                       "always: also to a file or pipe (a batch log), one line per stage or frequency with the "
+                       "elapsed and the estimated remaining time, and the total at the end; never: none, as with --quiet."
+                       "")
+      .with_excludes({"quiet"});
 }
 
 const OptionSpec& Args::spec_of(const std::string& name, OptionKind kind) const {
@@ -269,6 +369,43 @@ std::string Args::effective() const {
   return s;
 }
 
+namespace {
+
+// One alternative of a needs entry, "name" or "name=value", met by what was given.
+bool met(const Args& args, const std::string& ref) {
+  const size_t eq = ref.find('=');
+  if (eq == std::string::npos) return args.given(ref);
+  const std::string name = ref.substr(0, eq);
+  return args.has(name) && args.text(name) == ref.substr(eq + 1);
+}
+
+// The table's rules, in its order: each option's, then the groups'.
+void check_rules(const ToolSpec& tool, const Args& args) {
+  for (const OptionSpec* o : all_options(tool)) {  // every name a rule gives is in the table
+    needs_text(tool, *o);
+    for (const auto& other : o->excludes) named(tool, other);
+  }
+  for (const OptionSpec* o : all_options(tool)) {
+    const std::string subject = "--" + o->name;
+    if (o->required && !args.given(o->name)) throw usage_error(subject, "is required");
+    if (!args.given(o->name)) continue;
+    for (const auto& entry : o->needs) {
+      const std::vector<std::string> alt = alternatives(entry);
+      if (std::none_of(alt.begin(), alt.end(), [&](const std::string& a) { return met(args, a); }))
+        throw usage_error(subject, "needs " + needs_text(tool, *o));
+    }
+    for (const auto& other : o->excludes)
+      if (args.given(other)) throw usage_error(subject, "does not combine with --" + other);
+  }
+  for (const OptionGroup& g : tool.groups) {
+    group_text(tool, g);  // every name in the table
+    const long n = std::count_if(g.names.begin(), g.names.end(), [&](const std::string& name) { return args.given(name); });
+    if (n > 1 || (n == 0 && g.rule == GroupRule::exactly_one)) throw usage_error("", group_text(tool, g));
+  }
+}
+
+}  // namespace
+
 Args parse_args(const ToolSpec& tool, int argc, char** argv) {
   Args args;
   args.tool_ = &tool;
@@ -318,7 +455,6 @@ Args parse_args(const ToolSpec& tool, int argc, char** argv) {
     std::cout << render_man(tool);
     args.exit_now_ = true;
   } else if (args.has("completion")) {
-    if (args.text("completion") != "bash") throw usage_error("--completion", "knows bash only, not '" + args.text("completion") + "'");
     std::cout << render_completion(tool);
     args.exit_now_ = true;
   } else if (args.flag("version")) {
@@ -328,6 +464,8 @@ Args parse_args(const ToolSpec& tool, int argc, char** argv) {
     throw usage_error("", tool.max_inputs == 0 ? "takes no file arguments"
                                                : "takes at most " + std::to_string(tool.max_inputs) +
                                                      " input file" + (tool.max_inputs > 1 ? "s" : ""));
+  } else {
+    check_rules(tool, args);
   }
   return args;
 }
@@ -336,7 +474,11 @@ std::string render_help(const ToolSpec& tool) {
   std::string s = tool.name + " - " + tool.purpose + "\n\nUsage: " + tool.name + " " + tool.synopsis + "\n\n";
   for (const auto& p : tool.description) s += wrap(p, 0, 79) + "\n";
   s += "Options:\n";
-  for (const OptionSpec* o : all_options(tool)) s += "  " + dashed(*o) + "\n" + wrap(with_default(*o), 6, 79);
+  for (const OptionSpec* o : all_options(tool)) s += "  " + dashed(*o) + "\n" + wrap(with_default(tool, *o), 6, 79);
+  if (!tool.groups.empty()) {
+    s += "\nRules:\n";
+    for (const OptionGroup& g : tool.groups) s += wrap(group_sentence(tool, g), 2, 79);
+  }
   s += "\nUnits:\n" + wrap(units_text, 2, 79);
   s += "\nExit status:\n" + wrap(exit_text, 2, 79);
   s += "\nSee " + tool.name + "(1) for more.\n";
@@ -352,7 +494,11 @@ std::string render_man(const ToolSpec& tool) {
   s += ".SH DESCRIPTION\n";
   for (size_t i = 0; i < tool.description.size(); ++i) s += (i ? ".PP\n" : "") + roff(tool.description[i]) + "\n";
   s += ".SH OPTIONS\n";
-  for (const OptionSpec* o : all_options(tool)) s += ".TP\n.B " + roff(dashed(*o)) + "\n" + roff(with_default(*o)) + "\n";
+  for (const OptionSpec* o : all_options(tool)) s += ".TP\n.B " + roff(dashed(*o)) + "\n" + roff(with_default(tool, *o)) + "\n";
+  if (!tool.groups.empty()) {
+    s += ".SH RULES\n";
+    for (size_t i = 0; i < tool.groups.size(); ++i) s += (i ? ".PP\n" : "") + roff(group_sentence(tool, tool.groups[i])) + "\n";
+  }
   for (const auto& sec : tool.sections) {
     s += ".SH " + upper(sec.title) + "\n";
     for (size_t i = 0; i < sec.paragraphs.size(); ++i) s += (i ? ".PP\n" : "") + roff(sec.paragraphs[i]) + "\n";
@@ -374,18 +520,6 @@ std::string render_man(const ToolSpec& tool) {
 
 namespace {
 
-// The values of an option whose metavar is in lower case, the literal values
-// ("on|off", "bash"); none for a placeholder such as FILE or P.
-std::vector<std::string> choices(const OptionSpec& o) {
-  std::vector<std::string> c;
-  if (o.kind == OptionKind::flag || o.metavar.empty() ||
-      std::any_of(o.metavar.begin(), o.metavar.end(), [](char ch) { return std::isupper(static_cast<unsigned char>(ch)); }))
-    return c;
-  std::istringstream in(o.metavar);
-  for (std::string w; std::getline(in, w, '|');) c.push_back(w);
-  return c;
-}
-
 std::string spellings(const OptionSpec& o) {
   return (o.short_name ? std::string("-") + o.short_name + "|" : "") + "--" + o.name;
 }
@@ -401,7 +535,7 @@ std::string render_completion(const ToolSpec& tool) {
     if (o->short_name) words += std::string(words.empty() ? "" : " ") + "-" + o->short_name;
     words += (words.empty() ? "--" : " --") + o->name;
     if (o->kind == OptionKind::flag) continue;
-    const std::vector<std::string> c = choices(*o);
+    const std::vector<std::string>& c = o->choices;
     if (!c.empty()) {
       std::string list;
       for (const auto& w : c) list += (list.empty() ? "" : " ") + w;

@@ -28,6 +28,31 @@ struct OptionSpec {
   Bound bound = Bound::none;
   FileRole role = FileRole::none;
   double max = HUGE_VAL;      // largest value a number may take
+  // The rules of the option, checked by parse_args and printed under it by --help and
+  // the man page (ripgrep's model: a flag declares its values and its relations).
+  std::vector<std::string> choices = {};   // the only values a text option takes; its metavar is "a|b|c"
+  // Options this one needs when given: "name" (given), "name=value" (has that value),
+  // "a|b" (either of them). Usage error "needs ..." when one is missing.
+  std::vector<std::string> needs = {};
+  std::vector<std::string> excludes = {};  // options that may not be given with it
+  bool required = false;                   // must be given
+
+  // Copies with a rule added, for the tables: OptionSpec{...}.with_needs({"trajectory"}).
+  OptionSpec with_choices(std::vector<std::string> values) const;
+  OptionSpec with_needs(std::vector<std::string> names) const;
+  OptionSpec with_excludes(std::vector<std::string> names) const;
+  OptionSpec as_required() const;
+};
+
+// A text option that takes one of the listed values (the first is not implied: give the default).
+OptionSpec choice_option(const std::string& name, const std::string& default_value,
+                         std::vector<std::string> values, const std::string& doc);
+
+// A rule over several options of a tool: exactly one or at most one of them given.
+enum class GroupRule { exactly_one, at_most_one };
+struct OptionGroup {
+  GroupRule rule;
+  std::vector<std::string> names;  // without dashes
 };
 
 struct ManSection {
@@ -46,6 +71,7 @@ struct ToolSpec {
   std::string synopsis;  // after the name, e.g. "[options] [STATE]"
   std::vector<std::string> description;
   std::vector<OptionSpec> options;
+  std::vector<OptionGroup> groups = {};  // checked by parse_args, printed under RULES
   int max_inputs = 1;  // positional file arguments allowed (-1: any number)
   std::vector<ManSection> sections;  // extra sections after OPTIONS
   std::vector<std::pair<std::string, std::string>> examples;  // command, what it does

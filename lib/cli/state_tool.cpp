@@ -17,11 +17,11 @@ std::vector<OptionSpec> model_options() {
        Bound::positive},
       {"gamma-n", 0, OptionKind::real, "0.1", "GAMMA", "Normal damping gamma_n.", Bound::non_negative},
       {"gamma-s", 0, OptionKind::real, "0.1", "GAMMA", "Tangential damping gamma_s.", Bound::non_negative},
-      {"tangential", 0, OptionKind::text, "surface", "surface|centre",
-       "Relative velocity seen by the tangential damping: 'surface', the velocity of the two surfaces at "
-       "the contact point, spins included (the standard reading, and the default); 'centre', the velocity of the centres, the paper's "
-       "literal reading: the torques still spin the grains, but the spins do not act back on the forces.",
-       Bound::none},
+      choice_option("tangential", "surface", {"surface", "centre"},
+                    "Relative velocity seen by the tangential damping: 'surface', the velocity of the two surfaces "
+                    "at the contact point, spins included (the standard reading, and the default); 'centre', the "
+                    "velocity of the centres, the paper's literal reading: the torques still spin the grains, but "
+                    "the spins do not act back on the forces."),
   };
 }
 
@@ -34,19 +34,17 @@ std::vector<OptionSpec> friction_options() {
        "makes the paper's law unless given; gr-load keeps the state's law unless given, and then starts every "
        "spring unstretched.",
        Bound::non_negative},
-      {"stiffness-ratio", 0, OptionKind::real, "0.8", "RATIO",
+      OptionSpec{"stiffness-ratio", 0, OptionKind::real, "0.8", "RATIO",
        "With --friction: the tangential spring's stiffness over the normal tangent stiffness, k_t = RATIO (3/2) g "
        "delta^(1/2) (Mindlin's ratio 2 (1 - nu) / (2 - nu) of a Poisson ratio nu: 0.8 for nu = 1/3, 0.87 for "
        "glass, nu = 0.22).",
-       Bound::positive},
+       Bound::positive}
+          .with_needs({"friction"}),
   };
 }
 
 ContactLaw law_from(const Args& args, const ContactLaw& law) {
-  if (!args.given("friction")) {
-    if (args.given("stiffness-ratio")) throw usage_error("--stiffness-ratio", "needs --friction MU");
-    return law;
-  }
+  if (!args.given("friction")) return law;  // --stiffness-ratio needs --friction (the table's rule)
   // The normal law and damping the state has, whatever its law.
   const HertzLaw paper = std::visit([](const auto& l) -> HertzLaw { return l; }, law);
   const double mu = args.real("friction");
@@ -74,11 +72,7 @@ Model model_from(const Args& args) {
   law.g = args.real("hertz-g");
   law.gamma_n = args.real("gamma-n");
   law.gamma_s = args.real("gamma-s");
-  try {
-    law.tangential = tangential_from_string(args.text("tangential"));
-  } catch (const std::invalid_argument& e) {
-    throw usage_error("--tangential", e.what());
-  }
+  law.tangential = tangential_from_string(args.text("tangential"));  // one of the table's choices
   Model m;
   m.law = law;
   return m;

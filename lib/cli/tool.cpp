@@ -29,13 +29,9 @@ int run_tool(const ToolSpec& tool, int argc, char** argv, const std::function<vo
 }
 
 ProgressMode progress_mode(const Args& args) {
+  // The table holds its values and that it does not combine with --quiet.
   const std::string& p = args.text("progress");
-  if (p != "auto" && p != "always" && p != "never")
-    throw usage_error("--progress", "must be auto, always or never, got '" + p + "'");
-  if (args.flag("quiet")) {
-    if (args.given("progress")) throw usage_error("--progress", "has no meaning with --quiet (no progress)");
-    return ProgressMode::off;
-  }
+  if (args.flag("quiet")) return ProgressMode::off;
   if (p == "never") return ProgressMode::off;
   if (stderr_is_terminal()) return ProgressMode::terminal;
   return p == "always" ? ProgressMode::lines : ProgressMode::off;

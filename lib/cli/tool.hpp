@@ -11,8 +11,7 @@ namespace gr {
 
 int run_tool(const ToolSpec& tool, int argc, char** argv, const std::function<void(const Args&)>& body);
 
-// The progress of --progress and --quiet (usage_error for a bad value, or
-// --progress with --quiet).
+// The progress of --progress and --quiet (their values and rules checked by parse_args).
 ProgressMode progress_mode(const Args& args);
 
 // How to store the datasets of an HDF5 output: --compress.

@@ -11,7 +11,7 @@ namespace gr {
 
 std::vector<OptionSpec> tracking_options(const std::string& what) {
   return {
-      {"mode", 0, OptionKind::text, "compress", "compress|shear", "Drive along y (compress) or x (shear).", Bound::none},
+      choice_option("mode", "compress", {"compress", "shear"}, "Drive along y (compress) or x (shear)."),
       {"omega", 0, OptionKind::text, "auto", "W|auto",
        "Where " + what + " starts: a frequency, or auto, the peak of the linear response of the input state "
        "(gr-modes --response; see TRACKING).",
@@ -58,9 +58,7 @@ double number_or_auto(const Args& args, const std::string& name, bool& is_auto) 
 TrackSettings tracking_from(const ToolSpec& tool, const Args& args, State& s) {
   const std::string source = args.input() == "-" ? "standard input" : args.input();
   TrackSettings ts;
-  const std::string mode = args.text("mode");
-  if (mode != "compress" && mode != "shear") throw usage_error("--mode", "must be compress or shear, got '" + mode + "'");
-  ts.drive.shear = mode == "shear";
+  ts.drive.shear = args.text("mode") == "shear";
   ts.drive.transient = args.integer("transient");
   ts.drive.cycles = args.integer("cycles");
   ts.drive.samples = args.integer("samples");
