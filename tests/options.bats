@@ -99,6 +99,11 @@ reaches_input() {
   done
 }
 
+@test "bounds: gr-pack's --large-fraction is at most 1, as its table says" {
+  fails 2 '^gr-pack: --large-fraction: must be at most 1, got 1.5$' gr-pack --large-fraction 1.5 -o p.h5
+  gr-pack --help | grep -A2 -- '^  --large-fraction F$' | tr '\n' ' ' | grep -q 'At most 1\.'
+}
+
 @test "groups: exactly one of gr-fit's four, at most one of gr-softspots' frequencies and criteria" {
   fails 2 '^gr-fit: give exactly one of --peak, --jumps, --hysteresis and --power-law$' gr-fit none.tsv
   fails 2 '^gr-fit: give exactly one of --peak, --jumps, --hysteresis and --power-law$' gr-fit --peak --jumps none.tsv

@@ -60,7 +60,7 @@ gr::ToolSpec spec() {
       gr::OptionSpec{"ratio", 0, OptionKind::real, "1.4", "RATIO", "Diameter of the large grains over that of the small.",
        Bound::positive}.with_excludes({"import"}),
       gr::OptionSpec{"large-fraction", 0, OptionKind::real, "0.5", "F", "Fraction of large grains (rounded to a whole number).",
-       Bound::non_negative}.with_excludes({"import"}),
+       Bound::non_negative, gr::FileRole::none, 1}.with_excludes({"import"}),
       gr::OptionSpec{"seed", 0, OptionKind::integer, "1", "SEED",
        "Seed of the random gas (GSL mt19937, which takes 32-bit seeds).", Bound::non_negative, gr::FileRole::none,
        4294967295.0}.with_excludes({"import"}),
@@ -127,7 +127,6 @@ int main(int argc, char** argv) {
       const gr::Table grains = gr::read_import(path, tool.name, box);
       s = gr::import_packing(grains, path, box, model, args.real("piston-mass"));
     } else {
-      if (args.real("large-fraction") > 1) throw gr::usage_error("--large-fraction", "must be at most 1");
       if (!(args.real("gravity") > 0)) throw gr::usage_error("--gravity", "pouring needs a positive gravity");
       gr::PackSettings ps;
       ps.n = args.integer("grains");
