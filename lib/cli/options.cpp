@@ -94,7 +94,7 @@ std::string named(const ToolSpec& tool, const std::string& ref, bool with_value 
   return "--" + name + " " + (eq != std::string::npos ? ref.substr(eq + 1) : metavar_of(*o));
 }
 
-// An entry of needs, "a|b=v": its alternatives as printed, joined by "or".
+// An entry of needs, "a|b": its alternatives, any one of which meets it.
 std::vector<std::string> alternatives(const std::string& entry) {
   std::vector<std::string> alt;
   std::istringstream in(entry);
