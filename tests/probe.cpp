@@ -130,15 +130,15 @@ int collide(gr::State s, double dt, double duration) {
   return 0;
 }
 
-// The state's model; with parallel_min >= 0, threads from that many grains
+// The tools' threads; with parallel_min >= 0, threads from that many grains
 // up, kept on whatever they cost (the probe tests and times them).
-gr::ForceConfig config_for(const gr::State& s, long parallel_min) {
-  gr::ForceConfig config = gr::ForceConfig::of(s);
+gr::ThreadSettings threads_for(long parallel_min) {
+  gr::ThreadSettings threads;
   if (parallel_min >= 0) {
-    config.parallel_min = static_cast<size_t>(parallel_min);
-    config.serial_fallback = false;
+    threads.parallel_min = static_cast<size_t>(parallel_min);
+    threads.serial_fallback = false;
   }
-  return config;
+  return threads;
 }
 
 // Moves the grains by Gaussian steps of scale shift and sets Gaussian
@@ -159,9 +159,9 @@ void perturb(gr::State& s, unsigned long seed, double shift, double speed) {
 int run_for(gr::State s, double dt, double duration, long parallel_min, double speed, bool fallback) {
   if (speed > 0.0) perturb(s, 1, 0.0, speed);
   s.dt = dt;
-  gr::ForceConfig config = config_for(s, parallel_min);
-  config.serial_fallback = config.serial_fallback || fallback;
-  gr::Integrator run(s, config, gr::PistonLoad{}, gr::PistonFreedom{});
+  gr::ThreadSettings threads = threads_for(parallel_min);
+  threads.serial_fallback = threads.serial_fallback || fallback;
+  gr::Integrator run(s, gr::ForceConfig::of(s), gr::PistonLoad{}, gr::PistonFreedom{}, gr::default_skin, threads);
   run.run(static_cast<long>(duration / dt));
   std::printf("i\tx\ty\tvx\tvy\tspin\tradius\n");
   for (size_t i = 0; i < s.size(); ++i)
@@ -208,8 +208,7 @@ int time_steps(gr::State s, long steps, double omega, double amplitude, long par
   load.t0 = s.time;
   gr::PistonFreedom free;
   free.y = true;
-  const gr::ForceConfig config = config_for(s, parallel_min);
-  gr::Integrator run(s, config, load, free);
+  gr::Integrator run(s, gr::ForceConfig::of(s), load, free, gr::default_skin, threads_for(parallel_min));
   run.run(steps / 10);  // warm up
   const auto t0 = std::chrono::steady_clock::now();
   run.run(steps);

@@ -15,16 +15,6 @@ struct ForceConfig {
   double gravity_x = 0.0, gravity_y = 0.0;
   double drag = 0.0;       // background drag rate: force -drag * m * v (preparation only)
   bool left_wall = true;   // false while the packing is poured (doc/design.md 2, step 1)
-  // Grains from which Integrator::step runs on OpenMP threads: below it
-  // forking and the barriers cost more than they save (2 threads on this
-  // 2-core VM: 0.7x at N = 700, 1.0x at 2100, 1.16x at 3500; bench/scaling:
-  // 1.5-1.7x at 10^4, 2.0-2.2x at 10^5).
-  // Same results either way.
-  size_t parallel_min = 10000;
-  // Whether Integrator::step may leave the threads for a while when they ran
-  // slower than one thread would (cores taken by other programs); off to
-  // test the threads whatever the machine does.
-  bool serial_fallback = true;
 
   // The model stored in the state, walls closed, no drag.
   static ForceConfig of(const State& s);
@@ -112,7 +102,7 @@ class ForceField {
   void compute(State& s, const Neighbours& nl, Forces& out, const Motion& motion) const;
 
   // The same evaluation in stages, for a caller that runs them on threads of
-  // its own (Integrator::step): prepare (after every neighbour rebuild);
+  // its own (BlockSchedule::step): prepare (after every neighbour rebuild);
   // surface_speeds over blocks of grains; when all are done, pair_forces over
   // blocks of pairs (each returns its number of touching pairs); when all are
   // done, grain_forces over blocks of grains; when all are done, finish. Each

@@ -8,9 +8,9 @@
 // velocity-dependent forces it is velocity Verlet, symplectic.
 #pragma once
 #include <cmath>
-#include <exception>
 #include <vector>
 
+#include "engine/block_schedule.hpp"
 #include "engine/forces.hpp"
 #include "engine/neighbours.hpp"
 #include "model/state.hpp"
@@ -37,10 +37,11 @@ struct PistonFreedom {
   bool x = false;
 };
 
-class Integrator {
+// Velocity Verlet; its steps run on the threads as its BlockSchedule says.
+class Integrator : private StepStages {
  public:
   Integrator(State& s, const ForceConfig& config, const PistonLoad& load, PistonFreedom freedom,
-             double skin = default_skin);
+             double skin = default_skin, ThreadSettings threads = {});
   void step();
   void run(long steps) {
     for (long k = 0; k < steps; ++k) step();
@@ -57,15 +58,16 @@ class Integrator {
   double total_energy() const;
 
  private:
-  // What the threads of one step combine.
-  struct StepTotals {
-    double max2 = 0.0;  // largest squared displacement since the last rebuild
-    long contacts = 0;
-    std::exception_ptr failure;
-  };
-  void advance_block(size_t lo, size_t count, StepTotals& totals, double* busy);
-  void balance_blocks();
-  void move_piston();  // half-kick and drift, and the clock
+  // A step's stages (StepStages), over blocks of grains.
+  double drift(size_t lo, size_t count) override;
+  void drift_piston() override;  // half-kick and drift, and the clock
+  bool stale(double max2) override;
+  void rebuild() override;
+  long pair_forces(size_t first, size_t count) override;
+  void kick(size_t lo, size_t count) override;
+  // How the step under way advances a law's contact history: by the
+  // half-step velocities that drifted the grains (and the piston).
+  Advance step_advance();
   void evaluate();
   void piston_force();  // from the load and forces_
   State& s_;
@@ -74,24 +76,11 @@ class Integrator {
   Forces forces_;
   PistonLoad load_;
   PistonFreedom freedom_;
+  BlockSchedule schedule_;
   std::vector<double> inv_mass_, inv_inertia_;
   // The half-step velocities of the step under way (see the header comment).
   std::vector<double> half_vx_, half_vy_, half_spin_;
   double half_piston_vx_ = 0.0, half_piston_vy_ = 0.0;
-  // The team's blocks of grains: thread t advances block_start_[t] ..
-  // block_start_[t + 1] - 1. Moved every balance_interval steps so that the
-  // threads finish together (the cores of a shared machine differ in speed
-  // from minute to minute); no result depends on where they lie.
-  static constexpr long balance_interval = 20;
-  std::vector<size_t> block_start_;
-  std::vector<double> block_busy_;  // seconds each thread worked since the last move
-  long balance_countdown_ = 0;
-  double interval_start_ = 0.0;  // wall clock at the start of the balance interval
-  // Steps to run on the calling thread alone, when the team was slower than
-  // one thread (see balance_blocks), and how long the next such spell lasts.
-  static constexpr long min_serial_backoff = 1000, max_serial_backoff = 64000;
-  long serial_steps_ = 0;
-  long serial_backoff_ = min_serial_backoff;
   double piston_fx_ = 0.0, piston_fy_ = 0.0;
 };
 
