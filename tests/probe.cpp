@@ -99,6 +99,7 @@
 #include "engine/diagnostics.hpp"
 #include "engine/frame.hpp"
 #include "engine/integrator.hpp"
+#include "engine/step_size.hpp"
 #include "linear/linearise.hpp"
 #include "io/record.hpp"
 #include "io/state_io.hpp"

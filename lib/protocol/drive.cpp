@@ -7,6 +7,7 @@
 
 #include "base/error.hpp"
 #include "engine/integrator.hpp"
+#include "engine/step_size.hpp"
 #include "base/interrupt.hpp"
 #include "model/state_check.hpp"
 #include "table/tsv.hpp"

@@ -10,6 +10,7 @@
 
 #include "base/error.hpp"
 #include "engine/integrator.hpp"
+#include "engine/step_size.hpp"
 #include "model/state_check.hpp"
 
 namespace gr {

@@ -7,7 +7,7 @@
 
 #include "protocol/drive.hpp"
 #include "base/error.hpp"
-#include "engine/integrator.hpp"
+#include "engine/step_size.hpp"
 #include "linear/linearise.hpp"
 #include "linear/response.hpp"
 

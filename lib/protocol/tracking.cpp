@@ -10,6 +10,7 @@
 #include "base/error.hpp"
 #include "base/interrupt.hpp"
 #include "engine/integrator.hpp"
+#include "engine/step_size.hpp"
 #include "linear/linearise.hpp"
 #include "linear/response.hpp"
 #include "protocol/predicted_peak.hpp"
