@@ -98,6 +98,7 @@
 #include "io/h5file.hpp"
 #include "engine/diagnostics.hpp"
 #include "engine/frame.hpp"
+#include "engine/instability.hpp"
 #include "engine/integrator.hpp"
 #include "engine/step_size.hpp"
 #include "linear/linearise.hpp"

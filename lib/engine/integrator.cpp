@@ -1,10 +1,6 @@
 #include "engine/integrator.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <cstdio>
-
-#include "base/error.hpp"
 
 namespace gr {
 
@@ -164,27 +160,6 @@ double Integrator::total_energy() const {
   for (size_t i = 0; i < s_.size(); ++i) e -= s_.mass[i] * (c.gravity_x * s_.x[i] + c.gravity_y * s_.y[i]);
   if (freedom_.y) e += load_.p * s_.piston.y;
   return e;
-}
-
-}  // namespace gr
-
-namespace gr {
-
-void check_bounded(const State& s, bool left_wall) {
-  auto fail = [&](size_t i, const char* what) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "unstable run: grain %zu %s at t = %.6g (dt = %.3g); try a smaller --dt", i, what,
-                  s.time, s.dt);
-    throw simulation_error(buf);
-  };
-  for (size_t i = 0; i < s.size(); ++i) {
-    if (!std::isfinite(s.x[i] + s.y[i] + s.vx[i] + s.vy[i] + s.spin[i])) fail(i, "is not finite");
-    const double d = s.diameter[i];
-    if ((left_wall && s.x[i] < s.walls.left - d) || s.x[i] > s.walls.right + d || s.y[i] < s.walls.bottom - d ||
-        s.y[i] > s.piston.y + d)
-      fail(i, "left the box");
-  }
-  if (!std::isfinite(s.piston.y + s.piston.vy + s.piston.x + s.piston.vx)) fail(0, "(the piston) is not finite");
 }
 
 }  // namespace gr

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "base/error.hpp"
+#include "engine/instability.hpp"
 #include "engine/integrator.hpp"
 #include "engine/step_size.hpp"
 #include "base/interrupt.hpp"

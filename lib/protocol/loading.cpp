@@ -4,7 +4,7 @@
 
 #include "base/error.hpp"
 #include "engine/forces.hpp"
-#include "engine/integrator.hpp"
+#include "engine/instability.hpp"
 #include "engine/step_size.hpp"
 
 namespace gr {

@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "base/error.hpp"
+#include "engine/instability.hpp"
 #include "engine/integrator.hpp"
 #include "engine/step_size.hpp"
 #include "model/state_check.hpp"

@@ -9,6 +9,7 @@
 #include "analysis/strain.hpp"
 #include "base/error.hpp"
 #include "base/interrupt.hpp"
+#include "engine/instability.hpp"
 #include "engine/integrator.hpp"
 #include "engine/step_size.hpp"
 #include "linear/linearise.hpp"
