@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "base/error.hpp"
+#include "engine/instability.hpp"
 #include "engine/integrator.hpp"
+#include "engine/step_size.hpp"
 #include "base/interrupt.hpp"
 #include "model/state_check.hpp"
 #include "table/tsv.hpp"
