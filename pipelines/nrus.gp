@@ -48,7 +48,9 @@ do for [term_name in "pngcairo pdfcairo"] {
     shifts = panel == 1 ? "shift" : "track-shift"
     set title panel == 1 ? "(a) sweeps, {/Symbol w}_0 read off each" : "(b) fixed-phase resonance tracking (gr-track)"
     set xlabel L_eps; set ylabel L_soft
+    logtics_sparse = 1  # three panels side by side: 1 2 5 of each decade
     eval set_log_axis("x", eps_lo, eps_hi)
+    logtics_sparse = 0
     eval set_log_axis("y", soft_lo, soft_hi)
     # The reference slopes, through the lower left corner of the data.
     ref1(x) = soft_lo * (x / eps_lo); ref2(x) = soft_lo * (x / eps_lo) ** 2

@@ -37,10 +37,12 @@ number_of(f, name) = (number_of_s = column_of(f, name), number_of_s eq "nan" ? N
 # times a power of ten over more than a decade; finer steps over less), not
 # at decades that the data do not reach. logtics(lo, hi) is the list for set
 # xtics (...); set_log_axis(axis, lo, hi) sets the axis from lo/1.15 to hi*1.15.
-logtics(lo, hi) = system(sprintf("awk -v lo=%.10g -v hi=%.10g 'BEGIN { r = hi / lo; \
-  m = r > 30 ? \"1 2 5\" : r > 4 ? \"1 2 3 4 5 7\" : \"1 1.2 1.4 1.6 1.8 2 2.5 3 3.5 4 4.5 5 6 7 8 9\"; nm = split(m, M, \" \"); \
+# logtics_sparse = 1 takes 1 2 5 of each decade for a narrow panel.
+logtics_sparse = 0
+logtics(lo, hi) = system(sprintf("awk -v lo=%.10g -v hi=%.10g -v sparse=%d 'BEGIN { r = hi / lo; \
+  m = r > 30 || sparse ? \"1 2 5\" : r > 4 ? \"1 2 3 4 5 7\" : \"1 1.2 1.4 1.6 1.8 2 2.5 3 3.5 4 4.5 5 6 7 8 9\"; nm = split(m, M, \" \"); \
   for (k = int(log(lo) / log(10)) - 1; k <= int(log(hi) / log(10)) + 1; k++) for (i = 1; i <= nm; i++) { \
-    t = M[i] * 10 ^ k; if (t >= lo * (1 - 1e-9) && t <= hi * (1 + 1e-9)) { printf \"%%s\\\"%%g\\\" %%.10g\", s, t, t; s = \", \" } } }'", lo, hi))
+    t = M[i] * 10 ^ k; if (t >= lo * (1 - 1e-9) && t <= hi * (1 + 1e-9)) { printf \"%%s\\\"%%g\\\" %%.10g\", s, t, t; s = \", \" } } }'", lo, hi, logtics_sparse))
 set_log_axis(ax, lo, hi) = sprintf("set logscale %s; set %srange [%.10g:%.10g]; set %stics (%s)", \
   ax, ax, lo / 1.15, hi * 1.15, ax, logtics(lo / 1.15, hi * 1.15))
 # "0.169 ± 0.007": a value and its error by the one rule of the figures and
