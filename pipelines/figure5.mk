@@ -10,14 +10,14 @@ figure5_HIGH = 0.030
 define figure5_packing
 $(STUDY)/figure5/s$1/delta-omega0.tsv: $$$$(foreach p,$$$$(figure5_P),$(STUDY)/figure5/s$1/peak-$$$$p-$(figure5_LOW).tsv $(STUDY)/figure5/s$1/peak-$$$$p-$(figure5_HIGH).tsv) \
   $$(call tracked,$(STUDY)/figure5/s$1,figure5_P)
-	{ echo "# units: p [f0] omega0_low [rad/t0] omega0_low_err [rad/t0] omega0_high [rad/t0] omega0_high_err [rad/t0] delta [rad/t0] delta_err [rad/t0]"; \
-	  printf 'p\tomega0_low\tomega0_low_err\tomega0_high\tomega0_high_err\tdelta\tdelta_err\n'; \
-	  for p in $$(figure5_P); do \
-	    $$(TSV_AWK) -v p=$$$$p 'FNR == 1 { k++ } data { w[k] = v("omega0"); e[k] = v("omega0_err") } \
-	      END { if (w[1] == "nan" || w[2] == "nan") { printf "%s\t%s\t%s\t%s\t%s\tnan\tnan\n", p, w[1], e[1], w[2], e[2]; exit } \
-	        printf "%s\t%s\t%s\t%s\t%s\t%.8g\t%.3g\n", p, w[1], e[1], w[2], e[2], w[1] - w[2], sqrt(e[1] * e[1] + e[2] * e[2]) }' \
-	      $(STUDY)/figure5/s$1/peak-$$$$p-$(figure5_LOW).tsv $(STUDY)/figure5/s$1/peak-$$$$p-$(figure5_HIGH).tsv; \
-	  done; } $$(TO_TARGET)
+	$$(TSV_AWK) -v plist='$$(figure5_P)' 'function pair(i) { \
+	    if (w[i, 1] == "nan" || w[i, 2] == "nan") print ps[i], w[i, 1], e[i, 1], w[i, 2], e[i, 2], "nan", "nan"; \
+	    else print ps[i], w[i, 1], e[i, 1], w[i, 2], e[i, 2], sprintf("%.8g", w[i, 1] - w[i, 2]), \
+	      sprintf("%.3g", sqrt(e[i, 1] * e[i, 1] + e[i, 2] * e[i, 2])) } \
+	  BEGIN { n = split(plist, ps, " "); table_start("p [f0] omega0_low [rad/t0] omega0_low_err [rad/t0] omega0_high [rad/t0] omega0_high_err [rad/t0] delta [rad/t0] delta_err [rad/t0]") } \
+	  FNR == 1 { k++ } data { w[int((k + 1) / 2), 2 - k % 2] = v("omega0"); e[int((k + 1) / 2), 2 - k % 2] = v("omega0_err") } \
+	  END { for (i = 1; i <= n; i++) pair(i) }' \
+	  $$(foreach p,$$(figure5_P),$(STUDY)/figure5/s$1/peak-$$p-$(figure5_LOW).tsv $(STUDY)/figure5/s$1/peak-$$p-$(figure5_HIGH).tsv) $$(TO_TARGET)
 endef
 $(foreach s,$(SEEDS),$(eval $(call figure5_packing,$s)))
 

@@ -8,13 +8,12 @@ figure6_DIR = $(STUDY)/figure6
 define figure6_packing
 $(STUDY)/figure6/s$1/zc-vs-a-%.tsv: $$$$(foreach a,$$$$(figure6_A),$(STUDY)/figure6/s$1/peak-$$$$*-$$$$a.tsv $(STUDY)/figure6/s$1/contacts-$$$$*-$$$$a.tsv) \
   $$(call tracked,$(STUDY)/figure6/s$1,figure6_A)
-	{ echo "# units: amplitude [f0] p [f0] omega0 [rad/t0] z_c [1]"; printf 'amplitude\tp\tomega0\tz_c\n'; \
-	  for a in $$(figure6_A); do \
-	    w=$$$$($$(TSV_AWK) 'data { print v("omega0"); exit }' $(STUDY)/figure6/s$1/peak-$$*-$$$$a.tsv); \
-	    if [ "$$$$w" = nan ]; then printf '%s\t%s\tnan\tnan\n' $$$$a $$*; continue; fi; \
-	    $$(TSV_AWK) -v w=$$$$w -v a=$$$$a -v p=$$* 'data { d = v("omega") - w; if (d < 0) d = -d; if (!n++ || d < best) { best = d; z = v("z_mean") } } \
-	      END { printf "%s\t%s\t%s\t%s\n", a, p, w, z }' $(STUDY)/figure6/s$1/contacts-$$*-$$$$a.tsv; \
-	  done; } $$(TO_TARGET)
+	$$(TSV_AWK) -v alist='$$(figure6_A)' -v p=$$* 'BEGIN { n = split(alist, as, " "); table_start("amplitude [f0] p [f0] omega0 [rad/t0] z_c [1]") } \
+	  FNR == 1 { k++; i = int((k + 1) / 2) } \
+	  k % 2 == 1 && data && !(i in w) { w[i] = v("omega0") } \
+	  k % 2 == 0 && data && w[i] != "nan" { d = v("omega") - w[i]; if (d < 0) d = -d; if (!(i in best) || d < best[i]) { best[i] = d; z[i] = v("z_mean") } } \
+	  END { for (i = 1; i <= n; i++) if (w[i] == "nan") print as[i], p, "nan", "nan"; else print as[i], p, w[i], z[i] }' \
+	  $$(foreach a,$$(figure6_A),$(STUDY)/figure6/s$1/peak-$$*-$$a.tsv $(STUDY)/figure6/s$1/contacts-$$*-$$a.tsv) $$(TO_TARGET)
 endef
 $(foreach s,$(SEEDS),$(eval $(call figure6_packing,$s)))
 

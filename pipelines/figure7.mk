@@ -14,8 +14,9 @@ $(STUDY)/figure7/s$1/spots-%.tsv $(STUDY)/figure7/s$1/map-%.tsv &: $$$$(call swe
 
 $(STUDY)/figure7/s$1/spot-count.tsv: $(foreach a,$(figure7_A),$(STUDY)/figure7/s$1/spots-$(figure7_PANEL)-$a.tsv) \
   $$(call tracked,$(STUDY)/figure7/s$1,figure7_A figure7_PANEL)
-	{ echo "# units: amplitude [f0] p [f0] spots [1]"; printf 'amplitude\tp\tspots\n'; for a in $$(figure7_A); do \
-	  echo "$$$$a	$$(figure7_PANEL)	$$$$($$(TSV_AWK) 'data { n++ } END { print n + 0 }' $(STUDY)/figure7/s$1/spots-$$(figure7_PANEL)-$$$$a.tsv)"; done; } $$(TO_TARGET)
+	$$(TSV_AWK) -v alist='$$(figure7_A)' -v p=$$(figure7_PANEL) 'BEGIN { n = split(alist, as, " "); table_start("amplitude [f0] p [f0] spots [1]") } \
+	  FNR == 1 { k++ } data { c[k]++ } END { for (i = 1; i <= n; i++) print as[i], p, c[i] + 0 }' \
+	  $$(foreach a,$$(figure7_A),$(STUDY)/figure7/s$1/spots-$$(figure7_PANEL)-$$a.tsv) $$(TO_TARGET)
 endef
 $(foreach s,$(SEEDS),$(eval $(call figure7_packing,$s)))
 

@@ -41,8 +41,9 @@ $(MODES_DIR)/localised.tsv: $(MODES_DIR)/modes.tsv $(call tracked,$(MODES_DIR),M
 	  END { for (a = 1; a <= keep && a <= n; a++) { best = 0; \
 	          for (b = 1; b <= n; b++) if (!(order[b] in chosen) && (!best || pr[order[b]] < pr[best])) best = order[b]; \
 	          chosen[best]; printf "# localised mode %s: omega %.5g, participation ratio %.3g\n", best, w[best], pr[best] } \
-	        print "# units: i [1] x [a0] y [a0] diameter [a0] share [1]"; print "i\tx\ty\tdiameter\tshare"; \
-	        for (i = 0; i < g; i++) { s = 0; for (k in chosen) s += u[k, i] / tot[k]; printf "%d\t%.6g\t%.6g\t%.6g\t%.6g\n", i, x[i], y[i], d[i], s } }' \
+	        table_start("i [1] x [a0] y [a0] diameter [a0] share [1]"); \
+	        for (i = 0; i < g; i++) { s = 0; for (k in chosen) s += u[k, i] / tot[k]; \
+	          print sprintf("%d", i), sprintf("%.6g", x[i]), sprintf("%.6g", y[i]), sprintf("%.6g", d[i]), sprintf("%.6g", s) } }' \
 	  $< $(MODES_DIR)/shapes.tsv > $@.part && mv -f $@.part $@
 
 $(MODES_DIR)/modes.png: $(PIPELINES)/modes.gp $(PIPELINES)/style.gp $(MODES_DIR)/modes.tsv $(MODES_DIR)/spots.tsv $(MODES_DIR)/localised.tsv

@@ -75,11 +75,10 @@ $(nrus_DIR)/s$1/track-shift-%.tsv $(nrus_DIR)/s$1/track-fit-%.tsv: $(nrus_DIR)/s
 # difference and how many combined standard errors it is.
 $(nrus_DIR)/s$1/agree-%.tsv: $(nrus_DIR)/s$1/shift-%.tsv $(nrus_DIR)/s$1/track-shift-%.tsv
 	$(TSV_AWK) 'FNR == 1 { k++ } k == 1 && data { w[v("amplitude")] = v("omega0"); e[v("amplitude")] = v("omega0_err") } \
-	  k == 2 && header { print "# units: amplitude [f0] omega0_sweep [rad/t0] omega0_sweep_err [rad/t0] omega0_track [rad/t0] omega0_track_err [rad/t0] difference [rad/t0] z [1]"; \
-	    printf "amplitude\tomega0_sweep\tomega0_sweep_err\tomega0_track\tomega0_track_err\tdifference\tz\n" } \
+	  k == 2 && header { table_start("amplitude [f0] omega0_sweep [rad/t0] omega0_sweep_err [rad/t0] omega0_track [rad/t0] omega0_track_err [rad/t0] difference [rad/t0] z [1]") } \
 	  k == 2 && data { a = v("amplitude"); if (w[a] == "nan" || v("omega0") == "nan" || !(a in w)) { d = z = "nan" } \
 	    else { d = v("omega0") - w[a]; s = sqrt(v("omega0_err")^2 + e[a]^2); z = s > 0 ? sprintf("%.3g", d / s) : "nan"; d = sprintf("%.6g", d) } \
-	    printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", a, w[a], e[a], v("omega0"), v("omega0_err"), d, z }' $$^ $$(TO_TARGET)
+	    print a, w[a], e[a], v("omega0"), v("omega0_err"), d, z }' $$^ $$(TO_TARGET)
 
 $(nrus_DIR)/s$1/recovery.tsv: $$$$(call loaded_of,nrus,$$$$(nrus_RECOVERY_P),$1) $(call tool_code,gr-recover) \
   $$(call tracked,$(nrus_DIR)/s$1,nrus_RECOVERY_P nrus_WAITS NRUS_RECOVER_FLAGS)
@@ -104,9 +103,8 @@ $(nrus_DIR)/nrus-$1-%.tsv: $(nrus_DIR)/$2-slope-%.tsv $(nrus_DIR)/$2-alpha-%.tsv
 	$(TSV_AWK) -v p=$$* -v many=$(if $(word 2,$(SEEDS)),1,0) 'FNR == 1 { k++ } data && !seen[k]++ { \
 	    q = k == 1 ? "slope" : k == 2 ? "alpha" : "alpha2"; m[k] = v(many ? q "_mean" : q); s[k] = v(many ? q "_sem" : q "_err"); \
 	    n[k] = v("packings") } \
-	  END { print "# units: p [f0] slope [1] slope_err [1] alpha [1] alpha_err [1] alpha2 [1] alpha2_err [1] packings [1]"; \
-	    printf "p\tslope\tslope_err\talpha\talpha_err\talpha2\talpha2_err\tpackings\n"; \
-	    printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", p, m[1], s[1], m[2], s[2], m[3], s[3], n[1] }' $$^ $$(TO_TARGET)
+	  END { table_start("p [f0] slope [1] slope_err [1] alpha [1] alpha_err [1] alpha2 [1] alpha2_err [1] packings [1]"); \
+	    print p, m[1], s[1], m[2], s[2], m[3], s[3], n[1] }' $$^ $$(TO_TARGET)
 endef
 $(eval $(call nrus_summary,sweep,fit))
 $(eval $(call nrus_summary,track,track-fit))
@@ -129,10 +127,9 @@ define nrus_join
 $(nrus_DIR)/$1points-%.tsv: $(nrus_DIR)/$1shift-%.tsv $(nrus_DIR)/$1epsilon-%.tsv
 	$(TSV_AWK) -v se=$(call ensemble_err,shift) -v ee=$(if $(word 2,$(SEEDS)),epsilon_sem) 'FNR == 1 { k++ } \
 	  k == 1 && data { s[v("amplitude")] = v("shift_mean"); e[v("amplitude")] = v(se) } \
-	  k == 2 && header { print "# units: amplitude [f0] epsilon [1] epsilon_err [1] softening [1] softening_err [1]"; \
-	    printf "amplitude\tepsilon\tepsilon_err\tsoftening\tsoftening_err\n" } \
+	  k == 2 && header { table_start("amplitude [f0] epsilon [1] epsilon_err [1] softening [1] softening_err [1]") } \
 	  k == 2 && data && s[v("amplitude")] != "nan" && s[v("amplitude")] + 0 < 0 { a = v("amplitude"); \
-	    printf "%s\t%s\t%s\t%.8g\t%s\n", a, v("epsilon_mean"), ee == "" ? 0 : v(ee), -s[a], e[a] }' $$^ $$(TO_TARGET)
+	    print a, v("epsilon_mean"), ee == "" ? 0 : v(ee), sprintf("%.8g", -s[a]), e[a] }' $$^ $$(TO_TARGET)
 endef
 $(eval $(call nrus_join,))
 $(eval $(call nrus_join,track-))
@@ -147,11 +144,11 @@ nrus_DATA = $(foreach p,$(nrus_P),$(foreach m,sweep track,$(nrus_DIR)/nrus-$m-$p
 $(eval $(call draw_figure,nrus,nrus,$(nrus_DATA),plist='$(nrus_P)'; err_shift='$(call ensemble_err,shift)'; nrus_readout='$(NRUS_READOUT)'))
 nrus::
 	@for p in $(nrus_P); do for m in sweep track; do $(TSV_AWK) -v m=$$m -v r=$(NRUS_READOUT) 'data { \
-	  printf "  p = %s, %s: slope %.3f +- %.3f, alpha %.4g +- %.2g, alpha2 %.4g +- %.2g (%d packings)\n", v("p"), \
+	  printf "  p = %s, %s: slope %.3f +- %.3f, alpha %.4g +- %.2g, alpha2 %.4g +- %.2g (%s)\n", v("p"), \
 	    m == "sweep" ? "sweeps (readout " r ")" : "tracking", v("slope"), v("slope_err"), v("alpha"), v("alpha_err"), \
-	    v("alpha2"), v("alpha2_err"), v("packings") }' $(nrus_DIR)/nrus-$$m-$$p.tsv; done; \
+	    v("alpha2"), v("alpha2_err"), packings(v("packings")) }' $(nrus_DIR)/nrus-$$m-$$p.tsv; done; \
 	  $(TSV_AWK) -v p=$$p 'data && v("z") != "nan" { n++; z = v("z"); if (z < 0) z = -z; \
 	    if (z <= 2) k++ } END { printf "  p = %s: tracking and sweep agree within 2 combined errors at %d of %d (packing, A)\n", p, k, n }' \
 	    $(foreach s,$(SEEDS),$(nrus_DIR)/s$s/agree-$$p.tsv); done
-	@$(TSV_AWK) -v e=$(call ensemble_err,shift) 'data { printf "  recovery at p = $(nrus_RECOVERY_P): wait %g: shift %.3g +- %.2g (%d packings)\n", \
-	  v("wait"), v("shift_mean"), v(e), v("packings") }' $(nrus_DIR)/recovery.tsv
+	@$(TSV_AWK) -v e=$(call ensemble_err,shift) 'data { printf "  recovery at p = $(nrus_RECOVERY_P): wait %g: shift %.3g +- %.2g (%s)\n", \
+	  v("wait"), v("shift_mean"), v(e), packings(v("packings")) }' $(nrus_DIR)/recovery.tsv

@@ -7,6 +7,12 @@
 #   v(NAME)  the value of column NAME in this row; an unknown name stops awk
 #            with a message and exit status 2
 # Each input file is read afresh (its own header).
+# A program writes a table as the tools write theirs (lib/table/tsv.cpp,
+# gr-tools(7)): its comment lines, then
+#   table_start(SPEC)  SPEC = "NAME [UNIT] NAME [UNIT] ...": the line
+#                      "# units: SPEC" and the line of names; it sets OFS to
+#                      a tab, so that print a, b, c then writes a row
+# This is the one place the pipelines spell the layout.
 function v(name) {
   if (!(name in col)) {
     printf "%s: no column '%s'\n", FILENAME, name > "/dev/stderr"
@@ -21,6 +27,19 @@ function v(name) {
 # (a value with its error: pm, below)
 function fmt(format, x) { return x ~ /nan|inf/ ? x : sprintf(format, x) }
 function packings(n) { return fmt("%d", n) " packing" (n == 1 ? "" : "s") }
+function table_start(spec,   n, w, i, names) {
+  n = split(spec, w, " ")
+  for (i = 1; i <= n; i += 2) {
+    if (i == n || w[i + 1] !~ /^\[[^][]+\]$/) {
+      printf "table_start: '%s' is not NAME [UNIT] NAME [UNIT] ...\n", spec > "/dev/stderr"
+      exit 2
+    }
+    names = names (i > 1 ? "\t" : "") w[i]
+  }
+  print "# units: " spec
+  print names
+  OFS = "\t"
+}
 FNR == 1 { _tsv_header = 0; split("", col) }
 {
   comment = !_tsv_header && /^#/

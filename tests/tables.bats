@@ -231,3 +231,19 @@ gr-fit: old.tsv: unweighted (no errors of Y); errors from the scatter about the 
     [ "$status" -eq 4 ] && [[ "$output" =~ ^refused: ]]
   done
 }
+
+@test "the pipelines' tables (tsv.awk's table_start) have the tools' layout: a tool's table rebuilt through it is the same byte for byte" {
+  tsv="$ROOT/pipelines/tsv-awk"
+  for t in eta.tsv full.tsv contacts.tsv grains.tsv; do
+    # Every column of these has a unit, so that the units line spells the whole header.
+    "$tsv" 'comment && /^# units: / { n = split($0, w, " ") } header { exit (n - 2) / 2 != NF }' "$t"
+    "$tsv" 'comment && sub(/^# units: /, "") { spec = $0; next } comment { print } header { table_start(spec) } data { $1 = $1; print }' "$t" > rebuilt.tsv
+    cmp "$t" rebuilt.tsv
+  done
+  # And what table_start writes, a tool reads with its units: the power law's c in omega0's unit over p's.
+  awk 'NR > 1' w.tsv | "$tsv" 'BEGIN { table_start("p [f0] omega0 [rad/t0]") } { $1 = $1; print }' > started.tsv
+  [ "$(gr-fit -q --power-law --x p --y omega0 started.tsv | sed -n 's/^# units: //p')" = 'beta [1] beta_err [1] c [(rad/t0)/f0^beta] c_err [(rad/t0)/f0^beta] points [1] chi2_dof [1]' ]
+  # A SPEC that is not NAME [UNIT] pairs is refused.
+  run "$tsv" 'BEGIN { table_start("p [f0] omega0") }'
+  [ "$status" -eq 2 ] && [[ "$output" == *"not NAME [UNIT]"* ]]
+}
