@@ -120,7 +120,12 @@ ManSection tracking_section() {
            "the peak; for a single oscillator, whose phase at the peak of the response does not depend on the "
            "amplitude (the backbone, where the drive balances the damping alone), it finds the driven peak. "
            "For a packing the phase at the driven peak may differ from the linear one; give it with --phase "
-           "(the phase column of a sweep at its peak).",
+           "(the phase column of a sweep at its peak). Where a rising sweep jumps onto a flat top, the phase "
+           "falls along the top while eta hardly changes, and the two readings pick different points of it: "
+           "in one 700-grain packing at p = 0.005, A = 0.020 (bench/tracking, seed 2) eta stayed within 4% "
+           "from omega = 0.021 to 0.026 while the phase fell from 1.66 to 1.09; the tracking held the linear "
+           "peak's 1.62 at 0.0217, the sweep's local readout found 0.0241, and their difference was 12 "
+           "combined errors, errors that measure the noise of eta and of the phase, not the width of the top.",
            "Its cost is (TRANSIENT + CYCLES) cycles a step, a few steps per amplitude: 40 cycles a step by "
            "default, against 70 for each frequency of a sweep (bench/tracking prints both for the same "
            "packings)."}};
