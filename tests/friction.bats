@@ -260,3 +260,18 @@ probe_counts() { sed 's/.*steps, \([0-9]*\) neighbour list builds, \([0-9]*\) of
   gr-drive -q --omega 0.05,0.08 --cycles 3 --transient 1 --samples 16 s.h5 -o plain.h5
   diff <(h5dump plain.h5 | grep -v 'gr-drive .*--omega\|STRSIZE\|^HDF5') <(h5dump framed.h5 | grep -v 'gr-drive .*--omega\|STRSIZE\|^HDF5')
 }
+
+@test "the resonance a frictional state predicts: a linear peak narrower than the refined scan (stuck springs, Q near 90) is scanned again until resolved, at the highest eta of a dense scan" {
+  # N = 700, seed 4, mu = 0.5, p = 0.005: a linear peak of half width 2.2e-4
+  # at 0.0374, below the first refined scan's spacing of 5.3e-4, beside a
+  # shoulder at 0.0366
+  gr-pack -q -n 700 --seed 4 -o p.h5
+  gr-load -q --friction 0.5 -p 0.005 p.h5 -o l.h5
+  gr-drive --omega auto:1 --cycles 1 --transient 0 l.h5 -o /dev/null 2> auto.txt
+  predicted=$(sed -n 's/.*predicts omega_0 = \([0-9.e-]*\) .*/\1/p' auto.txt)
+  [ -n "$predicted" ]
+  # The truth: the highest eta of gr-modes --response on a grid of 2.5e-6 over the peak
+  gr-modes -q --response --mode compress --omega 0.0365:0.0385:801 l.h5 -o dense.tsv
+  top=$("$ROOT/pipelines/tsv-awk" 'data && v("eta") > m { m = v("eta"); w = v("omega") } END { print w }' dense.tsv)
+  close_to "$predicted" "$top" 1e-4
+}

@@ -1,5 +1,6 @@
 #include "protocol/predicted_peak.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -45,10 +46,22 @@ PeakFit predicted_peak(const State& s, bool shear, const std::string& source) {
     throw data_error(source, "its linear response has no peak between omega = " + message_number(scan[0]) + " and " +
                                  message_number(scan[n - 1]) + " (the largest eta is at omega = " +
                                  message_number(scan[top]) + "): no resonance to sweep around");
-  std::vector<double> fine;
-  for (int k = 0; k < refine_points; ++k)
-    fine.push_back(scan[top - 2] + (scan[top + 2] - scan[top - 2]) * k / (refine_points - 1));
-  return fit_peak(fine, eta_of(linear_response(L, force, fine)), {}, source + " (its linear response)");
+  double lo = scan[top - 2], hi = scan[top + 2];
+  for (int zoom = 0;; ++zoom) {
+    std::vector<double> fine;
+    for (int k = 0; k < refine_points; ++k) fine.push_back(lo + (hi - lo) * k / (refine_points - 1));
+    const std::vector<double> fine_eta = eta_of(linear_response(L, force, fine));
+    const double spacing = fine[1] - fine[0];
+    try {
+      const PeakFit f = fit_peak(fine, fine_eta, {}, source + " (its linear response)");
+      if (zoom == refine_zooms || std::min(f.half_left, f.half_right) >= spacing) return f;
+    } catch (const Error& e) {
+      if (e.code() != exit_data || zoom == refine_zooms) throw;
+    }
+    const size_t at = static_cast<size_t>(std::max_element(fine_eta.begin(), fine_eta.end()) - fine_eta.begin());
+    lo = fine[at < 2 ? 0 : at - 2];
+    hi = fine[std::min(at + 2, fine.size() - 1)];
+  }
 }
 
 std::vector<double> auto_frequencies(double omega0, long count) {

@@ -13,10 +13,14 @@ namespace gr {
 // scan_per_decade log-spaced frequencies over scan_decades below the
 // contact frequency 2 pi / T of the state's stiffest contact, then
 // refine_points evenly spaced over the two scan steps either side of the
-// scan's highest eta, fitted. Throws data_error naming source when the
+// scan's highest eta, fitted. A peak that this does not resolve (the fit
+// fails, or a half width is below the spacing: a Q above about 90, as stuck
+// frictional contacts give) is scanned again the same way over the two
+// steps of the last scan either side of its highest eta, up to
+// refine_zooms times. Throws data_error naming source when the
 // response has no peak inside the scan (its highest eta at or next to an end, or a
-// value not finite: no contact, a piston touching nothing).
-inline constexpr int scan_decades = 4, scan_per_decade = 20, refine_points = 41;
+// value not finite: no contact, a piston touching nothing), or none resolved.
+inline constexpr int scan_decades = 4, scan_per_decade = 20, refine_points = 41, refine_zooms = 4;
 PeakFit predicted_peak(const State& s, bool shear, const std::string& source);
 
 // The window of --omega auto: count frequencies evenly spaced from
