@@ -59,6 +59,10 @@
 //       COUNT grains apart raised by HEIGHT x NOISE x the field; prints their positions
 //   gr-probe bumps STATE OUT X1 Y1 X2 Y2   a one-frequency record whose delta r_i
 //       are two Gaussian bumps (width 2, heights 1 and 0.7) on 0.01, at the grains
+//   gr-probe softspot-selection RECORD sigmas|threshold|prominence|outliers LEVEL
+//       lib/analysis/softspot_selection on RECORD (complete) as gr-softspots
+//       runs it with that criterion and its defaults: the spot table, without
+//       history, then "# frequency K: CRITERION"
 //   gr-probe row CASE   a table of columns a, b, c and one row given by name
 //       out of order (CASE ok), or with a name missing, repeated or unknown:
 //       the table, or "refused: ..." and exit 4
@@ -95,6 +99,7 @@
 #include "protocol/drive.hpp"
 #include "base/error.hpp"
 #include "analysis/fit.hpp"
+#include "analysis/softspot_selection.hpp"
 #include "io/h5file.hpp"
 #include "engine/diagnostics.hpp"
 #include "engine/frame.hpp"
@@ -940,9 +945,23 @@ int table_row(const std::string& which) {
   return 0;
 }
 
+// The library's gr-softspots, for a test to hold against the tool.
+int softspot_selection(const std::string& path, const std::string& criterion, double level) {
+  gr::SoftSpotSettings s;
+  if (criterion == "threshold") s.criterion = gr::SpotCriterion::threshold;
+  else if (criterion == "prominence") s.criterion = gr::SpotCriterion::prominence;
+  else if (criterion == "outliers") s.criterion = gr::SpotCriterion::outliers;
+  else if (criterion != "sigmas") throw gr::usage_error(criterion, "not a criterion");
+  s.level = level;
+  const gr::SoftSpotSelection found = gr::select_soft_spots(gr::load_record(path), s, path);
+  std::cout << gr::format_tsv(found.spot_table) << "# frequency " << found.index << ": " << found.criterion << "\n";
+  return 0;
+}
+
 int main(int argc, char** argv) {
   try {
     const std::string what = argc > 2 ? argv[1] : "";
+    if (what == "softspot-selection" && argc == 5) return softspot_selection(argv[2], argv[3], std::atof(argv[4]));
     if (what == "row" && argc == 3) return table_row(argv[2]);
     if (what == "collide" && argc == 5)
       return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));

@@ -43,6 +43,23 @@ load helpers
   [ "$status" -eq 2 ]
 }
 
+@test "gr-softspots and lib/analysis/softspot_selection (gr-probe softspot-selection) find the same spots by every criterion" {
+  gr-pack -q -n 300 --seed 4 -o s.h5
+  gr-probe bumps s.h5 bumps.h5 8 6 20 9
+  gr-probe spikes s.h5 spikes.h5 1 0.1 3 10 > /dev/null
+  for r in bumps spikes; do
+    for c in "sigmas 1.5" "threshold 0.3" "prominence 0" "outliers 5.5"; do
+      set -- $c
+      gr-softspots "--$1" "$2" $r.h5 -o tool.tsv 2> said.txt
+      gr-probe softspot-selection $r.h5 "$1" "$2" > lib.tsv
+      diff <(data_of tool.tsv) <(data_of lib.tsv)
+      # the frequency and the criterion's text, as the tool says them
+      said=$(sed -n 's/.*(frequency \([0-9]*\) of [0-9]*): [0-9]* soft spots \(.*\) (map [0-9]* x [0-9]*)$/\1: \2/p' said.txt)
+      [ -n "$said" ] && [ "# frequency $said" = "$(tail -n 1 lib.tsv)" ]
+    done
+  done
+}
+
 @test "prominence: of two bumps, the lower's is its height above the saddle the map's level sets give; the highest's, above the lowest node" {
   gr-pack -q -n 300 --seed 4 -o s.h5
   gr-probe bumps s.h5 r.h5 8 6 20 9

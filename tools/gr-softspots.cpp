@@ -1,6 +1,5 @@
 // gr-softspots: the map of the grains' largest displacements at one drive
 // frequency, and its soft spots (local maxima).
-#include <cmath>
 #include <cstdio>
 
 #include "base/byte_stream.hpp"
@@ -8,7 +7,7 @@
 #include "io/record.hpp"
 #include "cli/record_tool.hpp"
 #include "analysis/softspots.hpp"
-#include "analysis/spectrum.hpp"
+#include "cli/softspot_settings.hpp"
 #include "cli/tool.hpp"
 #include "table/tsv.hpp"
 
@@ -110,79 +109,35 @@ gr::ToolSpec spec() {
   return t;
 }
 
-size_t nearest(const gr::DriveRecord& r, double omega) {
-  size_t best = 0;
-  for (size_t k = 1; k < r.sweep.size(); ++k)
-    if (std::fabs(r.sweep[k].omega - omega) < std::fabs(r.sweep[best].omega - omega)) best = k;
-  return best;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    double wanted = 0;
+    gr::SoftSpotSettings settings = gr::softspot_settings(args);
     gr::Table fit;  // of --peak
-    if (args.has("peak")) {
-      const std::string path = args.text("peak");
-      fit = gr::read_table(path, tool.name);
-      if (fit.rows.empty()) throw gr::data_error(path, "no rows");
-      wanted = fit.rows[0][fit.column("omega0", path)];
+    if (!settings.peak.empty()) {
+      fit = gr::read_table(settings.peak, tool.name);
+      settings.omega = gr::peak_omega(fit, settings.peak);
     }
-
     const gr::H5File file = gr::H5File::read(args.input());
     const gr::DriveRecord r = gr::SweepRecords(args, tool.name).read(file);
-    const std::string& source = file.source();
-    if (r.sweep.empty()) throw gr::data_error(source, "the record holds no frequency");
 
-    size_t k = 0;
-    if (args.has("index")) {
-      k = static_cast<size_t>(args.integer("index"));
-      if (k >= r.sweep.size())
-        throw gr::usage_error("--index", "the record has " + std::to_string(r.sweep.size()) + " frequencies");
-    } else if (args.has("omega") || args.has("peak")) {
-      k = nearest(r, args.has("omega") ? args.real("omega") : wanted);
-    } else {
-      const int c = r.mode == "shear" ? 0 : 1;
-      for (size_t j = 1; j < r.sweep.size(); ++j)
-        if (gr::transmission(r, r.sweep[j], c).eta > gr::transmission(r, r.sweep[k], c).eta) k = j;
-    }
-    const gr::FrequencyRecord& f = r.sweep[k];
+    gr::SoftSpotSelection found = gr::select_soft_spots(r, settings, file.source());
 
-    const gr::FrequencyRecord mapped =
-        args.has("null") ? gr::shuffled_displacements(f, static_cast<unsigned long>(args.integer("null"))) : f;
-    const gr::DisplacementMap map = gr::displacement_map(r.state, mapped, args.real("grid"), args.real("kernel"));
-    std::vector<gr::SoftSpot> spots;
-    char criterion[128];
-    if (args.has("outliers")) {
-      double spread = 0;
-      spots = gr::outlier_grains(mapped, args.real("radius"), args.real("outliers"), &spread);
-      std::snprintf(criterion, sizeof criterion, "(single grains, excess above %g x the spread %.4g)",
-                    args.real("outliers"), spread);
-    } else if (!args.has("prominence")) {
-      const double t = args.has("threshold") ? args.real("threshold") : gr::map_threshold(map, args.real("sigmas"));
-      spots = gr::soft_spots(map, t);
-      std::snprintf(criterion, sizeof criterion, "above %.4g", t);
-    } else {
-      spots = gr::prominent_spots(map, args.real("prominence"));
-      std::snprintf(criterion, sizeof criterion, "of prominence above %.4g (%g x the spread %.4g)",
-                    args.real("prominence") * gr::robust_spread(map), args.real("prominence"), gr::robust_spread(map));
-    }
-
-    gr::Table out = gr::spot_table(spots, r, f);
+    gr::Table& out = found.spot_table;
     out.add_history(r.history);
     out.add_history(fit.history);
     out.add_history({gr::history_line(tool, args)});
-    std::vector<gr::OutputFile> files = {{args.text("output"), gr::format_tsv(out), false}};
-    if (args.has("map")) {
-      gr::Table m = gr::map_table(map);
-      m.history = out.history;
-      files.push_back({args.text("map"), gr::format_tsv(m), false});
+    std::vector<gr::OutputFile> files = {{settings.output, gr::format_tsv(out), false}};
+    if (!settings.map.empty()) {
+      found.map_table.history = out.history;
+      files.push_back({settings.map, gr::format_tsv(found.map_table), false});
     }
     gr::write_outputs(files);
-    if (!args.flag("quiet"))
+    if (!settings.quiet)
       std::fprintf(stderr, "%s: omega = %.6g (frequency %zu of %zu): %zu soft spots %s (map %d x %d)\n",
-                   tool.name.c_str(), f.omega, k, r.sweep.size(), spots.size(), criterion, map.nx, map.ny);
+                   tool.name.c_str(), r.sweep[found.index].omega, found.index, r.sweep.size(), found.spots.size(),
+                   found.criterion.c_str(), found.map.nx, found.map.ny);
   });
 }
