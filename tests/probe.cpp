@@ -63,6 +63,9 @@
 //       lib/analysis/softspot_selection on RECORD (complete) as gr-softspots
 //       runs it with that criterion and its defaults: the spot table, without
 //       history, then "# frequency K: CRITERION"
+//   gr-probe fit-table peak|jumps|hysteresis|power-law TABLE [X Y]
+//       lib/analysis/fit_modes on TABLE as gr-fit runs that mode with its
+//       defaults (columns X and Y if given): the table, without history
 //   gr-probe row CASE   a table of columns a, b, c and one row given by name
 //       out of order (CASE ok), or with a name missing, repeated or unknown:
 //       the table, or "refused: ..." and exit 4
@@ -99,6 +102,7 @@
 #include "protocol/drive.hpp"
 #include "base/error.hpp"
 #include "analysis/fit.hpp"
+#include "analysis/fit_modes.hpp"
 #include "analysis/softspot_selection.hpp"
 #include "io/h5file.hpp"
 #include "engine/diagnostics.hpp"
@@ -958,10 +962,26 @@ int softspot_selection(const std::string& path, const std::string& criterion, do
   return 0;
 }
 
+// The library's gr-fit, for a test to hold against the tool.
+int fit_table(const std::string& mode, const std::string& path, const std::string& x, const std::string& y) {
+  gr::FitSettings s;
+  if (mode == "jumps") s.mode = gr::FitMode::jumps;
+  else if (mode == "hysteresis") s.mode = gr::FitMode::hysteresis;
+  else if (mode == "power-law") s.mode = gr::FitMode::power_law;
+  else if (mode != "peak") throw gr::usage_error(mode, "not a mode of gr-fit");
+  if (!x.empty()) s.x = x;
+  if (!y.empty()) s.y = y;
+  const gr::FitResult r = gr::fit_table(gr::read_table(path, "gr-probe"), s, path, [](const std::string&) {});
+  std::cout << gr::format_tsv(r.table);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   try {
     const std::string what = argc > 2 ? argv[1] : "";
     if (what == "softspot-selection" && argc == 5) return softspot_selection(argv[2], argv[3], std::atof(argv[4]));
+    if (what == "fit-table" && (argc == 4 || argc == 6))
+      return fit_table(argv[2], argv[3], argc == 6 ? argv[4] : "", argc == 6 ? argv[5] : "");
     if (what == "row" && argc == 3) return table_row(argv[2]);
     if (what == "collide" && argc == 5)
       return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));

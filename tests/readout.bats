@@ -83,6 +83,23 @@ EOF
   diff <(data_of max.tsv) <(gr-fit -q --peak soft.tsv | data_of /dev/stdin)
 }
 
+@test "gr-fit and lib/analysis/fit_modes (gr-probe fit-table) write the same table in every mode" {
+  softening
+  for mode in peak jumps hysteresis; do
+    gr-fit -q --$mode soft.tsv -o tool.tsv
+    gr-probe fit-table $mode soft.tsv > lib.tsv
+    diff <(data_of tool.tsv) <(data_of lib.tsv)
+  done
+  gr-probe fits power-law 1 1 1 P.tsv > /dev/null
+  gr-fit -q --power-law --x p --y omega0 P.tsv -o tool.tsv
+  gr-probe fit-table power-law P.tsv p omega0 > lib.tsv
+  diff <(data_of tool.tsv) <(data_of lib.tsv)
+  # the peak's table holds the copied labels and the branch, so the comparison covers them
+  gr-probe fit-table peak soft.tsv > lib.tsv
+  [ "$(column lib.tsv branch | tr '\n' ' ')" = "1 -1 " ]
+  [ "$(column lib.tsv amplitude | sort -u | wc -l)" -eq 1 ]
+}
+
 @test "the jump detector finds the known jumps of each branch, and none in a linear response or in noise" {
   softening
   gr-fit --jumps soft.tsv -o marked.tsv

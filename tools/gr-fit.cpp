@@ -1,7 +1,5 @@
 // gr-fit: the resonance omega_0 of a swept eta(omega), its jumps and
 // hysteresis, or a power-law exponent.
-#include <algorithm>
-#include <cmath>
 #include <iostream>
 
 #include "analysis/branches.hpp"
@@ -12,6 +10,7 @@
 #include "analysis/strain.hpp"
 #include "base/byte_stream.hpp"
 #include "base/error.hpp"
+#include "cli/fit_settings.hpp"
 #include "cli/tool.hpp"
 #include "table/tsv.hpp"
 
@@ -217,169 +216,31 @@ gr::Table read_tables(const std::vector<std::string>& inputs, const std::string&
   return all;
 }
 
-// Copies the columns of in that label the data set (the same in every row,
-// other than skip) into every row of out.
-void copy_labels(const gr::Table& in, gr::Table& out, const std::vector<std::string>& skip) {
-  if (in.rows.empty()) return;
-  for (size_t c = 0; c < in.columns.size(); ++c) {
-    const std::string& name = in.columns[c];
-    if (out.has_column(name) || std::find(skip.begin(), skip.end(), name) != skip.end()) continue;
-    bool constant = true;
-    for (const auto& row : in.rows) constant = constant && row[c] == in.rows[0][c];
-    if (constant) out.add_column(name, in.unit_of(c), in.rows[0][c]);
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    const bool jumps = args.flag("jumps"), hyst = args.flag("hysteresis");
-    const bool law = args.flag("power-law");
-    // The table's rules hold: exactly one of the four, and each option with what it needs.
-    const gr::Readout readout = gr::parse_readout(args.text("readout"));
-    const std::string no_fit = args.text("no-fit");
-    int only = 0;
-    if (args.has("branch")) only = args.text("branch") == "up" ? gr::branch_up : gr::branch_down;
-    const bool nan_row = args.flag("columns");
-    const std::string xname = args.has("x") ? args.text("x") : "omega";
-    const std::string yname = args.has("y") ? args.text("y") : "eta";
-    std::vector<std::string> inputs = args.inputs();
+    const gr::FitSettings settings = gr::fit_settings(args);
+    std::vector<std::string> inputs = settings.inputs;
     if (inputs.empty()) inputs.push_back("-");
     const std::string source = inputs.size() == 1 ? (inputs[0] == "-" ? "standard input" : inputs[0]) : "input";
-    const bool quiet = args.flag("quiet");
-
     const gr::Table in = read_tables(inputs, tool.name);
-    const size_t cx = in.column(xname, source), cy = in.column(yname, source);
-    const std::string ename = gr::error_column(in, yname, args.has("y-err") ? args.text("y-err") : "");
-    if (!ename.empty()) in.column(ename, source);
-    std::vector<std::string> fitted = {xname, yname, ename, "branch"};
-    for (const gr::Column& c : gr::at_peak_columns()) fitted.push_back(c.name);
 
-    std::vector<gr::Table> branches = gr::split_branches(in, source);
-    if (only != 0) {
-      std::vector<gr::Table> kept;
-      for (auto& b : branches)
-        if (gr::swept_curve(b, xname, yname, "", source).direction == only) kept.push_back(std::move(b));
-      if (kept.empty()) throw gr::data_error(source, "has no rows of the " + gr::branch_name(only) + " branch");
-      branches = std::move(kept);
-    }
-    auto said = [&](const std::string& branch_note, const std::string& what) {
-      if (!quiet) std::cerr << tool.name << ": " << source << ": " << branch_note << what << "\n";
-    };
-    const bool named = branches.size() > 1 || (in.has_column("branch") && !in.rows.empty() &&
-                                               gr::swept_curve(branches[0], xname, yname, "", source).direction < 0);
+    gr::FitResult fit = gr::fit_table(in, settings, source, [&](const std::string& what) {
+      if (!settings.quiet) std::cerr << tool.name << ": " << source << ": " << what << "\n";
+    });
 
-    gr::Table out;
-    std::vector<std::string> notes;  // for the history
     std::vector<gr::OutputFile> files;
-    if (law) {
-      out = gr::Table(gr::power_law_columns());
-      std::vector<double> x, y, sigma;
-      const size_t ce = ename.empty() ? cy : in.column(ename, source);
-      for (const auto& row : in.rows) {
-        x.push_back(row[cx]);
-        y.push_back(row[cy]);
-        if (!ename.empty()) sigma.push_back(row[ce]);
-      }
-      if (nan_row || (x.size() < 3 && no_fit == "nan")) {
-        out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
-        if (!nan_row) said("", "no power law: " + std::to_string(x.size()) + " points, at least 3 are needed; a row of nan");
-      } else {
-        const gr::PowerLawFit f = gr::fit_power_law(x, y, sigma, source);
-        gr::add_power_law_row(out, f);
-        const std::string used = gr::errors_used(ename, f.weighted, f.chi2_dof, f.points - gr::power_law_parameters);
-        notes.push_back("errors of gr-fit --power-law: " + used);
-        said("", used);
-      }
-      copy_labels(in, out, fitted);
-    } else if (jumps) {
-      out.columns = in.columns;
-      out.units = in.units;
-      const gr::Column j = gr::jump_column();
-      out.columns.push_back(j.name);
-      out.units.push_back(j.unit);
-      for (const gr::Table& b : branches) {
-        const gr::SweptCurve c = gr::swept_curve(b, xname, yname, ename, source);
-        std::vector<double> marks(c.x.size(), 0.0);
-        for (const gr::Jump& jp : gr::find_jumps(c.x, c.y, c.sigma))
-          for (size_t i = jp.at + 1; i <= jp.end; ++i) marks[i] = 1;
-        for (size_t i = 0; i < b.rows.size(); ++i) {
-          out.rows.push_back(b.rows[i]);
-          out.rows.back().push_back(marks[i]);
-        }
-      }
-    } else if (hyst) {
-      out = gr::Table(gr::hysteresis_columns());
-      const gr::SweptCurve* up = nullptr;
-      const gr::SweptCurve* down = nullptr;
-      std::vector<gr::SweptCurve> curves;
-      for (const gr::Table& b : branches) curves.push_back(gr::swept_curve(b, xname, yname, ename, source));
-      for (const auto& c : curves) (c.direction < 0 ? down : up) = &c;
-      if (!up || !down)
-        throw gr::data_error(source, std::string("has no ") + (up ? "down" : "up") +
-                                         " branch: --hysteresis needs both (gr-drive --direction updown)");
-      if (nan_row) out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
-      else gr::add_hysteresis_row(out, gr::hysteresis(*up, *down, source));
-      copy_labels(in, out, fitted);
-    } else {
-      out = gr::Table(gr::peak_columns());
-      gr::Table curve({{xname, in.unit_of(cx), ""}, {yname, in.unit_of(cy), ""}, {"branch", "1", ""}});
-      std::vector<double> row_branch;
-      const gr::Columns at_peak = gr::at_peak_columns();
-      std::vector<std::vector<double>> row_at_peak;  // their values at each row's omega0
-      notes.push_back("readout of gr-fit --peak: " + gr::readout_name(readout) + ": " + gr::readout_meaning(readout));
-      for (const gr::Table& b : branches) {
-        const gr::SweptCurve c = gr::swept_curve(b, xname, yname, ename, source);
-        row_branch.push_back(c.direction);
-        row_at_peak.push_back(std::vector<double>(at_peak.size(), std::nan("")));
-        const std::string note = named ? "branch " + gr::branch_name(c.direction) + ": " : "";
-        if (nan_row) {
-          out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
-          continue;
-        }
-        const gr::PeakReadout p = gr::read_peak(c, readout, source);
-        if (!p.found) {
-          if (no_fit == "fail") throw gr::data_error(source, (named ? note : "") + p.why);
-          out.rows.push_back(std::vector<double>(out.columns.size(), std::nan("")));
-          said(note, "no peak: " + p.why + "; a row of nan (--no-fit nan)");
-          notes.push_back("gr-fit --peak: " + note + "no peak: " + p.why);
-          continue;
-        }
-        gr::add_peak_row(out, p);
-        for (size_t k = 0; k < at_peak.size(); ++k)
-          row_at_peak.back()[k] = gr::value_at(b, xname, at_peak[k].name, p.omega0, at_peak[k].name == "phase");
-        std::string used = p.errors;
-        if (readout == gr::Readout::lorentzian)
-          used = gr::errors_used(ename, p.weighted, p.chi2_dof, p.points - gr::peak_parameters) +
-                 (p.errors.empty() ? "" : "; " + p.errors);
-        notes.push_back("errors of gr-fit --peak: " + note + used);
-        said(note, used);
-        for (const auto& [u, v] : p.curve) curve.rows.push_back({u, v, static_cast<double>(c.direction)});
-      }
-      copy_labels(in, out, fitted);
-      if (in.has_column("branch")) {
-        out.add_column("branch", "1", 0);
-        for (size_t r = 0; r < out.rows.size(); ++r) out.rows[r].back() = row_branch[r];
-      }
-      // The phase, strain and stress at the peak, where the table has them (gr-spectrum's).
-      for (size_t k = 0; k < at_peak.size(); ++k)
-        if (in.has_column(at_peak[k].name)) {
-          out.add_column(at_peak[k].name, at_peak[k].unit, 0);
-          for (size_t r = 0; r < out.rows.size(); ++r) out.rows[r].back() = row_at_peak[r][k];
-        }
-      if (args.has("curve")) {
-        curve.add_history(in.history);
-        curve.add_history({gr::history_line(tool, args)});
-        files.push_back({args.text("curve"), gr::format_tsv(curve), false});
-      }
+    fit.table.add_history(in.history);
+    fit.table.add_history({gr::history_line(tool, args)});
+    fit.table.add_history(fit.notes);
+    files.push_back({settings.output, gr::format_tsv(fit.table), false});
+    if (!settings.curve.empty()) {
+      fit.curve.add_history(in.history);
+      fit.curve.add_history({gr::history_line(tool, args)});
+      files.push_back({settings.curve, gr::format_tsv(fit.curve), false});
     }
-    gr::resolve_units(out, in.unit_of(cx), in.unit_of(cy));
-    out.add_history(in.history);
-    out.add_history({gr::history_line(tool, args)});
-    out.add_history(notes);
-    files.insert(files.begin(), {args.text("output"), gr::format_tsv(out), false});
     gr::write_outputs(files);
   });
 }
