@@ -1,20 +1,10 @@
 // gr-drive: sweep a sinusoidal piston drive across frequencies and record
 // the wall forces (the paper's measurement).
-#include <cmath>
-#include <cstdio>
-#include <stdexcept>
-
 #include "base/byte_stream.hpp"
-#include "protocol/drive.hpp"
-#include "base/error.hpp"
-#include "base/interrupt.hpp"
-#include "protocol/predicted_peak.hpp"
-#include "io/checkpoint.hpp"
-#include "io/record.hpp"
-#include "io/state_io.hpp"
-#include "io/trajectory.hpp"
-#include "io/xdmf.hpp"
+#include "cli/drive_settings.hpp"
 #include "cli/tool.hpp"
+#include "io/state_io.hpp"
+#include "protocol/drive.hpp"
 
 namespace {
 
@@ -264,109 +254,9 @@ gr::ToolSpec spec() {
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    gr::DriveSettings ds;
-    long auto_count = 0;
-    try {
-      auto_count = gr::parse_auto_count(args.text("omega"));
-      if (auto_count == 0) ds.omegas = gr::parse_frequencies(args.text("omega"));
-    } catch (const std::invalid_argument& e) {
-      throw gr::usage_error("--omega", e.what());
-    }
-    ds.shear = args.text("mode") == "shear";
-    ds.amplitude = args.real("amplitude");
-    ds.transient = args.integer("transient");
-    ds.cycles = args.integer("cycles");
-    ds.samples = args.integer("samples");
-    ds.independent = args.flag("independent");
-    ds.dt = args.real("dt");
-    ds.steps_per_sample = args.integer("steps-per-sample");
-    gr::Direction direction = gr::Direction::given;
-    if (args.has("direction")) direction = gr::parse_direction(args.text("direction"));  // one of the table's choices
-    const std::string output = args.text("output");
-    // None for standard output, and none kept on the null device.
-    std::string checkpoint =
-        args.has("checkpoint") ? args.text("checkpoint") : output == "-" || gr::is_null_device(output) ? "" : output + ".partial";
-    if (gr::is_null_device(checkpoint)) checkpoint.clear();
-    if (args.flag("resume") && checkpoint.empty())
-      throw gr::usage_error("--resume", "needs a checkpoint to go on from: give -o FILE or --checkpoint");
-    const std::string trajectory = args.has("trajectory") ? args.text("trajectory") : "";
-    if (trajectory == "-") throw gr::usage_error("--trajectory", "needs a file name (the XDMF sidecar points to it)");
-    std::vector<std::string> outputs = {output};
-    // A trajectory discarded discards its sidecar too.
-    const std::string sidecar = trajectory.empty() ? "" : gr::is_null_device(trajectory) ? trajectory : gr::xdmf_path(trajectory);
-    for (const std::string& o : {checkpoint, trajectory, sidecar})
-      if (!o.empty()) outputs.push_back(o);
-    gr::check_outputs(outputs, args.input_files());
-    const bool quiet = args.flag("quiet");
-
-    gr::State loaded = gr::load_state(args.input());
-    gr::check_drivable(loaded, args.input() == "-" ? "standard input" : args.input());
-    std::string history = gr::history_line(tool, args);
-    if (auto_count > 0) {
-      const gr::AutoSweep a = gr::auto_sweep(loaded, ds.shear, auto_count, args.input());
-      ds.omegas = a.omegas;
-      history += " " + a.history_note();
-      if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), a.summary().c_str());
-    }
-    gr::plan_sweep(ds, ds.omegas, direction);
-    gr::check_settings(ds, loaded);
-    if (!ds.shear && gr::drive_force_per_amplitude * ds.amplitude > loaded.piston.static_load && !quiet)
-      std::fprintf(stderr, "%s: the drive force A/10 = %.4g exceeds the static load p = %.4g: the piston leaves the "
-                           "packing for part of each cycle\n",
-                   tool.name.c_str(), gr::drive_force_per_amplitude * ds.amplitude, loaded.piston.static_load);
-    loaded.history.push_back(history);
-    gr::Trajectory frames;
-    if (!trajectory.empty()) {
-      ds.frame_every = args.integer("every");
-      const double count = static_cast<double>(ds.omegas.size()) *
-                           std::floor(static_cast<double>(ds.cycles * ds.samples) / static_cast<double>(ds.frame_every));
-      if (gr::trajectory_bytes(count, static_cast<double>(loaded.size())) > 8e9)
-        throw gr::usage_error("--every", "the trajectory's " + gr::message_number(count) + " frames would need more than 8 GB");
-      ds.on_frame = [&](const gr::Frame& f) { frames.frames.push_back(f); };
-      frames.input = loaded;
-      frames.every = ds.frame_every;
-      frames.history = loaded.history;
-    }
-
-    gr::DriveRecord record = gr::start_record(loaded, ds);
-    if (args.flag("resume")) record = gr::resume_point(checkpoint, record, tool.name);
-
-    gr::catch_interrupts();
-    gr::Progress progress(tool.name, gr::progress_mode(args));
-    auto keep = [&](const gr::DriveRecord& partial) {
-      if (checkpoint.empty()) return;
-      try {
-        gr::write_atomic(checkpoint, gr::record_image(partial, gr::compression_of(args)), true);
-      } catch (const gr::Error& e) {
-        throw gr::Error(e.code(), e.subject(), e.what() + gr::checkpoint_kept(checkpoint, partial.sweep.size() - 1));
-      }
-    };
-    try {
-      gr::run_sweep(record, loaded, ds, progress, keep);
-    } catch (const gr::Error& e) {
-      if (!gr::interrupt_signal()) throw;
-      progress.abandon();
-      const std::string kept = std::to_string(record.sweep.size()) + " of " + std::to_string(ds.omegas.size()) +
-                               " frequencies finished";
-      throw gr::Error(e.code(), "", e.what() + (": " + kept) +
-                                        (checkpoint.empty() || record.sweep.empty()
-                                             ? ", none kept"
-                                             : " and kept in " + checkpoint + "; the same command with --resume" +
-                                                   (trajectory.empty() ? "" : " (and without --trajectory)") + " goes on"));
-    }
-
-    std::vector<gr::OutputFile> files = {{output, gr::record_image(record, gr::compression_of(args)), true}};
-    if (!trajectory.empty()) {
-      files.push_back({trajectory, gr::trajectory_image(frames), true});
-      files.push_back({sidecar, gr::xdmf_text(frames, trajectory), false});
-    }
-    try {
-      gr::write_outputs(files, checkpoint.empty() ? std::vector<std::string>{} : std::vector<std::string>{checkpoint});
-    } catch (const gr::Error& e) {
-      if (checkpoint.empty() || !gr::file_exists(checkpoint)) throw;
-      throw gr::Error(e.code(), e.subject(), e.what() + gr::checkpoint_kept(checkpoint, record.sweep.size()) +
-                                                 (trajectory.empty() ? "" : " (without --trajectory)"));
-    }
-    if (!quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), gr::sweep_summary(record, progress.elapsed()).c_str());
+    const gr::DriveRunSettings settings = gr::drive_settings(args);
+    // Before the first step: a missing or read-only directory fails now, not after the sweep.
+    gr::check_outputs(settings.outputs(), args.input_files());
+    gr::run_drive(settings, gr::load_state(settings.input), gr::history_line(tool, args), tool.name);
   });
 }
