@@ -66,6 +66,9 @@
 //   gr-probe fit-table peak|jumps|hysteresis|power-law TABLE [X Y]
 //       lib/analysis/fit_modes on TABLE as gr-fit runs that mode with its
 //       defaults (columns X and Y if given): the table, without history
+//   gr-probe drive-run STATE OUT LIST [updown]   lib/io/drive_run as gr-drive -q
+//       runs it: LIST (its --omega) at 2 cycles, 1 transient, 8 samples, its
+//       checkpoint OUT.partial; swept as given or up and down
 //   gr-probe row CASE   a table of columns a, b, c and one row given by name
 //       out of order (CASE ok), or with a name missing, repeated or unknown:
 //       the table, or "refused: ..." and exit 4
@@ -104,6 +107,7 @@
 #include "analysis/fit.hpp"
 #include "analysis/fit_modes.hpp"
 #include "analysis/softspot_selection.hpp"
+#include "io/drive_run.hpp"
 #include "io/h5file.hpp"
 #include "engine/diagnostics.hpp"
 #include "engine/frame.hpp"
@@ -976,12 +980,31 @@ int fit_table(const std::string& mode, const std::string& path, const std::strin
   return 0;
 }
 
+// The library's gr-drive, for a test to hold against the tool.
+int drive_run(const std::string& in, const std::string& out, const std::string& omegas, bool updown) {
+  gr::DriveRunSettings s;
+  s.sweep.omegas = gr::parse_frequencies(omegas);
+  s.sweep.transient = 1;
+  s.sweep.cycles = 2;
+  s.sweep.samples = 8;
+  s.sweep.amplitude = 0.025;
+  if (updown) s.direction = gr::Direction::updown;
+  s.input = in;
+  s.output = out;
+  s.checkpoint = out + ".partial";
+  s.quiet = true;
+  gr::run_drive(s, gr::load_state(in), "gr-probe drive-run", "gr-probe");
+  return 0;
+}
+
 int main(int argc, char** argv) {
   try {
     const std::string what = argc > 2 ? argv[1] : "";
     if (what == "softspot-selection" && argc == 5) return softspot_selection(argv[2], argv[3], std::atof(argv[4]));
     if (what == "fit-table" && (argc == 4 || argc == 6))
       return fit_table(argv[2], argv[3], argc == 6 ? argv[4] : "", argc == 6 ? argv[5] : "");
+    if (what == "drive-run" && (argc == 5 || (argc == 6 && std::string(argv[5]) == "updown")))
+      return drive_run(argv[2], argv[3], argv[4], argc == 6);
     if (what == "row" && argc == 3) return table_row(argv[2]);
     if (what == "collide" && argc == 5)
       return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));

@@ -189,6 +189,18 @@ chain_resonance() {
   less_than "$(col fit.tsv omega0)" 0.2
 }
 
+@test "gr-drive and lib/io/drive_run (gr-probe drive-run) record the same sweep, bit for bit" {
+  gr-pack -q -n 40 --seed 2 | gr-load -q -o l.h5
+  for d in "" updown; do
+    gr-drive -q --omega 0.05,0.1 --cycles 2 --transient 1 --samples 8 ${d:+--direction $d} l.h5 -o tool.h5
+    gr-probe drive-run l.h5 lib.h5 0.05,0.1 $d
+    [ ! -e tool.h5.partial ] && [ ! -e lib.h5.partial ]
+    h5diff tool.h5 lib.h5 /sweep /sweep
+    # updown: both branches, the top measured twice
+    [ -z "$d" ] || h5dump -d /sweep/0003/time lib.h5 > /dev/null
+  done
+}
+
 @test "a drive record's /state is driven again, continuing in time; --independent starts each frequency afresh" {
   gr-pack -q -n 30 | gr-load -q > s.h5
   gr-drive -q -A 0.01 --omega 0.1,0.12 s.h5 -o first.h5
