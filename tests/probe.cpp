@@ -59,6 +59,16 @@
 //       COUNT grains apart raised by HEIGHT x NOISE x the field; prints their positions
 //   gr-probe bumps STATE OUT X1 Y1 X2 Y2   a one-frequency record whose delta r_i
 //       are two Gaussian bumps (width 2, heights 1 and 0.7) on 0.01, at the grains
+//   gr-probe softspot-selection RECORD sigmas|threshold|prominence|outliers LEVEL
+//       lib/analysis/softspot_selection on RECORD (complete) as gr-softspots
+//       runs it with that criterion and its defaults: the spot table, without
+//       history, then "# frequency K: CRITERION"
+//   gr-probe fit-table peak|jumps|hysteresis|power-law TABLE [X Y]
+//       lib/analysis/fit_modes on TABLE as gr-fit runs that mode with its
+//       defaults (columns X and Y if given): the table, without history
+//   gr-probe drive-run STATE OUT LIST [updown]   lib/io/drive_run as gr-drive -q
+//       runs it: LIST (its --omega) at 2 cycles, 1 transient, 8 samples, its
+//       checkpoint OUT.partial; swept as given or up and down
 //   gr-probe row CASE   a table of columns a, b, c and one row given by name
 //       out of order (CASE ok), or with a name missing, repeated or unknown:
 //       the table, or "refused: ..." and exit 4
@@ -95,6 +105,9 @@
 #include "protocol/drive.hpp"
 #include "base/error.hpp"
 #include "analysis/fit.hpp"
+#include "analysis/fit_modes.hpp"
+#include "analysis/softspot_selection.hpp"
+#include "io/drive_run.hpp"
 #include "io/h5file.hpp"
 #include "engine/diagnostics.hpp"
 #include "engine/frame.hpp"
@@ -940,9 +953,58 @@ int table_row(const std::string& which) {
   return 0;
 }
 
+// The library's gr-softspots, for a test to hold against the tool.
+int softspot_selection(const std::string& path, const std::string& criterion, double level) {
+  gr::SoftSpotSettings s;
+  if (criterion == "threshold") s.criterion = gr::SpotCriterion::threshold;
+  else if (criterion == "prominence") s.criterion = gr::SpotCriterion::prominence;
+  else if (criterion == "outliers") s.criterion = gr::SpotCriterion::outliers;
+  else if (criterion != "sigmas") throw gr::usage_error(criterion, "not a criterion");
+  s.level = level;
+  const gr::SoftSpotSelection found = gr::select_soft_spots(gr::load_record(path), s, path);
+  std::cout << gr::format_tsv(found.spot_table) << "# frequency " << found.index << ": " << found.criterion << "\n";
+  return 0;
+}
+
+// The library's gr-fit, for a test to hold against the tool.
+int fit_table(const std::string& mode, const std::string& path, const std::string& x, const std::string& y) {
+  gr::FitSettings s;
+  if (mode == "jumps") s.mode = gr::FitMode::jumps;
+  else if (mode == "hysteresis") s.mode = gr::FitMode::hysteresis;
+  else if (mode == "power-law") s.mode = gr::FitMode::power_law;
+  else if (mode != "peak") throw gr::usage_error(mode, "not a mode of gr-fit");
+  if (!x.empty()) s.x = x;
+  if (!y.empty()) s.y = y;
+  const gr::FitResult r = gr::fit_table(gr::read_table(path, "gr-probe"), s, path, [](const std::string&) {});
+  std::cout << gr::format_tsv(r.table);
+  return 0;
+}
+
+// The library's gr-drive, for a test to hold against the tool.
+int drive_run(const std::string& in, const std::string& out, const std::string& omegas, bool updown) {
+  gr::DriveRunSettings s;
+  s.sweep.omegas = gr::parse_frequencies(omegas);
+  s.sweep.transient = 1;
+  s.sweep.cycles = 2;
+  s.sweep.samples = 8;
+  s.sweep.amplitude = 0.025;
+  if (updown) s.direction = gr::Direction::updown;
+  s.input = in;
+  s.output = out;
+  s.checkpoint = out + ".partial";
+  s.quiet = true;
+  gr::run_drive(s, gr::load_state(in), "gr-probe drive-run", "gr-probe");
+  return 0;
+}
+
 int main(int argc, char** argv) {
   try {
     const std::string what = argc > 2 ? argv[1] : "";
+    if (what == "softspot-selection" && argc == 5) return softspot_selection(argv[2], argv[3], std::atof(argv[4]));
+    if (what == "fit-table" && (argc == 4 || argc == 6))
+      return fit_table(argv[2], argv[3], argc == 6 ? argv[4] : "", argc == 6 ? argv[5] : "");
+    if (what == "drive-run" && (argc == 5 || (argc == 6 && std::string(argv[5]) == "updown")))
+      return drive_run(argv[2], argv[3], argv[4], argc == 6);
     if (what == "row" && argc == 3) return table_row(argv[2]);
     if (what == "collide" && argc == 5)
       return collide(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
