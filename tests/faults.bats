@@ -271,6 +271,29 @@ interrupt_sweep() {  # SIGNAL
   same_record sweep.h5 resumed-TERM.h5
 }
 
+@test "SIGTERM after the last frequency, while a long trajectory is written: the tool ends at once, writing nothing; the checkpoint holds every frequency and --resume writes the record" {
+  gr-pack -q -n 30 --seed 2 | gr-load -q -p 0.005 > s.h5
+  # 4000 frames: the sweep takes a moment, writing its trajectory several seconds
+  args=(-A 0.02 --omega 0.1,0.2 --cycles 4 --transient 1 --samples 500 s.h5 -o sweep.h5)
+  gr-drive --progress always "${args[@]}" --trajectory t.h5 --every 1 2> err.txt &
+  pid=$!
+  for _ in $(seq 1 3000); do grep -q 'done in' err.txt && break; sleep 0.02; done
+  grep -q 'done in' err.txt
+  kill -TERM "$pid"
+  start=$(date +%s.%N)
+  status=0
+  wait "$pid" || status=$?
+  less_than "$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')" 2
+  [ "$status" -eq 143 ]
+  [ ! -e sweep.h5 ] && [ ! -e t.h5 ] && [ ! -e t.xdmf ]
+  [ "$(h5dump -a /frequencies sweep.h5.partial | awk '/\(0\)/ { print $2 }')" = 2 ]
+  gr-drive -q --resume "${args[@]}"
+  [ ! -e sweep.h5.partial ]
+  mv sweep.h5 resumed.h5
+  gr-drive -q "${args[@]}"
+  same_record sweep.h5 resumed.h5
+}
+
 @test "SIGKILL mid-sweep: the checkpoint stands, the record does not; --resume finishes it identically" {
   interrupt_sweep KILL
   [ "$status" -eq 137 ]

@@ -21,6 +21,11 @@ void catch_interrupts() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+void release_interrupts() {
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+}
+
 int interrupt_signal() { return caught; }
 
 Error interrupted_error(const std::string& message) {

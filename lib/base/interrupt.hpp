@@ -10,6 +10,10 @@ namespace gr {
 
 // From now on SIGINT and SIGTERM set a flag instead of ending the process.
 void catch_interrupts();
+// SIGINT and SIGTERM end the process again, as before catch_interrupts:
+// for the part of a run after its last piece of work (writing its outputs,
+// which are whole or absent), where a flag would not be looked at again.
+void release_interrupts();
 // The signal caught since catch_interrupts, or 0.
 int interrupt_signal();
 // The error a run ends with once interrupted: its exit code is 128 + signal.

@@ -76,6 +76,18 @@ void run_drive(const DriveRunSettings& s, State loaded, std::string history, con
                                              (s.trajectory.empty() ? "" : " (and without --trajectory)") + " goes on"));
   }
 
+  // Every frequency is done. A signal from here on ends the tool at once
+  // (making the images of a long trajectory can take minutes, and no sample
+  // is left to look at the flag); one that came after the last sample ends
+  // it now. Either way the checkpoint, holding every frequency, stays.
+  release_interrupts();
+  if (interrupt_signal())
+    throw interrupted_error("all " + std::to_string(record.sweep.size()) + " frequencies finished" +
+                            (s.checkpoint.empty() ? ", none kept"
+                                                  : " and kept in " + s.checkpoint +
+                                                        "; the same command with --resume" +
+                                                        (s.trajectory.empty() ? "" : " (and without --trajectory)") +
+                                                        " writes the record"));
   std::vector<OutputFile> files = {{s.output, record_image(record, s.compression), true}};
   if (!s.trajectory.empty()) {
     files.push_back({s.trajectory, trajectory_image(frames), true});
