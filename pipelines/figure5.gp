@@ -8,7 +8,7 @@ K = words(seeds)
 do for [term_name in "pngcairo pdfcairo"] {
   if (term_name eq "pngcairo") { set terminal pngcairo size 800,600 font ",12"; set output out.".png" }
   else { set terminal pdfcairo size 8in,6in font ",12"; set output out.".pdf" }
-  set title sprintf("{/Symbol D}{/Symbol w}_0 = {/Symbol w}_0(A = 0.005) - {/Symbol w}_0(A = 0.030) (preset %s, N = %s, %d packing%s)\n{/*0.7 {/Symbol w}_0 read by gr-fit --peak --readout %s; %s}", preset, n, K, K > 1 ? "s" : "", readout, L_units)
+  set title sprintf("{/Symbol D}{/Symbol w}_0 = {/Symbol w}_0(A = 0.005) - {/Symbol w}_0(A = 0.030) (preset %s, N = %s, %d packing%s)\n{/*0.7 {/Symbol w}_0 read by gr-fit --peak --readout %s}\n{/*0.7 %s}", preset, n, K, K > 1 ? "s" : "", readout, L_units)
   set xlabel L_p; set ylabel "{/Symbol D}{/Symbol w}_0 [rad/t_0]"
   set xzeroaxis lt 0
   set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05
