@@ -262,6 +262,7 @@ probe_counts() { sed 's/.*steps, \([0-9]*\) neighbour list builds, \([0-9]*\) of
 }
 
 @test "the resonance a frictional state predicts: a linear peak narrower than the refined scan (stuck springs, Q near 90) is scanned again until resolved, at the highest eta of a dense scan" {
+  plain_pass_only "a numerical check on a 700-grain state, 24 s sanitized (the scan itself runs sanitized in the --omega auto tests)"
   # N = 700, seed 4, mu = 0.5, p = 0.005: a linear peak of half width 2.2e-4
   # at 0.0374, below the first refined scan's spacing of 5.3e-4, beside a
   # shoulder at 0.0366
