@@ -9,8 +9,10 @@ CXXFLAGS ?= -O2 -g
 # -fno-math-errno lets sqrt be one instruction; -fopenmp splits the per-step
 # loops of large packings over threads (lib/engine/parallel.hpp). No -ffast-math, no
 # -march: the numbers must not depend on the machine or the thread count (hot
-# loops get an AVX2 clone, chosen at run time, with the same IEEE results).
-override CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -MMD -MP -fno-math-errno -fopenmp
+# loops get AVX-512 and AVX2 clones, chosen at run time, with the same IEEE
+# results; -ffp-contract=off keeps the AVX-512 clone from fusing a multiply
+# and an add, which rounds once where the others round twice).
+override CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -MMD -MP -fno-math-errno -ffp-contract=off -fopenmp
 # The libraries' flags from pkg-config (hdf5, fftw3, gsl; eigen3), or
 # Debian's paths where pkg-config does not know them. Set LIB_CPPFLAGS and
 # LIB_LDLIBS to give them by hand (say from a module's HDF5_DIR).
@@ -42,6 +44,13 @@ ifeq ($(SANITIZE),1)
   BIN = build/san/bin
   SANITIZER_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
   override CXXFLAGS += $(SANITIZER_FLAGS)
+else ifneq ($(CLONE),)
+  # CLONE=avx512f|avx2|default builds the per-step loops for that instruction
+  # set alone (lib/engine/clones.hpp) into build/clone-NAME; bench/clones
+  # checks that each gives the same records.
+  BUILD = build/clone-$(CLONE)
+  BIN = build/clone-$(CLONE)/bin
+  override CPPFLAGS += $(if $(filter default,$(CLONE)),-DGR_NO_CLONES,-DGR_ONLY_TARGET=$(CLONE))
 else
   BUILD = build
   BIN = bin

@@ -1,4 +1,5 @@
 #include "engine/forces.hpp"
+#include "engine/clones.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -72,7 +73,7 @@ inline ContactForce wall_contact(const Law& law, bool spins, const State& s, dou
 // (wr = R w of each grain), into contiguous arrays. The pairs come ordered by
 // their first grain, whose values are loaded once for all its pairs (7% of a
 // step at N = 700).
-__attribute__((target_clones("avx2", "default"))) void gather_pairs(
+GR_VECTOR_CLONES void gather_pairs(
     size_t pairs, const int* __restrict pi, const int* __restrict pj, const double* __restrict x,
     const double* __restrict y, const double* __restrict vx, const double* __restrict vy,
     const double* __restrict wr, double* __restrict rx, double* __restrict ry, double* __restrict dvx,
@@ -119,7 +120,7 @@ void gather_motion(size_t pairs, const int* __restrict pi, const int* __restrict
 // u_j and R_i dtheta_i + R_j dtheta_j) when a step advances it, and its
 // history (Law::history numbers a pair).
 template <class Law, bool advance>
-__attribute__((target_clones("avx2", "default"))) double apply_law(
+GR_VECTOR_CLONES double apply_law(
     size_t pairs, const Law law, const double* __restrict rx, const double* __restrict ry,
     const double* __restrict dvx, const double* __restrict dvy, const double* __restrict arm,
     const double* __restrict ux, const double* __restrict uy, const double* __restrict u_arm,

@@ -1,4 +1,5 @@
 #include "engine/integrator.hpp"
+#include "engine/clones.hpp"
 
 #include <cmath>
 
@@ -42,7 +43,7 @@ namespace {
 // (and w), kept in (hvx, hvy, hspin); the drift by dt at vh; and into v the
 // forward prediction vh + (dt/2) F / m of the velocity at the end of the step,
 // which the velocity-dependent forces of the new positions read.
-__attribute__((target_clones("avx2", "default"))) void kick_drift_predict(
+GR_VECTOR_CLONES void kick_drift_predict(
     size_t n, double h, double dt, const double* __restrict fx, const double* __restrict fy,
     const double* __restrict tq, const double* __restrict inv_m, const double* __restrict inv_i,
     double* __restrict vx, double* __restrict vy, double* __restrict spin, double* __restrict x,
@@ -64,7 +65,7 @@ __attribute__((target_clones("avx2", "default"))) void kick_drift_predict(
 }
 
 // The second half kick, from the kept half-step velocities: v = vh + (dt/2) F / m.
-__attribute__((target_clones("avx2", "default"))) void half_kick(
+GR_VECTOR_CLONES void half_kick(
     size_t n, double h, const double* __restrict fx, const double* __restrict fy, const double* __restrict tq,
     const double* __restrict inv_m, const double* __restrict inv_i, const double* __restrict hvx,
     const double* __restrict hvy, const double* __restrict hspin, double* __restrict vx, double* __restrict vy,

@@ -1,4 +1,5 @@
 #include "engine/neighbours.hpp"
+#include "engine/clones.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@ namespace {
 // The largest squared distance of a grain from where it was at the last
 // build. A max is exact in any order, so the vectorised reduction and the
 // split over threads are deterministic.
-__attribute__((target_clones("avx2", "default"))) double max_displacement2(
+GR_VECTOR_CLONES double max_displacement2(
     size_t n, const double* __restrict x, const double* __restrict y, const double* __restrict x0,
     const double* __restrict y0) {
   double max2 = 0.0;
