@@ -106,6 +106,20 @@ PY
   only_files frames.h5 frames.xdmf loaded.h5 sweep.h5 plain.h5 t.xdmf
 }
 
+@test "gr-export: a trajectory missing a frame, or holding one past its times, is refused, naming the group" {
+  # the frames are read in the order of their names, each checked against the next expected
+  cp frames.h5 gap.h5
+  "$PY" -c 'import h5py; f = h5py.File("gap.h5", "r+"); del f["frames/000004"]'
+  fails 1 '^gr-export: gap.h5: missing group /frames/000004$' gr-export -q gap.h5 -o gap.xyz
+  cp frames.h5 short.h5
+  "$PY" -c 'import h5py; f = h5py.File("short.h5", "r+"); del f["frames/000011"]'
+  fails 1 '^gr-export: short.h5: missing group /frames/000011$' gr-export -q short.h5 -o short.xyz
+  cp frames.h5 extra.h5
+  "$PY" -c 'import h5py; f = h5py.File("extra.h5", "r+"); f.copy("frames/000011", "frames/000012")'
+  fails 1 '^gr-export: extra.h5: group /frames/000012 is past the 12 frames that /time lists$' gr-export -q extra.h5 -o extra.xyz
+  [ ! -e gap.xyz ] && [ ! -e short.xyz ] && [ ! -e extra.xyz ]
+}
+
 @test "gr-export: ASE reads the extended XYZ of a trajectory and of a state" {
   gr-export -q frames.h5 -o frames.xyz
   gr-export -q loaded.h5 -o state.xyz

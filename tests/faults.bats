@@ -91,8 +91,9 @@ print(pid, flush=True); time.sleep(60)' > zombie.pid &
   parent=$!
   for _ in $(seq 1 100); do [ -s zombie.pid ] && break; sleep 0.05; done
   zombie=$(cat zombie.pid)
-  for _ in $(seq 1 100); do [ "$(ps -o stat= -p "$zombie")" = Z ] && break; sleep 0.05; done
-  [ "$(ps -o stat= -p "$zombie")" = Z ]
+  # Z, or ZN and the like under nice
+  for _ in $(seq 1 100); do [[ "$(ps -o stat= -p "$zombie")" == Z* ]] && break; sleep 0.05; done
+  [[ "$(ps -o stat= -p "$zombie")" == Z* ]]
   : > ".out.h5.gr-tmp-$host-$zombie-Mn78Op"
   gr-pack -q -n 20 -o out.h5
   kill "$parent"; rm zombie.pid
@@ -273,8 +274,8 @@ interrupt_sweep() {  # SIGNAL
 
 @test "SIGTERM after the last frequency, while a long trajectory is written: the tool ends at once, writing nothing; the checkpoint holds every frequency and --resume writes the record" {
   gr-pack -q -n 30 --seed 2 | gr-load -q -p 0.005 > s.h5
-  # 4000 frames: the sweep takes a moment, writing its trajectory several seconds
-  args=(-A 0.02 --omega 0.1,0.2 --cycles 4 --transient 1 --samples 500 s.h5 -o sweep.h5)
+  # 16000 frames: the sweep takes a moment, writing its trajectory seconds
+  args=(-A 0.02 --omega 0.1,0.2 --cycles 4 --transient 1 --samples 2000 s.h5 -o sweep.h5)
   gr-drive --progress always "${args[@]}" --trajectory t.h5 --every 1 2> err.txt &
   pid=$!
   for _ in $(seq 1 3000); do grep -q 'done in' err.txt && break; sleep 0.02; done

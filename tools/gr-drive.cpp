@@ -239,10 +239,10 @@ gr::ToolSpec spec() {
                   "keeps the first frame's points and gives each frame's positions as the point data position "
                   "(gr-trajectory(5)). gr-export(1) writes the frames as "
                   "extended XYZ for OVITO or ASE. The frames are held in memory, 48 bytes per grain and frame, "
-                  "and written with the record, all at once. Writing them costs more than in proportion to their "
-                  "number, each frame's group named in the checksummed header of /frames (gr-trajectory(5)): 2000 "
-                  "frames of 30 grains took 2.7 s here, 4000 took 16 s; keep a trajectory to a few thousand frames "
-                  "with --every: an interrupted sweep writes no trajectory, and "
+                  "and written with the record, all at once; writing them takes a time that grows faster than their "
+                  "number, each frame's name compared with those before it in the checksummed header of /frames "
+                  "(gr-trajectory(5)), so keep a trajectory to some thousands of frames with --every. An "
+                  "interrupted sweep writes no trajectory, and "
                   "--trajectory does not combine with --resume (the checkpoint keeps no frames)."}},
                 {"Departures",
                  {"The paper does not say whether gravity stays on while driving; we follow gr-load(1), which "

@@ -2,6 +2,7 @@
 
 #include <hdf5_hl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -249,10 +250,14 @@ bool exists(hid_t loc, const std::string& path) {
   }
 }
 
-H5Id create_group(hid_t loc, const std::string& name) {
+H5Id create_group(hid_t loc, const std::string& name, size_t links) {
   H5Id gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
   H5Pset_obj_track_times(gcpl.get(), false);
   keep_compact(gcpl.get());
+  // The header sized at once for the links it will hold (the library takes
+  // at most 65535 as the estimate): grown one link at a time, each new link
+  // searches the whole header for room, a cost that grows as their square.
+  if (links > 0) H5Pset_est_link_info(gcpl.get(), static_cast<unsigned>(std::min<size_t>(links, 65535)), 8);
   H5Id g(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
   if (!g.valid()) throw std::runtime_error("cannot create group " + name);
   return g;
@@ -500,8 +505,19 @@ struct ChecksumVisit {
   std::string unchecked;  // the first dataset without a checksum
 };
 
-herr_t visit_link(hid_t group, const char* name, const H5L_info_t*, void* data) {
-  H5Id object(H5Oopen(group, name, H5P_DEFAULT), H5Oclose);
+// The object a hard link points to, opened by its address, not by the link's
+// path (looked up link by link through each group's header); others by name.
+H5Id open_linked(hid_t group, const char* name, const H5L_info_t* info) {
+  if (info->type != H5L_TYPE_HARD) return H5Id(H5Oopen(group, name, H5P_DEFAULT), H5Oclose);
+#if H5_VERSION_GE(1, 12, 0)
+  return H5Id(H5Oopen_by_token(group, info->u.token), H5Oclose);
+#else
+  return H5Id(H5Oopen_by_addr(group, info->u.address), H5Oclose);
+#endif
+}
+
+herr_t visit_link(hid_t group, const char* name, const H5L_info_t* info, void* data) {
+  H5Id object = open_linked(group, name, info);
   if (!object.valid() || H5Iget_type(object.get()) != H5I_DATASET) return 0;
   H5Id space(H5Dget_space(object.get()), H5Sclose);
   if (H5Sget_simple_extent_npoints(space.get()) == 0) return 0;  // written without a chunk: nothing to check
@@ -517,7 +533,34 @@ herr_t visit_link(hid_t group, const char* name, const H5L_info_t*, void* data) 
   return 1;  // stop
 }
 
+struct MemberVisit {
+  const std::function<void(const std::string&, hid_t)>* visit;
+  const std::string* source;
+  std::exception_ptr failure;
+};
+
+herr_t visit_member(hid_t group, const char* name, const H5L_info_t* info, void* data) {
+  MemberVisit& v = *static_cast<MemberVisit*>(data);
+  try {
+    H5Id object = open_linked(group, name, info);
+    if (!object.valid()) throw data_error(*v.source, "HDF5 file is damaged (" + object_name(group, name) + " cannot be opened)");
+    (*v.visit)(name, object.get());
+    return 0;
+  } catch (...) {
+    v.failure = std::current_exception();
+    return 1;  // stop
+  }
+}
+
 }  // namespace
+
+void for_each_member(hid_t group, const std::string& source,
+                     const std::function<void(const std::string& name, hid_t object)>& visit) {
+  MemberVisit v{&visit, &source, nullptr};
+  const herr_t status = H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, nullptr, visit_member, &v);
+  if (v.failure) std::rethrow_exception(v.failure);
+  if (status < 0) throw data_error(source, "HDF5 file is damaged (its links cannot be followed)");
+}
 
 void require_checksums(hid_t loc, const std::string& source) {
   ChecksumVisit visit;

@@ -4,6 +4,7 @@
 #include <hdf5.h>
 
 #include <memory>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -70,8 +71,15 @@ namespace h5 {
 enum class Compression { none, deflate };
 
 bool exists(hid_t loc, const std::string& path);
-H5Id create_group(hid_t loc, const std::string& name);
+// A group; links: how many it will hold, when many (its header sized for them).
+H5Id create_group(hid_t loc, const std::string& name, size_t links = 0);
 H5Id open_group(hid_t loc, const std::string& name, const std::string& source);
+// Each object that group links to, in the order of the links' names, opened
+// by its address: a group keeps its links in its header (keep_compact, in
+// h5file.cpp), where opening by name looks through all of them, so that a
+// loop opening each by name costs as the square of their number.
+void for_each_member(hid_t group, const std::string& source,
+                     const std::function<void(const std::string& name, hid_t object)>& visit);
 
 // rows x cols doubles, row-major; cols == 0 writes a 1-D dataset of rows;
 // with its "units" attribute.

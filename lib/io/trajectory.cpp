@@ -52,7 +52,7 @@ std::string trajectory_image(const Trajectory& t) {
   h5::write_doubles(root, "omega", omega.data(), count, 0, "rad/t0");
   h5::write_pairs(root, "piston_position", px, py, "a0");
   h5::write_pairs(root, "piston_velocity", pvx, pvy, "a0/t0");
-  H5Id frames = h5::create_group(root, "frames");
+  H5Id frames = h5::create_group(root, "frames", count);
   for (size_t k = 0; k < count; ++k) {
     const Frame& f = t.frames[k];
     H5Id g = h5::create_group(root, frame_group(k));
@@ -92,12 +92,22 @@ Trajectory read_trajectory(const H5File& file) {
     f.piston_y = py[k];
     f.piston_vx = pvx[k];
     f.piston_vy = pvy[k];
-    H5Id g = h5::open_group(root, frame_group(k), source);
-    h5::read_pairs(g.get(), "position", n, source, f.x, f.y);
-    h5::read_pairs(g.get(), "velocity", n, source, f.vx, f.vy);
-    f.contacts = h5::read_doubles(g.get(), "contacts", n, 0, source);
-    f.force = h5::read_doubles(g.get(), "force", n, 0, source);
   }
+  // The frames in the order of their names, which is theirs (frame_group).
+  H5Id frames = h5::open_group(root, "frames", source);
+  size_t k = 0;
+  h5::for_each_member(frames.get(), source, [&](const std::string& name, hid_t g) {
+    if (k >= count || "/frames/" + name != frame_group(k))
+      throw data_error(source, k < count ? "missing group " + frame_group(k)
+                                         : "group /frames/" + name + " is past the " + std::to_string(count) +
+                                               " frames that /time lists");
+    Frame& f = t.frames[k++];
+    h5::read_pairs(g, "position", n, source, f.x, f.y);
+    h5::read_pairs(g, "velocity", n, source, f.vx, f.vy);
+    f.contacts = h5::read_doubles(g, "contacts", n, 0, source);
+    f.force = h5::read_doubles(g, "force", n, 0, source);
+  });
+  if (k < count) throw data_error(source, "missing group " + frame_group(k));
   return t;
 }
 
