@@ -1,14 +1,9 @@
 // gr-pack: make an unloaded granular packing by the paper's pouring protocol,
 // or import one from a table.
-#include <cstdio>
-
-#include "base/byte_stream.hpp"
-#include "base/error.hpp"
-#include "io/lammps_data.hpp"
+#include "cli/pack_settings.hpp"
 #include "cli/state_tool.hpp"
-#include "protocol/packing.hpp"
-#include "io/state_io.hpp"
 #include "cli/tool.hpp"
+#include "io/state_io.hpp"
 
 namespace {
 
@@ -102,46 +97,13 @@ gr::ToolSpec spec() {
   return t;
 }
 
-gr::ImportBox parse_box(const std::string& text) {
-  gr::ImportBox b;
-  b.given = true;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf%c", &b.left, &b.right, &b.bottom, &b.top, &tail) != 4 ||
-      !(b.right > b.left && b.top > b.bottom))
-    throw gr::usage_error("--box", "expected L,R,B,T with L < R and B < T, got '" + text + "'");
-  return b;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    gr::Model model = gr::model_from(args);
-    model.law = gr::law_from(args, model.law);
-    gr::State s;
-    if (args.has("import")) {
-      const std::string path = args.text("import");
-      gr::ImportBox box = args.has("box") ? parse_box(args.text("box")) : gr::ImportBox{};
-      model.gravity_y = -args.real("gravity");
-      const gr::Table grains = gr::read_import(path, tool.name, box);
-      s = gr::import_packing(grains, path, box, model, args.real("piston-mass"));
-    } else {
-      if (!(args.real("gravity") > 0)) throw gr::usage_error("--gravity", "pouring needs a positive gravity");
-      gr::PackSettings ps;
-      ps.n = args.integer("grains");
-      ps.size_ratio = args.real("ratio");
-      ps.large_fraction = args.real("large-fraction");
-      ps.seed = static_cast<unsigned long>(args.integer("seed"));
-      ps.aspect = args.real("aspect");
-      ps.gravity = args.real("gravity");
-      ps.gas_speed = args.real("gas-speed");
-      ps.piston_mass = args.real("piston-mass");
-      ps.model = model;
-      ps.relax.ftol = args.real("ftol");
-      gr::Progress progress(tool.name, gr::progress_mode(args));
-      s = gr::pour(ps, progress);
-    }
+    const gr::PackRunSettings settings = gr::pack_settings(args);
+    gr::State s = gr::make_packing(settings, tool.name);
     gr::write_state_outputs(tool, args, s);
   });
 }

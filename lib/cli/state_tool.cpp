@@ -43,27 +43,18 @@ std::vector<OptionSpec> friction_options() {
   };
 }
 
-ContactLaw law_from(const Args& args, const ContactLaw& law) {
-  if (!args.given("friction")) return law;  // --stiffness-ratio needs --friction (the table's rule)
-  // The normal law and damping the state has, whatever its law.
-  const HertzLaw paper = std::visit([](const auto& l) -> HertzLaw { return l; }, law);
-  const double mu = args.real("friction");
-  if (mu == 0) {
-    if (args.given("stiffness-ratio")) throw usage_error("--stiffness-ratio", "has no meaning without friction (--friction 0)");
-    return paper;
-  }
-  if (paper.tangential != TangentialVelocity::surface)
-    throw usage_error("--friction", "acts on the slip of the contact point: it needs --tangential surface");
-  FrictionLaw f;
-  static_cast<HertzLaw&>(f) = paper;
-  f.mu = mu;
-  f.stiffness_ratio = args.real("stiffness-ratio");
-  return f;
+FrictionChoice friction_choice(const Args& args) {
+  FrictionChoice c;
+  c.given = args.given("friction");
+  if (c.given) c.mu = args.real("friction");
+  c.stiffness_ratio = args.real("stiffness-ratio");
+  c.ratio_given = args.given("stiffness-ratio");
+  return c;
 }
 
 void choose_law(const Args& args, State& s) {
   if (!args.given("friction") && !args.given("stiffness-ratio")) return;
-  s.model.law = law_from(args, s.model.law);
+  s.model.law = chosen_law(friction_choice(args), s.model.law);
   s.contacts = ContactHistory();
 }
 

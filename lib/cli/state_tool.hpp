@@ -12,10 +12,10 @@ namespace gr {
 
 std::vector<OptionSpec> model_options();
 Model model_from(const Args& args);
-// --friction and --stiffness-ratio (gr-pack, gr-load), and the law they
-// make of a state's law: law itself unless --friction is given.
+// --friction and --stiffness-ratio (gr-pack, gr-load), and the choice of
+// law they make (model/contact_law.hpp chosen_law applies it).
 std::vector<OptionSpec> friction_options();
-ContactLaw law_from(const Args& args, const ContactLaw& law);
+FrictionChoice friction_choice(const Args& args);
 // The same for a state that has a law: given --friction, the state's law
 // becomes the one chosen, its contact history cleared (springs unstretched).
 void choose_law(const Args& args, State& s);

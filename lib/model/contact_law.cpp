@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "base/error.hpp"
+
 namespace gr {
 
 namespace {
@@ -60,6 +62,23 @@ void check_law(const ContactLaw& law, const std::string& source) {
 
 ContactLaw conservative(const ContactLaw& law) {
   return std::visit([](const auto& l) { return ContactLaw(l.conservative()); }, law);
+}
+
+ContactLaw chosen_law(const FrictionChoice& c, const ContactLaw& law) {
+  if (!c.given) return law;  // --stiffness-ratio needs --friction (the table's rule)
+  // The normal law and damping the state has, whatever its law.
+  const HertzLaw paper = std::visit([](const auto& l) -> HertzLaw { return l; }, law);
+  if (c.mu == 0) {
+    if (c.ratio_given) throw usage_error("--stiffness-ratio", "has no meaning without friction (--friction 0)");
+    return paper;
+  }
+  if (paper.tangential != TangentialVelocity::surface)
+    throw usage_error("--friction", "acts on the slip of the contact point: it needs --tangential surface");
+  FrictionLaw f;
+  static_cast<HertzLaw&>(f) = paper;
+  f.mu = c.mu;
+  f.stiffness_ratio = c.stiffness_ratio;
+  return f;
 }
 
 }  // namespace gr

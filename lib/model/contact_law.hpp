@@ -38,4 +38,20 @@ void check_law(const ContactLaw& law, const std::string& source);
 // The law without its velocity-dependent forces.
 ContactLaw conservative(const ContactLaw& law);
 
+// A law chosen over another by --friction and --stiffness-ratio (gr-pack,
+// gr-load), typed so that the tools' settings carry it to where the law is
+// known (gr-load's is the state's, read after the options).
+struct FrictionChoice {
+  bool given = false;        // --friction given: the law is chosen, else kept
+  double mu = 0;             // 0: the paper's frictionless law
+  double stiffness_ratio = FrictionLaw().stiffness_ratio;
+  bool ratio_given = false;  // --stiffness-ratio given: refused with mu = 0
+};
+
+// law itself unless c.given, else the law c chooses with law's normal law
+// and damping; usage_error for a ratio without friction, and for friction
+// over damping of the centres' velocity (friction acts on the contact
+// point's slip).
+ContactLaw chosen_law(const FrictionChoice& c, const ContactLaw& law);
+
 }  // namespace gr
