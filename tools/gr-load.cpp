@@ -1,10 +1,8 @@
 // gr-load: load a packing to a static pressure p, increment by increment.
-#include "base/byte_stream.hpp"
-#include "base/error.hpp"
-#include "protocol/loading.hpp"
+#include "cli/load_settings.hpp"
 #include "cli/state_tool.hpp"
-#include "io/state_io.hpp"
 #include "cli/tool.hpp"
+#include "io/state_io.hpp"
 
 namespace {
 
@@ -74,22 +72,10 @@ gr::ToolSpec spec() {
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    gr::LoadSettings ls;
-    ls.p = args.real("pressure");
-    ls.increments = args.integer("increments");
-    ls.gravity = args.text("gravity") == "on";
-    if (ls.p == 0 && !ls.gravity)
-      throw gr::usage_error("--pressure", "p = 0 with gravity off leaves nothing to hold the packing together: "
-                                          "give p > 0 or --gravity on");
-    ls.piston_mass = args.real("piston-mass");
-    ls.relax.ftol = args.real("ftol");
-    gr::Progress progress(tool.name, gr::progress_mode(args));
-
-    gr::State s = gr::load_state(args.input());
-    gr::choose_law(args, s);
-
-    gr::load(s, ls, progress);
-
+    const gr::LoadToolSettings settings = gr::load_settings(args);
+    gr::Progress progress(tool.name, settings.progress);
+    gr::State s = gr::load_state(settings.input);
+    gr::load(s, settings.load, progress);
     gr::write_state_outputs(tool, args, s);
   });
 }

@@ -52,12 +52,6 @@ FrictionChoice friction_choice(const Args& args) {
   return c;
 }
 
-void choose_law(const Args& args, State& s) {
-  if (!args.given("friction") && !args.given("stiffness-ratio")) return;
-  s.model.law = chosen_law(friction_choice(args), s.model.law);
-  s.contacts = ContactHistory();
-}
-
 Model model_from(const Args& args) {
   HertzLaw law;
   law.g = args.real("hertz-g");

@@ -16,9 +16,6 @@ Model model_from(const Args& args);
 // law they make (model/contact_law.hpp chosen_law applies it).
 std::vector<OptionSpec> friction_options();
 FrictionChoice friction_choice(const Args& args);
-// The same for a state that has a law: given --friction, the state's law
-// becomes the one chosen, its contact history cleared (springs unstretched).
-void choose_law(const Args& args, State& s);
 
 OptionSpec report_option();
 // Appends this invocation to the history, writes the state to --output and

@@ -10,6 +10,10 @@
 namespace gr {
 
 LoadReport load(State& s, const LoadSettings& ls, Progress& progress) {
+  if (ls.law.given) {
+    s.model.law = chosen_law(ls.law, s.model.law);
+    s.contacts = ContactHistory();  // every spring starts unstretched, as --friction says
+  }
   if (!ls.gravity) s.model.gravity_x = s.model.gravity_y = 0.0;
   if (ls.piston_mass > 0) s.piston.mass = ls.piston_mass;
   // FIRE starts from the step of the stiffest contact expected.
