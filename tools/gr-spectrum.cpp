@@ -1,14 +1,10 @@
 // gr-spectrum: power spectra of the recorded wall forces and the
 // transmission eta = S_b / S_t at the drive frequency, per frequency.
-#include <cmath>
 #include <iostream>
 
 #include "base/byte_stream.hpp"
-#include "base/error.hpp"
-#include "io/record.hpp"
 #include "cli/record_tool.hpp"
-#include "analysis/branches.hpp"
-#include "analysis/spectrum.hpp"
+#include "cli/spectrum_settings.hpp"
 #include "cli/tool.hpp"
 #include "table/tsv.hpp"
 
@@ -109,38 +105,14 @@ gr::ToolSpec spec() {
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    const std::string component = args.text("component");
-    const bool full = args.flag("full"), harmonics = args.flag("harmonics");
-    const long blocks = args.integer("blocks");
-    if (blocks < 2) throw gr::usage_error("--blocks", "must be at least 2, got " + std::to_string(blocks));
-    std::vector<std::string> inputs = args.inputs();
-    if (inputs.empty()) inputs.push_back("-");
-
-    gr::Table table(full ? gr::spectrum_columns() : gr::transmission_columns());
-    gr::Table harmonic(gr::harmonic_columns());  // with --harmonics, beside the others
+    const gr::SpectrumSettings settings = gr::spectrum_settings(args);
     gr::SweepRecords records(args, tool.name);
-    std::vector<std::string> warnings;  // said once every record has been read
-    gr::FrequencySet measured;
-    for (const auto& path : inputs) {
-      const gr::DriveRecord r = records.read(gr::H5File::read(path));
-      measured.add(r, path == "-" ? "standard input" : path);
-      const int c = component == "x" ? 0 : component == "y" ? 1 : (r.mode == "shear" ? 0 : 1);
-      if (!full && !gr::blocks_resolved(r, blocks))
-        warnings.push_back(path + ": " + std::to_string(r.cycles) + " cycles make fewer than " + std::to_string(blocks) +
-                           " blocks of 2: eta_sem is nan (record at least " + std::to_string(2 * blocks) +
-                           " cycles, or lower --blocks)");
-      for (const auto& f : r.sweep) {
-        if (full) gr::add_spectrum_rows(table, r, f, c);
-        else gr::add_transmission_row(table, r, f, c, blocks);
-        if (harmonics) gr::add_harmonic_row(harmonic, r, f, c, blocks);
-      }
-      table.add_history(r.history);
-    }
-    if (harmonics) table.add_columns(harmonic);
-    table.add_history({gr::history_line(tool, args)});
-    if (!args.flag("quiet"))
-      for (const auto& w : warnings) std::cerr << tool.name << ": warning: " << w << "\n";
-    gr::sort_by_branch(table);
-    gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
+    gr::SpectrumTable found = gr::spectrum_table(
+        settings, [&](const std::string& path) { return records.read(gr::H5File::read(path)); });
+    found.table.add_history({gr::history_line(tool, args)});
+    // Said once every record has been read.
+    if (!settings.quiet)
+      for (const auto& w : found.warnings) std::cerr << tool.name << ": warning: " << w << "\n";
+    gr::write_atomic(settings.output, gr::format_tsv(found.table), false);
   });
 }
