@@ -1,16 +1,11 @@
 // gr-contacts: the contact number <Z_c> per frequency of drive records, or
 // per grain of a state, with its rattlers.
 #include <cstdio>
-#include <iostream>
 
-#include "base/byte_stream.hpp"
 #include "analysis/contact_tables.hpp"
-#include "base/error.hpp"
-#include "io/h5file.hpp"
-#include "io/record.hpp"
+#include "base/byte_stream.hpp"
+#include "cli/contact_settings.hpp"
 #include "cli/record_tool.hpp"
-#include "io/state_io.hpp"
-#include "analysis/branches.hpp"
 #include "cli/tool.hpp"
 #include "table/tsv.hpp"
 
@@ -44,49 +39,18 @@ gr::ToolSpec spec() {
   return t;
 }
 
-// The per-grain table, with its summary on stderr.
-gr::Table per_grain(const gr::State& s, const gr::ToolSpec& tool, bool quiet) {
-  gr::Table t = gr::grain_contact_table(s);
-  if (!quiet) {
-    const size_t cz = t.column("z", ""), cr = t.column("rattler", "");
-    double z = 0, rattlers = 0;
-    for (const auto& row : t.rows) {
-      z += row[cz];
-      rattlers += row[cr];
-    }
-    std::fprintf(stderr, "%s: %zu grains, <Z_c> %.4f (rattlers included), %.0f rattlers\n", tool.name.c_str(),
-                 s.size(), z / static_cast<double>(s.size()), rattlers);
-  }
-  return t;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    std::vector<std::string> inputs = args.inputs();
-    if (inputs.empty()) inputs.push_back("-");
-
-    gr::Table table(gr::frequency_contact_columns());
+    const gr::ContactSettings settings = gr::contact_settings(args);
     gr::SweepRecords records(args, tool.name);
-    gr::FrequencySet measured;
-    for (const auto& path : inputs) {
-      const gr::H5File file = gr::H5File::read(path);
-      if (file.format() == gr::state_format) {
-        if (inputs.size() > 1) throw gr::usage_error(path, "a state is read alone, not with other inputs");
-        const gr::State s = gr::state_of(file);
-        table = per_grain(s, tool, args.flag("quiet"));
-        table.add_history(s.history);
-      } else {
-        const gr::DriveRecord r = records.read(file);
-        measured.add(r, file.source());
-        gr::add_frequency_contact_rows(table, r);
-        table.add_history(r.history);
-      }
-    }
-    if (table.columns.front() == "omega") gr::sort_by_branch(table);
-    table.add_history({gr::history_line(tool, args)});
-    gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
+    gr::ContactTable found =
+        gr::contact_table(settings, [&](const gr::H5File& file) { return records.read(file); });
+    if (!settings.quiet && !found.summary.empty())
+      std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), found.summary.c_str());
+    found.table.add_history({gr::history_line(tool, args)});
+    gr::write_atomic(settings.output, gr::format_tsv(found.table), false);
   });
 }

@@ -1,6 +1,7 @@
 #include "analysis/contact_tables.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "engine/diagnostics.hpp"
 #include "analysis/record_columns.hpp"
@@ -52,6 +53,20 @@ Table grain_contact_table(const State& s) {
            {"z", static_cast<double>(c.grains[i])}, {"walls", static_cast<double>(c.walls[i])},
            {"rattler", c.rattler(i) ? 1.0 : 0.0}});
   return t;
+}
+
+std::string grain_contact_summary(const Table& grains) {
+  const size_t cz = grains.column("z", ""), cr = grains.column("rattler", "");
+  double z = 0, rattlers = 0;
+  for (const auto& row : grains.rows) {
+    z += row[cz];
+    rattlers += row[cr];
+  }
+  const size_t n = grains.rows.size();  // one row per grain
+  char line[160];
+  std::snprintf(line, sizeof line, "%zu grains, <Z_c> %.4f (rattlers included), %.0f rattlers", n,
+                z / static_cast<double>(n), rattlers);
+  return line;
 }
 
 }  // namespace gr

@@ -1,6 +1,8 @@
 // gr-contacts' tables: the contact number per frequency of a drive record,
 // and the contacts of each grain of a state.
 #pragma once
+#include <string>
+
 #include "model/drive_record.hpp"
 #include "model/state.hpp"
 #include "table/tsv.hpp"
@@ -14,5 +16,7 @@ void add_frequency_contact_rows(Table& t, const DriveRecord& r);
 // One row per grain of s, with its contacts and whether it is a rattler.
 const Columns& grain_contact_columns();
 Table grain_contact_table(const State& s);
+// The summary of such a table: "N grains, <Z_c> Z (rattlers included), R rattlers".
+std::string grain_contact_summary(const Table& grains);
 
 }  // namespace gr
