@@ -1,11 +1,9 @@
 // gr-ensemble: the same table from several packings, with the mean of one
 // column over them and its standard error.
 #include <cstdio>
-#include <sstream>
 
 #include "base/byte_stream.hpp"
-#include "analysis/ensemble.hpp"
-#include "base/error.hpp"
+#include "cli/ensemble_settings.hpp"
 #include "cli/tool.hpp"
 #include "table/tsv.hpp"
 
@@ -65,47 +63,20 @@ gr::ToolSpec spec() {
   return t;
 }
 
-std::vector<std::string> split_labels(const std::string& text) {
-  std::vector<std::string> labels;
-  std::stringstream s(text);
-  for (std::string l; std::getline(s, l, ',');) labels.push_back(l);
-  return labels;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    const std::vector<std::string>& inputs = args.inputs();
-    if (inputs.empty()) throw gr::usage_error("", "no tables: give one per packing");
-    std::vector<std::string> labels = args.has("labels") ? split_labels(args.text("labels")) : std::vector<std::string>{};
-    if (args.has("labels") && labels.size() != inputs.size())
-      throw gr::usage_error("--labels", "gives " + std::to_string(labels.size()) + " label" + (labels.size() == 1 ? "" : "s") +
-                                            " for " + std::to_string(inputs.size()) + " table" + (inputs.size() == 1 ? "" : "s"));
-    for (size_t k = labels.size(); k < inputs.size(); ++k) labels.push_back(std::to_string(k + 1));
-
+    const gr::EnsembleSettings settings = gr::ensemble_settings(args);
     std::vector<gr::Member> members;
-    for (size_t k = 0; k < inputs.size(); ++k) members.push_back({inputs[k], labels[k], gr::read_table(inputs[k], tool.name)});
-    gr::check_distinct(members);
-    const std::string& of = args.text("of");
-    const std::string by = args.has("by") ? args.text("by") : "";
-    members = gr::on_common_columns(members, {of, by});
-    gr::Table out = args.flag("summary") ? gr::ensemble_summary(members, of, by)
-                                         : gr::ensemble_rows(members, of, args.text("label"), by);
-    out.add_history({gr::history_line(tool, args)});
-    for (const auto& line : gr::members_left_out(members, of, args.text("label"), by))
-      std::fprintf(stderr, "%s: %s: not in the mean\n", tool.name.c_str(), line.c_str());
-    gr::write_outputs({{args.text("output"), gr::format_tsv(out), false}});
-    if (!args.flag("quiet")) {
-      const gr::Table& first = members.front().table;
-      const std::vector<gr::EnsembleStats> groups = gr::ensemble_stats(members, of, by);
-      for (size_t r = 0; r < groups.size(); ++r) {
-        char where[64] = "";
-        if (!by.empty()) std::snprintf(where, sizeof where, " at %s = %.6g", by.c_str(), first.rows[r][first.column(by, "")]);
-        std::fprintf(stderr, "%s: %s%s = %.6g +- %.2g over %zu of %zu packings\n", tool.name.c_str(), of.c_str(), where,
-                     groups[r].mean, groups[r].sem, groups[r].members, members.size());
-      }
-    }
+    for (size_t k = 0; k < settings.inputs.size(); ++k)
+      members.push_back({settings.inputs[k], settings.labels[k], gr::read_table(settings.inputs[k], tool.name)});
+    gr::EnsembleResult result = gr::ensemble_of(std::move(members), settings);
+    result.table.add_history({gr::history_line(tool, args)});
+    for (const auto& line : result.left_out) std::fprintf(stderr, "%s: %s: not in the mean\n", tool.name.c_str(), line.c_str());
+    gr::write_outputs({{settings.output, gr::format_tsv(result.table), false}});
+    if (!settings.quiet)
+      for (const auto& line : result.stats) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), line.c_str());
   });
 }

@@ -1,6 +1,7 @@
 #include "analysis/ensemble.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -220,6 +221,24 @@ std::vector<std::string> members_left_out(const std::vector<Member>& members, co
       lines.push_back(s.str());
     }
   return lines;
+}
+
+EnsembleResult ensemble_of(std::vector<Member> members, const EnsembleSettings& s) {
+  check_distinct(members);
+  members = on_common_columns(members, {s.of, s.by});
+  EnsembleResult r;
+  r.table = s.summary ? ensemble_summary(members, s.of, s.by) : ensemble_rows(members, s.of, s.label, s.by);
+  r.left_out = members_left_out(members, s.of, s.label, s.by);
+  const Table& first = members.front().table;
+  const std::vector<EnsembleStats> groups = ensemble_stats(members, s.of, s.by);
+  for (size_t g = 0; g < groups.size(); ++g) {
+    char where[64] = "", line[512];
+    if (!s.by.empty()) std::snprintf(where, sizeof where, " at %s = %.6g", s.by.c_str(), first.rows[g][first.column(s.by, "")]);
+    std::snprintf(line, sizeof line, "%s%s = %.6g +- %.2g over %zu of %zu packings", s.of.c_str(), where, groups[g].mean,
+                  groups[g].sem, groups[g].members, members.size());
+    r.stats.push_back(line);
+  }
+  return r;
 }
 
 }  // namespace gr

@@ -65,4 +65,26 @@ Table ensemble_summary(const std::vector<Member>& members, const std::string& of
 std::vector<std::string> members_left_out(const std::vector<Member>& members, const std::string& of,
                                           const std::string& label, const std::string& by = "");
 
+// What gr-ensemble makes of its members (its option table, tools/gr-ensemble.cpp).
+struct EnsembleSettings {
+  std::string of;              // the column averaged
+  std::string by;              // the key of tables of a row per value, "" none
+  std::string label = "seed";  // the name of the labels' column
+  bool summary = false;        // one row per group, not every member's rows
+  std::vector<std::string> inputs, labels;  // one label per input
+  std::string output = "-";
+  bool quiet = false;
+};
+
+struct EnsembleResult {
+  Table table;                        // without this command's history
+  std::vector<std::string> left_out;  // members_left_out's lines
+  // One line per group: "OF[ at BY = VALUE] = MEAN +- SEM over N of K packings".
+  std::vector<std::string> stats;
+};
+
+// The members, read by the caller, checked (check_distinct), taken on
+// their common columns and combined as s says.
+EnsembleResult ensemble_of(std::vector<Member> members, const EnsembleSettings& s);
+
 }  // namespace gr
