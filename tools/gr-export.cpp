@@ -4,11 +4,8 @@
 #include <cstdio>
 
 #include "base/byte_stream.hpp"
-#include "base/error.hpp"
-#include "io/extxyz.hpp"
-#include "io/lammps_data.hpp"
+#include "cli/export_settings.hpp"
 #include "cli/tool.hpp"
-#include "io/trajectory.hpp"
 
 namespace {
 
@@ -108,40 +105,9 @@ gr::ToolSpec spec() {
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    const std::string format = args.text("format");
-    const std::string output = args.text("output");
-    if (args.has("lammps-input") && output == "-")
-      throw gr::usage_error("--lammps-input", "reads the data file by its name: give -o FILE");
-    const bool quiet = args.flag("quiet");
-
-    const gr::H5File file = gr::H5File::read(args.input());
-    gr::Trajectory t = gr::frames_of(file);
-    if (t.frames.empty()) throw gr::data_error(file.source(), "the trajectory holds no frames");
-    if (args.has("frame")) {
-      const long k = args.integer("frame");
-      if (k >= static_cast<long>(t.frames.size()))
-        throw gr::usage_error("--frame", std::to_string(k) + " is past the last frame, " + std::to_string(t.frames.size() - 1));
-      t.frames = {t.frames[static_cast<size_t>(k)]};
-    } else if (format == "lammps") {
-      t.frames = {t.frames.back()};
-    }
-
-    std::vector<gr::OutputFile> files;
-    if (format == "xyz") {
-      files.push_back({output, gr::extxyz(t.input, t.frames), false});
-    } else {
-      const gr::State s = gr::state_at(t.input, t.frames.front());
-      files.push_back({output, gr::lammps_data(s, file.source()), false});
-      if (args.has("lammps-input")) {
-        std::string input;
-        for (const auto& line : t.history) input += "# " + line + "\n";
-        input += "# " + gr::history_line(tool, args) + "\n" + gr::lammps_input(s, output);
-        files.push_back({args.text("lammps-input"), input, false});
-      }
-    }
-    gr::write_outputs(files);
-    if (!quiet)
-      std::fprintf(stderr, "%s: %zu frame%s of %zu grains as %s\n", tool.name.c_str(), t.frames.size(),
-                   t.frames.size() == 1 ? "" : "s", t.input.size(), format == "xyz" ? "extended XYZ" : "a LAMMPS data file");
+    const gr::ExportSettings settings = gr::export_settings(args);
+    const gr::Export e = gr::export_files(settings, gr::H5File::read(settings.input), gr::history_line(tool, args));
+    gr::write_outputs(e.files);
+    if (!settings.quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), e.summary.c_str());
   });
 }
