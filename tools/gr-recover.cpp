@@ -1,16 +1,12 @@
 // gr-recover: condition a loaded packing by a strong drive, remove it, and
 // follow its resonance while it rests under the static load (slow dynamics).
-#include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
 #include "base/byte_stream.hpp"
-#include "base/error.hpp"
-#include "base/interrupt.hpp"
+#include "cli/recover_settings.hpp"
 #include "cli/tool.hpp"
 #include "cli/track_options.hpp"
 #include "io/state_io.hpp"
-#include "protocol/recovery.hpp"
 #include "table/tsv.hpp"
 
 namespace {
@@ -72,50 +68,13 @@ gr::ToolSpec spec() {
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    gr::RecoverySettings rs;
-    try {
-      rs.waits = gr::parse_frequencies(args.text("wait"), "waiting times");
-    } catch (const std::invalid_argument& e) {
-      throw gr::usage_error("--wait", e.what());
-    }
-    for (size_t k = 1; k < rs.waits.size(); ++k)
-      if (!(rs.waits[k] > rs.waits[k - 1]))
-        throw gr::usage_error("--wait", "the waiting times must rise, but " + gr::message_number(rs.waits[k]) + " follows " +
-                                            gr::message_number(rs.waits[k - 1]));
-    const std::string cw = args.text("condition-omega");
-    if (cw != "auto" && (!gr::parse_number(cw, rs.condition_omega) || !(rs.condition_omega > 0) ||
-                         !std::isfinite(rs.condition_omega)))
-      throw gr::usage_error("--condition-omega", "must be a positive number or auto, got '" + cw + "'");
-    const bool quiet = args.flag("quiet");
-
-    gr::State loaded = gr::load_state(args.input());
-    rs.probe = gr::tracking_from(tool, args, loaded);
-    rs.probe.drive.amplitude = args.real("amplitude");
-    rs.condition = rs.probe.drive;
-    rs.condition.amplitude = args.real("condition-amplitude");
-    rs.condition.transient = 0;
-    rs.condition.cycles = args.integer("condition-cycles");
-    rs.condition.omegas = {rs.condition_omega > 0 ? rs.condition_omega : rs.probe.omega};
-    gr::check_settings(rs.condition, loaded);
-
-    gr::catch_interrupts();
-    gr::Progress progress(tool.name, gr::progress_mode(args));
-    const gr::Recovery r = gr::recover(loaded, rs, progress);
-    gr::Table table(gr::recovery_columns());
-    gr::add_recovery_rows(table, r, rs, loaded.piston.static_load);
-    table.add_history(loaded.history);
-    if (!quiet) {
-      std::fprintf(stderr, "%s: before: omega0 = %.6g +- %.2g; conditioned at omega %.6g, A = %.4g, %ld cycles (eta %.4g)\n",
-                   tool.name.c_str(), r.before.omega0, r.before.omega0_err, r.condition_omega, rs.condition.amplitude,
-                   rs.condition.cycles, r.condition_eta);
-      for (const gr::RecoveryProbe& p : r.after)
-        if (p.tracked.converged)
-          std::fprintf(stderr, "%s: wait %.4g: omega0 = %.6g +- %.2g (shift %+.3g)\n", tool.name.c_str(), p.wait,
-                       p.tracked.omega0, p.tracked.omega0_err, (p.tracked.omega0 - r.before.omega0) / r.before.omega0);
-        else
-          std::fprintf(stderr, "%s: wait %.4g: the probe did not converge: %s\n", tool.name.c_str(), p.wait,
-                       p.tracked.why.c_str());
-    }
-    gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
+    const gr::RecoverToolSettings settings = gr::recover_settings(args);
+    gr::State loaded = gr::load_state(settings.input);
+    const gr::RecoverySettings rs = gr::recovery_for(settings, tool, args, loaded);
+    gr::Progress progress(tool.name, settings.progress);
+    const gr::RecoveryTable found = gr::recovery_table(loaded, rs, progress);
+    if (!settings.quiet)
+      for (const std::string& line : found.summary) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), line.c_str());
+    gr::write_atomic(settings.output, gr::format_tsv(found.table), false);
   });
 }

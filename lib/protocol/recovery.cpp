@@ -1,12 +1,31 @@
 #include "protocol/recovery.hpp"
 
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 
 #include "analysis/record_columns.hpp"
 #include "analysis/strain.hpp"
 #include "base/error.hpp"
+#include "base/interrupt.hpp"
 
 namespace gr {
+
+namespace {
+
+// printf into a string: the summary's lines, printed as the tool printed them.
+std::string printed(const char* format, ...) {
+  va_list args, again;
+  va_start(args, format);
+  va_copy(again, args);
+  std::string out(static_cast<size_t>(std::vsnprintf(nullptr, 0, format, args)), '\0');
+  va_end(args);
+  std::vsnprintf(out.data(), out.size() + 1, format, again);
+  va_end(again);
+  return out;
+}
+
+}  // namespace
 
 Recovery recover(const State& loaded, const RecoverySettings& rs, Progress& progress) {
   Recovery out;
@@ -91,6 +110,24 @@ void add_recovery_rows(Table& t, const Recovery& r, const RecoverySettings& rs, 
            {"condition_cycles", static_cast<double>(rs.condition.cycles)}, {"condition_eta", r.condition_eta},
            {"condition_epsilon", r.condition_epsilon}});
   }
+}
+
+RecoveryTable recovery_table(const State& loaded, const RecoverySettings& rs, Progress& progress) {
+  catch_interrupts();
+  const Recovery r = recover(loaded, rs, progress);
+  RecoveryTable out{Table(recovery_columns()), {}};
+  add_recovery_rows(out.table, r, rs, loaded.piston.static_load);
+  out.table.add_history(loaded.history);
+  out.summary.push_back(printed("before: omega0 = %.6g +- %.2g; conditioned at omega %.6g, A = %.4g, %ld cycles (eta %.4g)",
+                                r.before.omega0, r.before.omega0_err, r.condition_omega, rs.condition.amplitude,
+                                rs.condition.cycles, r.condition_eta));
+  for (const RecoveryProbe& p : r.after)
+    if (p.tracked.converged)
+      out.summary.push_back(printed("wait %.4g: omega0 = %.6g +- %.2g (shift %+.3g)", p.wait, p.tracked.omega0,
+                                    p.tracked.omega0_err, (p.tracked.omega0 - r.before.omega0) / r.before.omega0));
+    else
+      out.summary.push_back(printed("wait %.4g: the probe did not converge: %s", p.wait, p.tracked.why.c_str()));
+  return out;
 }
 
 }  // namespace gr

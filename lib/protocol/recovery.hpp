@@ -6,6 +6,7 @@
 // time, so that the probes do not touch the packing whose recovery they
 // follow: the rest goes on from the state the previous wait left.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "base/progress.hpp"
@@ -42,5 +43,14 @@ Recovery recover(const State& loaded, const RecoverySettings& settings, Progress
 // gr-recover's table: one row per waiting time.
 const Columns& recovery_columns();
 void add_recovery_rows(Table& t, const Recovery& r, const RecoverySettings& settings, double static_load);
+
+struct RecoveryTable {
+  Table table;                       // one row per waiting time, with loaded's history
+  std::vector<std::string> summary;  // lines for standard error: the probe before and the conditioning, each wait
+};
+
+// gr-recover's run: recover, SIGINT and SIGTERM caught first (they end it
+// at once, interrupted_error), and its table and summary.
+RecoveryTable recovery_table(const State& loaded, const RecoverySettings& settings, Progress& progress);
 
 }  // namespace gr
