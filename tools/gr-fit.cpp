@@ -222,8 +222,7 @@ int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
     const gr::FitSettings settings = gr::fit_settings(args);
-    std::vector<std::string> inputs = settings.inputs;
-    if (inputs.empty()) inputs.push_back("-");
+    const std::vector<std::string>& inputs = settings.inputs;
     const std::string source = inputs.size() == 1 ? (inputs[0] == "-" ? "standard input" : inputs[0]) : "input";
     const gr::Table in = read_tables(inputs, tool.name);
 

@@ -1,14 +1,11 @@
 // gr-nrus: the experiments' analysis of a resonance driven at several
 // amplitudes (nonlinear resonant ultrasound spectroscopy): the shift of
 // omega_0 against the dynamic strain, its log-log slope, alpha, a crossover.
-#include <cmath>
 #include <iostream>
 
 #include "analysis/nrus.hpp"
-#include "analysis/record_columns.hpp"
-#include "model/drive_record.hpp"
 #include "base/byte_stream.hpp"
-#include "base/error.hpp"
+#include "cli/nrus_settings.hpp"
 #include "cli/tool.hpp"
 #include "table/tsv.hpp"
 
@@ -124,104 +121,22 @@ gr::ToolSpec spec() {
   return t;
 }
 
-// A column's value in row r of t, or nan where t has no such column.
-double value(const gr::Table& t, const std::vector<double>& row, const std::string& name) {
-  return t.has_column(name) ? row[t.column(name, "")] : std::nan("");
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    int only = 0;
-    if (args.has("branch")) only = args.text("branch") == "up" ? gr::branch_up : gr::branch_down;
-    const std::string reference = args.text("reference");
-    // A reference file is an input: no output may overwrite it.
-    if (reference != "smallest") {
-      std::vector<std::string> read = args.input_files();
-      read.push_back(reference);
-      gr::check_outputs(args.output_files(), read);
-    }
-    std::vector<std::string> inputs = args.inputs();
-    if (inputs.empty()) inputs.push_back("-");
-    const bool quiet = args.flag("quiet");
-
-    std::vector<gr::NrusInput> rows;
-    std::vector<std::string> history;
-    double p = std::nan("");
-    bool p_shared = true, first = true;
-    int branch_seen = 0;
-    for (const std::string& path : inputs) {
-      const std::string source = path == "-" ? "standard input" : path;
-      const gr::Table t = gr::read_table(path, tool.name);
-      for (const char* name : {"amplitude", "omega0", "omega0_err", "epsilon"}) t.column(name, source);
-      for (const auto& row : t.rows) {
-        const double b = value(t, row, "branch");
-        if (only != 0 && b != only) continue;
-        if (only == 0 && std::isfinite(b)) {
-          if (branch_seen != 0 && b != branch_seen)
-            throw gr::data_error(source, "holds rows of both branches: give --branch up or down");
-          branch_seen = static_cast<int>(b);
-        }
-        const double rp = value(t, row, "p");
-        if (first) p = rp;
-        else if (!(rp == p || (std::isnan(rp) && std::isnan(p)))) p_shared = false;
-        first = false;
-        gr::NrusInput in{value(t, row, "amplitude"), value(t, row, "epsilon"), value(t, row, "stress"),
-                         value(t, row, "omega0"), value(t, row, "omega0_err")};
-        if (!std::isfinite(in.omega0)) {
-          if (!quiet) std::cerr << tool.name << ": " << source << ": A = " << in.amplitude << ": no omega0; a row of nan\n";
-          history.push_back("gr-nrus: " + source + ": A = " + gr::message_number(in.amplitude) + ": no omega0; a row of nan");
-        }
-        rows.push_back(in);
-      }
-      for (const auto& h : t.history) history.push_back(h);
-    }
-    if (!p_shared) throw gr::data_error("input", "rows of different p: one packing at one load at a time");
-    size_t finite = 0;
-    const gr::NrusInput* smallest = nullptr;
-    for (const auto& r : rows)
-      if (std::isfinite(r.omega0)) {
-        ++finite;
-        if (!smallest || r.amplitude < smallest->amplitude) smallest = &r;
-      }
-    if (finite < 2) throw gr::data_error("input", std::to_string(finite) + " rows with omega0: at least 2 are needed");
-
-    gr::NrusReference ref;
-    if (reference == "smallest") {
-      ref.omega0 = smallest->omega0;
-      ref.omega0_err = smallest->omega0_err;
-      ref.epsilon = smallest->epsilon;
-    } else {
-      const gr::Table t = gr::read_table(reference, tool.name);
-      if (t.rows.empty()) throw gr::data_error(reference, "has no rows");
-      ref.omega0 = t.rows[0][t.column("omega0", reference)];
-      ref.omega0_err = value(t, t.rows[0], "omega0_err");
-      ref.epsilon = value(t, t.rows[0], "epsilon");
-      ref.from_rows = false;
-      if (!(ref.omega0 > 0)) throw gr::data_error(reference, "its omega0 is not a positive number");
-      for (const auto& h : t.history) history.push_back(h);
-    }
-    const std::vector<gr::NrusPoint> points = gr::nrus_points(rows, ref);
-    gr::Table table(gr::nrus_point_columns());
-    gr::add_nrus_points(table, points);
-    std::vector<gr::OutputFile> files;
+    const gr::NrusSettings settings = gr::nrus_settings(args);
+    gr::NrusTables found = gr::nrus_tables(settings, tool.name, [&](const std::string& what) {
+      if (!settings.quiet) std::cerr << tool.name << ": " << what << "\n";
+    });
     const std::string line = gr::history_line(tool, args);
-    if (args.has("fit")) {
-      const gr::NrusFit f = gr::nrus_fit(points, ref);
-      if (!f.why.empty() && !quiet) std::cerr << tool.name << ": no slope: " << f.why << "\n";
-      gr::Table fit(gr::nrus_fit_columns());
-      gr::add_nrus_fit_row(fit, f, ref);
-      if (std::isfinite(p)) fit.add_column("p", gr::load_column().unit, p);
-      fit.add_history(history);
-      fit.add_history({line});
-      files.push_back({args.text("fit"), gr::format_tsv(fit), false});
+    found.shifts.add_history({line});
+    std::vector<gr::OutputFile> files = {{settings.output, gr::format_tsv(found.shifts), false}};
+    if (found.fit) {
+      found.fit->add_history({line});
+      files.push_back({*settings.fit, gr::format_tsv(*found.fit), false});
     }
-    if (std::isfinite(p)) table.add_column("p", gr::load_column().unit, p);
-    table.add_history(history);
-    table.add_history({line});
-    files.insert(files.begin(), {args.text("output"), gr::format_tsv(table), false});
     gr::write_outputs(files);
   });
 }

@@ -23,7 +23,7 @@ struct FitSettings {
   bool nan_on_no_fit = false;  // a row of nan where no peak or power law can be fitted
   bool columns = false;      // no fit: the table with nan in every fitted column
   std::string curve;         // where to write the curve read off, "" nowhere
-  std::vector<std::string> inputs;  // the tables, joined; none for standard input
+  std::vector<std::string> inputs = {"-"};  // the tables, joined; "-" standard input
   std::string output = "-";
   bool quiet = false;
 };

@@ -4,7 +4,7 @@ namespace gr {
 
 ContactSettings contact_settings(const Args& args) {
   ContactSettings s;
-  if (!args.inputs().empty()) s.inputs = args.inputs();
+  s.inputs = args.inputs_or_stdin();
   s.output = args.text("output");
   s.quiet = args.flag("quiet");
   return s;

@@ -18,7 +18,7 @@ FitSettings fit_settings(const Args& args) {
   s.nan_on_no_fit = args.text("no-fit") == "nan";
   s.columns = args.flag("columns");
   if (args.has("curve")) s.curve = args.text("curve");
-  s.inputs = args.inputs();
+  s.inputs = args.inputs_or_stdin();
   s.output = args.text("output");
   s.quiet = args.flag("quiet");
   return s;

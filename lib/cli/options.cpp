@@ -343,8 +343,12 @@ bool Args::given(const std::string& name) const {
 
 bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
 
+std::vector<std::string> Args::inputs_or_stdin() const {
+  return inputs_.empty() ? std::vector<std::string>{"-"} : inputs_;
+}
+
 std::vector<std::string> Args::input_files() const {
-  std::vector<std::string> files = inputs_.empty() ? std::vector<std::string>{"-"} : inputs_;
+  std::vector<std::string> files = inputs_or_stdin();
   for (const auto& o : tool_->options)
     if (o.role == FileRole::input && has(o.name)) files.push_back(values_.at(o.name));
   return files;

@@ -95,6 +95,9 @@ class Args {
   bool given(const std::string& name) const;  // on the command line
   bool has(const std::string& name) const;    // given or defaulted
   const std::vector<std::string>& inputs() const { return inputs_; }
+  // The input arguments, or "-" alone when none was given: the tools that
+  // read several files read standard input without any (one rule, here).
+  std::vector<std::string> inputs_or_stdin() const;
   // The files this run reads and writes, by the roles of the table.
   std::vector<std::string> input_files() const;
   std::vector<std::string> output_files() const;

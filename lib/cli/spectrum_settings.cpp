@@ -12,7 +12,7 @@ SpectrumSettings spectrum_settings(const Args& args) {
   s.harmonics = args.flag("harmonics");
   s.blocks = args.integer("blocks");
   if (s.blocks < 2) throw usage_error("--blocks", "must be at least 2, got " + std::to_string(s.blocks));
-  if (!args.inputs().empty()) s.inputs = args.inputs();
+  s.inputs = args.inputs_or_stdin();
   s.output = args.text("output");
   s.quiet = args.flag("quiet");
   return s;
