@@ -54,7 +54,7 @@ copy() {
   rm -r tree && copy
   # the README lists a file that is gone
   rm tree/lib/analysis/response_table.*
-  sed -i 's|#include "analysis/response_table.hpp"||' tree/tools/*.cpp
+  sed -i 's|#include "analysis/response_table.hpp"||' tree/tools/*.cpp tree/lib/*/*.cpp
   run "$ROOT/tests/check-layers" tree
   [ "$status" -eq 1 ]
   [ "$output" = "README.md lists lib/analysis/response_table, which has no file" ]

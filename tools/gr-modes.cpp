@@ -1,21 +1,13 @@
 // gr-modes: the normal modes of a loaded packing and its linear response to
 // the piston's drive, from the equations of motion linearised about it.
 #include <cstdio>
-#include <stdexcept>
 
-#include "base/byte_stream.hpp"
-#include "engine/diagnostics.hpp"
-#include "protocol/drive.hpp"
-#include "base/error.hpp"
-#include "linear/linearise.hpp"
-#include "linear/modes.hpp"
-#include "io/modes_file.hpp"
-#include "analysis/response_table.hpp"
-#include "linear/response.hpp"
 #include "analysis/spectrum.hpp"
-#include "io/state_io.hpp"
-#include "protocol/predicted_peak.hpp"
+#include "base/byte_stream.hpp"
+#include "cli/modes_settings.hpp"
 #include "cli/tool.hpp"
+#include "io/state_io.hpp"
+#include "linear/modes.hpp"
 #include "table/tsv.hpp"
 
 namespace {
@@ -163,92 +155,16 @@ gr::ToolSpec spec() {
   return t;
 }
 
-// The summary line: contacts, rattlers and what the zero modes are.
-void report(const gr::ToolSpec& tool, const gr::State& s, const gr::Linearised& L, const gr::Modes* m) {
-  const gr::ContactCounts cc = gr::count_contacts(s);
-  long rattlers = 0, loose = 0;
-  for (size_t i = 0; i < s.size(); ++i)
-    if (cc.rattler(i)) {
-      ++rattlers;
-      loose += 2 - cc.grains[i] - cc.walls[i];
-    }
-  std::fprintf(stderr, "%s: %zu grains, %ld grain and %ld wall contacts, %ld rattlers; %ld coordinates",
-               tool.name.c_str(), s.size(), L.pair_contacts, L.wall_contacts, rattlers,
-               static_cast<long>(L.size()));
-  if (m) {
-    const double largest = m->omega2.size() ? m->omega2.cwiseAbs().maxCoeff() : 0.0;
-    const gr::ZeroModes z = gr::count_zero_modes(m->omega2, largest);
-    if (m->omega2.size() < L.size()) {  // --count: a few modes, the decoupled ones apart
-      std::fprintf(stderr, "; %ld modes listed, %ld zero and %ld unstable among them; %ld decoupled coordinates "
-                   "(exact zero modes, not listed)",
-                   static_cast<long>(m->omega2.size()), z.zero, z.unstable, m->decoupled);
-    } else {
-      const long piston = L.shear ? 1 : 0;
-      const long angles = gr::free_angles(L);
-      std::fprintf(stderr, "; %ld modes: %ld zero (%ld angles, %ld rattler translations, %ld piston x, %ld more), "
-                   "%ld unstable",
-                   static_cast<long>(m->omega2.size()), z.zero, angles, loose, piston, z.zero - angles - loose - piston,
-                   z.unstable);
-    }
-  }
-  std::fprintf(stderr, "\n");
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    const std::string mode = args.text("mode");
-    const bool response = args.flag("response");
-    std::vector<double> omegas;
-    long auto_count = 0;
-    if (response) {
-      try {
-        auto_count = gr::parse_auto_count(args.text("omega"));
-        if (auto_count == 0) omegas = gr::parse_frequencies(args.text("omega"));
-      } catch (const std::invalid_argument& e) {
-        throw gr::usage_error("--omega", e.what());
-      }
-    }
-    // --near needs --count (the table's rule), and one above 0: all modes have no nearest.
-    if (args.given("near") && args.integer("count") == 0) throw gr::usage_error("--near", "needs --count K above 0");
-
-    gr::State s = gr::load_state(args.input());
-    s.history.push_back(gr::history_line(tool, args));
-    if (args.real("piston-mass") > 0) s.piston.mass = args.real("piston-mass");
-    if (auto_count > 0) {
-      const gr::AutoSweep a = gr::auto_sweep(s, mode == "shear", auto_count, args.input() == "-" ? "standard input" : args.input());
-      omegas = a.omegas;
-      s.history.back() += " " + a.history_note();
-      if (!args.flag("quiet")) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), a.summary().c_str());
-    }
-    const gr::Linearised L = gr::linearise(s, mode == "shear");
-
-    if (response) {
-      const double amplitude = args.real("amplitude");
-      const auto points = gr::linear_response(L, gr::drive_force_per_amplitude * amplitude, omegas);
-      if (!args.flag("quiet")) report(tool, s, L, nullptr);
-      gr::Table table = gr::transmission_table(points, amplitude, s.piston.static_load, s.piston.y - s.walls.bottom,
-                                                 s.walls.right - s.walls.left);
-      table.add_history(s.history);
-      gr::write_atomic(args.text("output"), gr::format_tsv(table), false);
-      return;
-    }
-    const long count = args.integer("count");
-    const gr::Modes m = count > 0 ? gr::nearest_modes(L, count, args.real("near")) : gr::all_modes(L);
-    if (!args.flag("quiet")) report(tool, s, L, &m);
-    auto text = [&](gr::Table t) {
-      t.add_history(s.history);
-      return gr::format_tsv(t);
-    };
-    std::vector<gr::OutputFile> files = {{args.text("output"), text(gr::modes_table(L, m)), false}};
-    if (args.has("dos"))
-      files.push_back({args.text("dos"), text(gr::density_table(gr::density_of_states(m.omega2, args.integer("bins")))),
-                       false});
-    if (args.has("shapes"))
-      files.push_back({args.text("shapes"), text(gr::shapes_table(s, L, m, args.integer("shape-count"))), false});
-    if (args.has("vectors")) files.push_back({args.text("vectors"), gr::modes_image(s, L, m, s.history, gr::compression_of(args)), true});
+    const gr::ModesRunSettings settings = gr::modes_settings(args);
+    const std::vector<gr::OutputFile> files = gr::modes_files(
+        settings, gr::load_state(settings.input), gr::history_line(tool, args), [&](const std::string& what) {
+          if (!settings.quiet) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), what.c_str());
+        });
     gr::write_outputs(files);
   });
 }

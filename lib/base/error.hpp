@@ -1,6 +1,7 @@
 // Errors carry the exit code a tool ends with; the tool wrapper prints them as
 // one line "tool: subject: message" (doc/design.md 3).
 #pragma once
+#include <cstdarg>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -47,6 +48,19 @@ inline std::string message_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
+}
+
+// printf into a string: the lines a library function hands its tool to
+// print, in the tool's formats.
+__attribute__((format(printf, 1, 2))) inline std::string printed(const char* format, ...) {
+  va_list args, again;
+  va_start(args, format);
+  va_copy(again, args);
+  std::string out(static_cast<size_t>(std::vsnprintf(nullptr, 0, format, args)), '\0');
+  va_end(args);
+  std::vsnprintf(out.data(), out.size() + 1, format, again);
+  va_end(again);
+  return out;
 }
 
 }  // namespace gr

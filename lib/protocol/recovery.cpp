@@ -1,8 +1,6 @@
 #include "protocol/recovery.hpp"
 
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 
 #include "analysis/record_columns.hpp"
 #include "analysis/strain.hpp"
@@ -10,22 +8,6 @@
 #include "base/interrupt.hpp"
 
 namespace gr {
-
-namespace {
-
-// printf into a string: the summary's lines, printed as the tool printed them.
-std::string printed(const char* format, ...) {
-  va_list args, again;
-  va_start(args, format);
-  va_copy(again, args);
-  std::string out(static_cast<size_t>(std::vsnprintf(nullptr, 0, format, args)), '\0');
-  va_end(args);
-  std::vsnprintf(out.data(), out.size() + 1, format, again);
-  va_end(again);
-  return out;
-}
-
-}  // namespace
 
 Recovery recover(const State& loaded, const RecoverySettings& rs, Progress& progress) {
   Recovery out;
