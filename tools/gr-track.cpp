@@ -1,12 +1,8 @@
 // gr-track: hold a loaded packing at its resonance by fixed-phase tracking,
 // at each of a list of amplitudes, instead of sweeping across it.
-#include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
 #include "base/byte_stream.hpp"
-#include "base/error.hpp"
-#include "base/interrupt.hpp"
 #include "cli/tool.hpp"
 #include "cli/track_options.hpp"
 #include "io/state_io.hpp"
@@ -65,45 +61,17 @@ gr::ToolSpec spec() {
 int main(int argc, char** argv) {
   const gr::ToolSpec tool = spec();
   return gr::run_tool(tool, argc, argv, [&](const gr::Args& args) {
-    std::vector<double> amplitudes;
-    try {
-      amplitudes = gr::parse_frequencies(args.text("amplitude"), "amplitudes");
-    } catch (const std::invalid_argument& e) {
-      throw gr::usage_error("--amplitude", e.what());
-    }
-    const bool quiet = args.flag("quiet");
-    const bool ramp = args.flag("ramp");
-
+    const std::vector<double> amplitudes = gr::amplitudes_from(args);
     gr::State loaded = gr::load_state(args.input());
-    gr::TrackSettings ts = gr::tracking_from(tool, args, loaded);
-
-    gr::catch_interrupts();
+    const gr::TrackSettings ts = gr::tracking_from(tool, args, loaded);
     gr::Progress progress(tool.name, gr::progress_mode(args));
-    gr::Table table(gr::tracked_columns()), steps(gr::track_step_columns());
-    gr::State s = loaded;
-    const double count = static_cast<double>(amplitudes.size());
-    for (size_t k = 0; k < amplitudes.size(); ++k) {
-      if (!ramp) s = loaded;
-      ts.drive.amplitude = amplitudes[k];
-      const gr::Tracked r = gr::track_resonance(s, ts, progress, static_cast<double>(k) / count, (k + 1.0) / count);
-      gr::add_tracked_row(table, r, ts, loaded.piston.static_load);
-      gr::add_step_rows(steps, r, ts);
-      if (!quiet) {
-        if (r.converged)
-          std::fprintf(stderr, "%s: A = %.4g: omega0 = %.6g +- %.2g after %zu steps (%ld cycles)\n", tool.name.c_str(),
-                       amplitudes[k], r.omega0, r.omega0_err, r.steps.size(), r.cycles);
-        else
-          std::fprintf(stderr, "%s: A = %.4g: not converged: %s\n", tool.name.c_str(), amplitudes[k], r.why.c_str());
-      }
-      // The next amplitude starts where this one ended, with its slope.
-      ts.omega = r.converged ? r.omega0 : r.steps.back().omega;
-      if (r.slope < 0) ts.slope = r.slope;
-    }
+    const gr::AmplitudeTrackings found =
+        gr::track_amplitudes(loaded, ts, amplitudes, args.flag("ramp"), progress, [&](const std::string& line) {
+          if (!args.flag("quiet")) std::fprintf(stderr, "%s: %s\n", tool.name.c_str(), line.c_str());
+        });
     progress.finish();
-    table.add_history(loaded.history);
-    steps.add_history(loaded.history);
-    std::vector<gr::OutputFile> files = {{args.text("output"), gr::format_tsv(table), false}};
-    if (args.has("steps")) files.push_back({args.text("steps"), gr::format_tsv(steps), false});
+    std::vector<gr::OutputFile> files = {{args.text("output"), gr::format_tsv(found.table), false}};
+    if (args.has("steps")) files.push_back({args.text("steps"), gr::format_tsv(found.steps), false});
     gr::write_outputs(files);
   });
 }

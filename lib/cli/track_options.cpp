@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "base/error.hpp"
 #include "model/drive_record.hpp"
@@ -129,6 +130,14 @@ ManSection tracking_section() {
            "Its cost is (TRANSIENT + CYCLES) cycles a step, a few steps per amplitude: 40 cycles a step by "
            "default, against 70 for each frequency of a sweep (bench/tracking prints both for the same "
            "packings)."}};
+}
+
+std::vector<double> amplitudes_from(const Args& args) {
+  try {
+    return parse_frequencies(args.text("amplitude"), "amplitudes");
+  } catch (const std::invalid_argument& e) {
+    throw usage_error("--amplitude", e.what());
+  }
 }
 
 }  // namespace gr

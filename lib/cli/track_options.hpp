@@ -24,6 +24,9 @@ std::vector<OptionSpec> tracking_options(const std::string& what);
 // appends to s's history.
 TrackSettings tracking_from(const ToolSpec& tool, const Args& args, State& s);
 
+// gr-track's -A LIST, the amplitudes to track at (usage_error naming -A).
+std::vector<double> amplitudes_from(const Args& args);
+
 // The man page section on the tracking (gr-track(1) and gr-recover(1)).
 ManSection tracking_section();
 

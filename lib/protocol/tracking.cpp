@@ -189,4 +189,28 @@ void rest_under_load(State& s, double duration, bool shear) {
   check_bounded(s, true);
 }
 
+AmplitudeTrackings track_amplitudes(const State& loaded, TrackSettings ts, const std::vector<double>& amplitudes,
+                                    bool ramp, Progress& progress, const std::function<void(const std::string&)>& say) {
+  catch_interrupts();
+  AmplitudeTrackings out{Table(tracked_columns()), Table(track_step_columns())};
+  State s = loaded;
+  const double count = static_cast<double>(amplitudes.size());
+  for (size_t k = 0; k < amplitudes.size(); ++k) {
+    if (!ramp) s = loaded;
+    ts.drive.amplitude = amplitudes[k];
+    const Tracked r = track_resonance(s, ts, progress, static_cast<double>(k) / count, (k + 1.0) / count);
+    add_tracked_row(out.table, r, ts, loaded.piston.static_load);
+    add_step_rows(out.steps, r, ts);
+    say(r.converged ? printed("A = %.4g: omega0 = %.6g +- %.2g after %zu steps (%ld cycles)", amplitudes[k], r.omega0,
+                              r.omega0_err, r.steps.size(), r.cycles)
+                    : printed("A = %.4g: not converged: %s", amplitudes[k], r.why.c_str()));
+    // The next amplitude starts where this one ended, with its slope.
+    ts.omega = r.converged ? r.omega0 : r.steps.back().omega;
+    if (r.slope < 0) ts.slope = r.slope;
+  }
+  out.table.add_history(loaded.history);
+  out.steps.add_history(loaded.history);
+  return out;
+}
+
 }  // namespace gr

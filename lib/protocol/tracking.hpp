@@ -8,6 +8,7 @@
 // by the secant through the last two steps, kept inside the bracket the
 // steps have found.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,18 @@ const Columns& tracked_columns();
 void add_tracked_row(Table& t, const Tracked& r, const TrackSettings& settings, double static_load);
 const Columns& track_step_columns();
 void add_step_rows(Table& t, const Tracked& r, const TrackSettings& settings);
+
+// gr-track's run: a tracking at each amplitude in turn, each from loaded
+// (ramp: from the state the previous one left, as an experiment raises its
+// drive), starting where the previous one ended with its slope. The tables
+// carry loaded's history; say gets one line per amplitude as it is done.
+// Interrupts are caught (interrupted_error, as track_resonance).
+struct AmplitudeTrackings {
+  Table table;  // tracked_columns, a row per amplitude
+  Table steps;  // track_step_columns, every step of every tracking
+};
+AmplitudeTrackings track_amplitudes(const State& loaded, TrackSettings settings, const std::vector<double>& amplitudes,
+                                    bool ramp, Progress& progress, const std::function<void(const std::string&)>& say);
 
 // The resonance of the linear response of s (gr-modes --response): its
 // peak, as gr-drive --omega auto finds it, and the phase there: where a
