@@ -21,7 +21,7 @@ $(STUDY)/figure5/s$1/delta-omega0.tsv: $$$$(foreach p,$$$$(figure5_P),$(STUDY)/f
 endef
 $(foreach s,$(SEEDS),$(eval $(call figure5_packing,$s)))
 
-# The ensemble: each p's delta_mean, delta_sem and packings (the difference
+# The ensemble: each p's delta_mean, delta_sem, delta_mean_err and packings (the difference
 # taken in each packing first, so that what the packings share cancels).
 $(figure5_DIR)/delta-omega0.tsv: $(foreach s,$(SEEDS),$(figure5_DIR)/s$s/delta-omega0.tsv) $(call tool_code,gr-ensemble) $(call tracked,$(figure5_DIR),SEEDS)
 	$(call ensemble_of,delta,$(filter %.tsv,$^),--by p --summary)

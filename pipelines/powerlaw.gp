@@ -19,7 +19,7 @@ readout_key = readout eq "max" ? "× at {/Symbol w}_0 ± error: the largest {/Sy
 sweep(what, p, a) = sprintf("%s/%s-%s-%s.tsv", pdir, what, p, a)
 linear(what, p) = sprintf("%s/linear-%s-%s.tsv", pdir, what, p)
 K = words(seeds)
-mean_err = K > 1 ? "omega0_sem" : "omega0_err"
+mean_err = K > 1 ? "omega0_mean_err" : "omega0_err"
 packing(s, what, x) = sprintf("%s/s%s/%s-%s.tsv", dir, s, what, x)
 shown = K > 1 ? sprintf("; (a), (c): packing %s", word(seeds, 1)) : ""
 # One colour per value of p and of A across the figure.
@@ -33,7 +33,7 @@ hue_a(a) = hue(real(a), a_lo, a_hi)
 # With several packings, also the mean of the packings' own exponents.
 array Bp[words(pamps)]; array Ep[words(pamps)]; array Cp[words(pamps)]; array Mp[words(pamps)]
 array Ba[words(apress)]; array Ea[words(apress)]; array Ca[words(apress)]; array Ma[words(apress)]
-per_packing(f) = K > 1 ? sprintf("; per packing %s", pm(number_of(f, "beta_mean"), number_of(f, "beta_sem"))) : ""
+per_packing(f) = K > 1 ? sprintf("; per packing %s", pm(number_of(f, "beta_mean"), number_of(f, "beta_mean_err"))) : ""
 do for [i = 1:words(pamps)] {
   f = dir."/fit-p-".word(pamps, i).".tsv"
   Bp[i] = number_of(f, "beta"); Ep[i] = number_of(f, "beta_err"); Cp[i] = number_of(f, "c")

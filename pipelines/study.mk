@@ -10,7 +10,7 @@
 #   out/PRESET/FIGURE/sSEED/eta-P-A.tsv, contacts-P-A.tsv, peak-P-A.tsv, ...
 # and the figure's directory holds the ensemble over the packings
 # (gr-ensemble): peak-P-A.tsv (each packing's peak, omega0_mean, omega0_sem,
-# packings), and the figure's own tables (doc/design.md, section 4, lists
+# omega0_mean_err, packings), and the figure's own tables (doc/design.md, section 4, lists
 # them).
 # Every simulation runs through $(RUN). A step can be replaced by overriding
 # its command variable (examples/ shows one), e.g. FIT_PEAK, or inserted with
@@ -67,8 +67,9 @@ params-changed: ;
 
 # The packings; their labels as gr-ensemble takes them (1,2,3); the packing
 # whose eta(omega) the figures draw; and the error of an ensemble mean of
-# column $1: the standard error over the packings, or for one packing its own
-# error (the fit's).
+# column $1: the standard error over the packings (with the packings' own
+# errors in it for the columns of OWN_ERRORS, below), or for one packing its
+# own error (the fit's).
 SEEDS ?= $(STUDY_SEED)
 # A packing named twice would enter every mean twice (and make's list of
 # prerequisites, which drops repeats, would no longer match the labels).
@@ -76,7 +77,7 @@ $(if $(call differs,$(words $(SEEDS)),$(words $(sort $(SEEDS)))),$(error SEEDS =
 comma = ,
 seed_labels = $(subst $() ,$(comma),$(strip $(SEEDS)))
 SHOWN_SEED = $(firstword $(SEEDS))
-ensemble_err = $(if $(word 2,$(SEEDS)),$1_sem,$1_err)
+ensemble_err = $(if $(word 2,$(SEEDS)),$(if $(filter $1,$(OWN_ERRORS)),$1_mean_err,$1_sem),$1_err)
 
 p_of = $(word 1,$(subst -, ,$1))
 a_of = $(word 2,$(subst -, ,$1))
@@ -173,8 +174,13 @@ finite_rows = $(TSV_AWK) '!data || v("$1") != "nan"' $2
 
 # An ensemble table of column $1 over the tables $2, one per packing of
 # SEEDS in order (gr-ensemble $3: --summary, --by KEY); a packing left out is
-# named on standard error.
-ensemble_of = $(BIN)/gr-ensemble -q --of $1 --labels $(seed_labels) $3 $2 -o $@
+# named on standard error. The columns of OWN_ERRORS are measurements with
+# their own standard error $1_err in each packing (a peak read off a grid, a
+# fit): their ensembles take it in (gr-ensemble --err), and $1_mean_err is
+# then the error of the mean, which the spread alone understates (zero where
+# every packing reads the same grid point).
+OWN_ERRORS = omega0 delta beta
+ensemble_of = $(BIN)/gr-ensemble -q --of $1 $(if $(filter $1,$(OWN_ERRORS)),--err $1_err) --labels $(seed_labels) $3 $2 -o $@
 
 # Every fit runs with gr-fit --no-fit nan: where the data hold no peak (or
 # too few points for a power law) it writes a row of nan and says so on
@@ -230,7 +236,7 @@ $(STUDY)/$1/s$3/linear-peak-%.tsv: $(STUDY)/$1/s$3/linear-eta-%.tsv $(call tool_
 endef
 
 # The ensemble of figure $1's peaks: each packing's peak of the pair P-A,
-# with omega0_mean, omega0_sem and packings.
+# with omega0_mean, omega0_sem, omega0_mean_err and packings.
 define ensemble_rules
 $(STUDY)/$1/peak-%.tsv: $(foreach s,$(SEEDS),$(STUDY)/$1/s$s/peak-%.tsv) $(call tool_code,gr-ensemble) $$(call tracked,$(STUDY)/$1,SEEDS)
 	$$(call ensemble_of,omega0,$$(filter %.tsv,$$^))
@@ -276,7 +282,7 @@ endef
 # ensemble means and the mean of the packings' exponents (the beta- table
 # beside each fit- table).
 print_powerlaw = for f in $2; do $(TSV_AWK) -v f="$$f" 'FNR == 1 { k++ } \
-  k == 1 && data { b = v("beta"); e = v("beta_err"); n = v("points") } k == 2 && data && !m++ { bm = v("beta_mean"); bs = v("beta_sem"); np = v("packings") } \
+  k == 1 && data { b = v("beta"); e = v("beta_err"); n = v("points") } k == 2 && data && !m++ { bm = v("beta_mean"); bs = v("beta_mean_err"); np = v("packings") } \
   END { means = b ~ /nan/ ? "no power law fitted to the means" : "beta = " pm(b, e, " +- ") " (fit of the means at " n " points)"; \
     per = bm ~ /nan/ ? "no packing gave an exponent" : "per packing " pm(bm, bs, " +- ") " (" packings(np) ")"; \
     printf "  %s: omega_0 ~ $1^beta, %s; %s\n", f, means, per }' \
@@ -287,8 +293,9 @@ print_powerlaw = for f in $2; do $(TSV_AWK) -v f="$$f" 'FNR == 1 { k++ } \
 # $1_P_AMPS (amplitudes of b), $1_A (amplitudes of c, d), $1_A_PRESS (loads
 # of d), $1_PANEL_A (the A of a), $1_PANEL_C (the p of c).
 # The ensemble: omega0-vs-p-A.tsv (each p's omega0_mean, omega0_sem,
-# packings), fit-p-A.tsv (the power law of those means, weighted by their
-# errors), beta-p-A.tsv (each packing's exponent, beta_mean and beta_sem);
+# omega0_mean_err, packings), fit-p-A.tsv (the power law of those means, weighted by their
+# errors), beta-p-A.tsv (each packing's exponent, beta_mean, beta_sem and
+# beta_mean_err);
 # the same against A.
 define powerlaw_figure
 $(eval $(call study_rules,$1,$2))

@@ -3,13 +3,13 @@
 # error, against the same statistics computed by awk from the inputs.
 load helpers
 
-# peak_table FILE OMEGA0 P: a one-row table of gr-fit --peak's columns (the
-# nan row of --columns, with omega0 and p set).
+# peak_table FILE OMEGA0 P [ERR]: a one-row table of gr-fit --peak's columns
+# (the nan row of --columns, with omega0, p and omega0_err set).
 peak_table() {
   printf '# units: omega [rad/t0] eta [1] amplitude [f0] p [f0]\nomega\teta\tamplitude\tp\n0.1\t1\t0.02\t1\n0.2\t2\t0.02\t1\n' | gr-fit --peak --columns |
-    awk -v w="$2" -v p="$3" -F '\t' 'BEGIN { OFS = "\t" } /^#/ { print; next }
+    awk -v w="$2" -v p="$3" -v e="${4:-nan}" -F '\t' 'BEGIN { OFS = "\t" } /^#/ { print; next }
       !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; print; next }
-      { $c["omega0"] = w; if ("p" in c) $c["p"] = p; print }' > "$1"
+      { $c["omega0"] = w; $c["omega0_err"] = e; if ("p" in c) $c["p"] = p; print }' > "$1"
 }
 
 @test "gr-ensemble: every packing's row, its label, and the mean, sd and standard error of the column" {
@@ -40,6 +40,37 @@ peak_table() {
   # the statistics in the unit of the column
   unit=$(grep '^# units:' a.tsv | grep -o 'omega0 \[[^]]*\]' | cut -d' ' -f2)
   for c in omega0_mean omega0_sem omega0_sd; do grep '^# units:' s.tsv | grep -qF "$c $unit"; done
+}
+
+@test "gr-ensemble --err: the packings' own errors in the mean's error, where the spread is zero and where it is not" {
+  # Four packings read at one grid point: a spread of 0, the error their own.
+  for k in 1 2 3 4; do peak_table g$k.tsv 0.0261 0.005 "$(echo 0.0006 0.0005 0.0007 0.0008 | cut -d' ' -f$k)"; done
+  run gr-ensemble --of omega0 --err omega0_err --summary g1.tsv g2.tsv g3.tsv g4.tsv -o g.tsv
+  own=$(awk 'BEGIN { printf "%.17g", sqrt(0.0006^2 + 0.0005^2 + 0.0007^2 + 0.0008^2) / 4 }')
+  [ "$(col g.tsv omega0_sem)" = 0 ]
+  close_to "$(col g.tsv omega0_mean_err)" "$own" 1e-12
+  [ "$output" = "gr-ensemble: omega0 = 0.0261 +- $(awk -v e="$own" 'BEGIN { printf "%.2g", e }') over 4 of 4 packings" ]
+  # A spread: the standard error and their own errors in quadrature.
+  peak_table a.tsv 0.0213 0.005 0.0004
+  peak_table b.tsv 0.0198 0.005 0.0009
+  peak_table c.tsv 0.0224 0.005 0.0002
+  gr-ensemble -q --of omega0 --err omega0_err a.tsv b.tsv c.tsv -o e.tsv
+  read -r sem own < <(awk 'BEGIN { m = (0.0213 + 0.0198 + 0.0224) / 3; q = (0.0213 - m)^2 + (0.0198 - m)^2 + (0.0224 - m)^2
+    printf "%.17g %.17g\n", sqrt(q / 2) / sqrt(3), sqrt(0.0004^2 + 0.0009^2 + 0.0002^2) / 3 }')
+  close_to "$(col e.tsv omega0_sem 2)" "$sem" 1e-10
+  close_to "$(col e.tsv omega0_mean_err 3)" "$(awk -v s="$sem" -v o="$own" 'BEGIN { printf "%.17g", sqrt(s * s + o * o) }')" 1e-10
+  grep '^# units:' e.tsv | grep -qF "omega0_mean_err $(grep '^# units:' a.tsv | grep -o 'omega0 \[[^]]*\]' | cut -d' ' -f2)"
+  # A packing left out takes its error with it; an unknown error among those in the mean makes the error unknown.
+  peak_table n.tsv nan 0.005 nan
+  gr-ensemble -q --of omega0 --err omega0_err a.tsv b.tsv c.tsv n.tsv -o en.tsv 2> /dev/null
+  [ "$(col en.tsv omega0_mean_err)" = "$(col e.tsv omega0_mean_err)" ]
+  peak_table u.tsv 0.0205 0.005 nan
+  gr-ensemble -q --of omega0 --err omega0_err a.tsv b.tsv u.tsv -o eu.tsv
+  [ "$(col eu.tsv omega0_mean_err)" = nan ] && [ "$(col eu.tsv omega0_sem)" != nan ]
+  # Without --err no such column; an --err column no table has is refused, named.
+  gr-ensemble -q --of omega0 a.tsv b.tsv -o plain.tsv
+  ! header plain.tsv | grep -qw omega0_mean_err
+  fails 1 "no column 'width_error'" gr-ensemble --of omega0 --err width_error a.tsv b.tsv
 }
 
 @test "gr-ensemble: a packing with no fitted peak is named, kept in the table and left out of the mean" {

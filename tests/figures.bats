@@ -120,7 +120,7 @@ is_png_pdf() {
   # Each map row block spans the box; the spots lie on the map.
   [ "$(rows "$out/figure7/s1/map-0.005-0.030.tsv")" -gt 100 ]
   # The ensembles (of one packing here): a row per p or A, the mean and its count.
-  header "$out/figure5/delta-omega0.tsv" | grep -q '^p .*delta_mean delta_sem delta_sd packings$'
+  header "$out/figure5/delta-omega0.tsv" | grep -q '^p .*delta_mean delta_sem delta_mean_err delta_sd packings$'
   header "$out/figure6/zc-vs-a-0.005.tsv" | grep -q '^amplitude p .*z_c_mean z_c_sem z_c_sd packings$'
   header "$out/figure7/spot-count.tsv" | grep -q '^amplitude p spots_mean spots_sem spots_sd packings$'
   [ "$(column "$out/figure7/spot-count.tsv" spots_mean)" = "$(column "$out/figure7/s1/spot-count.tsv" spots)" ]
@@ -273,12 +273,18 @@ mean_of() { awk '$1 != "nan" { s += $1; n++ } END { if (n) printf "%.17g %d\n", 
     done
     [ "$k" -eq 0 ] || close_to "$(col "$f" omega0_mean)" "$mean" 1e-11
     [ "$k" -lt 2 ] || [ "$(col "$f" omega0_sem)" != nan ]
+    # The error of the mean: the spread's and the packings' own (omega0_err), in quadrature.
+    if [ "$k" -ge 2 ]; then
+      own=$(for s in 1 2 3; do echo "$(col "$S/figure2/s$s/${f##*/}" omega0) $(col "$S/figure2/s$s/${f##*/}" omega0_err)"; done |
+        awk '$1 != "nan" { q += $2 * $2; k++ } END { printf "%.17g", sqrt(q) / k }')
+      close_to "$(col "$f" omega0_mean_err)" "$(awk -v s="$(col "$f" omega0_sem)" -v o="$own" 'BEGIN { printf "%.17g", sqrt(s * s + o * o) }')" 1e-11
+    fi
     [ "$k" -lt 2 ] || n=$((n + 1))
   done
   [ "$n" -ge 6 ]
   # omega_0 against p: each p's row the mean of its (p, A) table; the fit of the means; the packings' exponents.
   f="$S/figure2/omega0-vs-p-0.025.tsv"
-  header "$f" | grep -q ' p branch omega0_mean omega0_sem omega0_sd packings$'
+  header "$f" | grep -q ' p branch omega0_mean omega0_sem omega0_mean_err omega0_sd packings$'
   for r in 1 2 3; do
     [ "$(col "$f" omega0_mean $r)" = "$(col "$S/figure2/peak-$(col "$f" p $r | awk '{ printf "%.3f", $1 }')-0.025.tsv" omega0_mean)" ]
   done
@@ -310,6 +316,9 @@ mean_of() { awk '$1 != "nan" { s += $1; n++ } END { if (n) printf "%.17g %d\n", 
   echo "$output" | grep -q "^| omega_0 ~ p^beta at A = 0.025, mean of 3 packings' exponents | 0.35 | " ||
     echo "$output" | grep -q "mean of 2 packings' exponents"
   echo "$output" | grep -q '^| soft spots rise with A: N(0.03) - N(0.01) | > 0 | '
+  # The packings' exponents with the error that holds their own fits' errors too.
+  b="$S/figure2/beta-p-0.025.tsv"
+  [ "$(col "$b" packings)" -lt 2 ] || echo "$output" | grep -qF "exponents | 0.35 | $(awk -v x="$(col "$b" beta_mean)" -v e="$(col "$b" beta_mean_err)" 'BEGIN { printf "%.4g +- %.2g", x, e }') |"
 }
 
 # plan [MAKE ARGS]: the tool runs make -n plans for the tiny study's figures,

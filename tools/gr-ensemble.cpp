@@ -33,6 +33,13 @@ gr::ToolSpec spec() {
       "counted out of `packings`; its row stays in the table, and standard error names it, one line each, "
       "even with -q. The standard error is the sample standard deviation (K - 1 in the denominator) over "
       "sqrt(K); with fewer than two packings it is nan.",
+      "With --err ERR each packing's own standard error of COLUMN (gr-fit's omega0_err for its omega0, say) "
+      "enters too: COLUMN_mean_err is COLUMN_sem and sqrt(sum of the K errors squared) / K in quadrature, and "
+      "the line on standard error gives it. Use it where a packing's value is itself a measurement with an "
+      "error that the spread need not show: K packings whose peaks are read at the same grid point of the same "
+      "frequency list have COLUMN_sd = 0, while each is only known to within that grid's resolution. Where the "
+      "errors are independent and the spread already shows them, the quadrature counts them twice, and "
+      "COLUMN_mean_err overstates the error by at most a factor sqrt(2): the conservative side.",
       "Each table must be a packing of its own: a file given twice (by name or through a link) or a copy of "
       "another (the same rows and the same history, which names the packing; tables without a history are not "
       "compared) is refused (exit 1), as is a label given twice (--labels 1,1 or 1,1.0; exit 2), since either "
@@ -46,6 +53,8 @@ gr::ToolSpec spec() {
       {"label", 0, OptionKind::text, "seed", "NAME", "The name of the labels' column.", Bound::none},
       {"by", 0, OptionKind::text, "", "KEY",
        "Tables of a row per value of column KEY, averaged row by row (see above).", Bound::none},
+      {"err", 0, OptionKind::text, "", "ERR",
+       "Column ERR holds each packing's own standard error of COLUMN; adds COLUMN_mean_err (see above).", Bound::none},
       {"summary", 0, OptionKind::flag, "", "",
        "One row (per KEY value with --by): the columns common to all packings and the statistics.", Bound::none},
       gr::output_option("the ensemble table"),
@@ -54,9 +63,11 @@ gr::ToolSpec spec() {
   t.max_inputs = -1;
   t.sections = {gr::columns_section("Columns",
                                     "Each packing's columns, then the label column (not with --summary), then:",
-                                    gr::ensemble_columns("COLUMN", "COLUMN's"))};
+                                    gr::ensemble_columns("COLUMN", "COLUMN's", true))};
   t.examples = {{"gr-ensemble --of omega0 --labels 1,2,3 s1/peak.tsv s2/peak.tsv s3/peak.tsv > peak.tsv",
                  "The peaks of three packings, with omega0_mean and omega0_sem."},
+                {"gr-ensemble --of omega0 --err omega0_err --summary s1/peak.tsv s2/peak.tsv s3/peak.tsv",
+                 "Their mean and omega0_mean_err, the standard error with each peak's own error (its grid's) in it."},
                 {"gr-ensemble --of delta --by p --summary s1/delta-omega0.tsv s2/delta-omega0.tsv",
                  "Delta omega_0 against p, each p's mean and standard error over two packings."}};
   t.see_also = {"gr-fit(1)", "gr-spectrum(1)"};

@@ -11,25 +11,32 @@
 
 namespace gr {
 
-EnsembleStats ensemble_stats(const std::vector<double>& values) {
-  double sum = 0;
+EnsembleStats ensemble_stats(const std::vector<double>& values, const std::vector<double>& errors) {
+  if (!errors.empty() && errors.size() != values.size()) throw std::logic_error("ensemble errors not one per value");
+  double sum = 0, own2 = 0;
   size_t k = 0;
-  for (double v : values)
-    if (std::isfinite(v)) sum += v, ++k;
+  for (size_t i = 0; i < values.size(); ++i)
+    if (std::isfinite(values[i])) sum += values[i], own2 += errors.empty() ? NAN : errors[i] * errors[i], ++k;
   const double mean = k ? sum / static_cast<double>(k) : NAN;
   if (k < 2) return {mean, NAN, NAN, k};
   double ss = 0;
   for (double v : values)
     if (std::isfinite(v)) ss += (v - mean) * (v - mean);
-  const double sd = std::sqrt(ss / static_cast<double>(k - 1));
-  return {mean, sd, sd / std::sqrt(static_cast<double>(k)), k};
+  const double n = static_cast<double>(k), sd = std::sqrt(ss / (n - 1)), sem = sd / std::sqrt(n);
+  const double own = std::sqrt(own2) / n;  // nan when an error is not finite (or none was given)
+  return {mean, sd, sem, k, own, std::hypot(sem, own)};
 }
 
-Columns ensemble_columns(const std::string& of, const std::string& unit) {
-  return {{of + "_mean", unit, "mean of " + of + " over the packings where it is finite"},
-          {of + "_sem", unit, "its standard error over the packings, " + of + "_sd / sqrt(packings); nan for fewer than two"},
-          {of + "_sd", unit, "the standard deviation of " + of + " over those packings (K - 1 in the denominator)"},
-          {"packings", "1", "the number of packings where " + of + " is finite (a peak was fitted)"}};
+Columns ensemble_columns(const std::string& of, const std::string& unit, bool with_err) {
+  Columns c = {{of + "_mean", unit, "mean of " + of + " over the packings where it is finite"},
+               {of + "_sem", unit, "its standard error over the packings, " + of + "_sd / sqrt(packings); nan for fewer than two"}};
+  if (with_err)
+    c.push_back({of + "_mean_err", unit,
+                 "the standard error of " + of + "_mean with the packings' own errors (--err): " + of +
+                     "_sem and sqrt(sum of their squares) / packings in quadrature; nan for fewer than two"});
+  c.push_back({of + "_sd", unit, "the standard deviation of " + of + " over those packings (K - 1 in the denominator)"});
+  c.push_back({"packings", "1", "the number of packings where " + of + " is finite (a peak was fitted)"});
+  return c;
 }
 
 namespace {
@@ -66,6 +73,12 @@ std::vector<double> values_of(const std::vector<Member>& members, size_t column,
   return v;
 }
 
+// The members' own errors: column err of each, "" none.
+std::vector<double> errors_of(const std::vector<Member>& members, const std::string& err, size_t row) {
+  if (err.empty()) return {};
+  return values_of(members, members.front().table.column(err, members.front().source), row);
+}
+
 // The table's units (or "") and the histories of every member.
 Table with_members(const std::vector<Member>& members) {
   Table t;
@@ -73,12 +86,14 @@ Table with_members(const std::vector<Member>& members) {
   return t;
 }
 
-void add_stat_columns(Table& t, const std::string& of, const std::string& unit) {
-  for (const auto& c : ensemble_columns(of, unit)) t.columns.push_back(c.name), t.units.push_back(c.unit);
+void add_stat_columns(Table& t, const std::string& of, const std::string& unit, bool with_err) {
+  for (const auto& c : ensemble_columns(of, unit, with_err)) t.columns.push_back(c.name), t.units.push_back(c.unit);
 }
 
-void add_stat_values(std::vector<double>& row, const EnsembleStats& s) {
-  row.insert(row.end(), {s.mean, s.sem, s.sd, static_cast<double>(s.members)});
+void add_stat_values(std::vector<double>& row, const EnsembleStats& s, bool with_err) {
+  row.insert(row.end(), {s.mean, s.sem});
+  if (with_err) row.push_back(s.err);
+  row.insert(row.end(), {s.sd, static_cast<double>(s.members)});
 }
 
 }  // namespace
@@ -144,24 +159,25 @@ void check_distinct(const std::vector<Member>& members) {
 }
 
 std::vector<EnsembleStats> ensemble_stats(const std::vector<Member>& members, const std::string& of,
-                                          const std::string& by) {
+                                          const std::string& by, const std::string& err) {
   const size_t c = check_members(members, of, by);
   std::vector<EnsembleStats> groups;
-  for (size_t r = 0; r < members.front().table.rows.size(); ++r) groups.push_back(ensemble_stats(values_of(members, c, r)));
+  for (size_t r = 0; r < members.front().table.rows.size(); ++r)
+    groups.push_back(ensemble_stats(values_of(members, c, r), errors_of(members, err, r)));
   return groups;
 }
 
 Table ensemble_rows(const std::vector<Member>& members, const std::string& of, const std::string& label,
-                    const std::string& by) {
+                    const std::string& by, const std::string& err) {
   const size_t c = check_members(members, of, by);
   const Table& first = members.front().table;
-  const std::vector<EnsembleStats> groups = ensemble_stats(members, of, by);
+  const std::vector<EnsembleStats> groups = ensemble_stats(members, of, by, err);
   Table t = with_members(members);
   t.columns = first.columns;
   for (size_t k = 0; k < first.columns.size(); ++k) t.units.push_back(first.unit_of(k));
   t.columns.push_back(label);
   t.units.push_back("1");
-  add_stat_columns(t, of, first.unit_of(c));
+  add_stat_columns(t, of, first.unit_of(c), !err.empty());
   for (const auto& m : members) {
     char* end = nullptr;
     const double value = std::strtod(m.label.c_str(), &end);
@@ -169,17 +185,18 @@ Table ensemble_rows(const std::vector<Member>& members, const std::string& of, c
     for (size_t r = 0; r < m.table.rows.size(); ++r) {
       std::vector<double> row = m.table.rows[r];
       row.push_back(value);
-      add_stat_values(row, groups[r]);
+      add_stat_values(row, groups[r], !err.empty());
       t.rows.push_back(row);
     }
   }
   return t;
 }
 
-Table ensemble_summary(const std::vector<Member>& members, const std::string& of, const std::string& by) {
+Table ensemble_summary(const std::vector<Member>& members, const std::string& of, const std::string& by,
+                       const std::string& err) {
   const size_t c = check_members(members, of, by);
   const Table& first = members.front().table;
-  const std::vector<EnsembleStats> groups = ensemble_stats(members, of, by);
+  const std::vector<EnsembleStats> groups = ensemble_stats(members, of, by, err);
   Table t = with_members(members);
   // The columns common to every member in every row (the key among them).
   std::vector<size_t> common;
@@ -195,11 +212,11 @@ Table ensemble_summary(const std::vector<Member>& members, const std::string& of
     t.columns.push_back(first.columns[k]);
     t.units.push_back(first.unit_of(k));
   }
-  add_stat_columns(t, of, first.unit_of(c));
+  add_stat_columns(t, of, first.unit_of(c), !err.empty());
   for (size_t r = 0; r < first.rows.size(); ++r) {
     std::vector<double> row;
     for (size_t k : common) row.push_back(first.rows[r][k]);
-    add_stat_values(row, groups[r]);
+    add_stat_values(row, groups[r], !err.empty());
     t.rows.push_back(row);
   }
   return t;
@@ -225,17 +242,17 @@ std::vector<std::string> members_left_out(const std::vector<Member>& members, co
 
 EnsembleResult ensemble_of(std::vector<Member> members, const EnsembleSettings& s) {
   check_distinct(members);
-  members = on_common_columns(members, {s.of, s.by});
+  members = on_common_columns(members, {s.of, s.by, s.err});
   EnsembleResult r;
-  r.table = s.summary ? ensemble_summary(members, s.of, s.by) : ensemble_rows(members, s.of, s.label, s.by);
+  r.table = s.summary ? ensemble_summary(members, s.of, s.by, s.err) : ensemble_rows(members, s.of, s.label, s.by, s.err);
   r.left_out = members_left_out(members, s.of, s.label, s.by);
   const Table& first = members.front().table;
-  const std::vector<EnsembleStats> groups = ensemble_stats(members, s.of, s.by);
+  const std::vector<EnsembleStats> groups = ensemble_stats(members, s.of, s.by, s.err);
   for (size_t g = 0; g < groups.size(); ++g) {
     char where[64] = "", line[512];
     if (!s.by.empty()) std::snprintf(where, sizeof where, " at %s = %.6g", s.by.c_str(), first.rows[g][first.column(s.by, "")]);
     std::snprintf(line, sizeof line, "%s%s = %.6g +- %.2g over %zu of %zu packings", s.of.c_str(), where, groups[g].mean,
-                  groups[g].sem, groups[g].members, members.size());
+                  s.err.empty() ? groups[g].sem : groups[g].err, groups[g].members, members.size());
     r.stats.push_back(line);
   }
   return r;

@@ -21,6 +21,7 @@ EnsembleSettings ensemble_settings(const Args& args) {
   for (size_t k = s.labels.size(); k < s.inputs.size(); ++k) s.labels.push_back(std::to_string(k + 1));
   s.of = args.text("of");
   if (args.has("by")) s.by = args.text("by");
+  if (args.has("err")) s.err = args.text("err");
   s.label = args.text("label");
   s.summary = args.flag("summary");
   s.output = args.text("output");
