@@ -22,8 +22,20 @@ ifeq ($(origin LIB_CPPFLAGS)$(origin LIB_LDLIBS),undefinedundefined)
     LIB_CPPFLAGS := $(shell $(PKG_CONFIG) --cflags hdf5 fftw3 gsl) \
                     $(shell $(PKG_CONFIG) --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)
     # The high-level library (in-memory file images) sits beside libhdf5.
-    LIB_LDLIBS := $(patsubst -lhdf5,-lhdf5_hl -lhdf5,$(shell $(PKG_CONFIG) --libs hdf5)) \
-                  $(shell $(PKG_CONFIG) --libs fftw3 gsl)
+    # HDF5 is linked from its archives where they are there (Debian's
+    # libhdf5-dev has them): the shared libhdf5 needs libcurl and libcrypto,
+    # which load some 30 libraries more, for remote files the tools never
+    # open, a fixed cost of every tool's start (bench/engine's gr-drive line).
+    # HDF5_STATIC= links the shared library, as the sanitized and fuzz
+    # builds do (tests/lsan.supp names it).
+    HDF5_STATIC ?= $(if $(SANITIZE),,yes)
+    HDF5_LIBDIR := $(patsubst -L%,%,$(filter -L%,$(shell $(PKG_CONFIG) --libs hdf5)))
+    HDF5_SHARED := $(patsubst -lhdf5,-lhdf5_hl -lhdf5,$(shell $(PKG_CONFIG) --libs hdf5))
+    HDF5_ARCHIVES := -L$(HDF5_LIBDIR) -Wl,-Bstatic -lhdf5_hl -lhdf5 -Wl,-Bdynamic -lsz -lz -ldl
+    HDF5_LDLIBS := $(if $(and $(HDF5_STATIC),$(wildcard $(HDF5_LIBDIR)/libhdf5.a),$(wildcard $(HDF5_LIBDIR)/libhdf5_hl.a)),\
+                     $(HDF5_ARCHIVES),$(HDF5_SHARED))
+    LIB_LDLIBS := $(HDF5_LDLIBS) $(shell $(PKG_CONFIG) --libs fftw3 gsl)
+    SHARED_LDLIBS := $(HDF5_SHARED) $(shell $(PKG_CONFIG) --libs fftw3 gsl)
   else
     LIB_CPPFLAGS = -I/usr/include/hdf5/serial -I/usr/include/eigen3
     LIB_LDLIBS = -lhdf5_serial_hl -lhdf5_serial -lgsl -lgslcblas -lfftw3
@@ -194,7 +206,7 @@ build/fuzz/lib/%.o: lib/%.cpp | $(DEPS_OK)
 	clang++ $(CPPFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
 build/fuzz/fuzz-%: tests/fuzz/readers.cpp $(FUZZ_LIB:%=build/fuzz/lib/%.o)
 	clang++ $(CPPFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer -DGR_FUZZ_$(shell echo $* | tr a-z A-Z) $^ \
-	  $(LIB_LDLIBS) -o $@
+	  $(or $(SHARED_LDLIBS),$(LIB_LDLIBS)) -o $@
 build/fuzz/seeds-state/.made: bin/gr-pack bin/gr-load
 	@mkdir -p $(@D)
 	bin/gr-pack -q -n 12 --seed 2 -o $(@D)/packed.h5
