@@ -1,6 +1,6 @@
 #!/usr/bin/env bats
-# The rules declared in the option tables (lib/cli/options.hpp: choices, needs,
-# excludes, required, groups) are enforced by the parser: each refused command
+# The rules declared in the option tables (lib/cli/options.hpp: choices, bounds,
+# needs, also of values, excludes, required, groups) are enforced by the parser: each refused command
 # exits 2 with one line naming the tool, the option and the rule, before any
 # input is opened (none.h5 does not exist: a command the parser let through
 # fails on it with exit 1 instead). Each case pairs with one the rule allows.
@@ -65,7 +65,7 @@ reaches_input() {
   fails 2 '^gr-modes: --omega: needs --response$' gr-modes --omega 0.1 none.h5
   fails 2 '^gr-modes: --amplitude: needs --response$' gr-modes -A 0.1 none.h5
   reaches_input gr-modes --response --omega 0.1 -A 0.1 none.h5
-  fails 2 '^gr-modes: --near: needs --count K$' gr-modes --near 0.1 none.h5
+  fails 2 '^gr-modes: --near: needs --count K above 0$' gr-modes --near 0.1 none.h5
   fails 2 '^gr-modes: --compress: needs --vectors FILE$' gr-modes --compress none.h5
   reaches_input gr-modes --count 3 --near 0.1 --vectors v.h5 --compress none.h5
   fails 2 '^gr-pack: --box: needs --import FILE$' gr-pack --box 0,1,0,1 -o p.h5
@@ -99,9 +99,33 @@ reaches_input() {
   done
 }
 
-@test "bounds: gr-pack's --large-fraction is at most 1, as its table says" {
+@test "bounds: at most (--large-fraction), at least (--blocks), below (--first-step), as the tables say" {
   fails 2 '^gr-pack: --large-fraction: must be at most 1, got 1.5$' gr-pack --large-fraction 1.5 -o p.h5
   gr-pack --help | grep -A2 -- '^  --large-fraction F$' | tr '\n' ' ' | grep -q 'At most 1\.'
+  fails 2 '^gr-spectrum: --blocks: must be at least 2, got 1$' gr-spectrum --blocks 1 none.h5
+  reaches_input gr-spectrum --blocks 2 none.h5
+  gr-spectrum --help | grep -A1 -- '^  --blocks B$' | grep -q 'At least 2\.'
+  fails 2 '^gr-track: --first-step: must be below 1, got 1$' gr-track --first-step 1 none.h5
+  reaches_input gr-track --first-step 0.99 none.h5
+  gr-track --help | grep -A2 -- '^  --first-step F$' | tr -s '\n ' ' ' | grep -q 'Below 1\.'
+}
+
+@test "needs of values: a comparison of another option's value, and of the option's own (a conditional rule)" {
+  # --near needs --count above 0, not just given.
+  fails 2 '^gr-modes: --near: needs --count K above 0$' gr-modes --near 0.1 --count 0 none.h5
+  gr-modes --help | grep -A2 -- '^  --near W$' | tr -s '\n ' ' ' | grep -q 'Needs --count K above 0\.'
+  gr-modes --man | grep -A1 '^\.B \\-\\-near W$' | grep -q 'Needs \\-\\-count K above 0\.'
+  # != on a text: the LAMMPS input names the data file, so not standard output; with its reason.
+  fails 2 '^gr-export: --lammps-input: reads the data file by its name: give -o FILE other than -$' gr-export --format lammps --lammps-input x.in none.h5
+  gr-export --help | grep -A3 -- '^  --lammps-input FILE$' | tr -s '\n ' ' ' | grep -q 'Needs --format lammps and -o FILE other than -\.'
+  # On the option itself: p = 0 needs --gravity on; pouring (no --import) a gravity above 0.
+  fails 2 '^gr-load: --pressure: p = 0 with gravity off leaves nothing to hold the packing together: give P above 0 or --gravity on$' gr-load -p 0 none.h5
+  reaches_input gr-load -p 0 --gravity on none.h5
+  gr-load --help | grep -A2 -- '^  -p, --pressure P$' | tr -s '\n ' ' ' | grep -q 'Needs P above 0 or --gravity on\.'
+  fails 2 '^gr-pack: --gravity: pouring needs a positive gravity: give G_G above 0 or --import FILE$' gr-pack --gravity 0 -o p.h5
+  reaches_input gr-pack --gravity 0 --import none.tsv -o p.h5
+  reaches_input gr-drive --omega 1 --resume --checkpoint c.h5 none.h5
+  fails 2 '^gr-drive: --resume: needs a checkpoint to go on from: give -o FILE other than - or --checkpoint CHECKPOINT$' gr-drive --omega 1 --resume none.h5
 }
 
 @test "groups: exactly one of gr-fit's four, at most one of gr-softspots' frequencies and criteria" {
@@ -120,7 +144,7 @@ reaches_input() {
 @test "--help, the man page and the completion print the declared choices and rules" {
   # Under the option, in --help and the man page.
   gr-drive --help | grep -A2 -- '^  --every K$' | tr '\n' ' ' | grep -q 'Needs --trajectory FILE\.'
-  gr-drive --help | grep -A6 -- '^  --trajectory FILE$' | tr '\n' ' ' | grep -q 'Not with --resume\.'
+  gr-drive --help | grep -A6 -- '^  --trajectory FILE$' | tr -s '\n ' ' ' | grep -q 'Not with --resume\.'
   gr-drive --help | grep -q -- '^  --direction up|down|updown$'
   gr-drive --help | grep -A5 -- '^  --omega LIST$' | tr '\n' ' ' | grep -q 'Required\.'
   gr-drive --man | grep -A1 '^\.B \\-\\-every K$' | grep -q 'Needs \\-\\-trajectory FILE\.'

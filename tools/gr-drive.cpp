@@ -102,14 +102,17 @@ gr::ToolSpec spec() {
       {"checkpoint", 0, OptionKind::text, "", "CHECKPOINT",
        "Where the finished frequencies are kept while the sweep runs; default FILE.partial for -o FILE.",
        Bound::none, gr::FileRole::output},
-      {"resume", 0, OptionKind::flag, "", "",
+      gr::OptionSpec{"resume", 0, OptionKind::flag, "", "",
        "Go on from the checkpoint of an interrupted run of the same command, if there is one; a checkpoint of "
        "another sweep is set aside for it (see DESCRIPTION).",
-       Bound::none},
+       Bound::none}
+          .with_needs({"output!=-|checkpoint"}, "needs a checkpoint to go on from"),
       gr::OptionSpec{"trajectory", 0, OptionKind::text, "", "FILE",
        "Also write frames of the measured cycles to FILE (gr-trajectory(5)) and the XDMF sidecar that ParaView "
        "opens beside it (FILE with its extension replaced by .xdmf); see TRAJECTORY.",
-       Bound::none, gr::FileRole::output}.with_excludes({"resume"}),
+       Bound::none, gr::FileRole::output}
+          .with_needs({"trajectory!=-"}, "needs a file name (the XDMF sidecar points to it)")
+          .with_excludes({"resume"}),
       gr::OptionSpec{"every", 0, OptionKind::integer, "64", "K",
        "With --trajectory: a frame at the end of every K-th sample of the measured cycles.", Bound::positive,
        gr::FileRole::none, static_cast<double>(gr::max_samples)}.with_needs({"trajectory"}),

@@ -45,7 +45,8 @@ gr::ToolSpec spec() {
                      "With --format lammps: also write the LAMMPS input for the data file to FILE; it reads the "
                      "data file by the name given to -o.",
                      Bound::none, gr::FileRole::output}
-          .with_needs({"format=lammps"}),
+          .with_needs({"format=lammps"})
+          .with_needs({"output!=-"}, "reads the data file by its name"),
       gr::output_option("the export"),
       gr::quiet_option(),
   };

@@ -27,8 +27,9 @@ gr::ToolSpec spec() {
       "spring's, if that is stiffer: a spring at the rim moves a disk's contact point three times as far as "
       "its centre)."};
   t.options = {
-      {"pressure", 'p', OptionKind::real, "0.005", "P", "Total static force on the piston; 0 only with --gravity on.",
-       Bound::non_negative},
+      gr::OptionSpec{"pressure", 'p', OptionKind::real, "0.005", "P", "Total static force on the piston.",
+                     Bound::non_negative}
+          .with_needs({"pressure>0|gravity=on"}, "p = 0 with gravity off leaves nothing to hold the packing together"),
       {"increments", 0, OptionKind::integer, "10", "K", "Number of equal load increments.", Bound::positive,
        gr::FileRole::none, 1e6},
       gr::choice_option("gravity", "off", {"on", "off"},
@@ -75,7 +76,11 @@ int main(int argc, char** argv) {
     const gr::LoadToolSettings settings = gr::load_settings(args);
     gr::Progress progress(tool.name, settings.progress);
     gr::State s = gr::load_state(settings.input);
-    gr::load(s, settings.load, progress);
+    try {
+      gr::load(s, settings.load, progress);  // chooses the law over the state's
+    } catch (const gr::LawChoiceError& e) {
+      throw gr::law_choice_usage(e);
+    }
     gr::write_state_outputs(tool, args, s);
   });
 }

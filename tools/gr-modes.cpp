@@ -55,7 +55,7 @@ gr::ToolSpec spec() {
       gr::OptionSpec{"count", 0, OptionKind::integer, "0", "K",
        "Only the K modes nearest --near, by shift-invert Lanczos; 0: all modes, dense.", Bound::non_negative}.with_excludes({"response"}),
       gr::OptionSpec{"near", 0, OptionKind::real, "0", "W",
-       "With --count: the modes whose omega^2 lie nearest W^2; 0: the lowest.", Bound::non_negative}.with_needs({"count"}),
+       "With --count: the modes whose omega^2 lie nearest W^2; 0: the lowest.", Bound::non_negative}.with_needs({"count>0"}),
       {"piston-mass", 0, OptionKind::real, "0", "M",
        "Linearise with piston mass M instead of the state's (0: the state's).", Bound::non_negative},
       gr::OptionSpec{"vectors", 0, OptionKind::text, "", "FILE", "Also write the mode shapes to FILE (HDF5, gr-modes(5)).",

@@ -60,9 +60,10 @@ gr::ToolSpec spec() {
        "Seed of the random gas (GSL mt19937, which takes 32-bit seeds).", Bound::non_negative, gr::FileRole::none,
        4294967295.0}.with_excludes({"import"}),
       gr::OptionSpec{"aspect", 0, OptionKind::real, "0.57", "H/W", "Height over width of the packed box.", Bound::positive}.with_excludes({"import"}),
-      {"gravity", 0, OptionKind::real, "1e-4", "G_G",
+      gr::OptionSpec{"gravity", 0, OptionKind::real, "1e-4", "G_G",
        "Gravitational acceleration g_g of the preparation; the weight of grain i is m_i g_g.",
-       Bound::non_negative},
+       Bound::non_negative}
+          .with_needs({"gravity>0|import"}, "pouring needs a positive gravity"),
       gr::OptionSpec{"gas-speed", 0, OptionKind::real, "0.01", "V", "Initial speed of the grains in the gas.",
        Bound::non_negative}.with_excludes({"import"}),
       {"piston-mass", 0, OptionKind::real, "0", "M",

@@ -58,8 +58,9 @@ gr::ToolSpec spec() {
   t.options = {
       gr::choice_option("component", "auto", {"auto", "x", "y"},
                         "Force component analysed; auto: y when compressing, x when shearing."),
-      {"blocks", 0, OptionKind::integer, std::to_string(gr::default_blocks), "B",
-       "Blocks of cycles for eta_sem, at least 2.", Bound::positive},
+      gr::OptionSpec{"blocks", 0, OptionKind::integer, std::to_string(gr::default_blocks), "B",
+                     "Blocks of cycles for eta_sem.", Bound::positive}
+          .with_min(2),
       gr::OptionSpec{"harmonics", 0, OptionKind::flag, "", "",
                      "Also the second and third harmonics of the drive in the forces on the top and the bottom "
                      "wall, over the drive line, with their standard errors (COLUMNS WITH --HARMONICS).",

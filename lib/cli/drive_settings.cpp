@@ -36,10 +36,10 @@ DriveRunSettings drive_settings(const Args& args) {
                                                                      : s.output + ".partial";
   if (is_null_device(s.checkpoint)) s.checkpoint.clear();
   s.resume = args.flag("resume");
+  // The table asks -o FILE or --checkpoint of --resume; the null device keeps no checkpoint either.
   if (s.resume && s.checkpoint.empty())
     throw usage_error("--resume", "needs a checkpoint to go on from: give -o FILE or --checkpoint");
-  if (args.has("trajectory")) s.trajectory = args.text("trajectory");
-  if (s.trajectory == "-") throw usage_error("--trajectory", "needs a file name (the XDMF sidecar points to it)");
+  if (args.has("trajectory")) s.trajectory = args.text("trajectory");  // a file name, not -, by the table
   // A trajectory discarded discards its sidecar too.
   if (!s.trajectory.empty()) {
     s.sidecar = is_null_device(s.trajectory) ? s.trajectory : xdmf_path(s.trajectory);

@@ -1,7 +1,5 @@
 #include "cli/export_settings.hpp"
 
-#include "base/error.hpp"
-
 namespace gr {
 
 ExportSettings export_settings(const Args& args) {
@@ -10,10 +8,7 @@ ExportSettings export_settings(const Args& args) {
   if (args.has("frame")) s.frame = args.integer("frame");  // non-negative by the table
   s.input = args.input();
   s.output = args.text("output");
-  if (args.has("lammps-input")) {
-    if (s.output == "-") throw usage_error("--lammps-input", "reads the data file by its name: give -o FILE");
-    s.lammps_input = args.text("lammps-input");
-  }
+  if (args.has("lammps-input")) s.lammps_input = args.text("lammps-input");  // with -o FILE, by the table
   s.quiet = args.flag("quiet");
   return s;
 }

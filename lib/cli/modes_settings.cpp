@@ -21,8 +21,6 @@ ModesRunSettings modes_settings(const Args& args) {
       throw usage_error("--omega", e.what());
     }
   }
-  // --near needs --count (the table's rule), and one above 0: all modes have no nearest.
-  if (args.given("near") && args.integer("count") == 0) throw usage_error("--near", "needs --count K above 0");
   s.amplitude = args.real("amplitude");
   s.count = args.integer("count");
   s.near = args.real("near");

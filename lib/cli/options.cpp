@@ -83,15 +83,67 @@ const OptionSpec* find_option(const ToolSpec& tool, const std::string& name) {
   return nullptr;
 }
 
-// One option a rule names, as messages and help print it: "--friction MU", "--format lammps", "--peak"
-// (with_value), or "--friction".
-std::string named(const ToolSpec& tool, const std::string& ref, bool with_value = true) {
-  const size_t eq = ref.find('=');
-  const std::string name = ref.substr(0, eq);
-  const OptionSpec* o = find_option(tool, name);
-  if (!o) throw std::logic_error("a rule of " + tool.name + " names --" + name + ", which it does not have");
-  if (!with_value || o->kind == OptionKind::flag) return "--" + name;
-  return "--" + name + " " + (eq != std::string::npos ? ref.substr(eq + 1) : metavar_of(*o));
+// The comparisons of the rules, bounds and needs alike, with the words that print them
+// (longest operators first, for parse_ref).
+struct Comparison {
+  const char* op;
+  const char* words;  // "at least": "must be at least 2", "At least 2.", "--count K above 0"
+};
+const Comparison comparisons[] = {{"!=", "other than"}, {">=", "at least"}, {"<=", "at most"},
+                                  {"=", ""},            {">", "above"},     {"<", "below"}};
+
+// "at least 2", "other than -", or the value alone for "=".
+std::string compared(const std::string& op, const std::string& value) {
+  for (const Comparison& c : comparisons)
+    if (op == c.op) return *c.words ? std::string(c.words) + " " + value : value;
+  throw std::logic_error("no comparison " + op);
+}
+
+bool holds(const std::string& op, double x, double v) {
+  return op == "=" ? x == v : op == "!=" ? x != v : op == ">=" ? x >= v : op == "<=" ? x <= v : op == ">" ? x > v : x < v;
+}
+
+// One alternative of a needs entry: "name", or name, comparison and value ("count>0", "format=lammps").
+struct Ref {
+  std::string name, op, value;
+  const OptionSpec* option;
+};
+
+bool is_number_kind(const OptionSpec& o) { return o.kind == OptionKind::real || o.kind == OptionKind::integer; }
+
+// The one parser of the alternatives, checking them against the table: the option exists, and
+// its kind takes the comparison (none on a flag, only = and != on text, a number on a number).
+Ref parse_ref(const ToolSpec& tool, const std::string& ref) {
+  Ref r{ref, "", "", nullptr};
+  const size_t at = ref.find_first_of("!=<>");
+  if (at != std::string::npos) {
+    for (const Comparison& c : comparisons)
+      if (ref.compare(at, std::string(c.op).size(), c.op) == 0) {
+        r = {ref.substr(0, at), c.op, ref.substr(at + std::string(c.op).size()), nullptr};
+        break;
+      }
+  }
+  r.option = find_option(tool, r.name);
+  const std::string rule = "a rule of " + tool.name + ", '" + ref + "',";
+  if (!r.option) throw std::logic_error(rule + " names --" + r.name + ", which it does not have");
+  double v = 0;
+  if (!r.op.empty() && (r.option->kind == OptionKind::flag ||
+                        (is_number_kind(*r.option) ? !parse_number(r.value, v)
+                                                   : r.op != "=" && r.op != "!=")))
+    throw std::logic_error(rule + " compares a value --" + r.name + " cannot have");
+  return r;
+}
+
+// One option a rule names, as messages and help print it: "--friction MU", "--format lammps",
+// "--count K above 0", "-o FILE other than -" (its short name, as typed), "--peak" (with_value),
+// or "--friction"; owner's own value by its metavar alone, "P above 0".
+std::string named(const ToolSpec& tool, const std::string& ref, bool with_value = true, const std::string& owner = "") {
+  const Ref r = parse_ref(tool, ref);
+  if (!with_value || r.option->kind == OptionKind::flag) return "--" + r.name;
+  const std::string value = r.op == "=" ? r.value : r.op.empty() ? metavar_of(*r.option)
+                                                                  : metavar_of(*r.option) + " " + compared(r.op, r.value);
+  if (r.name == owner) return value;
+  return (r.option->short_name ? std::string("-") + r.option->short_name : "--" + r.name) + " " + value;
 }
 
 // An entry of needs, "a|b": its alternatives, any one of which meets it.
@@ -102,11 +154,15 @@ std::vector<std::string> alternatives(const std::string& entry) {
   return alt;
 }
 
-std::string needs_text(const ToolSpec& tool, const OptionSpec& o) {
+// The entries of one OptionNeeds of o, or of all: "--x NAME and --y NAME".
+std::string needs_text(const ToolSpec& tool, const OptionSpec& o, const OptionNeeds* only = nullptr) {
+  std::vector<std::string> entries;
+  for (const OptionNeeds& n : o.needs)
+    if (!only || &n == only) entries.insert(entries.end(), n.entries.begin(), n.entries.end());
   std::vector<std::string> all;
-  for (const auto& entry : o.needs) {
+  for (const auto& entry : entries) {
     std::vector<std::string> alt;
-    for (const auto& a : alternatives(entry)) alt.push_back(named(tool, a));
+    for (const auto& a : alternatives(entry)) alt.push_back(named(tool, a, true, o.name));
     all.push_back(joined(alt, ", ", " or "));
   }
   return joined(all, ", ", " and ");
@@ -126,9 +182,22 @@ std::string group_sentence(const ToolSpec& tool, const OptionGroup& g) {
   return line;
 }
 
+// The bounds of a number: comparison and limit, those the table sets.
+std::vector<std::pair<std::string, double>> limits(const OptionSpec& o) {
+  std::vector<std::pair<std::string, double>> all;
+  if (o.min > -HUGE_VAL) all.push_back({">=", o.min});
+  if (o.max < HUGE_VAL) all.push_back({"<=", o.max});
+  if (o.below < HUGE_VAL) all.push_back({"<", o.below});
+  return all;
+}
+
 std::string with_default(const ToolSpec& tool, const OptionSpec& o) {
   std::string s = o.doc;
-  if (o.max < HUGE_VAL) s += " At most " + number_text(o.max) + ".";
+  for (const auto& [op, limit] : limits(o)) {
+    std::string bound = compared(op, number_text(limit));
+    bound[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(bound[0])));
+    s += " " + bound + ".";
+  }
   if (!o.default_value.empty() && o.kind != OptionKind::flag) s += " Default: " + o.default_value + ".";
   if (o.required) s += " Required.";
   if (!o.needs.empty()) s += " Needs " + needs_text(tool, o) + ".";
@@ -195,7 +264,8 @@ void check_value(const std::string& tool, const OptionSpec& o, const std::string
       throw usage_error(subject, "must be positive, got " + v);
     if (o.bound == Bound::non_negative && !(x >= 0))
       throw usage_error(subject, "must not be negative, got " + v);
-    if (x > o.max) throw usage_error(subject, "must be at most " + number_text(o.max) + ", got " + v);
+    for (const auto& [op, limit] : limits(o))
+      if (!holds(op, x, limit)) throw usage_error(subject, "must be " + compared(op, number_text(limit)) + ", got " + v);
   }
   if (!o.choices.empty() && std::find(o.choices.begin(), o.choices.end(), v) == o.choices.end())
     throw usage_error(subject, "must be " + joined(o.choices, ", ", " or ") + ", got '" + v + "'");
@@ -253,9 +323,21 @@ OptionSpec OptionSpec::with_choices(std::vector<std::string> values) const {
   return o;
 }
 
-OptionSpec OptionSpec::with_needs(std::vector<std::string> names) const {
+OptionSpec OptionSpec::with_min(double value) const {
   OptionSpec o = *this;
-  o.needs = std::move(names);
+  o.min = value;
+  return o;
+}
+
+OptionSpec OptionSpec::with_below(double value) const {
+  OptionSpec o = *this;
+  o.below = value;
+  return o;
+}
+
+OptionSpec OptionSpec::with_needs(std::vector<std::string> entries, std::string reason) const {
+  OptionSpec o = *this;
+  o.needs.push_back({std::move(entries), std::move(reason)});
   return o;
 }
 
@@ -343,6 +425,8 @@ bool Args::given(const std::string& name) const {
 
 bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
 
+const std::string& Args::value_text(const std::string& name) const { return values_.at(name); }
+
 std::vector<std::string> Args::inputs_or_stdin() const {
   return inputs_.empty() ? std::vector<std::string>{"-"} : inputs_;
 }
@@ -375,12 +459,15 @@ std::string Args::effective() const {
 
 namespace {
 
-// One alternative of a needs entry, "name" or "name=value", met by what was given.
-bool met(const Args& args, const std::string& ref) {
-  const size_t eq = ref.find('=');
-  if (eq == std::string::npos) return args.given(ref);
-  const std::string name = ref.substr(0, eq);
-  return args.has(name) && args.text(name) == ref.substr(eq + 1);
+// One alternative of a needs entry met by the command line: the option given, or its value
+// (given or by default) comparing as the entry says.
+bool met(const ToolSpec& tool, const Args& args, const std::string& ref) {
+  const Ref r = parse_ref(tool, ref);
+  if (r.op.empty()) return args.given(r.name);
+  if (!args.has(r.name)) return false;
+  const std::string& value = args.value_text(r.name);
+  if (is_number_kind(*r.option)) return holds(r.op, std::strtod(value.c_str(), nullptr), std::strtod(r.value.c_str(), nullptr));
+  return (value == r.value) == (r.op == "=");
 }
 
 // The table's rules, in its order: each option's, then the groups'.
@@ -393,11 +480,13 @@ void check_rules(const ToolSpec& tool, const Args& args) {
     const std::string subject = "--" + o->name;
     if (o->required && !args.given(o->name)) throw usage_error(subject, "is required");
     if (!args.given(o->name)) continue;
-    for (const auto& entry : o->needs) {
-      const std::vector<std::string> alt = alternatives(entry);
-      if (std::none_of(alt.begin(), alt.end(), [&](const std::string& a) { return met(args, a); }))
-        throw usage_error(subject, "needs " + needs_text(tool, *o));
-    }
+    for (const OptionNeeds& n : o->needs)
+      for (const auto& entry : n.entries) {
+        const std::vector<std::string> alt = alternatives(entry);
+        if (std::none_of(alt.begin(), alt.end(), [&](const std::string& a) { return met(tool, args, a); }))
+          throw usage_error(subject, n.reason.empty() ? "needs " + needs_text(tool, *o, &n)
+                                                      : n.reason + ": give " + needs_text(tool, *o, &n));
+      }
     for (const auto& other : o->excludes)
       if (args.given(other)) throw usage_error(subject, "does not combine with --" + other);
   }

@@ -18,6 +18,16 @@ enum class Bound { none, positive, non_negative };
 // input, not another output, not a device) or an input file.
 enum class FileRole { none, input, output };
 
+// What an option needs when given: every entry met. An entry is "name" (given), "name=value"
+// (has that value, given or by default), a comparison of the value, "name!=value", "name>0"
+// (>, >=, <, <= on numbers; = and != compare numbers as numbers), or "a|b" (either of them). An
+// entry may name the option itself: on --pressure, "pressure>0|gravity=on" is "when P is 0, it
+// needs --gravity on". Usage error "needs ..." when one is not met, "REASON: give ..." with a reason.
+struct OptionNeeds {
+  std::vector<std::string> entries;
+  std::string reason = "";  // why, for the message: "pouring needs a positive gravity"
+};
+
 struct OptionSpec {
   std::string name;           // long name, without dashes
   char short_name = 0;        // 0: none
@@ -30,16 +40,18 @@ struct OptionSpec {
   double max = HUGE_VAL;      // largest value a number may take
   // The rules of the option, checked by parse_args and printed under it by --help and
   // the man page (ripgrep's model: a flag declares its values and its relations).
+  double min = -HUGE_VAL;                  // smallest value a number may take
+  double below = HUGE_VAL;                 // a number must be below it
   std::vector<std::string> choices = {};   // the only values a text option takes; its metavar is "a|b|c"
-  // Options this one needs when given: "name" (given), "name=value" (has that value),
-  // "a|b" (either of them). Usage error "needs ..." when one is missing.
-  std::vector<std::string> needs = {};
+  std::vector<OptionNeeds> needs = {};     // what it needs when given (OptionNeeds)
   std::vector<std::string> excludes = {};  // options that may not be given with it
   bool required = false;                   // must be given
 
   // Copies with a rule added, for the tables: OptionSpec{...}.with_needs({"trajectory"}).
+  OptionSpec with_min(double value) const;
+  OptionSpec with_below(double value) const;
   OptionSpec with_choices(std::vector<std::string> values) const;
-  OptionSpec with_needs(std::vector<std::string> names) const;
+  OptionSpec with_needs(std::vector<std::string> entries, std::string reason = "") const;  // one more
   OptionSpec with_excludes(std::vector<std::string> names) const;
   OptionSpec as_required() const;
 };
@@ -94,6 +106,7 @@ class Args {
   bool flag(const std::string& name) const;
   bool given(const std::string& name) const;  // on the command line
   bool has(const std::string& name) const;    // given or defaulted
+  const std::string& value_text(const std::string& name) const;  // as given or defaulted, of any kind; has(name)
   const std::vector<std::string>& inputs() const { return inputs_; }
   // The input arguments, or "-" alone when none was given: the tools that
   // read several files read standard input without any (one rule, here).

@@ -26,13 +26,15 @@ PackRunSettings pack_settings(const Args& args) {
   PackRunSettings s;
   PackSettings& ps = s.pour;
   ps.model = model_from(args);
-  ps.model.law = chosen_law(friction_choice(args), ps.model.law);
+  try {
+    ps.model.law = chosen_law(friction_choice(args), ps.model.law);
+  } catch (const LawChoiceError& e) {
+    throw law_choice_usage(e);
+  }
   if (args.has("import")) {
     s.import = args.text("import");
     if (args.has("box")) s.box = parse_box(args.text("box"));
-  } else if (!(args.real("gravity") > 0)) {
-    throw usage_error("--gravity", "pouring needs a positive gravity");
-  }
+  }  // pouring has a positive gravity by the table
   // The options an import excludes keep their defaults, unused.
   ps.n = args.integer("grains");
   ps.size_ratio = args.real("ratio");

@@ -1,7 +1,5 @@
 #include "cli/spectrum_settings.hpp"
 
-#include "base/error.hpp"
-
 namespace gr {
 
 SpectrumSettings spectrum_settings(const Args& args) {
@@ -10,8 +8,7 @@ SpectrumSettings spectrum_settings(const Args& args) {
   s.component = component == "x" ? 0 : component == "y" ? 1 : -1;
   s.full = args.flag("full");
   s.harmonics = args.flag("harmonics");
-  s.blocks = args.integer("blocks");
-  if (s.blocks < 2) throw usage_error("--blocks", "must be at least 2, got " + std::to_string(s.blocks));
+  s.blocks = args.integer("blocks");  // at least 2 by the table
   s.inputs = args.inputs_or_stdin();
   s.output = args.text("output");
   s.quiet = args.flag("quiet");

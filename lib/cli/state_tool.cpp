@@ -52,6 +52,16 @@ FrictionChoice friction_choice(const Args& args) {
   return c;
 }
 
+Error law_choice_usage(const LawChoiceError& e) {
+  switch (e.fault()) {
+    case LawChoiceError::Fault::ratio_without_friction:
+      return usage_error("--stiffness-ratio", "has no meaning without friction (--friction 0)");
+    case LawChoiceError::Fault::friction_over_centres:
+      return usage_error("--friction", "acts on the slip of the contact point: it needs --tangential surface");
+  }
+  return usage_error("--friction", e.what());
+}
+
 Model model_from(const Args& args) {
   HertzLaw law;
   law.g = args.real("hertz-g");

@@ -3,6 +3,7 @@
 #pragma once
 #include <vector>
 
+#include "base/error.hpp"
 #include "engine/diagnostics.hpp"
 #include "cli/options.hpp"
 #include "model/state.hpp"
@@ -16,6 +17,9 @@ Model model_from(const Args& args);
 // law they make (model/contact_law.hpp chosen_law applies it).
 std::vector<OptionSpec> friction_options();
 FrictionChoice friction_choice(const Args& args);
+// chosen_law's refusal as the usage error of the option that made it
+// (exit 2): gr-pack's as it reads its options, gr-load's once it has read the state.
+Error law_choice_usage(const LawChoiceError& e);
 
 OptionSpec report_option();
 // Appends this invocation to the history, writes the state to --output and

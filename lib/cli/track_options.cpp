@@ -27,9 +27,10 @@ std::vector<OptionSpec> tracking_options(const std::string& what) {
        FileRole::none, static_cast<double>(max_cycles)},
       {"samples", 0, OptionKind::integer, "64", "N", "Samples per cycle, at least 3.", Bound::positive, FileRole::none,
        static_cast<double>(max_samples_per_cycle)},
-      {"blocks", 0, OptionKind::integer, "5", "B",
-       "Blocks of the measured cycles for the standard errors of the phase and eta, at least 2, of 2 cycles or more.",
-       Bound::positive},
+      OptionSpec{"blocks", 0, OptionKind::integer, "5", "B",
+       "Blocks of the measured cycles for the standard errors of the phase and eta, of 2 cycles or more.",
+       Bound::positive}
+          .with_min(2),
       {"dt", 0, OptionKind::real, "0", "DT", "Largest time step; 0: gr-drive's default (gr-drive(1), TIME STEP).",
        Bound::non_negative},
       {"steps-per-sample", 0, OptionKind::integer, "0", "K", "Exactly K steps per sample, as gr-drive's; 0: from DT.",
@@ -38,8 +39,9 @@ std::vector<OptionSpec> tracking_options(const std::string& what) {
        "Done when the next step would move the frequency by less than TOL of itself.", Bound::positive},
       {"max-steps", 0, OptionKind::integer, "12", "K", "At most K steps; then the tracking has not converged.",
        Bound::positive, FileRole::none, 1e4},
-      {"first-step", 0, OptionKind::real, "0.02", "F",
-       "Without a slope yet, the first step moves the frequency by F of itself towards the target.", Bound::positive},
+      OptionSpec{"first-step", 0, OptionKind::real, "0.02", "F",
+       "Without a slope yet, the first step moves the frequency by F of itself towards the target.", Bound::positive}
+          .with_below(1),
   };
 }
 
@@ -65,14 +67,12 @@ TrackSettings tracking_from(const ToolSpec& tool, const Args& args, State& s) {
   ts.drive.samples = args.integer("samples");
   ts.drive.dt = args.real("dt");
   ts.drive.steps_per_sample = args.integer("steps-per-sample");
-  ts.blocks = args.integer("blocks");
-  if (ts.blocks < 2) throw usage_error("--blocks", "must be at least 2, got " + std::to_string(ts.blocks));
+  ts.blocks = args.integer("blocks");  // at least 2 by the table
   if (ts.drive.cycles < 2 * ts.blocks)
     throw usage_error("--cycles", "must be at least twice --blocks (" + std::to_string(ts.blocks) + "), so that each block holds 2 cycles");
   ts.tolerance = args.real("tolerance");
   ts.max_steps = args.integer("max-steps");
-  ts.first_step = args.real("first-step");
-  if (!(ts.first_step < 1)) throw usage_error("--first-step", "must be below 1");
+  ts.first_step = args.real("first-step");  // below 1 by the table
   bool omega_auto = false, phase_auto = false;
   ts.omega = number_or_auto(args, "omega", omega_auto);
   ts.phase = number_or_auto(args, "phase", phase_auto);

@@ -1,9 +1,5 @@
 #include "model/contact_law.hpp"
 
-#include <stdexcept>
-
-#include "base/error.hpp"
-
 namespace gr {
 
 namespace {
@@ -65,15 +61,19 @@ ContactLaw conservative(const ContactLaw& law) {
 }
 
 ContactLaw chosen_law(const FrictionChoice& c, const ContactLaw& law) {
-  if (!c.given) return law;  // --stiffness-ratio needs --friction (the table's rule)
+  if (!c.given) return law;  // a ratio needs friction given (the tools' option tables)
   // The normal law and damping the state has, whatever its law.
   const HertzLaw paper = std::visit([](const auto& l) -> HertzLaw { return l; }, law);
   if (c.mu == 0) {
-    if (c.ratio_given) throw usage_error("--stiffness-ratio", "has no meaning without friction (--friction 0)");
+    if (c.ratio_given)
+      throw LawChoiceError(LawChoiceError::Fault::ratio_without_friction,
+                           "a tangential stiffness ratio has no meaning without friction (mu = 0)");
     return paper;
   }
   if (paper.tangential != TangentialVelocity::surface)
-    throw usage_error("--friction", "acts on the slip of the contact point: it needs --tangential surface");
+    throw LawChoiceError(LawChoiceError::Fault::friction_over_centres,
+                         "friction acts on the slip of the contact point: it needs the damping of the surface's "
+                         "tangential velocity");
   FrictionLaw f;
   static_cast<HertzLaw&>(f) = paper;
   f.mu = c.mu;

@@ -6,6 +6,7 @@
 // engine, the linearisation and the file formats ask it. A new law is its
 // own file, its entry in the list below, and its tests.
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -48,8 +49,23 @@ struct FrictionChoice {
   bool ratio_given = false;  // --stiffness-ratio given: refused with mu = 0
 };
 
+// What chosen_law refuses, by the parameters (the tools' layer names the
+// options that made them: cli/state_tool.hpp law_choice_usage).
+class LawChoiceError : public std::invalid_argument {
+ public:
+  enum class Fault {
+    ratio_without_friction,  // a stiffness ratio with mu = 0
+    friction_over_centres,   // friction over damping of the centres' velocity
+  };
+  LawChoiceError(Fault fault, const std::string& message) : std::invalid_argument(message), fault_(fault) {}
+  Fault fault() const { return fault_; }
+
+ private:
+  Fault fault_;
+};
+
 // law itself unless c.given, else the law c chooses with law's normal law
-// and damping; usage_error for a ratio without friction, and for friction
+// and damping; LawChoiceError for a ratio without friction, and for friction
 // over damping of the centres' velocity (friction acts on the contact
 // point's slip).
 ContactLaw chosen_law(const FrictionChoice& c, const ContactLaw& law);
