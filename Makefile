@@ -13,6 +13,16 @@ CXXFLAGS ?= -O2 -g
 # results; -ffp-contract=off keeps the AVX-512 clone from fusing a multiply
 # and an add, which rounds once where the others round twice).
 override CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -MMD -MP -fno-math-errno -ffp-contract=off -fopenmp
+# On x86-64, no jump may cross or end on a 32-byte boundary (the assembler
+# pads before it): Intel's JCC erratum fix keeps such jumps out of the
+# decoded-instruction cache, and whether a hot loop's jump lands there
+# depends on where the linker happens to put it. Without the padding the
+# same objects linked another way (HDF5 from its archive) ran the force
+# loop slower (bench/engine shows it). Padding only: the instructions, and
+# so the results, are the same.
+ifeq ($(shell uname -m),x86_64)
+  override CXXFLAGS += -Wa,-mbranches-within-32B-boundaries
+endif
 # The libraries' flags from pkg-config (hdf5, fftw3, gsl; eigen3), or
 # Debian's paths where pkg-config does not know them. Set LIB_CPPFLAGS and
 # LIB_LDLIBS to give them by hand (say from a module's HDF5_DIR).
