@@ -144,7 +144,7 @@ $(BUILD)/lib/%.o: lib/%.cpp | $(DEPS_OK)
 
 # The per-step loops: -O3 runs the loop vectoriser, and -fno-trapping-math
 # lets it treat a compare as data (neither changes a result).
-HOT_OBJ = $(BUILD)/lib/engine/forces.o $(BUILD)/lib/engine/integrator.o
+HOT_OBJ = $(BUILD)/lib/engine/forces.o $(BUILD)/lib/engine/integrator.o $(BUILD)/lib/engine/minimise.o
 $(HOT_OBJ): override CXXFLAGS += -O3 -fno-trapping-math
 
 # GCC 12 sees uninitialised values inside Eigen's dense and sparse products

@@ -87,6 +87,32 @@ hertz_expect() {
   less_than "$ratio" 5.5
 }
 
+@test "FIRE on threads changes nothing: relaxations on 2, 3 and 4 threads agree bit for bit with the serial path" {
+  # frictionless with the piston free under a load, and frictional (the
+  # grains turn and the contact history advances), each from its grains
+  # moved by Gaussian steps; threads forced on from 0 grains
+  gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 > smooth.h5
+  gr-pack -q -n 60 --seed 4 --friction 0.5 | gr-load -q -p 0.005 > rough.h5
+  for state in smooth rough; do
+    gr-probe relax $state.h5 0.05 0.005 -1 > $state-0.tsv
+    OMP_NUM_THREADS=2 gr-probe relax $state.h5 0.05 0.005 0 > $state-2.tsv
+    OMP_NUM_THREADS=3 gr-probe relax $state.h5 0.05 0.005 0 > $state-3.tsv
+    # the tools' rule, which leaves the team while it is slower: four
+    # threads on two cores, tried against one thread every 2000 iterations
+    OMP_NUM_THREADS=4 gr-probe relax $state.h5 0.05 0.005 0 fallback > $state-4.tsv
+    # a relaxation of thousands of iterations, come to rest
+    run awk '/^# iterations/ { print $3, $5 }' $state-0.tsv
+    set -- $output
+    less_than 3000 "$1"
+    [ "$2" -eq 1 ]
+    cmp $state-0.tsv $state-2.tsv
+    cmp $state-0.tsv $state-3.tsv
+    cmp $state-0.tsv $state-4.tsv
+  done
+  # the frictional one kept its contacts' tangential springs
+  grep -q '^# history' rough-0.tsv
+}
+
 @test "threads change nothing: runs on 2, 3 and 4 threads agree bit for bit with the serial path" {
   gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 > loaded.h5
   # 2000 steps from random velocities, in which the neighbour list is rebuilt

@@ -8,6 +8,13 @@
 //       unless "fallback": then left, as by the tools, while slower than one;
 //       Gaussian velocities and spins of scale SPEED to start with, if > 0)
 //   gr-probe energy STATE STEPS SEED SPEED [DT_SCALE]   undamped, fixed walls: energy drift
+//   gr-probe relax STATE SHIFT LOAD PARALLEL_MIN [fallback] [ITERATIONS]   FIRE (lib/engine/minimise)
+//       from the state with its grains moved by Gaussian steps of scale SHIFT,
+//       the piston free under LOAD if LOAD > 0 (else held): iterations, whether
+//       at rest, then the grains and the piston, with threads from
+//       PARALLEL_MIN grains up (-1 the tools'), kept on unless "fallback"; at
+//       most ITERATIONS iterations (default the tools'); on stderr the
+//       microseconds per iteration
 //   gr-probe steps STATE STEPS [OMEGA A [PARALLEL_MIN]]   microseconds per step,
 //       loaded piston (driven at OMEGA with amplitude A, the tools' A/10
 //       convention, if given; threads from PARALLEL_MIN grains up)
@@ -113,6 +120,7 @@
 #include "engine/frame.hpp"
 #include "engine/instability.hpp"
 #include "engine/integrator.hpp"
+#include "engine/minimise.hpp"
 #include "engine/step_size.hpp"
 #include "linear/linearise.hpp"
 #include "io/record.hpp"
@@ -396,6 +404,26 @@ int stepped(gr::State s, long steps, unsigned long seed, double speed, const std
     std::printf("%zu\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", i, s.x[i],
                 s.y[i], s.vx[i], s.vy[i], s.spin[i], s.diameter[i], s.mass[i], f.fx[i], f.fy[i], f.torque[i],
                 arm_torque[i]);
+  return 0;
+}
+
+int relax_from(gr::State s, double shift, double load, long parallel_min, bool fallback, long iterations) {
+  perturb(s, 1, shift, 0.0);
+  gr::RelaxSettings settings;
+  if (iterations > 0) settings.max_iterations = iterations;
+  settings.threads = threads_for(parallel_min);
+  settings.threads.serial_fallback = settings.threads.serial_fallback || fallback;
+  const auto start = std::chrono::steady_clock::now();
+  const gr::RelaxResult r = gr::relax(s, gr::ForceConfig::of(s), load, load > 0, settings);
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  std::printf("# iterations %ld at_rest %d max_residual %.17g mean_contact_force %.17g\n", r.iterations,
+              r.converged ? 1 : 0, r.max_residual, r.mean_contact_force);
+  std::fprintf(stderr, "us_per_iteration %.6g\n", us / static_cast<double>(r.iterations + 1));
+  std::printf("i\tx\ty\tangle\n");
+  for (size_t i = 0; i < s.size(); ++i) std::printf("%zu\t%.17g\t%.17g\t%.17g\n", i, s.x[i], s.y[i], s.angle[i]);
+  std::printf("piston\t%.17g\t%.17g\t0\n", s.piston.x, s.piston.y);
+  const gr::ContactHistory kept = s.contacts.kept();
+  for (size_t k = 0; k < kept.pair.size(); ++k) std::printf("# history %zu %.17g\n", k, kept.pair[k]);
   return 0;
 }
 
@@ -1037,6 +1065,13 @@ int main(int argc, char** argv) {
       return bumps(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]));
     if (what == "damage" && (argc == 6 || argc == 7))
       return damage(argv[2], argv[3], argv[4], argv[5], argc == 7 ? argv[6] : "");
+    if (what == "relax" && argc >= 6 && argc <= 8) {
+      const bool fallback = argc >= 7 && std::string(argv[6]) == "fallback";
+      const int last = fallback ? 7 : 6;
+      if (argc > last + 1) throw std::invalid_argument("relax: too many arguments");
+      return relax_from(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atol(argv[5]), fallback,
+                        argc == last + 1 ? std::atol(argv[last]) : 0);
+    }
     if (what == "steps" && argc >= 4 && argc <= 7 && argc != 5)
       return time_steps(gr::load_state(argv[2]), std::atol(argv[3]), argc >= 6 ? std::atof(argv[4]) : 0.0,
                         argc >= 6 ? std::atof(argv[5]) : 0.0, argc == 7 ? std::atol(argv[6]) : -1);

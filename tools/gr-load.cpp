@@ -60,7 +60,7 @@ gr::ToolSpec spec() {
                   "iteration stretches the tangential springs by the slip it makes: the springs end holding the "
                   "static tangential forces, within the Coulomb limit, and the state keeps them (gr-state(5), "
                   "/contacts) for gr-drive."}},
-                gr::summary_section()};
+                gr::summary_section(), gr::preparation_threads_section()};
   t.examples = {{"gr-load -p 0.005 packed.h5 -o loaded.h5", "The paper's base pressure."},
                 {"gr-pack -n 100 | gr-load -p 0.01 --report summary.tsv > loaded.h5",
                  "Through a pipe, with the summary kept as a table."}};

@@ -89,7 +89,8 @@ gr::ToolSpec spec() {
                 {"Departures",
                  {"The paper gives no gravity, gas speed or piston mass; the defaults above are ours. The "
                   "pour uses a background drag and FIRE to come to rest in reasonable time, as doc/design.md "
-                  "allows for preparation."}}};
+                  "allows for preparation."}},
+                gr::preparation_threads_section()};
   t.examples = {{"gr-pack -n 700 -o packed.h5", "The paper's packing."},
                 {"gr-pack -n 60 | gr-load -p 0.005 > loaded.h5", "A small packing, loaded, through a pipe."},
                 {"gr-pack --import column.tsv --box 0,1,0,10.2 --gravity 0 -o column.h5",

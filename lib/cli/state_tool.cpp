@@ -106,4 +106,20 @@ ManSection summary_section() {
   return s;
 }
 
+ManSection preparation_threads_section() {
+  return {"Threads",
+          {"From 10000 grains each step of the damped settling (gr-pack) runs on OpenMP threads as gr-drive's "
+           "do (gr-drive(1), THREADS), and so does each FIRE iteration (gr-pack and gr-load): each thread "
+           "takes its own block of grains, and the sums over all grains that FIRE needs (the power F . v, "
+           "|F|^2 and |v|^2) are added by one thread in grain order, so the state is the same bit for bit "
+           "whatever the number of threads (OMP_NUM_THREADS). Every 2000 iterations FIRE tries 20 on the "
+           "threads and 20 on one, and goes on with the faster: the cores may be taken by other programs. "
+           "On two cores (bench/preparation) two threads ran FIRE 1.5x faster than one at 10^4 grains "
+           "and 1.6x at 10^5 (on one thread 21 ns a grain and iteration at 10^5, against 15 at N = 700).",
+           "Most of a large packing's preparation is FIRE, and the iterations it needs grow with the pile, as "
+           "about N^0.7 (doc/design.md, section 5): with the defaults a pour of 10^4 grains took about 95 s on two "
+           "cores and its load to p = 0.005 88 s, against about 1 s each at N = 700. At 10^5 grains the pour "
+           "would near the limit of 2e6 iterations."}};
+}
+
 }  // namespace gr

@@ -29,5 +29,7 @@ void write_state_outputs(const ToolSpec& tool, const Args& args, State& s);
 
 // The man page section that names the summary's columns.
 ManSection summary_section();
+// The man page section on the threads of a preparation (gr-pack, gr-load).
+ManSection preparation_threads_section();
 
 }  // namespace gr

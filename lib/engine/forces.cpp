@@ -355,6 +355,19 @@ double Forces::max_overlap() const {
   return m;
 }
 
+namespace {
+
+GR_VECTOR_CLONES double largest(size_t n, const double* __restrict v) {
+  double m = 0.0;
+#pragma omp simd reduction(max : m)
+  for (size_t k = 0; k < n; ++k) m = v[k] > m ? v[k] : m;  // std::max is not vectorised
+  return m;
+}
+
+}  // namespace
+
+double Forces::largest_pair_overlap() const { return largest(pair_delta.size(), pair_delta.data()); }
+
 double Forces::mean_contact_force() const {
   double sum = 0.0;
   std::visit([&](const auto& l) {

@@ -67,6 +67,7 @@ struct Forces {
 
   // Summaries the dynamics does not need, computed when asked.
   double max_overlap() const;  // of a pair or grain-image pair
+  double largest_pair_overlap() const;  // of the grain-grain pairs; 0 with none touching
   double mean_contact_force() const;  // mean elastic normal force (g delta^1.5) over grain-grain contacts
 };
 
@@ -91,19 +92,19 @@ struct Advance {
 class ForceField {
  public:
   ForceField(const State& s, const ForceConfig& config);
-  // One whole evaluation, on the calling thread: the relaxations and the
-  // one-off evaluations, which read the state's contact history and never
-  // advance it. (Threads for FIRE's force pass alone lost: gr-load
-  // --increments 1 --ftol 3e-2 of 10^4 grains took 7.7 s on two threads, 7.3 s
-  // on one, and 39 s each for two such loads side by side.)
+  // One whole evaluation, on the calling thread: the one-off evaluations,
+  // which read the state's contact history and never advance it. (Threads for
+  // the force pass alone lost in FIRE: the rest of each iteration stayed on
+  // one thread. FIRE runs its whole iteration in stages: engine/minimise.)
   void compute(const State& s, const Neighbours& nl, Forces& out) const;
-  // The same as a step of a minimiser: the contact history advanced by the
-  // motion (s.contacts aligned with nl), once.
+  // The same as one step by the motion (the linearisation's check in
+  // tests/probe.cpp): the contact history advanced by it (s.contacts aligned
+  // with nl), once.
   void compute(State& s, const Neighbours& nl, Forces& out, const Motion& motion) const;
 
   // The same evaluation in stages, for a caller that runs them on threads of
-  // its own (BlockSchedule::step): prepare (after every neighbour rebuild);
-  // surface_speeds over blocks of grains; when all are done, pair_forces over
+  // its own (BlockSchedule::step, relax): prepare (after every neighbour
+  // rebuild); surface_speeds over blocks of grains; when all are done, pair_forces over
   // blocks of pairs (each returns its number of touching pairs); when all are
   // done, grain_forces over blocks of grains; when all are done, finish. Each
   // element is computed from its inputs alone, in a fixed order, so the

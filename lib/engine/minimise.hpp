@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "engine/block_schedule.hpp"
 #include "engine/forces.hpp"
 #include "model/state.hpp"
 
@@ -18,6 +19,9 @@ struct RelaxSettings {
   // ftol times the larger of the load and that scale.
   double ftol = 1e-4;
   long max_iterations = 2000000;
+  // Where the iterations run (threads from parallel_min grains): no number
+  // depends on it.
+  ThreadSettings threads;
 
   double grain_limit(double force_scale) const { return ftol * force_scale; }
   double piston_limit(double load, double force_scale) const { return ftol * std::max(load, force_scale); }

@@ -21,7 +21,8 @@ GR_VECTOR_CLONES double max_displacement2(
 #pragma omp simd reduction(max : max2)
   for (size_t i = 0; i < n; ++i) {
     const double dx = x[i] - x0[i], dy = y[i] - y0[i];
-    max2 = std::max(max2, dx * dx + dy * dy);
+    const double d2 = dx * dx + dy * dy;
+    max2 = d2 > max2 ? d2 : max2;  // as std::max, which GCC does not vectorise
   }
   return max2;
 }

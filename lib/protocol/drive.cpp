@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 #include "base/error.hpp"
@@ -80,7 +81,8 @@ FrequencyRecord measure(State& s, double omega, int branch, const DriveSettings&
   // Positions as offsets from the start of the measurement, in single
   // precision: the offsets are small, and this is the bulk of the memory.
   const std::vector<double> x0 = s.x, y0 = s.y;
-  std::vector<float> dx(ns * n), dy(ns * n);
+  // Left unset: each is written, once a sample, before it is read.
+  const std::unique_ptr<float[]> dx(new float[ns * n]), dy(new float[ns * n]);
   const double inv = 1.0 / static_cast<double>(sps);
   for (size_t j = 0; j < ns; ++j) {
     double tx = 0, ty = 0, bx = 0, by = 0, z = 0;
