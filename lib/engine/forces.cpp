@@ -347,26 +347,23 @@ void ForceField::finish(Forces& out, long contacts) const {
   }
 }
 
-double Forces::max_overlap() const {
-  double m = 0.0;
-  for (double d : pair_delta) m = std::max(m, d);
-  for (const WallContacts& c : wall)
-    for (double d : c.delta) m = std::max(m, d);
-  return m;
-}
-
 namespace {
 
+// The largest of v and 0, vectorised (GCC does not vectorise std::max).
 GR_VECTOR_CLONES double largest(size_t n, const double* __restrict v) {
   double m = 0.0;
 #pragma omp simd reduction(max : m)
-  for (size_t k = 0; k < n; ++k) m = v[k] > m ? v[k] : m;  // std::max is not vectorised
+  for (size_t k = 0; k < n; ++k) m = v[k] > m ? v[k] : m;
   return m;
 }
 
 }  // namespace
 
-double Forces::largest_pair_overlap() const { return largest(pair_delta.size(), pair_delta.data()); }
+double Forces::max_overlap() const {
+  double m = largest(pair_delta.size(), pair_delta.data());
+  for (const WallContacts& c : wall) m = std::max(m, largest(c.delta.size(), c.delta.data()));
+  return m;
+}
 
 double Forces::mean_contact_force() const {
   double sum = 0.0;

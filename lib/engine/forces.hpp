@@ -67,7 +67,6 @@ struct Forces {
 
   // Summaries the dynamics does not need, computed when asked.
   double max_overlap() const;  // of a pair or grain-image pair
-  double largest_pair_overlap() const;  // of the grain-grain pairs; 0 with none touching
   double mean_contact_force() const;  // mean elastic normal force (g delta^1.5) over grain-grain contacts
 };
 

@@ -37,13 +37,13 @@ void set_force_scale(const Forces& f, RelaxResult& result) {
 }
 
 // Whether the largest grain force is below ftol times a bound on the mean
-// contact force: the law's force at the largest overlap (the law's force
-// grows with the overlap), with a margin for the rounding of the mean's sum.
-// Most iterations are far from rest, and the bound, a max, costs a fraction
-// of the mean, a sum over all pairs with a root each.
+// contact force: the law's force at the largest overlap, walls' included
+// (the law's force grows with the overlap), with a margin for the rounding
+// of the mean's sum. Most iterations are far from rest, and the bound, a
+// max, costs a fraction of the mean, a sum over all pairs with a root each.
 bool may_be_at_rest(const Forces& f, double max_residual, const RelaxSettings& settings) {
   if (f.contacts == 0) return true;
-  const double delta = f.largest_pair_overlap();
+  const double delta = f.max_overlap();
   const double ceiling = std::visit([&](const auto& law) { return law.normal_force(delta); }, f.law);
   return max_residual < settings.grain_limit(1.01 * ceiling);
 }
