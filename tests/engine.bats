@@ -90,9 +90,12 @@ hertz_expect() {
 @test "FIRE on threads changes nothing: relaxations on 2, 3 and 4 threads agree bit for bit with the serial path" {
   # frictionless with the piston free under a load, and frictional (the
   # grains turn and the contact history advances), each from its grains
-  # moved by Gaussian steps; threads forced on from 0 grains
-  gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 > smooth.h5
-  gr-pack -q -n 60 --seed 4 --friction 0.5 | gr-load -q -p 0.005 > rough.h5
+  # moved by Gaussian steps; threads forced on from 0 grains. Packings whose
+  # relaxations run past the 2000 iterations after which the rule below
+  # first times the team against one thread (seed 6: about 6600 and 3600
+  # iterations; seed 4's frictional one came to rest in 1500)
+  gr-pack -q -n 60 --seed 6 | gr-load -q -p 0.005 > smooth.h5
+  gr-pack -q -n 60 --seed 6 --friction 0.5 | gr-load -q -p 0.005 > rough.h5
   for state in smooth rough; do
     gr-probe relax $state.h5 0.05 0.005 -1 > $state-0.tsv
     OMP_NUM_THREADS=2 gr-probe relax $state.h5 0.05 0.005 0 > $state-2.tsv
@@ -135,4 +138,27 @@ hertz_expect() {
     [ "$status" -eq 3 ]
     [[ "$output" =~ unstable\ run:\ a\ grain\ position\ is\ not\ finite ]]
   done
+}
+
+@test "the neighbour lists' skin changes nothing: driven runs with skins 0.2, 0.05 and 0.01 agree bit for bit" {
+  # With gravity kept, so that each grain's force starts from a number other
+  # than 0 and the order of its pairs shows in the last bit (lists in the
+  # cells' order, as before, fail this); frictionless, and frictional, whose
+  # contact history is carried across the rebuilds
+  gr-pack -q -n 60 --seed 4 | gr-load -q -p 0.005 --gravity on > smooth.h5
+  gr-pack -q -n 60 --seed 4 --friction 0.5 | gr-load -q -p 0.005 --gravity on > rough.h5
+  for state in smooth rough; do
+    for skin in 0.2 0.05 0.01; do
+      gr-probe skin $state.h5 2000 0.02 0.05 0.01 $skin > $state-$skin.tsv 2> $state-$skin.log
+    done
+    cmp $state-0.2.tsv $state-0.05.tsv
+    cmp $state-0.2.tsv $state-0.01.tsv
+    # the lists did differ: rebuilt at least four times as often at the smallest skin
+    run awk '{ print $3 }' $state-0.2.log $state-0.01.log
+    set -- $output
+    less_than 1 "$1"
+    less_than $(( 4 * $1 )) "$2"
+  done
+  # the frictional run kept tangential springs across its rebuilds
+  [ "$(awk '/^# contact history/ { on = 1; next } on' rough-0.2.tsv | wc -l)" -gt 0 ]
 }

@@ -261,18 +261,27 @@ probe_counts() { sed 's/.*steps, \([0-9]*\) neighbour list builds, \([0-9]*\) of
   diff <(h5dump plain.h5 | grep -v 'gr-drive .*--omega\|STRSIZE\|^HDF5') <(h5dump framed.h5 | grep -v 'gr-drive .*--omega\|STRSIZE\|^HDF5')
 }
 
-@test "the resonance a frictional state predicts: a linear peak narrower than the refined scan (stuck springs, Q near 90) is scanned again until resolved, at the highest eta of a dense scan" {
+@test "the resonance a frictional state predicts: a linear peak narrower than the refined scan (stuck springs) is scanned again until resolved, at the top of a dense scan to a quarter of its half width" {
   plain_pass_only "a numerical check on a 700-grain state, 24 s sanitized (the scan itself runs sanitized in the --omega auto tests)"
-  # N = 700, seed 4, mu = 0.5, p = 0.005: a linear peak of half width 2.2e-4
-  # at 0.0374, below the first refined scan's spacing of 5.3e-4, beside a
-  # shoulder at 0.0366
+  # N = 700, seed 4, mu = 0.5, p = 0.005: a linear peak near 0.0312 of half
+  # widths 3.3e-4 and 2.0e-4 (Q 59), below the first refined scan's spacing
   gr-pack -q -n 700 --seed 4 -o p.h5
   gr-load -q --friction 0.5 -p 0.005 p.h5 -o l.h5
   gr-drive --omega auto:1 --cycles 1 --transient 0 l.h5 -o /dev/null 2> auto.txt
   predicted=$(sed -n 's/.*predicts omega_0 = \([0-9.e-]*\) .*/\1/p' auto.txt)
   [ -n "$predicted" ]
-  # The truth: the highest eta of gr-modes --response on a grid of 2.5e-6 over the peak
-  gr-modes -q --response --mode compress --omega 0.0365:0.0385:801 l.h5 -o dense.tsv
-  top=$("$ROOT/pipelines/tsv-awk" 'data && v("eta") > m { m = v("eta"); w = v("omega") } END { print w }' dense.tsv)
-  close_to "$predicted" "$top" 1e-4
+  # The truth: the highest eta of gr-modes --response on a grid of 2.5e-6
+  # over 3% either side, and the peak's half widths there
+  read -r lo hi count < <(awk -v w="$predicted" 'BEGIN { printf "%.6g %.6g %d\n", 0.97 * w, 1.03 * w, 0.06 * w / 2.5e-6 + 1 }')
+  gr-modes -q --response --mode compress --omega "$lo:$hi:$count" l.h5 -o dense.tsv
+  gr-fit --peak --readout max --y-err none dense.tsv > top.tsv
+  top=$(col top.tsv omega0)
+  half=$(awk -v a="$(col top.tsv half_left)" -v b="$(col top.tsv half_right)" 'BEGIN { print (a < b) ? a : b }')
+  # within a quarter of the smaller half width of the top: the split
+  # Lorentzian fitted to a peak that is not one sits off its top by a
+  # fraction of its width (here 0.18 of it: 0.0312761 against 0.03124; an
+  # earlier packing's peak, 0.02 of it); fitted on the first refined scan
+  # alone (refine_zooms 0), it sat 1.05 of it off (0.0314524)
+  less_than "$(awk -v a="$predicted" -v b="$top" 'BEGIN { d = a - b; print d < 0 ? -d : d }')" \
+    "$(awk -v h="$half" 'BEGIN { print 0.25 * h }')"
 }

@@ -15,9 +15,15 @@
 //       PARALLEL_MIN grains up (-1 the tools'), kept on unless "fallback"; at
 //       most ITERATIONS iterations (default the tools'); on stderr the
 //       microseconds per iteration
-//   gr-probe steps STATE STEPS [OMEGA A [PARALLEL_MIN]]   microseconds per step,
+//   gr-probe steps STATE STEPS [OMEGA A [PARALLEL_MIN [SKIN]]]   microseconds per step,
 //       loaded piston (driven at OMEGA with amplitude A, the tools' A/10
-//       convention, if given; threads from PARALLEL_MIN grains up)
+//       convention, if given; threads from PARALLEL_MIN grains up; the
+//       neighbour lists' skin, default the drive's)
+//   gr-probe skin STATE STEPS SPEED OMEGA A SKIN   STEPS steps of the driven,
+//       loaded piston with neighbour lists of skin SKIN, from the state with
+//       Gaussian velocities and spins of scale SPEED: the grains, the piston,
+//       the wall forces and the touching contacts' history, every digit (what
+//       must not depend on the skin); on stderr the number of list builds
 //   gr-probe forces STATE SEED SHIFT SPEED [OUT]   one force evaluation,
 //       per grain, after moving the grains by Gaussian steps of scale SHIFT and
 //       setting Gaussian velocities and spins of scale SPEED (0: none); the
@@ -223,15 +229,19 @@ int energy(gr::State s, long steps, unsigned long seed, double speed, double dt_
   return 0;
 }
 
-int time_steps(gr::State s, long steps, double omega, double amplitude, long parallel_min) {
+gr::PistonLoad driven(const gr::State& s, double omega, double amplitude) {
   gr::PistonLoad load;
   load.p = s.piston.static_load;
   load.omega = omega;
   load.amplitude = gr::drive_force_per_amplitude * amplitude;
   load.t0 = s.time;
+  return load;
+}
+
+int time_steps(gr::State s, long steps, double omega, double amplitude, long parallel_min, double skin) {
   gr::PistonFreedom free;
   free.y = true;
-  gr::Integrator run(s, gr::ForceConfig::of(s), load, free, gr::default_skin, threads_for(parallel_min));
+  gr::Integrator run(s, gr::ForceConfig::of(s), driven(s, omega, amplitude), free, skin, threads_for(parallel_min));
   run.run(steps / 10);  // warm up
   const auto t0 = std::chrono::steady_clock::now();
   run.run(steps);
@@ -240,6 +250,39 @@ int time_steps(gr::State s, long steps, double omega, double amplitude, long par
   std::printf("n\tsteps\tus_per_step\tns_per_grain_step\tlisted_pairs\tcontacts\trebuilds\n%zu\t%ld\t%.4g\t%.4g\t%zu\t%ld\t%ld\n",
               s.size(), steps, us / steps, 1e3 * us / steps / static_cast<double>(s.size()),
               run.neighbours().pair_i.size(), run.forces().contacts, run.neighbours().builds());
+  return 0;
+}
+
+int skin_run(gr::State s, long steps, double speed, double omega, double amplitude, double skin) {
+  perturb(s, 1, 0.0, speed);
+  gr::PistonFreedom free;
+  free.y = true;
+  gr::Integrator run(s, gr::ForceConfig::of(s), driven(s, omega, amplitude), free, skin);
+  run.run(steps);
+  std::fprintf(stderr, "gr-probe skin: %ld neighbour list builds\n", run.neighbours().builds());
+  std::printf("# i x y vx vy spin angle fx fy torque\n");
+  const gr::Forces& f = run.forces();
+  for (size_t i = 0; i < s.size(); ++i)
+    std::printf("%zu\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", i, s.x[i], s.y[i], s.vx[i],
+                s.vy[i], s.spin[i], s.angle[i], f.fx[i], f.fy[i], f.torque[i]);
+  std::printf("# piston x y vx vy, on top, on bottom\n%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n",
+              s.piston.x, s.piston.y, s.piston.vx, s.piston.vy, f.on_top.x, f.on_top.y, f.on_bottom.x, f.on_bottom.y);
+  // The history as a file keeps it: a longer list also holds pairs apart,
+  // whose entries are 0.
+  const gr::ContactHistory h = s.contacts.kept();
+  const size_t w = static_cast<size_t>(h.width);
+  std::printf("# contact history: pairs i j, then walls wall grain; its numbers\n");
+  for (size_t e = 0; e < h.pair_i.size(); ++e) {
+    std::printf("%d\t%d", h.pair_i[e], h.pair_j[e]);
+    for (size_t a = 0; a < w; ++a) std::printf("\t%.17g", h.pair[e * w + a]);
+    std::printf("\n");
+  }
+  for (int wall = 0; wall < 4; ++wall)
+    for (size_t e = 0; e < h.wall_grain[wall].size(); ++e) {
+      std::printf("wall %d\t%d", wall, h.wall_grain[wall][e]);
+      for (size_t a = 0; a < w; ++a) std::printf("\t%.17g", h.wall[wall][e * w + a]);
+      std::printf("\n");
+    }
   return 0;
 }
 
@@ -1072,9 +1115,13 @@ int main(int argc, char** argv) {
       return relax_from(gr::load_state(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atol(argv[5]), fallback,
                         argc == last + 1 ? std::atol(argv[last]) : 0);
     }
-    if (what == "steps" && argc >= 4 && argc <= 7 && argc != 5)
+    if (what == "steps" && argc >= 4 && argc <= 8 && argc != 5)
       return time_steps(gr::load_state(argv[2]), std::atol(argv[3]), argc >= 6 ? std::atof(argv[4]) : 0.0,
-                        argc >= 6 ? std::atof(argv[5]) : 0.0, argc == 7 ? std::atol(argv[6]) : -1);
+                        argc >= 6 ? std::atof(argv[5]) : 0.0, argc >= 7 ? std::atol(argv[6]) : -1,
+                        argc == 8 ? std::atof(argv[7]) : gr::default_skin);
+    if (what == "skin" && argc == 8)
+      return skin_run(gr::load_state(argv[2]), std::atol(argv[3]), std::atof(argv[4]), std::atof(argv[5]),
+                      std::atof(argv[6]), std::atof(argv[7]));
     if (what == "forces" && (argc == 6 || argc == 7))
       return forces(gr::load_state(argv[2]), std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]),
                     std::atof(argv[5]), argc == 7 ? argv[6] : "");

@@ -124,9 +124,11 @@ void Neighbours::build(const State& s, bool left_wall) {
         }
       }
 
-  // Pairs ordered by their first grain (stable within it, by a counting
-  // sort), so that each grain's pairs as i are one contiguous range; and for
-  // each grain the pairs where it is j.
+  // Pairs ordered by their first grain (a counting sort), then by their
+  // second, so that each grain's pairs as i are one contiguous range; and for
+  // each grain the pairs where it is j. The order, and so the order of every
+  // force sum, depends on the pairs alone, not on the cells, the skin or when
+  // the list was built: the pairs a larger skin adds are apart, and add 0.
   const size_t pairs = pair_i.size();
   first_pair.assign(n + 1, 0);
   j_start.assign(n + 1, 0);
@@ -146,6 +148,10 @@ void Neighbours::build(const State& s, bool left_wall) {
     sorted_i[e] = pair_i[k];
     sorted_j[e] = pair_j[k];
   }
+  // A grain has a handful of pairs as first grain: insertion sort.
+  for (size_t i = 0; i < n; ++i)
+    for (int e = first_pair[i] + 1; e < first_pair[i + 1]; ++e)
+      for (int f = e; f > first_pair[i] && sorted_j[f - 1] > sorted_j[f]; --f) std::swap(sorted_j[f - 1], sorted_j[f]);
   pair_i.swap(sorted_i);
   pair_j.swap(sorted_j);
   j_pairs.resize(pairs);

@@ -54,7 +54,10 @@ class Neighbours {
   std::vector<int> cell_head_, cell_next_;
 };
 
-// The skin used by the tools: a fifth of the small grain's diameter.
-inline constexpr double default_skin = 0.2;
+// The skin used by the tools: a twentieth of the small grain's diameter.
+// No result depends on it (the pairs' order does not: build), only the
+// speed: a smaller skin lists fewer pairs that are apart, and rebuilds more
+// often (bench/engine, at N = 700 and 10^4: doc/design.md 5).
+inline constexpr double default_skin = 0.05;
 
 }  // namespace gr

@@ -8,6 +8,7 @@
 
 #include "base/byte_stream.hpp"
 #include "base/error.hpp"
+#include "engine/neighbours.hpp"
 #include "io/state_io.hpp"
 
 namespace gr {
@@ -118,7 +119,7 @@ std::string lammps_input(const State& s, const std::string& data_path) {
     }
   // The piston's particle has no pairs: coefficients of nothing, every pair excluded.
   out += "pair_coeff * " + piston_type + " " + no_law + "\n";
-  out += "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes";
+  out += "neighbor " + number(default_skin) + " bin\nneigh_modify delay 0 every 1 check yes";
   for (size_t a = 0; a <= sizes.size(); ++a) out += " exclude type " + std::to_string(a + 1) + " " + piston_type;
   out += "\ntimestep " + number(s.dt) + "\n";
   out += "fix integrate grains nve/sphere disc\n";
