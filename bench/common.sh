@@ -7,7 +7,9 @@ core=${BENCH_CORE:-1}
 make -s all build/tests/gr-probe
 mkdir -p out/bench
 
-now() { date +%s.%N; }
+# The wall clock, read by the shell itself (no date to start; a decimal
+# comma of the locale made a point for awk).
+now() { local t=$EPOCHREALTIME; echo "${t/,/.}"; }
 
 # out/bench/loaded-N.h5: N grains poured (seed 1) and loaded at p = 0.005,
 # made once; the wall times of the two stages go to out/bench/walltime-N.txt.

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "base/error.hpp"
+#include "base/unset_array.hpp"
 #include "engine/instability.hpp"
 #include "engine/integrator.hpp"
 #include "engine/step_size.hpp"
@@ -82,7 +83,7 @@ FrequencyRecord measure(State& s, double omega, int branch, const DriveSettings&
   // precision: the offsets are small, and this is the bulk of the memory.
   const std::vector<double> x0 = s.x, y0 = s.y;
   // Left unset: each is written, once a sample, before it is read.
-  const std::unique_ptr<float[]> dx(new float[ns * n]), dy(new float[ns * n]);
+  const UnsetArray<float> dx = unset_array<float>(ns * n), dy = unset_array<float>(ns * n);
   const double inv = 1.0 / static_cast<double>(sps);
   for (size_t j = 0; j < ns; ++j) {
     double tx = 0, ty = 0, bx = 0, by = 0, z = 0;
