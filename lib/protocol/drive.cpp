@@ -138,11 +138,15 @@ FrequencyRecord measure(State& s, double omega, int branch, const DriveSettings&
     f.mean_x[i] = x0[i] + mx[i];
     f.mean_y[i] = y0[i] + my[i];
   }
+  // The largest square, then its root: the root is monotonic (correctly
+  // rounded), so the same number, for one root a grain instead of one a sample.
   for (size_t j = 0; j < ns; ++j)
     for (size_t i = 0; i < n; ++i) {
       const double ex = dx[j * n + i] - mx[i], ey = dy[j * n + i] - my[i];
-      f.max_displacement[i] = std::max(f.max_displacement[i], std::sqrt(ex * ex + ey * ey));
+      const double d2 = ex * ex + ey * ey;
+      f.max_displacement[i] = d2 > f.max_displacement[i] ? d2 : f.max_displacement[i];
     }
+  for (double& d : f.max_displacement) d = std::sqrt(d);
   return f;
 }
 
