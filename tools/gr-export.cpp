@@ -4,8 +4,10 @@
 #include <cstdio>
 
 #include "base/byte_stream.hpp"
+#include "base/error.hpp"
 #include "cli/export_settings.hpp"
 #include "cli/tool.hpp"
+#include "engine/neighbours.hpp"
 
 namespace {
 
@@ -61,7 +63,7 @@ gr::ToolSpec spec() {
         "--tangential centre is refused (exit 1). Each wall is our image grain: a flat wall/gran with "
         "k_n = 2^1.5 g / sqrt(R_i) and eta = 2 gamma_n R_i per size; gravity, when the state has any, is a "
         "fix gravity. fix nve/sphere disc (I = m R^2 / 2, as ours) and enforce2d integrate, with the state's "
-        "step and our neighbour skin, 0.05 (a twentieth of the small grain's diameter).",
+        "step and our neighbour skin, " + gr::message_number(gr::default_skin) + ".",
         "The piston: LAMMPS' walls carry no mass or load, so the input makes one. Its point particle (the data "
         "file's last atom, of the piston's mass, excluded from every pair) is integrated by fix nve; a plane "
         "region through it, moving with it (region move), is the piston's wall, a wall/gran/region fix per size "
